@@ -1,0 +1,336 @@
+//! gfortran 12 numeric output, bit for bit: `Ew.d` (E16.8, E18.10), `ES13.7`, list-directed
+//! INTEGER / REAL(4) / REAL(8) items and records, and the small integer edit descriptors.
+//!
+//! The digit generation is the exact binary value rounded to the required number of significant
+//! digits, ties to even (what glibc's printf gives gfortran, and what Rust's `{:e}` gives us).
+//! The rules are those of SPEC §4; the core follows the reference formatter of SPEC §4.6.
+
+fn rjust(s: &str, w: usize) -> String {
+    if s.len() >= w {
+        s.to_string()
+    } else {
+        format!("{}{}", " ".repeat(w - s.len()), s)
+    }
+}
+
+/// `n` significant digits (ties-to-even on the exact value) and the decimal exponent of the
+/// d.ddd form; `x` finite and nonzero.
+fn sig_f32(x: f32, n: usize) -> (String, i32) {
+    let s = format!("{:.*e}", n - 1, x.abs());
+    let (m, e) = s.split_once('e').unwrap();
+    (m.replace('.', ""), e.parse().unwrap())
+}
+
+fn sig_f64(x: f64, n: usize) -> (String, i32) {
+    let s = format!("{:.*e}", n - 1, x.abs());
+    let (m, e) = s.split_once('e').unwrap();
+    (m.replace('.', ""), e.parse().unwrap())
+}
+
+fn exp_str(e: i32, digits: usize, force_e: bool) -> String {
+    let sg = if e < 0 { '-' } else { '+' };
+    if force_e || e.abs() <= 99 {
+        format!("E{}{:0w$}", sg, e.abs(), w = digits)
+    } else {
+        format!("{}{:03}", sg, e.abs())
+    }
+}
+
+fn e_edit(neg: bool, m: String, e10: i32, zero: bool, w: usize, d: usize) -> String {
+    let (m, e) = if zero {
+        ("0".repeat(d), 0)
+    } else {
+        (m, e10 + 1)
+    };
+    let body = format!(
+        "{}0.{}{}",
+        if neg { "-" } else { "" },
+        m,
+        exp_str(e, 2, false)
+    );
+    if body.len() > w {
+        "*".repeat(w)
+    } else {
+        rjust(&body, w)
+    }
+}
+
+fn non_finite(x: f64, w: usize) -> String {
+    let s = if x.is_nan() {
+        "NaN"
+    } else if x > 0.0 {
+        "Infinity"
+    } else {
+        "-Infinity"
+    };
+    rjust(s, w)
+}
+
+/// `E16.8` of a REAL(4).
+pub fn e16_8_f32(x: f32) -> String {
+    if !x.is_finite() {
+        return non_finite(x as f64, 16);
+    }
+    let (m, e) = if x == 0.0 {
+        (String::new(), 0)
+    } else {
+        sig_f32(x, 8)
+    };
+    e_edit(x.is_sign_negative(), m, e, x == 0.0, 16, 8)
+}
+
+/// `E16.8` of a DOUBLE PRECISION.
+pub fn e16_8_f64(x: f64) -> String {
+    if !x.is_finite() {
+        return non_finite(x, 16);
+    }
+    let (m, e) = if x == 0.0 {
+        (String::new(), 0)
+    } else {
+        sig_f64(x, 8)
+    };
+    e_edit(x.is_sign_negative(), m, e, x == 0.0, 16, 8)
+}
+
+/// `E18.10` of a DOUBLE PRECISION.
+pub fn e18_10_f64(x: f64) -> String {
+    if !x.is_finite() {
+        return non_finite(x, 18);
+    }
+    let (m, e) = if x == 0.0 {
+        (String::new(), 0)
+    } else {
+        sig_f64(x, 10)
+    };
+    e_edit(x.is_sign_negative(), m, e, x == 0.0, 18, 10)
+}
+
+/// `ES13.7` (INDAT's dx, dy, dz). Pass `f64::from(f32)` for a REAL(4): the exact value is the same.
+pub fn es13_7(x: f64) -> String {
+    if !x.is_finite() {
+        return non_finite(x, 13);
+    }
+    let (m, e) = if x == 0.0 {
+        ("0".repeat(8), 0)
+    } else {
+        sig_f64(x, 8)
+    };
+    let body = format!(
+        "{}{}.{}{}",
+        if x.is_sign_negative() { "-" } else { "" },
+        &m[..1],
+        &m[1..],
+        exp_str(e, 2, false)
+    );
+    if body.len() > 13 {
+        "*".repeat(13)
+    } else {
+        rjust(&body, 13)
+    }
+}
+
+fn list_g(neg: bool, zero: bool, m: String, e: i32, d: usize, ew: usize) -> String {
+    let w = d + 5 + ew;
+    let sign = if neg { "-" } else { "" };
+    let (m, e) = if zero { ("0".repeat(d), 0) } else { (m, e) };
+    if e >= -1 && e < d as i32 {
+        let body = if e == -1 {
+            format!("{}0.{}", sign, m)
+        } else {
+            let k = (e + 1) as usize;
+            format!("{}{}.{}", sign, &m[..k], &m[k..])
+        };
+        format!("{}{}", rjust(&body, w - (ew + 2)), " ".repeat(ew + 2))
+    } else {
+        rjust(
+            &format!("{}{}.{}{}", sign, &m[..1], &m[1..], exp_str(e, ew, true)),
+            w,
+        )
+    }
+}
+
+/// List-directed REAL(4) item field (16 characters, without the separator blank).
+pub fn list_r4(x: f32) -> String {
+    if !x.is_finite() {
+        return non_finite(x as f64, 16);
+    }
+    let (m, e) = if x == 0.0 {
+        (String::new(), 0)
+    } else {
+        sig_f32(x, 9)
+    };
+    list_g(x.is_sign_negative(), x == 0.0, m, e, 9, 2)
+}
+
+/// List-directed REAL(8) item field (25 characters, without the separator blank).
+pub fn list_r8(x: f64) -> String {
+    if !x.is_finite() {
+        return non_finite(x, 25);
+    }
+    let (m, e) = if x == 0.0 {
+        (String::new(), 0)
+    } else {
+        sig_f64(x, 17)
+    };
+    list_g(x.is_sign_negative(), x == 0.0, m, e, 17, 3)
+}
+
+/// List-directed INTEGER(4) item field (11 characters, without the separator blank).
+pub fn list_i4(n: i32) -> String {
+    rjust(&n.to_string(), 11)
+}
+
+/// `Iw` edit descriptor: right-justified, `*` filled on overflow.
+pub fn i_w(n: i64, w: usize) -> String {
+    let s = n.to_string();
+    if s.len() > w {
+        "*".repeat(w)
+    } else {
+        rjust(&s, w)
+    }
+}
+
+/// `Iw.m` with w == m (as `I4.4` in PART file names): zero padded, `*` filled on overflow.
+pub fn i_w_zero(n: i64, w: usize) -> String {
+    if n < 0 {
+        let s = format!("-{:0w$}", -n, w = w);
+        return if s.len() > w { "*".repeat(w) } else { s };
+    }
+    let s = format!("{:0w$}", n, w = w);
+    if s.len() > w {
+        "*".repeat(w)
+    } else {
+        s
+    }
+}
+
+/// `Fw.d` for a REAL(4) (as `F5.2`): exact value rounded to `d` decimals, ties to even.
+pub fn f_w_d(x: f32, w: usize, d: usize) -> String {
+    let s = format!("{:.*}", d, x);
+    let s = if let Some(rest) = s.strip_prefix("0.") {
+        if w > d + 1 {
+            format!("0.{rest}")
+        } else {
+            format!(".{rest}")
+        }
+    } else {
+        s
+    };
+    if s.len() > w {
+        "*".repeat(w)
+    } else {
+        rjust(&s, w)
+    }
+}
+
+/// One item of a list-directed WRITE.
+#[derive(Debug, Clone, Copy)]
+pub enum Item<'a> {
+    /// INTEGER(4)
+    I(i32),
+    /// REAL(4)
+    R4(f32),
+    /// REAL(8)
+    R8(f64),
+    /// CHARACTER, written verbatim at its declared length
+    S(&'a str),
+}
+
+/// A list-directed record (one `WRITE(u,*)`), without the trailing newline.
+///
+/// The first item is preceded by one blank; every later item too, except a character item that
+/// directly follows another character item.
+pub fn list_record(items: &[Item]) -> String {
+    let mut out = String::with_capacity(items.len() * 17 + 1);
+    let mut prev_str = false;
+    for (k, it) in items.iter().enumerate() {
+        let is_str = matches!(it, Item::S(_));
+        if k == 0 || !(is_str && prev_str) {
+            out.push(' ');
+        }
+        match *it {
+            Item::I(n) => out.push_str(&list_i4(n)),
+            Item::R4(x) => out.push_str(&list_r4(x)),
+            Item::R8(x) => out.push_str(&list_r8(x)),
+            Item::S(s) => out.push_str(s),
+        }
+        prev_str = is_str;
+    }
+    out
+}
+
+/// A list-directed record followed by `\n`, appended to `buf`.
+pub fn push_list_line(buf: &mut String, items: &[Item]) {
+    buf.push_str(&list_record(items));
+    buf.push('\n');
+}
+
+/// A CHARACTER*n value: `s` padded with blanks (or cut) to `n` characters.
+pub fn char_n(s: &str, n: usize) -> String {
+    let mut t: String = s.chars().take(n).collect();
+    while t.len() < n {
+        t.push(' ');
+    }
+    t
+}
+
+/// A REAL kind as the legacy files see it: REAL(4) or REAL(8).
+pub trait FortranReal: Copy + Send + Sync + 'static + std::fmt::Debug + PartialEq {
+    /// `E16.8` field.
+    fn e16_8(self) -> String;
+    /// List-directed item field.
+    fn list_item(self) -> String;
+    /// As a list-directed [`Item`].
+    fn item<'a>(self) -> Item<'a>;
+    /// Correctly rounded conversion of a decimal text field.
+    fn parse_field(s: &str) -> Option<Self>;
+}
+
+impl FortranReal for f32 {
+    fn e16_8(self) -> String {
+        e16_8_f32(self)
+    }
+    fn list_item(self) -> String {
+        list_r4(self)
+    }
+    fn item<'a>(self) -> Item<'a> {
+        Item::R4(self)
+    }
+    fn parse_field(s: &str) -> Option<Self> {
+        crate::listread::parse_real_f64_text(s).and_then(|t| t.parse::<f32>().ok())
+    }
+}
+
+impl FortranReal for f64 {
+    fn e16_8(self) -> String {
+        e16_8_f64(self)
+    }
+    fn list_item(self) -> String {
+        list_r8(self)
+    }
+    fn item<'a>(self) -> Item<'a> {
+        Item::R8(self)
+    }
+    fn parse_field(s: &str) -> Option<Self> {
+        crate::listread::parse_real_f64_text(s).and_then(|t| t.parse::<f64>().ok())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn observed_strings() {
+        // SPEC §4.4
+        assert_eq!(list_record(&[Item::R4(0.0)]), "   0.00000000    ");
+        assert_eq!(list_record(&[Item::R4(280285.719)]), "   280285.719    ");
+        assert_eq!(e16_8_f32(-0.0), " -0.00000000E+00");
+        assert_eq!(e16_8_f64(1e100), "  0.10000000+101");
+        assert_eq!(es13_7(-1.0), "*************");
+        assert_eq!(
+            list_record(&[Item::I(1), Item::I(2)]),
+            "           1           2"
+        );
+    }
+}

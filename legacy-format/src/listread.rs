@@ -1,0 +1,285 @@
+//! Fortran list-directed READ: one READ starts on a new record and takes as many values as its
+//! list needs, separated by blanks, tabs and/or commas; what is left of the last line it touched
+//! is skipped (so text after the numbers is a comment).
+
+use crate::error::{FormatError, Result};
+use nom::{
+    branch::alt,
+    bytes::complete::{take_till1, take_while},
+    character::complete::char,
+    combinator::{opt, recognize},
+    sequence::{delimited, pair},
+    IResult,
+};
+
+/// One value token of a list-directed record, with the line it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Token<'a> {
+    pub text: &'a str,
+    pub line: usize,
+}
+
+fn sep(i: &str) -> IResult<&str, &str> {
+    take_while(|c: char| c == ' ' || c == '\t' || c == '\r')(i)
+}
+
+fn value(i: &str) -> IResult<&str, &str> {
+    alt((
+        recognize(delimited(char('\''), take_while(|c| c != '\''), char('\''))),
+        recognize(delimited(char('"'), take_while(|c| c != '"'), char('"'))),
+        take_till1(|c: char| c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '/'),
+    ))(i)
+}
+
+/// Split one line into list-directed value tokens (up to a `/`, which ends the READ).
+/// Returns the tokens and whether a slash terminated the list.
+pub fn split_values(line: &str) -> (Vec<&str>, bool) {
+    let mut out = Vec::new();
+    let mut rest = line;
+    loop {
+        let (r, _) = sep(rest).unwrap_or((rest, ""));
+        rest = r;
+        if rest.is_empty() {
+            return (out, false);
+        }
+        if let Some(r) = rest.strip_prefix('/') {
+            let _ = r;
+            return (out, true);
+        }
+        if let Some(r) = rest.strip_prefix(',') {
+            rest = r;
+            continue;
+        }
+        match value(rest) {
+            Ok((r, v)) => {
+                out.push(v);
+                let (r2, _) = sep(r).unwrap_or((r, ""));
+                let r3: IResult<&str, Option<char>> = opt(char(','))(r2);
+                rest = r3.map(|(r, _)| r).unwrap_or(r2);
+            }
+            Err(_) => return (out, false),
+        }
+    }
+}
+
+/// Normalise a Fortran real literal (`1`, `1.`, `.5`, `1.0e-6`, `1.0d-3`, `1+5`) into text Rust's
+/// correctly rounded `parse` accepts. `None` if it is not a number.
+pub fn parse_real_f64_text(s: &str) -> Option<String> {
+    let s = s.trim();
+    if s.is_empty() {
+        return None;
+    }
+    let t: String = s
+        .chars()
+        .map(|c| match c {
+            'd' | 'D' | 'q' | 'Q' => 'e',
+            c => c,
+        })
+        .collect();
+    fn num(x: &str) -> IResult<&str, &str> {
+        recognize(pair(
+            opt(alt((char('+'), char('-')))),
+            alt((
+                recognize(pair(
+                    take_while(|c: char| c.is_ascii_digit()),
+                    pair(char('.'), take_while(|c: char| c.is_ascii_digit())),
+                )),
+                take_while(|c: char| c.is_ascii_digit()),
+            )),
+        ))(x)
+    }
+    let (rest, mant) = num(&t).ok()?;
+    if mant
+        .trim_start_matches(['+', '-'])
+        .trim_start_matches('.')
+        .is_empty()
+        || mant.trim_start_matches(['+', '-']) == "."
+    {
+        return None;
+    }
+    let exp = if rest.is_empty() {
+        String::new()
+    } else {
+        let r = rest.strip_prefix(['e', 'E']).unwrap_or(rest);
+        let ok = {
+            let d = r.strip_prefix(['+', '-']).unwrap_or(r);
+            !d.is_empty() && d.chars().all(|c| c.is_ascii_digit())
+        };
+        if !ok || (r.len() == rest.len() && !rest.starts_with(['+', '-'])) {
+            return None;
+        }
+        format!("e{r}")
+    };
+    let mut m = mant.to_string();
+    if m.ends_with('.') {
+        m.push('0');
+    }
+    if let Some(p) = m.find('.') {
+        if p == 0 || !m.as_bytes()[p - 1].is_ascii_digit() {
+            m.insert(p, '0');
+        }
+    }
+    Some(format!("{m}{exp}"))
+}
+
+/// Reads a text file record by record, the way list-directed READs do.
+pub struct ListReader<'a> {
+    file: String,
+    lines: Vec<&'a str>,
+    /// index of the next unread line
+    pos: usize,
+}
+
+impl<'a> ListReader<'a> {
+    pub fn new(file: impl Into<String>, text: &'a str) -> Self {
+        ListReader {
+            file: file.into(),
+            lines: text.lines().collect(),
+            pos: 0,
+        }
+    }
+
+    /// The file name given at construction.
+    pub fn file(&self) -> &str {
+        &self.file
+    }
+
+    /// 1-based number of the next line a READ would start on.
+    pub fn next_line_no(&self) -> usize {
+        self.pos + 1
+    }
+
+    /// True when no line is left.
+    pub fn at_end(&self) -> bool {
+        self.pos >= self.lines.len()
+    }
+
+    /// The raw text of 1-based line `n` (empty past the end).
+    pub fn line_text(&self, n: usize) -> &'a str {
+        self.lines.get(n.wrapping_sub(1)).copied().unwrap_or("")
+    }
+
+    /// One READ of `n` values. Fewer values on the line continue onto the next line(s), as
+    /// Fortran does; a `/` ends the list early (the missing values are absent from the result).
+    pub fn read(&mut self, n: usize, what: &str) -> Result<Vec<Token<'a>>> {
+        let mut out = Vec::with_capacity(n);
+        let start = self.pos + 1;
+        while out.len() < n {
+            let Some(line) = self.lines.get(self.pos) else {
+                return Err(FormatError::new(
+                    &self.file,
+                    if out.is_empty() { start } else { self.pos },
+                    what.to_string(),
+                    "end of file",
+                ));
+            };
+            let lineno = self.pos + 1;
+            self.pos += 1;
+            let (vals, slash) = split_values(line);
+            for v in vals {
+                if out.len() < n {
+                    out.push(Token {
+                        text: v,
+                        line: lineno,
+                    });
+                }
+            }
+            if slash {
+                break;
+            }
+        }
+        Ok(out)
+    }
+
+    /// The error for a token that is not what `what` expects.
+    pub fn bad(&self, tok: &Token, what: &str) -> FormatError {
+        FormatError::new(
+            &self.file,
+            tok.line,
+            what.to_string(),
+            format!("{:?}", tok.text),
+        )
+    }
+
+    /// Reads one record of `n` integers.
+    pub fn ints(&mut self, n: usize, what: &str) -> Result<Vec<i32>> {
+        let toks = self.read(n, what)?;
+        let mut v = Vec::with_capacity(n);
+        for t in &toks {
+            v.push(parse_int(t.text).ok_or_else(|| self.bad(t, what))?);
+        }
+        if v.len() < n {
+            return Err(FormatError::new(&self.file, self.pos, what, "fewer values"));
+        }
+        Ok(v)
+    }
+
+    /// Reads one record of `n` reals, each rounded correctly to `T`.
+    pub fn reals<T: crate::fortran::FortranReal>(
+        &mut self,
+        n: usize,
+        what: &str,
+    ) -> Result<Vec<T>> {
+        let toks = self.read(n, what)?;
+        let mut v = Vec::with_capacity(n);
+        for t in &toks {
+            v.push(T::parse_field(t.text).ok_or_else(|| self.bad(t, what))?);
+        }
+        if v.len() < n {
+            return Err(FormatError::new(&self.file, self.pos, what, "fewer values"));
+        }
+        Ok(v)
+    }
+
+    pub fn int(&mut self, what: &str) -> Result<i32> {
+        Ok(self.ints(1, what)?[0])
+    }
+
+    pub fn real<T: crate::fortran::FortranReal>(&mut self, what: &str) -> Result<T> {
+        Ok(self.reals::<T>(1, what)?[0])
+    }
+
+    /// A character item read list-directed: up to the first blank, comma or slash (quotes removed).
+    pub fn word(&mut self, what: &str) -> Result<String> {
+        let t = self.read(1, what)?;
+        let s = t[0].text;
+        Ok(s.trim_matches(|c| c == '\'' || c == '"').to_string())
+    }
+}
+
+/// A Fortran integer literal (optional sign, digits).
+pub fn parse_int(s: &str) -> Option<i32> {
+    let d = s.strip_prefix(['+', '-']).unwrap_or(s);
+    if d.is_empty() || !d.chars().all(|c| c.is_ascii_digit()) {
+        return None;
+    }
+    s.strip_prefix('+').unwrap_or(s).parse().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn literals() {
+        assert_eq!(parse_real_f64_text("1").as_deref(), Some("1"));
+        assert_eq!(parse_real_f64_text("1.").as_deref(), Some("1.0"));
+        assert_eq!(parse_real_f64_text(".5").as_deref(), Some("0.5"));
+        assert_eq!(parse_real_f64_text("-.5").as_deref(), Some("-0.5"));
+        assert_eq!(parse_real_f64_text("1.0d-3").as_deref(), Some("1.0e-3"));
+        assert_eq!(parse_real_f64_text("1.0e-6").as_deref(), Some("1.0e-6"));
+        assert_eq!(parse_real_f64_text("abc"), None);
+        assert_eq!(parse_real_f64_text("."), None);
+        assert_eq!(parse_int("12"), Some(12));
+        assert_eq!(parse_int("1.0"), None);
+    }
+
+    #[test]
+    fn records() {
+        let mut r = ListReader::new("t", "4.0,4.0   vlx,vlz\n0.03\n0.03 more\n7 comment");
+        assert_eq!(r.reals::<f32>(2, "vlx,vlz").unwrap(), vec![4.0, 4.0]);
+        assert_eq!(r.reals::<f64>(2, "dx,dz").unwrap(), vec![0.03, 0.03]);
+        assert_eq!(r.int("n").unwrap(), 7);
+        assert!(r.int("n").is_err());
+    }
+}

@@ -1,0 +1,11 @@
+//! sphysics: a Rust port of SPHysics 2D v2.2.
+//!
+//! - [`gen`]: what SPHYSICSgen_2D did: a deck in, INDAT / IPART / matlabin and the side files out.
+//! - [`solver`]: what SPHYSICS_2D did: the generator's files in, PART_nnnn / DT / ENERGY / ... out.
+//!
+//! Every legacy byte is written through the `legacy-format` crate.
+
+pub mod gen;
+pub mod solver;
+
+pub use legacy_format;

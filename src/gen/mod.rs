@@ -1,16 +1,437 @@
-//! The case generator (SPHYSICSgen_2D).
+//! The case generator (SPHYSICSgen_2D): a deck in, INDAT / IPART / matlabin and the side files
+//! out, byte for byte as the Fortran writes them (SPEC §1–§2).
+//!
+//! Everything is generated in memory first; files are written (atomically, one by one) only
+//! when the whole case has been generated, so a deck or side-input error leaves no output.
+//!
+//! Behaviour where the Fortran reads uninitialised values (documented choices):
+//! - geometry 3 (`INI_POS_VEL`) is refused: the original computes its densities with an
+//!   uninitialised exponent and gravity;
+//! - the IBC=2 wavemaker's first staggered point uses the paddle x of its own row;
+//! - `fill_part`'s `ZZmin_BC1` is the first column's bed height when ZZmin <= that height;
+//! - region bounds never set (a BEACH without water) compare false, so boundary particles get
+//!   the rest density.
+//! - several wavemakers all go to `wavemaker` (the Fortran sends the second one to `fort.66`).
 
-use legacy_format::deck::Case;
+pub mod constants;
+pub mod fill;
+pub mod floating;
+pub mod normals;
+pub mod obstacles;
+pub mod output;
+pub mod pressure;
+mod state;
+pub mod walls;
+pub mod wavemaker;
+pub mod wedge;
+
+use anyhow::{bail, Context};
+use constants::Derived;
+use legacy_format::deck::{
+    BeachGeometry, BoxFluid, BoxGeometry, Case, Geometry, Obstacle, Objects, Precision,
+};
+use state::{nint, Consts, Region, State};
 use std::io::Write;
 use std::path::Path;
+
+/// A generated case: every file's name and bytes, in the order they are written.
+#[derive(Debug, Clone)]
+pub struct Generated {
+    pub files: Vec<(String, Vec<u8>)>,
+    pub np: i32,
+    pub nb: i32,
+    pub nbf: i32,
+    pub nbfm: i32,
+}
 
 /// Generates the particle files of `case` into `out_dir`. `deck_dir` is where side inputs
 /// named by the deck (paddle motion files) are looked up. The log goes to `log`.
 pub fn generate(
-    _case: &Case,
-    _deck_dir: &Path,
-    _out_dir: &Path,
-    _log: &mut dyn Write,
+    case: &Case,
+    deck_dir: &Path,
+    out_dir: &Path,
+    log: &mut dyn Write,
 ) -> anyhow::Result<()> {
-    anyhow::bail!("the generator is not written yet")
+    let (g, text) = match generate_in_memory(case, deck_dir) {
+        Ok(v) => v,
+        Err(e) => return Err(e),
+    };
+    log.write_all(text.as_bytes())?;
+    for (name, bytes) in &g.files {
+        let path = out_dir.join(name);
+        legacy_format::atomic::write_atomic(&path, bytes)
+            .with_context(|| format!("{}: cannot write", path.display()))?;
+        writeln!(log, "wrote {} ({} bytes)", path.display(), bytes.len())?;
+    }
+    writeln!(
+        log,
+        "Generated np = {} particles (nb = {}, nbf = {}, nbfm = {})",
+        g.np, g.nb, g.nbf, g.nbfm
+    )?;
+    Ok(())
+}
+
+/// Generates every file of `case` in memory; returns them with the log text.
+pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Generated, String)> {
+    check_options(case)?;
+    let d = Derived::new(case)?;
+    let mut st = State::default();
+    st.logln("SPHYSICSgen_2D (sphysics gen)");
+    st.logln(format!(
+        "  kernel {}, algorithm {}, density filter {}, viscosity {}, EoS {}, IBC {}",
+        d.i_kernel, d.i_algorithm, d.i_density_filter, d.i_viscos, d.i_eos, d.ibc
+    ));
+    st.logln(format!(
+        "  B = {}, gamma = {}, rho0 = {}, h = {}",
+        d.b, d.gamma, d.rho0, d.h
+    ));
+
+    let (vlx, vlz, periodic, objects, wedge_answer) = match &case.geometry {
+        Geometry::Box(bx) => {
+            st.logln(format!(
+                "BOX {} x {}, dx = {}, dz = {}",
+                bx.vlx, bx.vlz, bx.dx, bx.dz
+            ));
+            gen_box(&mut st, &d, case, bx, deck_dir)?;
+            (bx.vlx, bx.vlz, bx.periodic, &bx.objects, 0)
+        }
+        Geometry::Beach(be) => {
+            st.logln(format!(
+                "BEACH {} x {}, flat bed {}, slope {} deg, dx = {}, dz = {}",
+                be.vlx, be.vlz, be.vlx1, be.beta_deg, be.dx, be.dz
+            ));
+            gen_beach(&mut st, &d, case, be, deck_dir)?;
+            (be.vlx, be.vlz, be.periodic, &be.objects, be.wedge_answer)
+        }
+        Geometry::External => bail!(
+            "geometry 3 (particles from INI_POS_VEL) is not supported: SPHYSICSgen_2D computes their density with uninitialised values; generate the case as a BOX or BEACH"
+        ),
+    };
+    let (dx, dz) = geometry_spacing(&case.geometry);
+
+    let indat = constants::indat(case, &d, &st, vlx, vlz, periodic, dx, dz);
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    files.push(("INDAT".into(), indat.to_text().into_bytes()));
+    if d.ibc == 1 {
+        let recs = st.normals();
+        files.push((
+            "NORMALS.init".into(),
+            output::normals_text(&recs).into_bytes(),
+        ));
+    }
+    let recs: Vec<legacy_format::part::PartRecord<f64>> = (0..st.xp.len())
+        .map(|i| legacy_format::part::PartRecord {
+            x: st.xp[i],
+            z: st.zp[i],
+            u: st.up[i],
+            w: st.wp[i],
+            rho: st.rhop[i],
+            p: st.p[i],
+            m: st.pm[i],
+        })
+        .collect();
+    files.push((
+        "IPART".into(),
+        legacy_format::part::to_text(&recs).into_bytes(),
+    ));
+    files.push((
+        "matlabin".into(),
+        output::matlabin_text(st.np, vlx, 0.0, vlz, case.out, st.nb, st.nbf).into_bytes(),
+    ));
+    if d.i_restart_run == 2 {
+        files.push(("RESTART".into(), output::restart_text(case.dt).into_bytes()));
+    }
+    files.push((
+        "obstacle".into(),
+        output::obstacle_text(objects.obstacle_answer, &st.obstacle_recs).into_bytes(),
+    ));
+    files.push((
+        "wavemaker".into(),
+        output::wavemaker_text(objects.wavemaker_answer, &st.wavemaker_recs).into_bytes(),
+    ));
+    files.push((
+        "gate".into(),
+        output::gate_text(objects.gate_answer, &st.gate_recs).into_bytes(),
+    ));
+    files.push((
+        "Tsunami_Landslide.txt".into(),
+        output::tsunami_text(wedge_answer, st.bslope).into_bytes(),
+    ));
+    if st.bslope.is_some() {
+        files.push((
+            "Benchmark_4_initialPositions.dat".into(),
+            output::benchmark_positions_text(&st.wedge_positions).into_bytes(),
+        ));
+    }
+    files.push((
+        "Floating_Bodies.txt".into(),
+        output::floating_text(objects.floating_answer, st.nbfm, &st.body_recs).into_bytes(),
+    ));
+    let kind = match case.precision {
+        Precision::Single => 4,
+        Precision::Double => 8,
+    };
+    files.push((
+        "precision_kind.2D".into(),
+        output::precision_kind_text(kind).into_bytes(),
+    ));
+    st.logln(format!(
+        "particles: np = {}, nb = {}, nbf = {}, nbfm = {}; positions kind {}",
+        st.np, st.nb, st.nbf, st.nbfm, kind
+    ));
+    let g = Generated {
+        files,
+        np: st.np,
+        nb: st.nb,
+        nbf: st.nbf,
+        nbfm: st.nbfm,
+    };
+    Ok((g, std::mem::take(&mut st.log)))
+}
+
+fn geometry_spacing(g: &Geometry) -> (f64, f64) {
+    match g {
+        Geometry::Box(b) => (b.dx, b.dz),
+        Geometry::Beach(b) => (b.dx, b.dz),
+        Geometry::External => (0.0, 0.0),
+    }
+}
+
+/// The option combinations the Fortran stops on (before or while writing its files).
+fn check_options(case: &Case) -> anyhow::Result<()> {
+    use legacy_format::deck::{Algorithm, BoundaryKind, RiemannSolver, Viscosity};
+    if let (Algorithm::Verlet { .. }, BoundaryKind::Dynamic { ndt_dbc_perform }) =
+        (case.algorithm, case.boundary)
+    {
+        if ndt_dbc_perform != 1 {
+            bail!(
+                "the Hughes & Graham correction (ndt_DBCPerform = {ndt_dbc_perform}) does not work with the Verlet algorithm; answer 1"
+            );
+        }
+    }
+    if case.riemann != RiemannSolver::None {
+        if let Viscosity::Artificial { .. } = case.viscosity {
+            bail!("a Riemann solver cannot be combined with artificial viscosity (i_viscos = 1)");
+        }
+    }
+    if let RiemannSolver::Conservative { .. } = case.riemann {
+        if let Viscosity::LaminarSps { .. } = case.viscosity {
+            bail!("the SPS model (i_viscos = 3) is not available in the conservative formulation (Riemann solver 1)");
+        }
+        match case.algorithm {
+            Algorithm::Verlet { .. } => {
+                bail!("the Verlet algorithm is not available in the conservative formulation (Riemann solver 1)")
+            }
+            Algorithm::Beeman => {
+                bail!("the Beeman algorithm is not available in the conservative formulation (Riemann solver 1)")
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+fn check_periodic(p: [i32; 3], beach: bool) -> anyhow::Result<()> {
+    if beach && (p[0] == 1 || p[2] == 1) {
+        bail!("periodic boundaries in x or z are not available for a BEACH (got {p:?})");
+    }
+    if p.iter().any(|&v| v != 0 && v != 1) {
+        bail!("periodicity answers must be 0 or 1 (got {p:?})");
+    }
+    Ok(())
+}
+
+fn consts(d: &Derived, case: &Case, dx: f64, dz: f64, periodic: [i32; 3], geometry: i32, vlx1: f32) -> Consts {
+    Consts {
+        g: d.g,
+        pi: d.pi,
+        rho0: d.rho0,
+        gamma: d.gamma,
+        expont: d.expont,
+        b: d.b,
+        ibc: d.ibc,
+        dx,
+        dz,
+        lattice: case.lattice,
+        vnorm_mass: if case.lattice == 1 { 1.0 } else { 0.5 },
+        h_swl: case.h_swl,
+        periodic,
+        geometry,
+        vlx1,
+    }
+}
+
+fn obstacles(st: &mut State, c: &Consts, o: &Objects, beta: f32) -> anyhow::Result<()> {
+    for ob in &o.obstacles {
+        st.i_obstacle_shape = 0;
+        match ob {
+            Obstacle::Rectangle {
+                kind,
+                ndens,
+                xx_min,
+                xx_max,
+                zz_min,
+                zz_max,
+                slope_deg,
+            } => st.obstacle(
+                c,
+                &obstacles::Rect {
+                    kind: *kind,
+                    ndens: *ndens,
+                    xx_min: *xx_min,
+                    xx_max: *xx_max,
+                    zz_min: *zz_min,
+                    zz_max: *zz_max,
+                    slope_deg: *slope_deg,
+                },
+                beta,
+            )?,
+            Obstacle::Trapezoid { corners } => st.trapezoid(c, corners),
+        }
+    }
+    Ok(())
+}
+
+fn gen_box(
+    st: &mut State,
+    d: &Derived,
+    case: &Case,
+    bx: &BoxGeometry,
+    deck_dir: &Path,
+) -> anyhow::Result<()> {
+    check_periodic(bx.periodic, false)?;
+    let c = consts(d, case, bx.dx, bx.dz, bx.periodic, 1, 0.0);
+    let beta = (bx.beta_deg * d.pi) / 180.0;
+    let n = nint(bx.vlx as f64 / bx.dx);
+    let l = nint(bx.vlz as f64 / bx.dz);
+    st.logln(format!("  N = {n}, L = {l}"));
+    if bx.periodic[0] != 1 {
+        st.boundaries_left(&c, 0, l, beta);
+        st.boundaries_right(&c, 0, n, l, beta);
+    }
+    if bx.periodic[2] != 1 {
+        st.boundaries_bottom(&c, 0, n, beta);
+    }
+    for w in &bx.walls {
+        st.wall(&c, w.x_wall, w.z_wall, beta);
+    }
+    obstacles(st, &c, &bx.objects, beta)?;
+    st.nbf = st.nn();
+    for w in &bx.objects.wavemakers {
+        st.wavemaker(&c, w, deck_dir)?;
+    }
+    // the last "another wavemaker?" answer overwrites iopt_wavemaker in a BOX
+    st.iopt_wavemaker = if bx.objects.wavemakers.is_empty() {
+        bx.objects.wavemaker_answer
+    } else {
+        bx.objects.wavemaker_last_answer
+    };
+    for g in &bx.objects.gates {
+        st.gate(&c, g);
+    }
+    st.nbfm = st.nn();
+    for fb in &bx.objects.floating_bodies {
+        st.floating_body(&c, fb);
+    }
+    st.nb = st.nn();
+    let mut region = Region::default();
+    let correct = match &bx.fluid {
+        BoxFluid::Set(ps) => {
+            st.set_particles(&c, ps);
+            false
+        }
+        BoxFluid::Fill {
+            i_correct_pb,
+            regions,
+        } => {
+            for r in regions {
+                st.fill_part(&c, r, beta, &mut region);
+            }
+            *i_correct_pb == 1
+        }
+        BoxFluid::Drop {
+            x_cen,
+            z_cen,
+            radius,
+            u,
+            w,
+        } => {
+            st.drop_fluid(&c, *x_cen, *z_cen, *radius, *u, *w);
+            false
+        }
+    };
+    st.np = st.nn();
+    if correct {
+        st.correct_p_boundaries(&c, &region);
+    } else {
+        st.p_boundaries(&c);
+    }
+    Ok(())
+}
+
+fn gen_beach(
+    st: &mut State,
+    d: &Derived,
+    case: &Case,
+    be: &BeachGeometry,
+    deck_dir: &Path,
+) -> anyhow::Result<()> {
+    check_periodic(be.periodic, true)?;
+    let c = consts(d, case, be.dx, be.dz, be.periodic, 2, be.vlx1);
+    let beta = (be.beta_deg * d.pi) / 180.0;
+    let vlx2 = be.vlx - be.vlx1;
+    let n = nint(be.vlx as f64 / be.dx);
+    let n1 = nint(be.vlx1 as f64 / be.dx);
+    let _n2 = nint(vlx2 as f64 / be.dx);
+    let l = nint(be.vlz as f64 / be.dz);
+    st.logln(format!("  N = {n}, N1 = {n1}, L = {l}"));
+    st.iopt_wavemaker = be.objects.wavemaker_answer;
+    if be.wedge_answer == 1 && st.iopt_wavemaker == 1 {
+        bail!("a sliding wedge and a wavemaker cannot be used together");
+    }
+    if be.periodic[0] != 1 {
+        if st.iopt_wavemaker != 1 {
+            st.boundaries_left(&c, 0, l, 0.0);
+        }
+        st.boundaries_right(&c, n1, n, l, beta);
+    }
+    if be.periodic[2] != 1 {
+        st.boundaries_bottom(&c, 0, n1, 0.0);
+        if beta > 0.0 {
+            st.boundaries_bottom(&c, n1, n, beta);
+        }
+    }
+    obstacles(st, &c, &be.objects, beta)?;
+    st.nbf = st.nn();
+    if st.iopt_wavemaker == 1 {
+        for w in &be.objects.wavemakers {
+            st.wavemaker(&c, w, deck_dir)?;
+        }
+    }
+    for g in &be.objects.gates {
+        st.gate(&c, g);
+    }
+    if be.wedge_answer == 1 {
+        if let Some(w) = &be.wedge {
+            st.raichlen_wedge(&c, w, beta);
+        }
+    }
+    st.nbfm = st.nn();
+    for fb in &be.objects.floating_bodies {
+        st.floating_body(&c, fb);
+    }
+    st.nb = st.nn();
+    let mut region = Region::default();
+    if let Some(f) = &be.water_flat {
+        st.fill_part(&c, f, 0.0, &mut region);
+    }
+    if let Some(f) = &be.water_slope {
+        st.fill_part(&c, f, beta, &mut region);
+    }
+    if let Some(w) = &be.wave {
+        st.wave(&c, w, &mut region);
+    }
+    st.np = st.nn();
+    st.correct_p_boundaries(&c, &region);
+    Ok(())
 }

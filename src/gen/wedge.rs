@@ -1,0 +1,68 @@
+//! The Raichlen sliding wedge (`RaichlenWedge_Particles`, BEACH only; SPEC §1.10 / §2.3.2).
+
+use super::state::{int, r4, Consts, State};
+use legacy_format::deck::Wedge;
+
+impl State {
+    pub fn raichlen_wedge(&mut self, c: &Consts, w: &Wedge, beta: f32) {
+        let bslope = beta.tan();
+        let x_beach_start = (((int(c.vlx1 as f64 / c.dx) + 1) as f64) * c.dx) as f32;
+        let shoreline = x_beach_start + c.h_swl / bslope;
+        let block_top = c.h_swl + w.big_delta;
+        let xs = shoreline - ((w.block_height - w.big_delta) / bslope);
+        let xf = xs + w.block_length;
+        let zs = (xs - x_beach_start) * bslope;
+        self.iopt_wedge = 1;
+        self.block_xstart = xs;
+        self.block_xfinish = xf;
+        self.block_top = block_top;
+        let (dxw, dzw) = if c.ibc == 1 {
+            w.dxw_dzw.unwrap_or((c.dx, c.dz))
+        } else {
+            (c.dx, c.dz)
+        };
+        let ibc1 = c.ibc == 1;
+        let nn_initial = self.nn();
+
+        // face 3: vertical face at x = block_xstart_point
+        let x1 = r4(int(xs as f64 / dxw) + 1) as f64 * dxw;
+        let l_start = int(zs as f64 / dzw) + 1;
+        let l_finish = int(block_top as f64 / dzw) + 1;
+        for k in l_start..=l_finish {
+            let z1 = k as f64 * dzw;
+            let nn = self.put(x1, z1);
+            if ibc1 {
+                self.ptr_forward(nn, k == l_start, k == l_finish);
+            } else {
+                self.put(x1 + 0.5 * dxw, z1 + 0.5 * dzw);
+            }
+        }
+        // the Fortran DO variable after the loop
+        let k_after = l_start.max(l_finish + 1);
+
+        // face 4: top at z = SWL + bigDelta
+        let z1 = ((int(block_top as f64 / dzw) + 1) as f64) * dzw;
+        let n_start = int(xs as f64 / dxw) + 1;
+        let n_finish = int(xf as f64 / dxw) + 1;
+        for i in n_start..=n_finish {
+            let x1 = i as f64 * dxw;
+            let nn = self.put(x1, z1);
+            if ibc1 {
+                // the source compares the stale face-3 index k, not i
+                self.ptr_forward(nn, k_after == n_start, k_after == n_finish);
+            } else {
+                self.put(x1 + 0.5 * dxw, z1 + 0.5 * dzw);
+            }
+        }
+        let nn = self.nn();
+        self.logln(format!(
+            "  sliding wedge: particles {}..{nn} (block from x = {xs} to {xf}, top {block_top})",
+            nn_initial + 1
+        ));
+        self.bslope = Some(bslope);
+        for i in nn_initial..nn {
+            self.wedge_positions
+                .push((self.xp[i as usize], self.zp[i as usize]));
+        }
+    }
+}

@@ -191,6 +191,31 @@ impl<'a> ListReader<'a> {
         Ok(out)
     }
 
+    /// One READ that must be satisfied by a single record: returns the line number and the
+    /// value tokens of the next line, `r*c` repeats expanded. Unlike [`ListReader::read`] it never
+    /// carries on into the following line, so a short line can be reported as such by the caller.
+    /// `what` names the prompt in the end-of-file error.
+    pub fn record(&mut self, what: &str) -> Result<(usize, Vec<&'a str>)> {
+        let Some(line) = self.lines.get(self.pos) else {
+            return Err(FormatError::new(
+                &self.file,
+                self.pos + 1,
+                what.to_string(),
+                "end of file",
+            ));
+        };
+        self.pos += 1;
+        let (vals, _slash) = split_values(line);
+        let mut out = Vec::with_capacity(vals.len());
+        for v in vals {
+            match split_repeat(v) {
+                Some((r, c)) => out.extend(std::iter::repeat_n(c, r)),
+                None => out.push(v),
+            }
+        }
+        Ok((self.pos, out))
+    }
+
     /// The error for a token that is not what `what` expects.
     pub fn bad(&self, tok: &Token, what: &str) -> FormatError {
         FormatError::new(
@@ -245,6 +270,20 @@ impl<'a> ListReader<'a> {
         let s = t[0].text;
         Ok(s.trim_matches(|c| c == '\'' || c == '"').to_string())
     }
+}
+
+/// A list-directed repeat `r*c` (r a positive integer, c a non-empty value): `Some((r, c))`.
+/// A null repeat `r*` and anything else give `None` (the token is then taken as it stands).
+pub fn split_repeat(tok: &str) -> Option<(usize, &str)> {
+    if tok.starts_with(['\'', '"']) {
+        return None;
+    }
+    let (r, c) = tok.split_once('*')?;
+    if r.is_empty() || c.is_empty() || !r.chars().all(|ch| ch.is_ascii_digit()) {
+        return None;
+    }
+    let r: usize = r.parse().ok()?;
+    (r > 0).then_some((r, c))
 }
 
 /// A Fortran integer literal (optional sign, digits).

@@ -215,7 +215,8 @@ pub struct Wedge {
 pub enum FloatingShape {
     /// 1: rectangle `x_dim × z_dim`
     Square { x_dim: f32, z_dim: f32 },
-    /// 2: Antifer block: `bottom, top, height`, then the outline answers
+    /// 2: Antifer block: `bottom, top, height` on one line. The generator does not ask for
+    /// the outline: it sets `x_dim = bottom` and `z_dim = height`, and so does the parser.
     Antifer {
         bottom: f32,
         top: f32,
@@ -303,7 +304,9 @@ pub struct Objects {
     /// first "add wavemaker?" answer (BOX) or the BEACH announcement (line 1 of `wavemaker`)
     pub wavemaker_answer: i32,
     pub wavemakers: Vec<Wavemaker>,
-    /// the last "another wavemaker?" answer in BOX (it overwrites `iopt_wavemaker`)
+    /// the final value of the wavemaker loop variable: the last "another wavemaker?" answer, or
+    /// the first answer when no wavemaker was added. In BOX this overwrites `iopt_wavemaker`
+    /// (the value fill_part sees); in BEACH fill_part sees `wavemaker_answer` instead.
     pub wavemaker_last_answer: i32,
     /// first "add gate?" answer (line 1 of `gate`)
     pub gate_answer: i32,

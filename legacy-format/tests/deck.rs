@@ -158,3 +158,584 @@ fn golden_spot_checks() {
     assert_eq!(b.objects.floating_bodies.len(), 2);
     assert_eq!(c.precision, Precision::Single);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Decks derived from the demo decks by replacing lines.
+
+/// Replaces 1-based line `n` of `text` by `with` (any number of lines; none deletes it). Edits
+/// are given in any order and refer to the original numbering.
+fn edit(text: &str, edits: &[(usize, &[&str])]) -> String {
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut edits = edits.to_vec();
+    edits.sort_by(|a, b| b.0.cmp(&a.0));
+    for (n, with) in edits {
+        assert!(n >= 1 && n <= lines.len(), "line {n} out of range");
+        lines.splice(n - 1..n, with.iter().map(|s| s.to_string()));
+    }
+    lines.join("\n") + "\n"
+}
+
+/// The BOX demo (Case1): Wendland, predictor–corrector, MLS every 30 steps, artificial
+/// viscosity, Dalrymple boundaries every 15 steps, one fill region.
+fn box_deck() -> Option<String> {
+    golden().map(|g| deck_text(&g, 1, "short"))
+}
+
+/// The BEACH demo (Case3): a piston-flap wavemaker, repulsive boundaries, two water fills.
+fn beach_deck() -> Option<String> {
+    golden().map(|g| deck_text(&g, 3, "short"))
+}
+
+fn box_of(c: &Case) -> &BoxGeometry {
+    match &c.geometry {
+        Geometry::Box(b) => b,
+        g => panic!("not a box: {g:?}"),
+    }
+}
+
+fn beach_of(c: &Case) -> &BeachGeometry {
+    match &c.geometry {
+        Geometry::Beach(b) => b,
+        g => panic!("not a beach: {g:?}"),
+    }
+}
+
+#[test]
+fn each_kernel() {
+    let Some(d) = box_deck() else { return };
+    for (answer, kernel) in [
+        ("1", Kernel::Gaussian),
+        ("2", Kernel::Quadratic),
+        ("3", Kernel::CubicSpline),
+        ("5", Kernel::Wendland),
+    ] {
+        let c = parse("k.txt", &edit(&d, &[(2, &[answer])]));
+        assert_eq!(c.kernel, kernel);
+    }
+}
+
+#[test]
+fn each_algorithm() {
+    let Some(d) = box_deck() else { return };
+    for (answer, alg) in [
+        ("1", Algorithm::PredictorCorrector),
+        ("3", Algorithm::Symplectic),
+        ("4", Algorithm::Beeman),
+    ] {
+        assert_eq!(parse("a.txt", &edit(&d, &[(3, &[answer])])).algorithm, alg);
+    }
+    // Verlet asks for its interval on the next line; with dynamic boundaries it needs
+    // ndt_DBCPerform 1 (or 0, which becomes 1).
+    let c = parse(
+        "a.txt",
+        &edit(&d, &[(3, &["2 verlet", "40 every 40 steps"]), (14, &["0"])]),
+    );
+    assert_eq!(
+        c.algorithm,
+        Algorithm::Verlet {
+            ndt_verlet_perform: 40
+        }
+    );
+    assert_eq!(c.boundary, BoundaryKind::Dynamic { ndt_dbc_perform: 1 });
+    assert_eq!(c.density_filter, DensityFilter::Mls);
+}
+
+#[test]
+fn each_filter() {
+    let Some(d) = box_deck() else { return };
+    let c = parse("f.txt", &edit(&d, &[(4, &["0 no filter"]), (5, &[])]));
+    assert_eq!(
+        (c.density_filter, c.ndt_filter_perform),
+        (DensityFilter::None, 0)
+    );
+    let c = parse("f.txt", &edit(&d, &[(4, &["1"]), (5, &["20"])]));
+    assert_eq!(
+        (c.density_filter, c.ndt_filter_perform),
+        (DensityFilter::Shepard, 20)
+    );
+    let c = parse("f.txt", &d);
+    assert_eq!(
+        (c.density_filter, c.ndt_filter_perform),
+        (DensityFilter::Mls, 30)
+    );
+    // kernel corrections
+    for (answer, kc) in [
+        ("1", KernelCorrection::Kernel),
+        ("2", KernelCorrection::Gradient),
+    ] {
+        let c = parse("f.txt", &edit(&d, &[(6, &[answer])]));
+        assert_eq!(c.kernel_correction, kc);
+    }
+}
+
+#[test]
+fn each_viscosity_and_eos() {
+    let Some(d) = box_deck() else { return };
+    assert_eq!(
+        parse("v.txt", &d).viscosity,
+        Viscosity::Artificial { alpha: 0.3 }
+    );
+    let c = parse("v.txt", &edit(&d, &[(7, &["2"]), (8, &["1.0e-6"])]));
+    assert_eq!(c.viscosity, Viscosity::Laminar { nu: 1.0e-6 });
+    let c = parse("v.txt", &edit(&d, &[(7, &["3"]), (8, &["1.0d-6"])]));
+    assert_eq!(c.viscosity, Viscosity::LaminarSps { nu: 1.0e-6 });
+    // equations of state: 2 asks for TE0 instead of coef
+    assert_eq!(parse("e.txt", &d).eos, EquationOfState::Tait { coef: 10.0 });
+    let c = parse("e.txt", &edit(&d, &[(10, &["2"]), (12, &["250. TE0"])]));
+    assert_eq!(c.eos, EquationOfState::IdealGas { te0: 250.0 });
+    assert_eq!(c.h_swl, 2.0);
+    let c = parse("e.txt", &edit(&d, &[(10, &["3"])]));
+    assert_eq!(c.eos, EquationOfState::Morris { coef: 10.0 });
+}
+
+#[test]
+fn each_boundary_type() {
+    let Some(d) = box_deck() else { return };
+    let c = parse(
+        "b.txt",
+        &edit(&d, &[(13, &["1"]), (14, &[".5e-4 wall visc"])]),
+    );
+    assert_eq!(c.boundary, BoundaryKind::Repulsive { visc_wall: 0.5e-4 });
+    let c = parse("b.txt", &edit(&d, &[(14, &["0"])]));
+    assert_eq!(c.boundary, BoundaryKind::Dynamic { ndt_dbc_perform: 1 });
+    assert_eq!(
+        parse("b.txt", &d).boundary,
+        BoundaryKind::Dynamic {
+            ndt_dbc_perform: 15
+        }
+    );
+}
+
+#[test]
+fn box_walls_obstacles_gates() {
+    let Some(d) = box_deck() else { return };
+    let text = edit(
+        &d,
+        &[
+            (
+                21,
+                &[
+                    "1 wall",
+                    "2.0 x",
+                    "1.0 height",
+                    "1 another",
+                    "3 x",
+                    "0.5",
+                    "0 no more",
+                ],
+            ),
+            (
+                22,
+                &[
+                    "1 obstacle",
+                    "1 rectangle",
+                    "2 hollow",
+                    "1 ndens",
+                    "1.0,1.5",
+                    "0.03,0.5",
+                    "60",
+                    "1 another",
+                    "2 trapezoid",
+                    "2.0,0.0",
+                    "2.2,0.3",
+                    "2.4,0.3",
+                    "2.6,0.0",
+                    "1 another",
+                    "1 rectangle",
+                    "1 solid",
+                    "3",
+                    "3.0 3.2",
+                    "0.0 0.2",
+                    "90.",
+                    "0 done",
+                ],
+            ),
+            (
+                24,
+                &[
+                    "1 gate",
+                    "0.5",
+                    "0.,0.2",
+                    "0.1,0",
+                    "0.2",
+                    "1 another",
+                    "1.5",
+                    "0.,1.",
+                    "0,0.5",
+                    "1.",
+                    "0",
+                ],
+            ),
+        ],
+    );
+    let c = parse("o.txt", &text);
+    let b = box_of(&c);
+    assert_eq!(
+        b.walls,
+        vec![
+            Wall {
+                x_wall: 2.0,
+                z_wall: 1.0
+            },
+            Wall {
+                x_wall: 3.0,
+                z_wall: 0.5
+            }
+        ]
+    );
+    let o = &b.objects;
+    assert_eq!(o.obstacle_answer, 1);
+    assert_eq!(o.obstacles.len(), 3);
+    assert_eq!(
+        o.obstacles[1],
+        Obstacle::Trapezoid {
+            corners: [(2.0, 0.0), (2.2, 0.3), (2.4, 0.3), (2.6, 0.0)]
+        }
+    );
+    assert!(matches!(
+        o.obstacles[2],
+        Obstacle::Rectangle {
+            kind: ObstacleKind::Solid,
+            ndens: 3,
+            ..
+        }
+    ));
+    assert_eq!(o.gates.len(), 2);
+    assert_eq!(
+        o.gates[1],
+        Gate {
+            x_wall: 1.5,
+            zz_min: 0.0,
+            zz_max: 1.0,
+            vx_gate: 0.0,
+            vz_gate: 0.5,
+            t_gate: 1.0
+        }
+    );
+    // the rest of the deck is still in step
+    assert_eq!(c.tmax, 0.1);
+    assert_eq!(c.precision, Precision::Single);
+}
+
+/// The lines of a BOX wavemaker of each paddle type, ending with "another? 0".
+fn paddle_lines(kind: u32) -> Vec<&'static str> {
+    let mut v = vec!["1 add wavemaker"];
+    match kind {
+        1 => v.extend(["1 piston", "0.1 centre"]),
+        2 => v.extend(["2 flap", "0.1", "0.15 swl", "0.13 flap"]),
+        _ => v.extend(["3 file", "0.", "'motion.dat' name", "0.4 swl"]),
+    }
+    v.extend(["0.0,1.2 z range", "0.5 start", "2 frequencies"]);
+    v.extend(["0.05", "1.2", "0", "0", "0.02", "0.6", "0.5", "1.0"]);
+    v.push("0 no other");
+    v
+}
+
+#[test]
+fn each_paddle_type() {
+    let Some(d) = box_deck() else { return };
+    for kind in 1..=3 {
+        let lines = paddle_lines(kind);
+        let c = parse("p.txt", &edit(&d, &[(23, &lines)]));
+        let o = &box_of(&c).objects;
+        assert_eq!((o.wavemaker_answer, o.wavemaker_last_answer), (1, 0));
+        let w = &o.wavemakers[0];
+        let expected = match kind {
+            1 => PaddleType::Piston,
+            2 => PaddleType::PistonFlap {
+                paddle_swl: 0.15,
+                flap_length: 0.13,
+            },
+            _ => PaddleType::File {
+                file_name: "motion.dat".into(),
+                paddle_swl: 0.4,
+            },
+        };
+        assert_eq!(w.paddle, expected);
+        assert_eq!(w.x_paddle_centre, if kind == 3 { 0.0 } else { 0.1 });
+        assert_eq!((w.zz_min, w.zz_max, w.t_wavemaker), (0.0, 1.2, 0.5));
+        assert_eq!(
+            w.frequencies,
+            vec![
+                PaddleFrequency {
+                    amplitude_or_stroke: 0.05,
+                    period: 1.2,
+                    phase: 0.0,
+                    tw_initial: 0.0
+                },
+                PaddleFrequency {
+                    amplitude_or_stroke: 0.02,
+                    period: 0.6,
+                    phase: 0.5,
+                    tw_initial: 1.0
+                }
+            ]
+        );
+        assert_eq!(c.tmax, 0.1);
+    }
+}
+
+#[test]
+fn box_fluid_set_and_drop() {
+    let Some(d) = box_deck() else { return };
+    let c = parse(
+        "s.txt",
+        &edit(
+            &d,
+            &[
+                (
+                    26,
+                    &[
+                        "1 set",
+                        "2 particles",
+                        "1.0,1.0",
+                        "0,0",
+                        "1.5 1.25",
+                        "0.5 -1",
+                    ],
+                ),
+                (27, &[]),
+                (28, &[]),
+                (29, &[]),
+                (30, &[]),
+            ],
+        ),
+    );
+    assert_eq!(
+        box_of(&c).fluid,
+        BoxFluid::Set(vec![
+            SetParticle {
+                x: 1.0,
+                z: 1.0,
+                u: 0.0,
+                w: 0.0
+            },
+            SetParticle {
+                x: 1.5,
+                z: 1.25,
+                u: 0.5,
+                w: -1.0
+            }
+        ])
+    );
+    let c = parse(
+        "d.txt",
+        &edit(
+            &d,
+            &[
+                (
+                    26,
+                    &["3 drop", "2.0,2.5 centre", "0.4 radius", "0.,-1. velocity"],
+                ),
+                (27, &[]),
+                (28, &[]),
+                (29, &[]),
+                (30, &[]),
+            ],
+        ),
+    );
+    assert_eq!(
+        box_of(&c).fluid,
+        BoxFluid::Drop {
+            x_cen: 2.0,
+            z_cen: 2.5,
+            radius: 0.4,
+            u: 0.0,
+            w: -1.0
+        }
+    );
+    // two fill regions
+    let c = parse(
+        "f.txt",
+        &edit(
+            &d,
+            &[(27, &["1 correct"]), (30, &["1", "2,3", "0.03,1", "0"])],
+        ),
+    );
+    assert_eq!(
+        box_of(&c).fluid,
+        BoxFluid::Fill {
+            i_correct_pb: 1,
+            regions: vec![
+                FillRegion {
+                    xx_min: 0.03,
+                    xx_max: 1.0,
+                    zz_min: 0.03,
+                    zz_max: 2.0
+                },
+                FillRegion {
+                    xx_min: 2.0,
+                    xx_max: 3.0,
+                    zz_min: 0.03,
+                    zz_max: 1.0
+                }
+            ]
+        }
+    );
+}
+
+#[test]
+fn box_floating_antifer() {
+    let Some(d) = box_deck() else { return };
+    let body = [
+        "1 body",
+        "2 antifer",
+        "0.2,0.1,0.15",
+        "1.1",
+        "1.0,0.5",
+        "0,0",
+        "0,0",
+        "350,0",
+        "0.1",
+        "0",
+    ];
+    let c = parse("fb.txt", &edit(&d, &[(25, &body)]));
+    let o = &box_of(&c).objects;
+    assert_eq!(o.floating_answer, 1);
+    let b = o.floating_bodies[0];
+    assert_eq!(
+        b.shape,
+        FloatingShape::Antifer {
+            bottom: 0.2,
+            top: 0.1,
+            height: 0.15,
+            x_dim: 0.2,
+            z_dim: 0.15
+        }
+    );
+    assert_eq!((b.specific_weight, b.angle_deg), (1.1, 350.0));
+}
+
+#[test]
+fn riemann_switches_the_filter_off() {
+    let Some(d) = box_deck() else { return };
+    let c = parse(
+        "r.txt",
+        &edit(&d, &[(7, &["2"]), (8, &["1e-6"]), (37, &["2", "1, 1.5"])]),
+    );
+    assert_eq!(c.density_filter, DensityFilter::None);
+    assert_eq!(c.ndt_filter_perform, 30);
+    assert_eq!(
+        c.riemann,
+        RiemannSolver::NonConservative {
+            i_tvd: 1,
+            beta_lim: 1.5
+        }
+    );
+}
+
+#[test]
+fn external_geometry_has_no_prompts() {
+    let Some(d) = box_deck() else { return };
+    let mut edits: Vec<(usize, &[&str])> = vec![(15, &["3 external"])];
+    for n in 16..=30 {
+        edits.push((n, &[]));
+    }
+    let c = parse("x.txt", &edit(&d, &edits));
+    assert_eq!(c.geometry, Geometry::External);
+    assert_eq!(c.lattice, 0);
+    assert_eq!((c.tmax, c.out), (0.1, 0.02));
+}
+
+#[test]
+fn beach_wave_and_wedge() {
+    let Some(d) = beach_deck() else { return };
+    let c = parse("w.txt", &d);
+    let b = beach_of(&c);
+    assert_eq!(b.objects.wavemaker_answer, 1);
+    assert_eq!(b.objects.wavemakers.len(), 1);
+    assert_eq!(b.vlx1, 1.0);
+    // solitary wave, with its unprompted YYmin,YYmax line
+    let c = parse(
+        "w.txt",
+        &edit(
+            &d,
+            &[(
+                45,
+                &["1 wave", "1.0,2.0", "0,0", "0.02", "0.18", "0.05", "1.5"],
+            )],
+        ),
+    );
+    assert_eq!(
+        beach_of(&c).wave,
+        Some(SolitaryWave {
+            xx_min: 1.0,
+            xx_max: 2.0,
+            yy_min: 0.0,
+            yy_max: 0.0,
+            zz_min: 0.02,
+            depth: 0.18,
+            amplitude: 0.05,
+            x0: 1.5
+        })
+    );
+    // a wedge on a dynamic-boundary beach without wavemaker: no dxW,dzW line
+    let mut edits: Vec<(usize, &[&str])> = vec![
+        (13, &["2"]),
+        (14, &["1"]),
+        (22, &["0 left wall"]),
+        (37, &["1 wedge", "0.1", "2.1", "0.5,0.2,0.3"]),
+    ];
+    for n in 24..=35 {
+        edits.push((n, &[]));
+    }
+    let c = parse("w.txt", &edit(&d, &edits));
+    let b = beach_of(&c);
+    assert!(b.objects.wavemakers.is_empty());
+    assert_eq!(b.wedge_answer, 1);
+    assert_eq!(
+        b.wedge,
+        Some(Wedge {
+            big_delta: 0.1,
+            specific_weight: 2.1,
+            block_length: 0.5,
+            block_height: 0.2,
+            block_width: 0.3,
+            dxw_dzw: None
+        })
+    );
+    assert_eq!(c.tmax, 0.25);
+}
+
+#[test]
+fn reals_keep_their_fortran_kind() {
+    let Some(d) = box_deck() else { return };
+    // halfway between two f32 and a hair above: direct f32 rounding goes up, going through f64
+    // first would tie and round to even (down)
+    let t = "1.00000005960464477550";
+    let c = parse(
+        "r.txt",
+        &edit(
+            &d,
+            &[(17, &[&format!("{t},4.0")]), (18, &[&format!("{t} {t}")])],
+        ),
+    );
+    let b = box_of(&c);
+    assert_eq!(b.vlx, 1.000_000_1_f32);
+    assert_ne!(b.vlx, t.parse::<f64>().unwrap() as f32);
+    assert_eq!(b.dx, t.parse::<f64>().unwrap());
+}
+
+#[test]
+fn separators_repeats_and_comments() {
+    let Some(d) = box_deck() else { return };
+    let c = parse(
+        "s.txt",
+        &edit(
+            &d,
+            &[
+                (17, &["4.0\t4.0\tbox"]),
+                (18, &["2*0.03 dx, dz"]),
+                (20, &["3*0"]),
+                (33, &[" 5.e-4 , 1 ,-1 step,start,end"]),
+            ],
+        ),
+    );
+    let b = box_of(&c);
+    assert_eq!((b.vlx, b.vlz, b.dx, b.dz), (4.0, 4.0, 0.03, 0.03));
+    assert_eq!(b.periodic, [0, 0, 0]);
+    assert_eq!((c.dtrec_det, c.t_sta_det, c.t_end_det), (5.0e-4, 1.0, -1.0));
+    // CRLF line ends and extra lines at the end
+    let crlf = d.replace('\n', "\r\n") + "\r\n\r\nleft over\n";
+    assert_eq!(parse("crlf.txt", &crlf), parse("lf.txt", &d));
+}

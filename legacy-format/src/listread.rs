@@ -314,6 +314,60 @@ mod tests {
     }
 
     #[test]
+    fn one_record_per_read() {
+        let text = "1,2 3\tcomment, more\n\n4\n  2*0.5 , 7 / 8\n'a b.dat' x\nlast";
+        let mut r = ListReader::new("t", text);
+        assert_eq!(
+            r.record("a").unwrap(),
+            (1, vec!["1", "2", "3", "comment", "more"])
+        );
+        assert_eq!(r.record("b").unwrap(), (2, vec![]));
+        assert_eq!(r.record("c").unwrap(), (3, vec!["4"]));
+        assert_eq!(r.record("d").unwrap(), (4, vec!["0.5", "0.5", "7"]));
+        assert_eq!(r.record("e").unwrap(), (5, vec!["'a b.dat'", "x"]));
+        assert_eq!(r.record("f").unwrap(), (6, vec!["last"]));
+        let e = r.record("\"g\" expects an integer").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "t:7: \"g\" expects an integer, found end of file"
+        );
+    }
+
+    #[test]
+    fn repeats() {
+        assert_eq!(split_repeat("3*0"), Some((3, "0")));
+        assert_eq!(split_repeat("2*1.5e-3"), Some((2, "1.5e-3")));
+        assert_eq!(split_repeat("3*"), None);
+        assert_eq!(split_repeat("0*1"), None);
+        assert_eq!(split_repeat("a*1"), None);
+        assert_eq!(split_repeat("'2*x'"), None);
+    }
+
+    #[test]
+    fn reals_round_once_to_their_kind() {
+        use crate::fortran::FortranReal;
+        // just above the midpoint of 1 and the next f32: f32 rounds up directly, but the
+        // nearest f64 is the midpoint itself, which would then tie to even (down)
+        let t = "1.00000005960464477550";
+        assert_eq!(f32::parse_field(t), Some(1.000_000_1));
+        assert_eq!(t.parse::<f64>().unwrap() as f32, 1.0);
+        assert_eq!(f64::parse_field("1.0d-3"), Some(1.0e-3));
+        assert_eq!(f64::parse_field("1.0D-3"), Some(1.0e-3));
+        assert_eq!(f32::parse_field("1."), Some(1.0));
+        assert_eq!(f32::parse_field(".5"), Some(0.5));
+        assert_eq!(f32::parse_field("-1.5E+2"), Some(-150.0));
+        assert_eq!(f32::parse_field("0.0e-3"), Some(0.0));
+        assert_eq!(f32::parse_field("1+5"), Some(1.0e5));
+        assert_eq!(f32::parse_field("1e"), None);
+        assert_eq!(f32::parse_field("e5"), None);
+        assert_eq!(f32::parse_field("1.0.0"), None);
+        assert_eq!(parse_int("+3"), Some(3));
+        assert_eq!(parse_int("-0"), Some(0));
+        assert_eq!(parse_int("3e0"), None);
+        assert_eq!(parse_int("99999999999"), None);
+    }
+
+    #[test]
     fn records() {
         let mut r = ListReader::new("t", "4.0,4.0   vlx,vlz\n0.03\n0.03 more\n7 comment");
         assert_eq!(r.reals::<f32>(2, "vlx,vlz").unwrap(), vec![4.0, 4.0]);

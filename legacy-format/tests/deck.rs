@@ -739,3 +739,199 @@ fn separators_repeats_and_comments() {
     let crlf = d.replace('\n', "\r\n") + "\r\n\r\nleft over\n";
     assert_eq!(parse("crlf.txt", &crlf), parse("lf.txt", &d));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Bad input: the message names the file, the line, what the prompt expected and what was found.
+
+fn err(name: &str, text: &str) -> String {
+    match parse_deck(name, text) {
+        Ok(c) => panic!("{name} parsed: {c:?}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn truncated_deck() {
+    let Some(d) = box_deck() else { return };
+    let short: String = d.lines().take(19).map(|l| format!("{l}\n")).collect();
+    assert_eq!(
+        err("Case1.txt", &short),
+        "Case1.txt:20: \"Periodicity x,y,z\" expects 3 integers, found end of file"
+    );
+    assert_eq!(
+        err("empty.txt", ""),
+        "empty.txt:1: \"Restart option\" expects an integer, found end of file"
+    );
+    // the last line missing
+    let short: String = d.lines().take(38).map(|l| format!("{l}\n")).collect();
+    assert_eq!(
+        err("Case1.txt", &short),
+        "Case1.txt:39: \"Precision\" expects an integer, found end of file"
+    );
+}
+
+#[test]
+fn non_numeric_values() {
+    let Some(d) = box_deck() else { return };
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(18, &["abc,0.03"])])),
+        "Case1.txt:18: \"Spacing dx,dz\" expects 2 reals, found \"abc\""
+    );
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(18, &["0.03 0.o3"])])),
+        "Case1.txt:18: \"Spacing dx,dz\" expects 2 reals, found \"0.o3\""
+    );
+    // an integer prompt refuses a real literal
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(2, &["5.0 Wendland"])])),
+        "Case1.txt:2: \"Kernel\" expects an integer, found \"5.0\""
+    );
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(34, &["0.0001,yes"])])),
+        "Case1.txt:34: \"Time step dt, variable dt\" expects a real and an integer, found \"yes\""
+    );
+}
+
+#[test]
+fn too_few_values_on_a_line() {
+    let Some(d) = box_deck() else { return };
+    // the READ would run on into the next line in Fortran; here it is an error on this line
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(18, &["0.03"])])),
+        "Case1.txt:18: \"Spacing dx,dz\" expects 2 reals, found \"0.03\""
+    );
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(20, &["0,0\t\tperiodic"])])),
+        "Case1.txt:20: \"Periodicity x,y,z\" expects 3 integers, found \"periodic\""
+    );
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(20, &["0,0"])])),
+        "Case1.txt:20: \"Periodicity x,y,z\" expects 3 integers, found \"0,0\""
+    );
+    assert_eq!(
+        err("Case1.txt", &edit(&d, &[(17, &["", "4.0,4.0"])])),
+        "Case1.txt:17: \"Box size vlx,vlz\" expects 2 reals, found an empty line"
+    );
+}
+
+#[test]
+fn unknown_options() {
+    let Some(d) = box_deck() else { return };
+    let Some(beach) = beach_deck() else { return };
+    let cases: Vec<(String, &str)> = vec![
+        (
+            edit(&d, &[(1, &["4"])]),
+            "Case1.txt:1: \"Restart option\" expects 0 (new run), 1 (restart), 2 (new run with checkpointing) or 3 (restart with checkpointing), found \"4\"",
+        ),
+        (
+            edit(&d, &[(2, &["4"])]),
+            "Case1.txt:2: \"Kernel\" expects 1 (Gaussian), 2 (quadratic), 3 (cubic spline) or 5 (Wendland), found \"4\"",
+        ),
+        (
+            edit(&d, &[(3, &["5"])]),
+            "Case1.txt:3: \"Time-stepping algorithm\" expects 1 (predictor-corrector), 2 (Verlet), 3 (symplectic) or 4 (Beeman), found \"5\"",
+        ),
+        (
+            edit(&d, &[(4, &["3"])]),
+            "Case1.txt:4: \"Density filter\" expects 0 (none), 1 (Shepard) or 2 (MLS), found \"3\"",
+        ),
+        (
+            edit(&d, &[(7, &["0"])]),
+            "Case1.txt:7: \"Viscosity treatment\" expects 1 (artificial), 2 (laminar) or 3 (laminar + SPS), found \"0\"",
+        ),
+        (
+            edit(&d, &[(10, &["4 incompressible"])]),
+            "Case1.txt:10: \"Equation of state\" expects 1 (Tait), 2 (ideal gas) or 3 (Morris), found \"4\"",
+        ),
+        (
+            edit(&d, &[(13, &["3"])]),
+            "Case1.txt:13: \"Boundary type\" expects 1 (repulsive force) or 2 (Dalrymple dynamic), found \"3\"",
+        ),
+        (
+            edit(&d, &[(3, &["2", "1"])]),
+            "Case1.txt:15: \"Dynamic boundary interval ndt_DBCPerform\" expects 0 or 1 with the Verlet algorithm, found \"15\"",
+        ),
+        (
+            edit(&d, &[(15, &["4"])]),
+            "Case1.txt:15: \"Geometry\" expects 1 (box), 2 (beach) or 3 (external file), found \"4\"",
+        ),
+        (
+            edit(&d, &[(20, &["0,2,0"])]),
+            "Case1.txt:20: \"Periodicity x,y,z\" expects 0 (closed) or 1 (periodic) in each direction, found \"2\"",
+        ),
+        (
+            edit(&d, &[(22, &["1", "3"])]),
+            "Case1.txt:23: \"Obstacle shape\" expects 1 (rectangular) or 2 (trapezoid), found \"3\"",
+        ),
+        (
+            edit(&d, &[(23, &["1", "4 paddle"])]),
+            "Case1.txt:24: \"Paddle type\" expects 1 (piston), 2 (piston-flap) or 3 (piston with motion file), found \"4\"",
+        ),
+        (
+            edit(&d, &[(25, &["1", "3 tetrapod"])]),
+            "Case1.txt:26: \"Floating body type\" expects 1 (square) or 2 (Antifer), found \"3\"",
+        ),
+        (
+            edit(&d, &[(26, &["4"])]),
+            "Case1.txt:26: \"Initial fluid\" expects 1 (set of particles), 2 (fill regions) or 3 (drop), found \"4\"",
+        ),
+        (
+            edit(&d, &[(37, &["1"])]),
+            "Case1.txt:37: \"Riemann solver\" expects 0 (none) with artificial viscosity, found \"1\"",
+        ),
+        (
+            edit(&d, &[(37, &["3"])]),
+            "Case1.txt:37: \"Riemann solver\" expects 0 (none), 1 (conservative) or 2 (non-conservative), found \"3\"",
+        ),
+        (
+            edit(&d, &[(39, &["3"])]),
+            "Case1.txt:39: \"Precision\" expects 1 (single) or 2 (double), found \"3\"",
+        ),
+        // BEACH
+        (
+            edit(&beach, &[(21, &["1,0,0"])]),
+            "Case1.txt:21: \"Periodicity x,y,z\" expects 0 in x and z on a beach, found \"1\"",
+        ),
+        (
+            edit(&beach, &[(21, &["0,0,1"])]),
+            "Case1.txt:21: \"Periodicity x,y,z\" expects 0 in x and z on a beach, found \"1\"",
+        ),
+        (
+            edit(&beach, &[(37, &["1 wedge"])]),
+            "Case1.txt:37: \"Add sliding wedge\" expects 0 when the beach has a wavemaker, found \"1\"",
+        ),
+        (
+            edit(&beach, &[(23, &["1", "1 rectangle", "1 solid"])]),
+            "Case1.txt:25: \"Obstacle kind\" expects 2 (hollow with solid walls) with repulsive boundaries, found \"1\"",
+        ),
+    ];
+    for (text, msg) in cases {
+        assert_eq!(err("Case1.txt", &text), msg);
+    }
+}
+
+#[test]
+fn limits_of_the_generator() {
+    let Some(d) = box_deck() else { return };
+    // at most two trapezoids
+    let trap = ["2", "1,0", "1.1,0.1", "1.2,0.1", "1.3,0"];
+    let mut lines = vec!["1"];
+    for _ in 0..2 {
+        lines.extend(trap);
+        lines.push("1");
+    }
+    lines.push("2");
+    let m = err("Case1.txt", &edit(&d, &[(22, &lines)]));
+    assert_eq!(
+        m,
+        "Case1.txt:35: \"Obstacle shape\" expects 1 (rectangular) after 2 trapezoids, the most the generator holds, found \"2\""
+    );
+    // at most 100 frequencies
+    let mut p = paddle_lines(1);
+    p[5] = "101";
+    let m = err("Case1.txt", &edit(&d, &[(23, &p)]));
+    assert_eq!(
+        m,
+        "Case1.txt:28: \"Number of frequencies\" expects a count from 0 to 100, found \"101\""
+    );
+}

@@ -287,7 +287,7 @@ impl<'a> Deck<'a> {
         };
         let ibc = self.option(
             "Boundary type",
-            &[(1, "repulsive force"), (2, "dynamic (Dalrymple)")],
+            &[(1, "repulsive force"), (2, "Dalrymple dynamic")],
         )?;
         let boundary = if ibc == 1 {
             BoundaryKind::Repulsive {

@@ -87,7 +87,7 @@ fn golden_spot_checks() {
         panic!("Case4 is a beach")
     };
     assert_eq!(b.dx, 0.05);
-    assert_eq!(b.beta_deg, 26.565051f32);
+    assert_eq!(b.beta_deg, "26.565051".parse::<f32>().unwrap());
     assert_eq!(b.wedge_answer, 1);
     let w = b.wedge.unwrap();
     assert_eq!(w.dxw_dzw, Some((0.04, 0.04)));

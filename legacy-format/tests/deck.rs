@@ -167,7 +167,7 @@ fn golden_spot_checks() {
 fn edit(text: &str, edits: &[(usize, &[&str])]) -> String {
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
     let mut edits = edits.to_vec();
-    edits.sort_by(|a, b| b.0.cmp(&a.0));
+    edits.sort_by_key(|e| std::cmp::Reverse(e.0));
     for (n, with) in edits {
         assert!(n >= 1 && n <= lines.len(), "line {n} out of range");
         lines.splice(n - 1..n, with.iter().map(|s| s.to_string()));

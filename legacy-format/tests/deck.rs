@@ -935,3 +935,27 @@ fn limits_of_the_generator() {
         "Case1.txt:28: \"Number of frequencies\" expects a count from 0 to 100, found \"101\""
     );
 }
+
+#[test]
+fn project_decks_parse() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../inputs");
+    for (name, tmax, out, dx) in [
+        ("dambreak.txt", 0.3, 0.05, 0.01),
+        ("dambreak_tiny.txt", 0.02, 0.005, 0.01),
+    ] {
+        let c = parse_deck_file(&dir.join(name)).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!((c.tmax, c.out), (tmax, out), "{name}");
+        assert_eq!(c.kernel, Kernel::Wendland);
+        assert_eq!(c.algorithm, Algorithm::PredictorCorrector);
+        assert_eq!(c.density_filter, DensityFilter::None);
+        assert_eq!(c.kernel_correction, KernelCorrection::None);
+        assert_eq!(c.viscosity, Viscosity::Artificial { alpha: 0.1 });
+        assert_eq!(c.boundary, BoundaryKind::Dynamic { ndt_dbc_perform: 1 });
+        assert_eq!(c.riemann, RiemannSolver::None);
+        assert_eq!(c.compiler, Compiler::Gfortran);
+        assert_eq!(c.precision, Precision::Single);
+        let b = box_of(&c);
+        assert_eq!(b.dx, dx);
+        assert!(matches!(&b.fluid, BoxFluid::Fill { regions, .. } if regions.len() == 1));
+    }
+}

@@ -934,6 +934,24 @@ fn limits_of_the_generator() {
         m,
         "Case1.txt:28: \"Number of frequencies\" expects a count from 0 to 100, found \"101\""
     );
+    // at most 40 floating bodies
+    let body = ["1", "1,1", "1", "1,1", "0,0", "0,0", "0,0", "0"];
+    let mut lines = vec!["1"];
+    for _ in 0..41 {
+        lines.extend(body);
+        lines.push("1");
+    }
+    let m = err("Case1.txt", &edit(&d, &[(25, &lines)]));
+    assert_eq!(
+        m,
+        "Case1.txt:385: \"Add another floating body\" expects 0 after 40 bodies, the most the generator holds, found \"1\""
+    );
+    // a negative particle count
+    let m = err("Case1.txt", &edit(&d, &[(26, &["1", "-2"])]));
+    assert_eq!(
+        m,
+        "Case1.txt:27: \"Number of set particles\" expects a count of 0 or more, found \"-2\""
+    );
 }
 
 #[test]
@@ -957,5 +975,99 @@ fn project_decks_parse() {
         let b = box_of(&c);
         assert_eq!(b.dx, dx);
         assert!(matches!(&b.fluid, BoxFluid::Fill { regions, .. } if regions.len() == 1));
+    }
+}
+
+/// Every INDAT line that copies a deck answer must equal the parsed value bit for bit (list
+/// output of an f32 has 9 digits, so it round-trips exactly; dx and dz are compared through their
+/// ES13.7 text).
+#[test]
+fn golden_indat_agrees_with_the_parsed_deck() {
+    use legacy_format::fortran::es13_7;
+    use legacy_format::indat::Indat;
+    let Some(g) = golden() else { return };
+    for n in [1, 2, 3, 4, 6, 7, 8] {
+        for run in ["short", "full"] {
+            let name = format!("Case{n}/{run}");
+            let c = parse(&name, &deck_text(&g, n, run));
+            let text = std::fs::read_to_string(g.join(format!("{name}/INDAT"))).unwrap();
+            let i = Indat::parse("INDAT", &text).unwrap_or_else(|e| panic!("{e}"));
+            let indat_lines: Vec<&str> = text.lines().collect();
+            assert_eq!(i.i_kernel, c.kernel as i32, "{name}");
+            let (alg, ndt_verlet) = match c.algorithm {
+                Algorithm::PredictorCorrector => (1, 0),
+                Algorithm::Verlet { ndt_verlet_perform } => (2, ndt_verlet_perform),
+                Algorithm::Symplectic => (3, 0),
+                Algorithm::Beeman => (4, 0),
+            };
+            assert_eq!(
+                (i.i_algorithm, i.ndt_verlet_perform),
+                (alg, ndt_verlet),
+                "{name}"
+            );
+            assert_eq!(i.i_density_filter, c.density_filter as i32, "{name}");
+            assert_eq!(i.ndt_filter_perform, c.ndt_filter_perform, "{name}");
+            assert_eq!(i.i_kernel_correction, c.kernel_correction as i32, "{name}");
+            let (iv, vv) = match c.viscosity {
+                Viscosity::Artificial { alpha } => (1, alpha),
+                Viscosity::Laminar { nu } => (2, nu),
+                Viscosity::LaminarSps { nu } => (3, nu),
+            };
+            assert_eq!((i.i_viscos, i.viscos_val.to_bits()), (iv, vv.to_bits()));
+            assert_eq!(i.i_vort, c.i_vort);
+            let (ie, coef, te0) = match c.eos {
+                EquationOfState::Tait { coef } => (1, coef, 0.0),
+                EquationOfState::IdealGas { te0 } => (2, 0.0, te0),
+                EquationOfState::Morris { coef } => (3, coef, 0.0),
+            };
+            assert_eq!((i.i_eos, i.coef, i.te0), (ie, coef, te0), "{name}");
+            assert_eq!(i.h_swl.to_bits(), c.h_swl.to_bits(), "{name}");
+            let (ibc, vw, ndbc) = match c.boundary {
+                BoundaryKind::Repulsive { visc_wall } => (1, visc_wall, 0),
+                BoundaryKind::Dynamic { ndt_dbc_perform } => (2, 0.0, ndt_dbc_perform),
+            };
+            assert_eq!(
+                (i.ibc, i.visc_wall.to_bits(), i.ndt_dbc_perform),
+                (ibc, vw.to_bits(), ndbc),
+                "{name}"
+            );
+            assert_eq!(i.lattice, c.lattice, "{name}");
+            let (vlx, vlz, dx, dz, periodic) = match &c.geometry {
+                Geometry::Box(b) => (b.vlx, b.vlz, b.dx, b.dz, b.periodic),
+                Geometry::Beach(b) => (b.vlx, b.vlz, b.dx, b.dz, b.periodic),
+                Geometry::External => unreachable!(),
+            };
+            assert_eq!(
+                (i.vlx.to_bits(), i.vlz.to_bits()),
+                (vlx.to_bits(), vlz.to_bits())
+            );
+            assert_eq!(indat_lines[21], es13_7(dx), "{name} dx");
+            assert_eq!(indat_lines[23], es13_7(dz), "{name} dz");
+            assert_eq!(i.i_periodic_obs, periodic, "{name}");
+            for (a, b) in [
+                (i.tmax, c.tmax),
+                (i.out, c.out),
+                (i.trec_ini, c.trec_ini),
+                (i.dtrec_det, c.dtrec_det),
+                (i.t_sta_det, c.t_sta_det),
+                (i.t_end_det, c.t_end_det),
+                (i.dt, c.dt),
+                (i.cfl_number, c.cfl_number),
+            ] {
+                assert_eq!(a.to_bits(), b.to_bits(), "{name}");
+            }
+            assert_eq!(i.ivar_dt, c.ivar_dt);
+            assert_eq!(i.i_restart_run, c.restart as i32);
+            let (ir, tvd, beta) = match c.riemann {
+                RiemannSolver::None => (0, 0, 0.0),
+                RiemannSolver::Conservative { i_tvd, beta_lim } => (1, i_tvd, beta_lim),
+                RiemannSolver::NonConservative { i_tvd, beta_lim } => (2, i_tvd, beta_lim),
+            };
+            assert_eq!(
+                (i.i_riemann_solver, i.i_tvd, i.beta_lim.to_bits()),
+                (ir, tvd, beta.to_bits()),
+                "{name}"
+            );
+        }
     }
 }

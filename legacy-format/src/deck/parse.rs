@@ -180,7 +180,12 @@ impl<'a> Deck<'a> {
         if (0..=max).contains(&v) {
             Ok(v as usize)
         } else {
-            Err(self.refuse(&rec, 0, format!("a count from 0 to {max}")))
+            let range = if max == i32::MAX {
+                "a count of 0 or more".to_string()
+            } else {
+                format!("a count from 0 to {max}")
+            };
+            Err(self.refuse(&rec, 0, range))
         }
     }
 

@@ -324,7 +324,7 @@ mod tests {
     fn observed_strings() {
         // SPEC §4.4
         assert_eq!(list_record(&[Item::R4(0.0)]), "   0.00000000    ");
-        assert_eq!(list_record(&[Item::R4(280285.719)]), "   280285.719    ");
+        assert_eq!(list_record(&[Item::R4(280_285.72)]), "   280285.719    ");
         assert_eq!(e16_8_f32(-0.0), " -0.00000000E+00");
         assert_eq!(e16_8_f64(1e100), "  0.10000000+101");
         assert_eq!(es13_7(-1.0), "*************");

@@ -154,6 +154,13 @@ impl<'a> ListReader<'a> {
         self.pos >= self.lines.len()
     }
 
+    /// True when only blank lines (or none) are left.
+    pub fn rest_is_blank(&self) -> bool {
+        self.lines[self.pos.min(self.lines.len())..]
+            .iter()
+            .all(|l| l.trim().is_empty())
+    }
+
     /// The raw text of 1-based line `n` (empty past the end).
     pub fn line_text(&self, n: usize) -> &'a str {
         self.lines.get(n.wrapping_sub(1)).copied().unwrap_or("")

@@ -6,6 +6,7 @@
 //! Every legacy byte is written through the `legacy-format` crate.
 
 pub mod gen;
+pub mod progress;
 pub mod solver;
 
 pub use legacy_format;

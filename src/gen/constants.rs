@@ -69,9 +69,15 @@ impl Derived {
         };
         let (ibc, visc_wall, ndt_dbc_perform) = match case.boundary {
             BoundaryKind::Repulsive { visc_wall } => (1, visc_wall, 0),
-            BoundaryKind::Dynamic { ndt_dbc_perform } => {
-                (2, 0.0, if ndt_dbc_perform == 0 { 1 } else { ndt_dbc_perform })
-            }
+            BoundaryKind::Dynamic { ndt_dbc_perform } => (
+                2,
+                0.0,
+                if ndt_dbc_perform == 0 {
+                    1
+                } else {
+                    ndt_dbc_perform
+                },
+            ),
         };
         let (i_riemann_solver, i_tvd, beta_lim) = match case.riemann {
             RiemannSolver::None => (0, 0, 0.0),

@@ -53,7 +53,8 @@ impl State {
         // Fortran reads an uninitialised local. Here the first column's bed height is used then.
         let mut zzmin_bc1 = 0.0f32;
         for i in n_ini..=n_end {
-            let hk = (((i - n_ini) as f64 * dx) * tanb as f64 + ((r4(j) * dy) * tant) as f64) as f32;
+            let hk =
+                (((i - n_ini) as f64 * dx) * tanb as f64 + ((r4(j) * dy) * tant) as f64) as f32;
             if i == n_ini {
                 zzmin_bc1 = hk;
             }
@@ -70,7 +71,8 @@ impl State {
                 if !create {
                     continue;
                 }
-                let hk2 = ((x1 - n_ini as f64 * dx) * tanb as f64 + ((r4(j) * dy) * tant) as f64) as f32;
+                let hk2 =
+                    ((x1 - n_ini as f64 * dx) * tanb as f64 + ((r4(j) * dy) * tant) as f64) as f32;
                 let sc_ok = |x1: f64, z1: f64, hk2: f32| -> bool {
                     z1 > (1.001f32 * hk2) as f64 + 0.25 * dz
                         && z1 < 1.001f32 as f64 * zz_max
@@ -84,13 +86,14 @@ impl State {
                 if c.lattice == 2 {
                     let x1 = xx_min + (r4(i - n_ini) + 0.5) as f64 * dx;
                     let z1 = zzinf as f64 + (r4(k - l_ini) + 0.5) as f64 * dz;
-                    let hk2 =
-                        ((x1 - n_ini as f64 * dx) * tanb as f64 + ((r4(j) * dy) * tant) as f64) as f32;
-                    if x1 <= 1.001f32 as f64 * xx_max && z1 <= 1.001f32 as f64 * zz_max {
-                        if c.ibc == 2 || (c.ibc == 1 && sc_ok(x1, z1, hk2)) {
-                            let nn = self.put(x1, z1);
-                            self.pressure(c, nn, zz_max);
-                        }
+                    let hk2 = ((x1 - n_ini as f64 * dx) * tanb as f64
+                        + ((r4(j) * dy) * tant) as f64) as f32;
+                    if x1 <= 1.001f32 as f64 * xx_max
+                        && z1 <= 1.001f32 as f64 * zz_max
+                        && (c.ibc == 2 || (c.ibc == 1 && sc_ok(x1, z1, hk2)))
+                    {
+                        let nn = self.put(x1, z1);
+                        self.pressure(c, nn, zz_max);
                     }
                 }
             }

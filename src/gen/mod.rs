@@ -28,7 +28,7 @@ pub mod wedge;
 use anyhow::{bail, Context};
 use constants::Derived;
 use legacy_format::deck::{
-    BeachGeometry, BoxFluid, BoxGeometry, Case, Geometry, Obstacle, Objects, Precision,
+    BeachGeometry, BoxFluid, BoxGeometry, Case, Geometry, Objects, Obstacle, Precision,
 };
 use state::{nint, Consts, Region, State};
 use std::io::Write;
@@ -52,10 +52,7 @@ pub fn generate(
     out_dir: &Path,
     log: &mut dyn Write,
 ) -> anyhow::Result<()> {
-    let (g, text) = match generate_in_memory(case, deck_dir) {
-        Ok(v) => v,
-        Err(e) => return Err(e),
-    };
+    let (g, text) = generate_in_memory(case, deck_dir)?;
     log.write_all(text.as_bytes())?;
     for (name, bytes) in &g.files {
         let path = out_dir.join(name);
@@ -241,7 +238,15 @@ fn check_periodic(p: [i32; 3], beach: bool) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn consts(d: &Derived, case: &Case, dx: f64, dz: f64, periodic: [i32; 3], geometry: i32, vlx1: f32) -> Consts {
+fn consts(
+    d: &Derived,
+    case: &Case,
+    dx: f64,
+    dz: f64,
+    periodic: [i32; 3],
+    geometry: i32,
+    vlx1: f32,
+) -> Consts {
     Consts {
         g: d.g,
         pi: d.pi,

@@ -81,8 +81,7 @@ impl State {
         } else if c.ibc == 1 {
             // face 1: x = N_ini*dx1
             let i = n_ini;
-            let (zi, l_ini, l_end) = col(i, 0);
-            zzinf = zi;
+            let (_, l_ini, l_end) = col(i, 0);
             for k in l_ini..=l_end {
                 let nn = self.put(xat(r4(i - n_ini), k - l_ini), (r4(k) * dz1) as f64);
                 self.ptr_forward(nn, k == l_ini, k == l_end);

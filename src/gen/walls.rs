@@ -17,14 +17,11 @@ impl State {
                 self.put(i as f64 * c.dx, k as f64 * c.dz);
             }
             for k in lini..=l {
-                self.put(
-                    (r4(i) - 0.5) as f64 * c.dx,
-                    (r4(k) - 0.5) as f64 * c.dz,
-                );
+                self.put((r4(i) - 0.5) as f64 * c.dx, (r4(k) - 0.5) as f64 * c.dz);
             }
         } else if c.ibc == 1 {
             let i = 0;
-            let hk = ((((i - 0) as f64) * c.dx) * tanb + 0.0) as f32;
+            let hk = (((i as f64) * c.dx) * tanb + 0.0) as f32;
             let l_start = nint(hk as f64 / c.dz);
             for k in l_start..=l {
                 let nn = self.put(i as f64 * c.dx, k as f64 * c.dz);
@@ -47,10 +44,7 @@ impl State {
                 self.put(i as f64 * c.dx, k as f64 * c.dz);
             }
             for k in lini..=l {
-                self.put(
-                    (r4(i) + 0.5) as f64 * c.dx,
-                    (r4(k) - 0.5) as f64 * c.dz,
-                );
+                self.put((r4(i) + 0.5) as f64 * c.dx, (r4(k) - 0.5) as f64 * c.dz);
             }
         } else if c.ibc == 1 {
             for k in lini..=l {

@@ -28,7 +28,10 @@ pub(crate) fn paddle_start_x(deck_dir: &Path, name: &str) -> anyhow::Result<f32>
                 let shown = path.display().to_string();
                 let mut r = legacy_format::listread::ListReader::new(shown, &text);
                 let v = r
-                    .reals::<f32>(3, "paddle motion record `time, x-position, u-velocity` (3 reals)")
+                    .reals::<f32>(
+                        3,
+                        "paddle motion record `time, x-position, u-velocity` (3 reals)",
+                    )
                     .map_err(anyhow::Error::from)?;
                 return Ok(v[1]);
             }
@@ -48,7 +51,9 @@ impl State {
     /// Paddle x of a piston-flap at height `z` (f64 arithmetic, the Fortran formula).
     pub fn flap_x(&self, z: f64) -> f64 {
         self.x_paddle_centre as f64
-            + (0.5f64 * (1.0 + (z - self.paddle_swl as f64) / (self.flap_length + self.paddle_swl) as f64))
+            + (0.5f64
+                * (1.0
+                    + (z - self.paddle_swl as f64) / (self.flap_length + self.paddle_swl) as f64))
                 * self.stroke as f64
     }
 

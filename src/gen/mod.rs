@@ -7,8 +7,9 @@
 //! Behaviour where the Fortran reads uninitialised values (documented choices):
 //! - geometry 3 (`INI_POS_VEL`) is refused: the original computes its densities with an
 //!   uninitialised exponent and gravity;
-//! - the IBC=2 wavemaker's first staggered point uses the paddle x of its own row;
-//! - `fill_part`'s `ZZmin_BC1` is the first column's bed height when ZZmin <= that height;
+//! - the IBC=2 wavemaker's first staggered point uses paddle x = 0, as gfortran -O3 builds do;
+//! - `fill_part`'s `ZZmin_BC1` is the first column's bed height when ZZmin <= that height
+//!   (the same value it takes for any ZZmin above the bed);
 //! - region bounds never set (a BEACH without water) compare false, so boundary particles get
 //!   the rest density.
 //! - several wavemakers all go to `wavemaker` (the Fortran sends the second one to `fort.66`).

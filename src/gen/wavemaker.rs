@@ -113,13 +113,15 @@ impl State {
             }
         };
         if c.ibc == 2 {
-            // The Fortran computes the paddle x only when k*dz > ZZmin and then uses it for the
-            // staggered point too; on the first row it would be uninitialised. Here it is always
-            // the paddle x of that row.
+            // The Fortran computes the paddle x only when k*dz > ZZmin and reuses it for the
+            // staggered point; on the first row (k*dz == ZZmin) that local is uninitialised.
+            // gfortran -O3 builds hold 0 there (the staggered point lands at x = 0.5*dx; other
+            // builds crash in position_check), so 0 is used until the first full point.
+            let mut xx = 0.0f64;
             for k in l_ini..=l_end {
                 let z = k as f64 * c.dz;
-                let xx = paddle_x(self, z);
                 if z > zz_min {
+                    xx = paddle_x(self, z);
                     self.put(xx, z);
                 }
                 let zh = (r4(k) + 0.5) as f64 * c.dz;

@@ -10,8 +10,8 @@
 //! - the IBC=2 wavemaker's first staggered point uses paddle x = 0, as gfortran -O3 builds do;
 //! - `fill_part`'s `ZZmin_BC1` is the first column's bed height when ZZmin <= that height
 //!   (the same value it takes for any ZZmin above the bed);
-//! - region bounds never set (a BEACH without water) compare false, so boundary particles get
-//!   the rest density.
+//! - region bounds never set (a BEACH without fill regions) are 0, as in the gfortran build;
+//! - the Fortran's fixed capacities (particles per position-check cell, arrays) are not limits.
 //! - several wavemakers all go to `wavemaker` (the Fortran sends the second one to `fort.66`).
 
 pub mod constants;

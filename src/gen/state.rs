@@ -47,7 +47,8 @@ pub(crate) struct BodyShape {
 }
 
 /// The bounds a fill routine leaves in the caller's `XXmin, XXmax, ZZmin, ZZmax` (used by
-/// `correct_p_boundaries`). NaN stands for "never assigned": every comparison with it fails.
+/// `correct_p_boundaries`). Bounds never assigned are 0, as the Fortran's untouched locals are
+/// in practice (a BEACH solitary wave without fill regions then matches the gfortran build).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Region {
     pub xx_min: f64,
@@ -59,10 +60,10 @@ pub(crate) struct Region {
 impl Default for Region {
     fn default() -> Self {
         Region {
-            xx_min: f64::NAN,
-            xx_max: f64::NAN,
-            zz_min: f64::NAN,
-            zz_max: f64::NAN,
+            xx_min: 0.0,
+            xx_max: 0.0,
+            zz_min: 0.0,
+            zz_max: 0.0,
         }
     }
 }

@@ -12,8 +12,8 @@
 //!   (the same value it takes for any ZZmin above the bed);
 //! - region bounds never set (a BEACH without fill regions) are 0, as in the gfortran build;
 //! - the Fortran's fixed capacities (particles per position-check cell, arrays) are not limits.
-//! - several wavemakers all go to `wavemaker` (the Fortran sends the second one to `fort.66`).
 
+mod check;
 pub mod constants;
 pub mod fill;
 pub mod floating;
@@ -75,9 +75,48 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
     let d = Derived::new(case)?;
     let mut st = State::default();
     st.logln("SPHYSICSgen_2D (sphysics gen)");
+    let name = |v: i32, names: &[(i32, &'static str)]| -> String {
+        let n = names.iter().find(|x| x.0 == v).map(|x| x.1).unwrap_or("?");
+        format!("{v} ({n})")
+    };
     st.logln(format!(
-        "  kernel {}, algorithm {}, density filter {}, viscosity {}, EoS {}, IBC {}",
-        d.i_kernel, d.i_algorithm, d.i_density_filter, d.i_viscos, d.i_eos, d.ibc
+        "  kernel {}, algorithm {}, density filter {}, viscosity {}",
+        name(
+            d.i_kernel,
+            &[
+                (1, "Gaussian"),
+                (2, "quadratic"),
+                (3, "cubic spline"),
+                (5, "Wendland")
+            ]
+        ),
+        name(
+            d.i_algorithm,
+            &[
+                (1, "predictor-corrector"),
+                (2, "Verlet"),
+                (3, "symplectic"),
+                (4, "Beeman")
+            ]
+        ),
+        name(
+            d.i_density_filter,
+            &[(0, "none"), (1, "Shepard"), (2, "MLS")]
+        ),
+        name(
+            d.i_viscos,
+            &[(1, "artificial"), (2, "laminar"), (3, "laminar + SPS")]
+        ),
+    ));
+    st.logln(format!(
+        "  EoS {}, boundaries {}, Riemann solver {}, lattice {}",
+        name(d.i_eos, &[(1, "Tait"), (2, "ideal gas"), (3, "Morris")]),
+        name(d.ibc, &[(1, "repulsive"), (2, "dynamic")]),
+        name(
+            d.i_riemann_solver,
+            &[(0, "none"), (1, "conservative"), (2, "non-conservative")]
+        ),
+        name(case.lattice, &[(1, "SC"), (2, "BCC")]),
     ));
     st.logln(format!(
         "  B = {}, gamma = {}, rho0 = {}, h = {}",
@@ -106,6 +145,7 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
         ),
     };
     let (dx, dz) = geometry_spacing(&case.geometry);
+    st.position_check(dx, dz);
 
     let indat = constants::indat(case, &d, &st, vlx, vlz, periodic, dx, dz);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
@@ -143,10 +183,25 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
         "obstacle".into(),
         output::obstacle_text(objects.obstacle_answer, &st.obstacle_recs).into_bytes(),
     ));
+    // The Fortran closes unit 66 after each paddle record: the first goes to `wavemaker`, each
+    // later one to a re-opened `fort.66`, which keeps only the last.
+    let first_paddle = st
+        .wavemaker_recs
+        .first()
+        .cloned()
+        .into_iter()
+        .collect::<Vec<_>>();
     files.push((
         "wavemaker".into(),
-        output::wavemaker_text(objects.wavemaker_answer, &st.wavemaker_recs).into_bytes(),
+        output::wavemaker_text(objects.wavemaker_answer, &first_paddle).into_bytes(),
     ));
+    if st.wavemaker_recs.len() > 1 {
+        let last = st.wavemaker_recs.last().expect("two or more paddles");
+        files.push((
+            "fort.66".into(),
+            legacy_format::sidefiles::wavemaker_record_text(last).into_bytes(),
+        ));
+    }
     files.push((
         "gate".into(),
         output::gate_text(objects.gate_answer, &st.gate_recs).into_bytes(),
@@ -229,6 +284,16 @@ fn check_options(case: &Case) -> anyhow::Result<()> {
     Ok(())
 }
 
+fn check_spacing(vlx: f32, vlz: f32, dx: f64, dz: f64) -> anyhow::Result<()> {
+    if !(dx > 0.0 && dz > 0.0 && dx.is_finite() && dz.is_finite()) {
+        bail!("the spacing dx, dz must be positive (got {dx}, {dz})");
+    }
+    if !(vlx.is_finite() && vlz.is_finite() && vlx >= 0.0 && vlz >= 0.0) {
+        bail!("the box dimensions must be non-negative (got {vlx}, {vlz})");
+    }
+    Ok(())
+}
+
 fn check_periodic(p: [i32; 3], beach: bool) -> anyhow::Result<()> {
     if beach && (p[0] == 1 || p[2] == 1) {
         bail!("periodic boundaries in x or z are not available for a BEACH (got {p:?})");
@@ -305,6 +370,7 @@ fn gen_box(
     bx: &BoxGeometry,
     deck_dir: &Path,
 ) -> anyhow::Result<()> {
+    check_spacing(bx.vlx, bx.vlz, bx.dx, bx.dz)?;
     check_periodic(bx.periodic, false)?;
     let c = consts(d, case, bx.dx, bx.dz, bx.periodic, 1, 0.0);
     let beta = (bx.beta_deg * d.pi) / 180.0;
@@ -382,6 +448,7 @@ fn gen_beach(
     be: &BeachGeometry,
     deck_dir: &Path,
 ) -> anyhow::Result<()> {
+    check_spacing(be.vlx, be.vlz, be.dx, be.dz)?;
     check_periodic(be.periodic, true)?;
     let c = consts(d, case, be.dx, be.dz, be.periodic, 2, be.vlx1);
     let beta = (be.beta_deg * d.pi) / 180.0;

@@ -86,3 +86,18 @@ pub fn restart_text(dt: f32) -> String {
 pub fn precision_kind_text(kind: i32) -> String {
     format!("      parameter(kind_XZ={})\n", i_w(kind as i64, 2))
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn precision_kind_record() {
+        assert_eq!(
+            super::precision_kind_text(4),
+            "      parameter(kind_XZ= 4)\n"
+        );
+        assert_eq!(
+            super::precision_kind_text(8),
+            "      parameter(kind_XZ= 8)\n"
+        );
+    }
+}

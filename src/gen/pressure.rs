@@ -65,3 +65,59 @@ impl State {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn case1() -> Consts {
+        let (g, rho0) = (9.81f32, 1000.0f32);
+        Consts {
+            g,
+            pi: std::f32::consts::PI,
+            rho0,
+            gamma: 7.0,
+            expont: 1.0 / 7.0,
+            b: (((10.0f32 * 10.0 * rho0) * g) * 2.0) / 7.0,
+            ibc: 2,
+            dx: 0.03,
+            dz: 0.03,
+            lattice: 2,
+            vnorm_mass: 0.5,
+            h_swl: 2.0,
+            periodic: [0; 3],
+            geometry: 1,
+            vlx1: 0.0,
+        }
+    }
+
+    #[test]
+    fn case1_particle_802() {
+        // SPEC §2.4: Case1 particle 802 at (0.045, 0.015); reference level h_SWL = 2 (67·dz = 2.01
+        // is capped at h_SWL)
+        let c = case1();
+        assert_eq!(c.b as f64, 280285.71875f64);
+        let mut st = State::default();
+        let n = st.put(0.045, 0.015);
+        st.pressure(&c, n, 2.0f32 as f64);
+        let f = legacy_format::fortran::e16_8_f32;
+        assert_eq!(f(st.rhop[0]), "  0.10096416E+04");
+        assert_eq!(f(st.p[0]), "  0.19472967E+05");
+        assert_eq!(f(st.pm[0]), "  0.45433873E+00");
+    }
+
+    #[test]
+    fn boundary_masses() {
+        let c = case1();
+        let mut st = State::default();
+        st.put(0.0, 0.0);
+        st.put(1.0, 0.0);
+        st.nb = 2;
+        st.nbfm = 1;
+        st.p_boundaries(&c);
+        // dr = f32(0.03*0.03); fixed boundaries carry half of it, floating bodies all of it
+        let dr = (0.03f64 * 0.03) as f32;
+        assert_eq!(st.pm, vec![0.5 * 1000.0 * dr, 1000.0 * dr]);
+        assert_eq!(st.p, vec![0.0, 0.0]);
+    }
+}

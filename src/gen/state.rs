@@ -208,3 +208,28 @@ pub(crate) fn int(x: f64) -> i32 {
 pub(crate) fn r4(i: i32) -> f32 {
     i as f32
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fortran_rounding() {
+        assert_eq!(nint(2.5), 3);
+        assert_eq!(nint(-2.5), -3);
+        assert_eq!(nint(133.33), 133);
+        assert_eq!(int(-0.5), 0);
+        assert_eq!(int(1.99), 1);
+    }
+
+    #[test]
+    fn pointers_may_run_ahead_of_particles() {
+        let mut st = State::default();
+        st.put(0.0, 0.0);
+        st.ptr_face_ends(1);
+        assert_eq!(st.ptr, vec![[0, 1], [2, 3]]);
+        // the next particle keeps the pointer set in advance
+        st.put(1.0, 0.0);
+        assert_eq!(st.ptr[1], [2, 3]);
+    }
+}

@@ -169,3 +169,26 @@ impl State {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paddle_file_first_record_with_tabs() {
+        let d = std::env::temp_dir().join(format!("sphysics-gen-paddle-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::write(
+            d.join("p.dat"),
+            "0.00\t0.1293650\t-0.030650\n0.05\t0.12\t0.0\n",
+        )
+        .unwrap();
+        assert_eq!(paddle_start_x(&d, "p.dat").unwrap(), 0.129365f32);
+        let e = paddle_start_x(&d, "missing.dat").unwrap_err().to_string();
+        assert!(e.contains("missing.dat"), "{e}");
+        std::fs::write(d.join("bad.dat"), "0.0 x 1\n").unwrap();
+        let e = format!("{:#}", paddle_start_x(&d, "bad.dat").unwrap_err());
+        assert!(e.contains("bad.dat") && e.contains(":1:"), "{e}");
+        let _ = std::fs::remove_dir_all(&d);
+    }
+}

@@ -1,7 +1,8 @@
 //! Decks derived from the demo ones with other option values: each kernel, algorithm, boundary
 //! type, paddle type, obstacles, walls, gates, drop, set, wave, wedge and floating bodies. Each
 //! must generate without error, with the particle counts (np, nb, nbf) that the Fortran
-//! SPHYSICSgen_2D (gfortran 12 -O3) gives for the same deck, where it gives a defined answer.
+//! SPHYSICSgen_2D (gfortran 12 -O3) gives for the same deck, and files byte-identical to the
+//! Fortran's (compared through a fingerprint) wherever the Fortran gives a defined answer.
 //! Also: the errors (unreadable paddle file, refused options) and that an error writes nothing.
 
 use std::path::{Path, PathBuf};
@@ -680,6 +681,123 @@ const DERIVED: &[(&str, u32, &[Edit], Option<(i32, i32, i32)>)] = &[
     ("w_c8_perz", 8, &[(20, &["1,0,1"])], Some((5317, 862, 788))),
 ];
 
+/// FNV-1a 64 fingerprints of the files the Fortran SPHYSICSgen_2D (gfortran 12 -O3) wrote for
+/// the derived decks (see [`fingerprint`]); decks it stops on or answers with garbage are absent.
+const FORTRAN_FINGERPRINTS: &[(&str, u64)] = &[
+    ("beeman", 0x7fd6e57c5b676897),
+    ("beta5", 0xa250208d5e96279c),
+    ("box_piston", 0x77cbe5967775090b),
+    ("box_piston_ibc1", 0xce1f154957bc9c10),
+    ("c3_bcc", 0xe77a284552fd6763),
+    ("c3_file", 0xf3ce57aa9cd12ed0),
+    ("c3_gate", 0xf057540071286958),
+    ("c3_ibc2", 0x7ec5f98486c62063),
+    ("c3_ibc2_bcc", 0x7eaa216e5147cc28),
+    ("c3_nowm", 0x04f074fbe7c1bf3c),
+    ("c3_piston", 0x2c5514425467001d),
+    ("c3_rect", 0x873bf035e73f6d9f),
+    ("c3_rect_ibc2", 0xd34ef59b36fc80bc),
+    ("c3_wave", 0x1991c6659fdf7731),
+    ("c3_zz0", 0x261c0ca714633743),
+    ("c4_ibc2", 0xcd88ef94389552bb),
+    ("c6_antifer", 0x7ebe597aee115739),
+    ("c6_antifer_rot", 0x09fe2ab400543fcf),
+    ("c6_ibc2", 0x6b113c719cb570df),
+    ("c6_ibc2_antifer", 0x45306729d37aa6c8),
+    ("c6_rot", 0xfeff6c9c8c0d631d),
+    ("c7_ibc2", 0x64a0811101075363),
+    ("c7_ibc2_bcc", 0x25787b8df6ffda2a),
+    ("c8_ibc1", 0x70b70c8cf1cf6753),
+    ("c8_rot", 0x1afe2733d3c1cb7f),
+    ("corr", 0x230701ed0371e234),
+    ("drop", 0xa73f2deb7a91614f),
+    ("drop_sc", 0xc71578f6fbd03239),
+    ("hollow_ibc1", 0xa83c6e88e0da2bff),
+    ("ibc1", 0x29e4ac2bd5a4a94b),
+    ("ideal", 0x5560f38e70894616),
+    ("k1", 0xec111164cffe8860),
+    ("k2", 0x8387d844c24635c7),
+    ("k3", 0x09499cb5a05cac6a),
+    ("morris", 0xaaac07da61741912),
+    ("perx_ibc1", 0x81a130121ce46dac),
+    ("perz", 0x82e0985d97c056d4),
+    ("restart2", 0x5e15f4e990c1c738),
+    ("riemann2", 0xe11aee50fd9f4216),
+    ("sc", 0xd759002a51b437dd),
+    ("set", 0x341ff5c2e95d108f),
+    ("solid60", 0x92950c1278dc057d),
+    ("sympl", 0xbcfadbf462a1163a),
+    ("verlet", 0x5e80a7fdf0875c5c),
+    ("wall", 0x1e43b39960fa0f03),
+    ("w_c8_ibc1_bcc", 0x70b70c8cf1cf6753),
+    ("w_c8_ndens1", 0xb9ed26b2eb04c463),
+    ("w_c8_perz", 0xfd474bfd86cd3a83),
+    ("x_beta_fill_corr", 0x71ddc031123b02fd),
+    ("x_dp", 0x230701ed0371e234),
+    ("x_drop_ibc1", 0xd41f40f13eb53901),
+    ("x_fb_box", 0x9982fcb307570260),
+    ("x_fb_box_ibc1", 0xb1d4f89fac9919f0),
+    ("x_gate_ibc1", 0x9c4f62985428dd9c),
+    ("x_kc1", 0xe0c47f34f506863b),
+    ("x_kc2", 0x6210527c0288fb06),
+    ("x_restart1", 0x21fec2915e0799b1),
+    ("x_restart3", 0x1a78d90e1da97c37),
+    ("x_set_ibc1", 0xad71cc5896600a89),
+    ("x_trap_ibc1", 0xf763b4b87fa7f1be),
+    ("x_two_fill_corr", 0x14b2ca013f0540e9),
+    ("x_two_trap", 0xce3634cda542f7a3),
+    ("x_two_trap_rect", 0x09079a0b40a9fb1a),
+    ("x_wall_beta", 0x77eb489fd8475a1a),
+    ("y_beta0", 0x739cc2a53ab0686a),
+    ("y_dry", 0xcebcd59df7826b1e),
+    ("y_fb_ibc1", 0xb476fc999062eecb),
+    ("y_flat_only", 0xe3afe416d3b97469),
+    ("y_trap_rect", 0xb274e10fb7b4e27d),
+    ("y_two_freq", 0x8271fe5644bca56c),
+    ("y_two_freq_piston", 0x5410282963e6bedd),
+    ("y_wave_bcc", 0xb67c5b2fd58783e5),
+    ("y_wave_ibc2", 0x1640c58b9a2b5d96),
+    ("y_wave_only", 0xe976bb165bb8a994),
+    ("z_wedge_bcc_ibc2", 0xfa5803536a5a142b),
+    ("z_wedge_dxw", 0xf0b78f229d8142d5),
+];
+
+/// The generator files compared, in fingerprint order.
+const FILES: [&str; 12] = [
+    "INDAT",
+    "IPART",
+    "matlabin",
+    "gate",
+    "obstacle",
+    "wavemaker",
+    "fort.66",
+    "Floating_Bodies.txt",
+    "Tsunami_Landslide.txt",
+    "NORMALS.init",
+    "Benchmark_4_initialPositions.dat",
+    "RESTART",
+];
+
+/// FNV-1a 64 over, for each file of [`FILES`] present in `dir`: its name, a 0 byte, its length
+/// (8 bytes little-endian) and its bytes.
+fn fingerprint(dir: &Path) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for f in FILES {
+        let Ok(data) = std::fs::read(dir.join(f)) else {
+            continue;
+        };
+        let mut bytes = f.as_bytes().to_vec();
+        bytes.push(0);
+        bytes.extend_from_slice(&(data.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(&data);
+        for b in bytes {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x100000001b3);
+        }
+    }
+    h
+}
+
 fn golden() -> Option<PathBuf> {
     let (dir, from_env) = match std::env::var_os("SPHYSICS_GOLDEN") {
         Some(d) => (PathBuf::from(d), true),
@@ -764,6 +882,14 @@ fn derived_decks_generate_with_the_fortran_counts() {
                 (np, nb, nbf)
             )),
             _ => {}
+        }
+        if let Some((_, fp)) = FORTRAN_FINGERPRINTS.iter().find(|f| f.0 == *name) {
+            let ours = fingerprint(&dir);
+            if ours != *fp {
+                errs.push(format!(
+                    "{name}: files differ from the Fortran's (fingerprint {ours:016x}, want {fp:016x})"
+                ));
+            }
         }
         if !(np >= nb && nb >= nbf && nbf > 0) {
             errs.push(format!("{name}: implausible counts {:?}", (np, nb, nbf)));
@@ -877,4 +1003,41 @@ fn refused_options_are_errors() {
         );
         let _ = std::fs::remove_dir_all(&dir);
     }
+}
+
+#[test]
+fn project_decks_generate_with_the_fortran_counts() {
+    let inputs = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs");
+    for (name, want) in [
+        ("dambreak.txt", (1943, 443, 443)),
+        ("dambreak_tiny.txt", (368, 143, 143)),
+    ] {
+        let text = std::fs::read_to_string(inputs.join(name)).unwrap();
+        let dir = fresh_dir(name);
+        generate(name, &text, &dir).unwrap_or_else(|e| panic!("{name}: {e:#}"));
+        assert_eq!(indat_counts(&dir), want, "{name}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+#[test]
+fn second_and_later_paddles_go_to_fort_66() {
+    let Some(g) = golden() else { return };
+    let pist: &[&str] = &[
+        "1", "1", "0.1", "0.0,1.0", "0.0", "1", "0.05", "1.0", "0", "0", "1", "1", "0.5",
+        "0.0,1.0", "0.0", "1", "0.03", "1.0", "0", "0", "1", "1", "0.9", "0.0,0.5", "0.0", "1",
+        "0.02", "1.0", "0", "0", "0",
+    ];
+    let text = deck(&g, 1, &[(23, pist)]);
+    let dir = fresh_dir("three-paddles");
+    generate("three paddles", &text, &dir).unwrap();
+    // the Fortran build: np 5289; `wavemaker` holds the answer and the first paddle (16
+    // lines), `fort.66` only the last paddle (15 lines, particles 934..967)
+    assert_eq!(indat_counts(&dir).0, 5289);
+    assert_eq!(count_lines(&dir.join("wavemaker")), 16);
+    let f66 = std::fs::read_to_string(dir.join("fort.66")).unwrap();
+    assert_eq!(f66.lines().count(), 15);
+    assert_eq!(f66.lines().nth(1).unwrap().trim(), "934");
+    assert_eq!(f66.lines().nth(2).unwrap().trim(), "967");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -966,29 +966,6 @@ fn refused_options_are_errors() {
             ],
             "obstacle",
         ),
-        (
-            "external geometry",
-            1,
-            &[
-                (15, &["3"]),
-                (16, &[]),
-                (17, &[]),
-                (18, &[]),
-                (19, &[]),
-                (20, &[]),
-                (21, &[]),
-                (22, &[]),
-                (23, &[]),
-                (24, &[]),
-                (25, &[]),
-                (26, &[]),
-                (27, &[]),
-                (28, &[]),
-                (29, &[]),
-                (30, &[]),
-            ],
-            "INI_POS_VEL",
-        ),
     ];
     for (what, n, edits, needle) in cases {
         let text = deck(&g, *n, edits);
@@ -1039,5 +1016,68 @@ fn second_and_later_paddles_go_to_fort_66() {
     assert_eq!(f66.lines().count(), 15);
     assert_eq!(f66.lines().nth(1).unwrap().trim(), "934");
     assert_eq!(f66.lines().nth(2).unwrap().trim(), "967");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Geometry 3 deck: Case1 with the geometry answer 3 and its BOX prompts removed.
+fn external_deck(g: &Path, ibc1: bool) -> String {
+    let mut edits: Vec<Edit> = vec![(15, &["3"])];
+    edits.extend((16..=30).map(|k| (k, &[][..])));
+    if ibc1 {
+        edits.push((13, &["1"]));
+        edits.push((14, &["1.0e-5"]));
+    }
+    deck(g, 1, &edits)
+}
+
+/// INI_POS_VEL: np=900, nb=nbf=801, Case1's dx, dz and lattice, and x z u w of Case1's first
+/// 900 IPART records (as the fields are written there).
+fn ini_pos_vel(g: &Path) -> String {
+    let ipart = std::fs::read_to_string(g.join("Case1/short/IPART")).unwrap();
+    let mut s = String::from("900 801 801\n0.03 0.03\n2\n");
+    for l in ipart.lines().take(900) {
+        let f: Vec<&str> = l.split_whitespace().collect();
+        s.push_str(&format!("{} {} {} {}\n", f[0], f[1], f[2], f[3]));
+    }
+    s
+}
+
+#[test]
+fn external_geometry_matches_the_fortran_build() {
+    let Some(g) = golden() else { return };
+    // fingerprints of what the gfortran build writes for these two decks
+    for (ibc1, want) in [(false, 0xc2ecafcf51f2b13bu64), (true, 0x51349f99b90cfdcb)] {
+        let dir = fresh_dir(if ibc1 { "ext1" } else { "ext2" });
+        std::fs::write(dir.join("INI_POS_VEL"), ini_pos_vel(&g)).unwrap();
+        generate("external", &external_deck(&g, ibc1), &dir).unwrap();
+        assert_eq!(indat_counts(&dir), (900, 801, 801));
+        assert_eq!(fingerprint(&dir), want, "ibc1 = {ibc1}");
+        for f in ["obstacle", "gate", "wavemaker", "Floating_Bodies.txt"] {
+            assert!(
+                !dir.join(f).exists(),
+                "{f} written for an external geometry"
+            );
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    // without the file: an error naming it, nothing written
+    let dir = fresh_dir("ext-missing");
+    let e = generate("external", &external_deck(&g, false), &dir).unwrap_err();
+    assert!(format!("{e:#}").contains("INI_POS_VEL"), "{e:#}");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+    // a short particle list: an error with the file and line
+    std::fs::write(
+        dir.join("INI_POS_VEL"),
+        "3 1 1\n0.03 0.03\n1\n0 0 0 0\n0.1 0.1 0 0\n",
+    )
+    .unwrap();
+    let e = format!(
+        "{:#}",
+        generate("external", &external_deck(&g, false), &dir).unwrap_err()
+    );
+    assert!(
+        e.contains("INI_POS_VEL") && e.contains("end of file"),
+        "{e}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

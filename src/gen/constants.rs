@@ -98,7 +98,7 @@ impl Derived {
             Geometry::Beach(b) => (b.dx, b.dz),
             Geometry::External => (0.0, 0.0),
         };
-        let h = (case.coefficient as f64 * (dx * dx + dz * dz).sqrt()) as f32;
+        let h = smoothing_length(case.coefficient, dx, dz);
         Ok(Derived {
             g,
             pi,
@@ -126,6 +126,11 @@ impl Derived {
             beta_lim,
         })
     }
+}
+
+/// `h = coefficient*sqrt(dx*dx+dz*dz)`: f64 sqrt, stored in REAL(4).
+pub fn smoothing_length(coefficient: f32, dx: f64, dz: f64) -> f32 {
+    (coefficient as f64 * (dx * dx + dz * dz).sqrt()) as f32
 }
 
 /// The INDAT record of a generated case.

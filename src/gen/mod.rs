@@ -5,8 +5,8 @@
 //! when the whole case has been generated, so a deck or side-input error leaves no output.
 //!
 //! Behaviour where the Fortran reads uninitialised values (documented choices):
-//! - geometry 3 (`INI_POS_VEL`) is refused: the original computes its densities with an
-//!   uninitialised exponent and gravity;
+//! - geometry 3 (`INI_POS_VEL`): the uninitialised exponent and gravity of the original are 0,
+//!   as in the gfortran build, so every particle starts at rest density (see `external`);
 //! - the IBC=2 wavemaker's first staggered point uses paddle x = 0, as gfortran -O3 builds do;
 //! - `fill_part`'s `ZZmin_BC1` is the first column's bed height when ZZmin <= that height
 //!   (the same value it takes for any ZZmin above the bed);
@@ -15,6 +15,7 @@
 
 mod check;
 pub mod constants;
+mod external;
 pub mod fill;
 pub mod floating;
 pub mod normals;
@@ -109,20 +110,21 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
         ),
     ));
     st.logln(format!(
-        "  EoS {}, boundaries {}, Riemann solver {}, lattice {}",
+        "  EoS {}, boundaries {}, Riemann solver {}",
         name(d.i_eos, &[(1, "Tait"), (2, "ideal gas"), (3, "Morris")]),
         name(d.ibc, &[(1, "repulsive"), (2, "dynamic")]),
         name(
             d.i_riemann_solver,
             &[(0, "none"), (1, "conservative"), (2, "non-conservative")]
         ),
-        name(case.lattice, &[(1, "SC"), (2, "BCC")]),
     ));
     st.logln(format!(
-        "  B = {}, gamma = {}, rho0 = {}, h = {}",
-        d.b, d.gamma, d.rho0, d.h
+        "  B = {}, gamma = {}, rho0 = {}",
+        d.b, d.gamma, d.rho0
     ));
 
+    let no_objects = Objects::default();
+    let mut ext_spacing = None;
     let (vlx, vlz, periodic, objects, wedge_answer) = match &case.geometry {
         Geometry::Box(bx) => {
             st.logln(format!(
@@ -140,14 +142,50 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
             gen_beach(&mut st, &d, case, be, deck_dir)?;
             (be.vlx, be.vlz, be.periodic, &be.objects, be.wedge_answer)
         }
-        Geometry::External => bail!(
-            "geometry 3 (particles from INI_POS_VEL) is not supported: SPHYSICSgen_2D computes their density with uninitialised values; generate the case as a BOX or BEACH"
-        ),
+        Geometry::External => {
+            let (ext, shown) = external::read_ini_pos_vel(&mut st, deck_dir)?;
+            st.logln(format!(
+                "EXTERNAL geometry from {shown}: dx = {}, dz = {}, lattice {}",
+                ext.dx, ext.dz, ext.lattice
+            ));
+            ext_spacing = Some((ext.dx, ext.dz, ext.lattice));
+            let c = Consts {
+                g: d.g,
+                pi: d.pi,
+                rho0: d.rho0,
+                gamma: d.gamma,
+                expont: d.expont,
+                b: d.b,
+                ibc: d.ibc,
+                dx: ext.dx,
+                dz: ext.dz,
+                lattice: ext.lattice,
+                vnorm_mass: if ext.lattice == 1 { 1.0 } else { 0.5 },
+                h_swl: case.h_swl,
+                periodic: [0; 3],
+                geometry: 3,
+                vlx1: 0.0,
+            };
+            st.external_pressures(&c);
+            (0.0, 0.0, [0; 3], &no_objects, 0)
+        }
     };
-    let (dx, dz) = geometry_spacing(&case.geometry);
+    let (dx, dz) = match ext_spacing {
+        Some((dx, dz, _)) => (dx, dz),
+        None => geometry_spacing(&case.geometry),
+    };
+    let lattice = ext_spacing.map(|e| e.2).unwrap_or(case.lattice);
     st.position_check(dx, dz);
+    let external = ext_spacing.is_some();
+    st.logln(format!(
+        "  lattice {}, h = {}",
+        name(lattice, &[(1, "SC"), (2, "BCC")]),
+        constants::smoothing_length(case.coefficient, dx, dz)
+    ));
 
-    let indat = constants::indat(case, &d, &st, vlx, vlz, periodic, dx, dz);
+    let mut indat = constants::indat(case, &d, &st, vlx, vlz, periodic, dx, dz);
+    indat.lattice = lattice;
+    indat.h = constants::smoothing_length(case.coefficient, dx, dz);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     files.push(("INDAT".into(), indat.to_text().into_bytes()));
     if d.ibc == 1 {
@@ -179,47 +217,49 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
     if d.i_restart_run == 2 {
         files.push(("RESTART".into(), output::restart_text(case.dt).into_bytes()));
     }
-    files.push((
-        "obstacle".into(),
-        output::obstacle_text(objects.obstacle_answer, &st.obstacle_recs).into_bytes(),
-    ));
-    // The Fortran closes unit 66 after each paddle record: the first goes to `wavemaker`, each
-    // later one to a re-opened `fort.66`, which keeps only the last.
-    let first_paddle = st
-        .wavemaker_recs
-        .first()
-        .cloned()
-        .into_iter()
-        .collect::<Vec<_>>();
-    files.push((
-        "wavemaker".into(),
-        output::wavemaker_text(objects.wavemaker_answer, &first_paddle).into_bytes(),
-    ));
-    if st.wavemaker_recs.len() > 1 {
-        let last = st.wavemaker_recs.last().expect("two or more paddles");
+    if !external {
         files.push((
-            "fort.66".into(),
-            legacy_format::sidefiles::wavemaker_record_text(last).into_bytes(),
+            "obstacle".into(),
+            output::obstacle_text(objects.obstacle_answer, &st.obstacle_recs).into_bytes(),
+        ));
+        // The Fortran closes unit 66 after each paddle record: the first goes to `wavemaker`, each
+        // later one to a re-opened `fort.66`, which keeps only the last.
+        let first_paddle = st
+            .wavemaker_recs
+            .first()
+            .cloned()
+            .into_iter()
+            .collect::<Vec<_>>();
+        files.push((
+            "wavemaker".into(),
+            output::wavemaker_text(objects.wavemaker_answer, &first_paddle).into_bytes(),
+        ));
+        if st.wavemaker_recs.len() > 1 {
+            let last = st.wavemaker_recs.last().expect("two or more paddles");
+            files.push((
+                "fort.66".into(),
+                legacy_format::sidefiles::wavemaker_record_text(last).into_bytes(),
+            ));
+        }
+        files.push((
+            "gate".into(),
+            output::gate_text(objects.gate_answer, &st.gate_recs).into_bytes(),
+        ));
+        files.push((
+            "Tsunami_Landslide.txt".into(),
+            output::tsunami_text(wedge_answer, st.bslope).into_bytes(),
+        ));
+        if st.bslope.is_some() {
+            files.push((
+                "Benchmark_4_initialPositions.dat".into(),
+                output::benchmark_positions_text(&st.wedge_positions).into_bytes(),
+            ));
+        }
+        files.push((
+            "Floating_Bodies.txt".into(),
+            output::floating_text(objects.floating_answer, st.nbfm, &st.body_recs).into_bytes(),
         ));
     }
-    files.push((
-        "gate".into(),
-        output::gate_text(objects.gate_answer, &st.gate_recs).into_bytes(),
-    ));
-    files.push((
-        "Tsunami_Landslide.txt".into(),
-        output::tsunami_text(wedge_answer, st.bslope).into_bytes(),
-    ));
-    if st.bslope.is_some() {
-        files.push((
-            "Benchmark_4_initialPositions.dat".into(),
-            output::benchmark_positions_text(&st.wedge_positions).into_bytes(),
-        ));
-    }
-    files.push((
-        "Floating_Bodies.txt".into(),
-        output::floating_text(objects.floating_answer, st.nbfm, &st.body_recs).into_bytes(),
-    ));
     let kind = match case.precision {
         Precision::Single => 4,
         Precision::Double => 8,

@@ -11,7 +11,14 @@
 //! - `fill_part`'s `ZZmin_BC1` is the first column's bed height when ZZmin <= that height
 //!   (the same value it takes for any ZZmin above the bed);
 //! - region bounds never set (a BEACH without fill regions) are 0, as in the gfortran build;
-//! - the Fortran's fixed capacities (particles per position-check cell, arrays) are not limits.
+//! - the Fortran's fixed capacities (particles per position-check cell, array sizes, 40 floating
+//!   bodies, 2 trapezoids) are not limits: a third trapezoid is handled correctly, where the
+//!   Fortran overwrites the first one's corners;
+//!
+//! Where the Fortran stops only after writing INDAT/IPART (Verlet or Beeman, or SPS viscosity,
+//! with the conservative Riemann solver: its SPHYSICS.mak writer refuses them), this port stops
+//! before writing anything. Several wavemakers: the first record goes to `wavemaker`, the last
+//! of the others to `fort.66`, as the Fortran's re-opened unit 66 leaves them.
 
 mod check;
 pub mod constants;

@@ -750,6 +750,35 @@ const DERIVED: &[(&str, u32, &[Edit], Option<(i32, i32, i32)>)] = &[
         Some((4938, 883, 832)),
     ),
     ("u_negbeta_box", 1, &[(19, &["-3"])], Some((5189, 815, 815))),
+    (
+        "t_wall_ibc1",
+        1,
+        &[
+            (13, &["1"]),
+            (14, &["1.0e-5"]),
+            (19, &["2"]),
+            (21, &["1", "1.5", "1.0", "1", "2.5", "0.5", "0"]),
+            (
+                24,
+                &[
+                    "1", "1.0", "0.0,1.0", "0.,1.5", "0.1", "1", "3.0", "0.5,1.5", "0.2,0.", "0.3",
+                    "0",
+                ],
+            ),
+        ],
+        Some((4909, 623, 489)),
+    ),
+    (
+        "t_two_gates",
+        1,
+        &[(
+            24,
+            &[
+                "1", "1.0", "0.0,1.0", "0.,1.5", "0.1", "1", "3.0", "0.5,1.5", "0.2,0.", "0.3", "0",
+            ],
+        )],
+        Some((5257, 935, 801)),
+    ),
 ];
 
 /// FNV-1a 64 fingerprints of the files the Fortran SPHYSICSgen_2D (gfortran 12 -O3) wrote for
@@ -841,6 +870,8 @@ const FORTRAN_FINGERPRINTS: &[(&str, u64)] = &[
     ("u_negbeta_box", 0x84401bf71f00908c),
     ("u_pery_beach", 0x10aaee26c0c5c0ef),
     ("v_two_wm", 0xb675f22760ef4bbe),
+    ("t_wall_ibc1", 0x4614c18f2daed671),
+    ("t_two_gates", 0x6e382205d0290b0d),
 ];
 
 /// The generator files compared, in fingerprint order.

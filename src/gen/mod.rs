@@ -61,8 +61,10 @@ pub fn generate(
     out_dir: &Path,
     log: &mut dyn Write,
 ) -> anyhow::Result<()> {
-    let (g, text) = generate_in_memory(case, deck_dir)?;
+    let mut text = String::new();
+    let r = generate_in_memory(case, deck_dir, &mut text);
     log.write_all(text.as_bytes())?;
+    let g = r?;
     for (name, bytes) in &g.files {
         let path = out_dir.join(name);
         legacy_format::atomic::write_atomic(&path, bytes)
@@ -78,11 +80,22 @@ pub fn generate(
 }
 
 /// Generates every file of `case` in memory; returns them with the log text.
-pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Generated, String)> {
+/// The log text is returned on success and appended to `log` in any case.
+pub fn generate_in_memory(
+    case: &Case,
+    deck_dir: &Path,
+    log: &mut String,
+) -> anyhow::Result<Generated> {
+    let mut st = State::default();
+    let r = run(case, deck_dir, &mut st);
+    log.push_str(&st.log);
+    r
+}
+
+fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated> {
+    st.logln("SPHYSICSgen_2D (sphysics gen)");
     check_options(case)?;
     let d = Derived::new(case)?;
-    let mut st = State::default();
-    st.logln("SPHYSICSgen_2D (sphysics gen)");
     let name = |v: i32, names: &[(i32, &'static str)]| -> String {
         let n = names.iter().find(|x| x.0 == v).map(|x| x.1).unwrap_or("?");
         format!("{v} ({n})")
@@ -138,7 +151,7 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
                 "BOX {} x {}, dx = {}, dz = {}",
                 bx.vlx, bx.vlz, bx.dx, bx.dz
             ));
-            gen_box(&mut st, &d, case, bx, deck_dir)?;
+            gen_box(st, &d, case, bx, deck_dir)?;
             (bx.vlx, bx.vlz, bx.periodic, &bx.objects, 0)
         }
         Geometry::Beach(be) => {
@@ -146,11 +159,11 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
                 "BEACH {} x {}, flat bed {}, slope {} deg, dx = {}, dz = {}",
                 be.vlx, be.vlz, be.vlx1, be.beta_deg, be.dx, be.dz
             ));
-            gen_beach(&mut st, &d, case, be, deck_dir)?;
+            gen_beach(st, &d, case, be, deck_dir)?;
             (be.vlx, be.vlz, be.periodic, &be.objects, be.wedge_answer)
         }
         Geometry::External => {
-            let (ext, shown) = external::read_ini_pos_vel(&mut st, deck_dir)?;
+            let (ext, shown) = external::read_ini_pos_vel(st, deck_dir)?;
             st.logln(format!(
                 "EXTERNAL geometry from {shown}: dx = {}, dz = {}, lattice {}",
                 ext.dx, ext.dz, ext.lattice
@@ -190,7 +203,7 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
         constants::smoothing_length(case.coefficient, dx, dz)
     ));
 
-    let mut indat = constants::indat(case, &d, &st, vlx, vlz, periodic, dx, dz);
+    let mut indat = constants::indat(case, &d, st, vlx, vlz, periodic, dx, dz);
     indat.lattice = lattice;
     indat.h = constants::smoothing_length(case.coefficient, dx, dz);
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
@@ -286,7 +299,7 @@ pub fn generate_in_memory(case: &Case, deck_dir: &Path) -> anyhow::Result<(Gener
         nbf: st.nbf,
         nbfm: st.nbfm,
     };
-    Ok((g, std::mem::take(&mut st.log)))
+    Ok(g)
 }
 
 fn geometry_spacing(g: &Geometry) -> (f64, f64) {

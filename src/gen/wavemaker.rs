@@ -38,12 +38,19 @@ pub(crate) fn paddle_start_x(deck_dir: &Path, name: &str) -> anyhow::Result<f32>
             Err(e) => last_err = Some((path.clone(), e)),
         }
     }
-    let (p, e) = last_err.expect("at least one candidate path");
-    let tried: Vec<String> = candidates.iter().map(|c| c.display().to_string()).collect();
+    let (_, e) = last_err.expect("at least one candidate path");
+    let also: Vec<String> = candidates[1..]
+        .iter()
+        .map(|c| c.display().to_string())
+        .collect();
+    let also = if also.is_empty() {
+        String::new()
+    } else {
+        format!(" (also looked for {})", also.join(", "))
+    };
     anyhow::bail!(
-        "{}: cannot read the paddle motion file `{name}` named in the deck: {e} (looked for {})",
-        p.display(),
-        tried.join(" and ")
+        "{}: cannot read the paddle motion file `{name}` named in the deck: {e}{also}",
+        candidates[0].display()
     )
 }
 

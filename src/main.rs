@@ -1,93 +1,78 @@
 //! `sphysics`: gen (SPHYSICSgen_2D), run (SPHYSICS_2D), case (both, in the deck's folder).
+//!
+//! Exit status: 0 done, 1 failed (one line `sphysics: <reason>` on stderr), 2 bad command line.
 
-use clap::{Parser, Subcommand};
-use std::io::Read;
-use std::path::{Path, PathBuf};
+mod cli;
+
+use clap::{CommandFactory, Parser, Subcommand};
+use cli::help;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
 #[command(
     name = "sphysics",
     version,
-    about = "SPHysics 2D v2.2, in Rust: same decks in, same files out"
+    about = help::TOP_ABOUT,
+    long_about = help::TOP_LONG,
+    after_long_help = help::TOP_AFTER,
+    after_help = "`sphysics --help` for the old-workflow mapping, `sphysics gen --help` for the deck.",
 )]
 struct Cli {
     #[command(subcommand)]
-    cmd: Cmd,
+    cmd: Option<Cmd>,
 }
 
 #[derive(Subcommand)]
 enum Cmd {
-    /// Generate the initial particles from a deck (what SPHYSICSgen_2D did): writes INDAT, IPART,
-    /// matlabin, gate, obstacle, wavemaker, Floating_Bodies.txt, Tsunami_Landslide.txt (and
-    /// NORMALS.init for repulsive boundaries). Reads the deck from stdin when DECK is omitted.
+    #[command(about = help::GEN_ABOUT, long_about = help::GEN_LONG, after_long_help = help::GEN_AFTER)]
     Gen {
-        /// the deck (CaseN.txt); stdin if omitted
+        /// The deck (CaseN.txt); read from stdin when left out
         deck: Option<PathBuf>,
-        /// folder to write into (default: the current directory)
-        #[arg(long)]
+        /// Folder to write into, created if needed [default: the current folder]
+        #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
     },
-    /// Run the solver on the generator's files in DIR (what SPHYSICS_2D did).
+    #[command(about = help::RUN_ABOUT, long_about = help::RUN_LONG, after_long_help = help::RUN_AFTER)]
     Run {
-        /// folder holding INDAT, IPART and the side files (default: the current directory)
+        /// Folder holding INDAT, IPART and the other generated files [default: the current folder]
         dir: Option<PathBuf>,
-        /// continue bit-identically from the full-precision checkpoint of an interrupted run
+        /// Continue an interrupted run from its checkpoint sphysics.ckpt, bit for bit
         #[arg(long)]
         resume: bool,
     },
-    /// Generate and run a deck in the deck's folder (what CaseN_unix_gfortran.bat did).
+    #[command(about = help::CASE_ABOUT, long_about = help::CASE_LONG)]
     Case {
-        /// the deck (CaseN.txt)
+        /// The deck (CaseN.txt)
         deck: PathBuf,
+        /// Generate and run in DIR (created if needed) instead of the deck's folder
+        #[arg(long, value_name = "DIR")]
+        dir: Option<PathBuf>,
     },
 }
 
-fn gen(deck: Option<&Path>, dir: &Path) -> anyhow::Result<()> {
-    let (name, text, deck_dir) = match deck {
-        Some(p) => {
-            let text = std::fs::read_to_string(p)
-                .map_err(|e| anyhow::anyhow!("{}: cannot read the deck: {e}", p.display()))?;
-            let dd = p.parent().map(Path::to_path_buf).unwrap_or_default();
-            (p.display().to_string(), text, dd)
-        }
-        None => {
-            let mut s = String::new();
-            std::io::stdin().read_to_string(&mut s)?;
-            ("<stdin>".to_string(), s, PathBuf::from("."))
-        }
-    };
-    let case = legacy_format::deck::parse_deck(&name, &text)?;
-    std::fs::create_dir_all(dir)?;
-    let stdout = std::io::stdout();
-    let mut lock = stdout.lock();
-    sphysics::gen::generate(&case, &deck_dir, dir, &mut lock)
-}
-
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    cli::install_panic_hook();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => return cli::usage_error(e),
+    };
     let r = match cli.cmd {
-        Cmd::Gen { deck, dir } => gen(deck.as_deref(), dir.as_deref().unwrap_or(Path::new("."))),
-        Cmd::Run { dir, resume } => sphysics::solver::run(
-            dir.as_deref().unwrap_or(Path::new(".")),
-            &sphysics::solver::RunOptions { resume },
-        ),
-        Cmd::Case { deck } => {
-            let folder = deck
-                .parent()
-                .filter(|p| !p.as_os_str().is_empty())
-                .map(Path::to_path_buf)
-                .unwrap_or_else(|| PathBuf::from("."));
-            gen(Some(&deck), &folder).and_then(|_| {
-                sphysics::solver::run(&folder, &sphysics::solver::RunOptions::default())
-            })
+        None => {
+            // `sphysics` alone: the short help on stdout, the reason on stderr.
+            let _ = Cli::command().print_help();
+            println!();
+            return cli::fail(
+                "no command given: use gen, run or case (see `sphysics --help`)",
+                2,
+            );
         }
+        Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
+        Some(Cmd::Run { dir, resume }) => cli::run(dir.as_deref(), resume),
+        Some(Cmd::Case { deck, dir }) => cli::case(&deck, dir.as_deref()),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("sphysics: {e:#}");
-            ExitCode::FAILURE
-        }
+        Err(e) => cli::fail(&format!("{e:#}"), 1),
     }
 }

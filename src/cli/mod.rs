@@ -1,0 +1,322 @@
+//! What the subcommands do, and how failures are reported: one line `sphysics: <reason>` on
+//! stderr, exit status 1 (2 for a bad command line).
+
+pub mod help;
+
+use anyhow::{bail, Context};
+use legacy_format::deck::{Case, Geometry, PaddleType};
+use std::io::{IsTerminal, Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// The data file the solver reads for a sliding wedge (SPEC §3.1).
+const WEDGE_DATA: &str = "Benchmark_4_run30.txt";
+
+/// Prints `sphysics: <msg>` on one line of stderr and returns `code`.
+pub fn fail(msg: &str, code: u8) -> ExitCode {
+    eprintln!("sphysics: {}", one_line(msg));
+    ExitCode::from(code)
+}
+
+/// Joins the lines of a message into one.
+fn one_line(msg: &str) -> String {
+    msg.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// A command-line error from clap, as one line with the usage; help and version print as usual.
+pub fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            let _ = e.print();
+            ExitCode::SUCCESS
+        }
+        _ => {
+            let text = e.render().to_string();
+            let mut reason = Vec::new();
+            let mut usage = None;
+            for l in text.lines().map(str::trim) {
+                if let Some(u) = l.strip_prefix("Usage:") {
+                    usage = Some(u.trim().to_string());
+                } else if l.is_empty() || l.starts_with("tip:") || l.starts_with("For more") {
+                    if !reason.is_empty() && usage.is_none() {
+                        continue;
+                    }
+                } else if usage.is_none() {
+                    reason.push(l.strip_prefix("error:").unwrap_or(l).trim().to_string());
+                }
+            }
+            let mut msg = reason.join(" ");
+            if let Some(u) = usage {
+                msg.push_str(&format!("; usage: {u} (see --help)"));
+            }
+            fail(&msg, 2)
+        }
+    }
+}
+
+/// A panic becomes one line too (exit status 101).
+pub fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "panic".to_string());
+        let at = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
+        eprintln!(
+            "sphysics: internal error: {}{at} (please report it with the deck)",
+            one_line(&what)
+        );
+    }));
+}
+
+/// A deck read from a file: its name for messages, its text and its folder.
+struct Deck {
+    name: String,
+    text: String,
+    dir: PathBuf,
+}
+
+/// The folder a path lives in (`.` for a bare file name).
+fn folder_of(p: &Path) -> PathBuf {
+    p.parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+fn read_deck(p: &Path) -> anyhow::Result<Deck> {
+    if p.is_dir() {
+        bail!("{}: is a folder, not a deck", p.display());
+    }
+    let bytes = match std::fs::read(p) {
+        Ok(b) => b,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            bail!("{}: deck not found", p.display())
+        }
+        Err(e) => bail!("{}: cannot read the deck: {e}", p.display()),
+    };
+    Ok(Deck {
+        name: p.display().to_string(),
+        // comments may hold any bytes (old decks were written on Windows); only numbers matter
+        text: String::from_utf8_lossy(&bytes).into_owned(),
+        dir: folder_of(p),
+    })
+}
+
+fn read_stdin_deck() -> anyhow::Result<Deck> {
+    let mut stdin = std::io::stdin();
+    if stdin.is_terminal() {
+        eprintln!("sphysics: reading the deck from stdin, end it with Ctrl-D (or: sphysics gen CaseN.txt)");
+    }
+    let mut bytes = Vec::new();
+    stdin
+        .read_to_end(&mut bytes)
+        .context("<stdin>: cannot read the deck")?;
+    Ok(Deck {
+        name: "<stdin>".to_string(),
+        text: String::from_utf8_lossy(&bytes).into_owned(),
+        dir: PathBuf::from("."),
+    })
+}
+
+/// Creates `dir` (and missing parents); returns the folders it created, deepest first, so that
+/// a failed command can take them away again.
+fn make_dir(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let mut created = Vec::new();
+    let mut d = Some(dir);
+    while let Some(p) = d.filter(|p| !p.as_os_str().is_empty() && !p.exists()) {
+        created.push(p.to_path_buf());
+        d = p.parent();
+    }
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("{}: cannot create the folder", dir.display()))?;
+    Ok(created)
+}
+
+/// Removes the folders `make_dir` created, as long as they are empty.
+fn unmake_dir(created: &[PathBuf]) {
+    for d in created {
+        if std::fs::remove_dir(d).is_err() {
+            break;
+        }
+    }
+}
+
+/// `sphysics gen [DECK] [--dir DIR]`.
+pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
+    let deck = match deck {
+        Some(p) => read_deck(p)?,
+        None => read_stdin_deck()?,
+    };
+    let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
+    let out = dir.unwrap_or(Path::new("."));
+    let created = make_dir(out)?;
+    let stdout = std::io::stdout();
+    let mut log = stdout.lock();
+    let r = sphysics::gen::generate(&case, &deck.dir, out, &mut log);
+    if r.is_err() {
+        unmake_dir(&created);
+    }
+    r
+}
+
+/// `sphysics run [DIR] [--resume]`.
+pub fn run(dir: Option<&Path>, resume: bool) -> anyhow::Result<()> {
+    let dir = dir.unwrap_or(Path::new("."));
+    check_run_dir(dir)?;
+    #[allow(clippy::needless_update)] // the solver's options may gain fields
+    let opts = sphysics::solver::RunOptions {
+        resume,
+        ..Default::default()
+    };
+    sphysics::solver::run(dir, &opts)
+}
+
+fn check_run_dir(dir: &Path) -> anyhow::Result<()> {
+    if !dir.exists() {
+        bail!("{}: no such folder", dir.display());
+    }
+    if !dir.is_dir() {
+        bail!(
+            "{}: not a folder (give the case folder; `sphysics case` takes a deck)",
+            dir.display()
+        );
+    }
+    let indat = dir.join("INDAT");
+    if !indat.is_file() {
+        bail!(
+            "{}: not found; generate the case first (sphysics gen DECK --dir {})",
+            indat.display(),
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
+/// The generator log's name for `case`: the deck's name with `.out`, as the batch file wrote.
+fn log_name(deck: &Path) -> String {
+    let file = deck
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let stem = deck
+        .file_stem()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "sphysics".to_string());
+    let name = format!("{stem}.out");
+    if name == file {
+        format!("{stem}.gen.out")
+    } else {
+        name
+    }
+}
+
+/// Data files the deck names that the solver reads from its folder.
+fn data_files(case: &Case) -> Vec<String> {
+    let (objects, wedge) = match &case.geometry {
+        Geometry::Box(b) => (&b.objects, false),
+        Geometry::Beach(b) => (&b.objects, b.wedge.is_some()),
+        Geometry::External => return Vec::new(),
+    };
+    let mut v: Vec<String> = objects
+        .wavemakers
+        .iter()
+        .filter_map(|w| match &w.paddle {
+            PaddleType::File { file_name, .. } => Some(file_name.clone()),
+            _ => None,
+        })
+        .collect();
+    if wedge {
+        v.push(WEDGE_DATA.to_string());
+    }
+    v
+}
+
+fn same_folder(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// `sphysics case DECK [--dir DIR]`: gen, then run, in the deck's folder (or DIR).
+pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
+    let deck = read_deck(deck_path)?;
+    let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
+    let run_dir = dir
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| deck.dir.clone());
+    let created = make_dir(&run_dir)?;
+    let mut log = Vec::new();
+    if let Err(e) = sphysics::gen::generate(&case, &deck.dir, &run_dir, &mut log) {
+        unmake_dir(&created);
+        return Err(e);
+    }
+    let log_path = run_dir.join(log_name(deck_path));
+    legacy_format::atomic::write_atomic(&log_path, &log)
+        .with_context(|| format!("{}: cannot write the generator log", log_path.display()))?;
+    if !same_folder(&run_dir, &deck.dir) {
+        let name = deck_path.file_name().unwrap_or_default();
+        let mut copies = vec![(deck_path.to_path_buf(), run_dir.join(name))];
+        for f in data_files(&case) {
+            let from = deck.dir.join(&f);
+            if from.is_file() {
+                copies.push((from, run_dir.join(&f)));
+            }
+        }
+        for (from, to) in copies {
+            std::fs::copy(&from, &to).with_context(|| {
+                format!("{}: cannot copy it to {}", from.display(), to.display())
+            })?;
+        }
+    }
+    {
+        let mut out = std::io::stdout().lock();
+        let last = String::from_utf8_lossy(&log)
+            .lines()
+            .rev()
+            .find(|l| !l.trim().is_empty())
+            .map(str::to_string)
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "sphysics gen: {} (log in {})",
+            last.trim(),
+            log_path.display()
+        );
+    }
+    run(Some(&run_dir), false)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_names() {
+        assert_eq!(log_name(Path::new("a/Case1.txt")), "Case1.out");
+        assert_eq!(log_name(Path::new("deck")), "deck.out");
+        assert_eq!(log_name(Path::new("x.out")), "x.gen.out");
+    }
+
+    #[test]
+    fn messages_are_one_line() {
+        assert_eq!(one_line("a\n  b\n\nc\r\n"), "a b c");
+    }
+
+    #[test]
+    fn folders() {
+        assert_eq!(folder_of(Path::new("Case1.txt")), PathBuf::from("."));
+        assert_eq!(folder_of(Path::new("x/Case1.txt")), PathBuf::from("x"));
+    }
+}

@@ -1,0 +1,429 @@
+//! The `sphysics` command line: help texts, exit status, one-line errors naming file:line, no
+//! output on a bad deck, stdin input, the folders `gen`, `run` and `case` work in.
+//!
+//! The success paths need the generator (and, for `case`, the solver). While either still
+//! answers "not written yet", those tests check what can be checked and say what they skipped.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+
+/// A fresh scratch folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn tiny_deck() -> String {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// Runs `sphysics args` in `cwd` with `stdin` as its input.
+fn sphysics(cwd: &Path, args: &[&str], stdin: Option<&str>) -> Output {
+    let mut c = Command::new(BIN);
+    c.args(args)
+        .current_dir(cwd)
+        .env("SPHYSICS_NO_PROGRESS", "1")
+        .stdin(if stdin.is_some() {
+            Stdio::piped()
+        } else {
+            Stdio::null()
+        })
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    let mut child = c.spawn().expect("start sphysics");
+    if let Some(text) = stdin {
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(text.as_bytes())
+            .unwrap();
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Asserts a failure with exit status `code` and exactly one stderr line `sphysics: ...`
+/// containing every one of `words`; returns that line.
+fn assert_fails(o: &Output, code: i32, words: &[&str]) -> String {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(code), "exit status; stderr: {e}");
+    let lines: Vec<&str> = e.lines().collect();
+    assert_eq!(lines.len(), 1, "one stderr line expected, found: {e:?}");
+    assert!(lines[0].starts_with("sphysics: "), "{e:?}");
+    for w in words {
+        assert!(lines[0].contains(w), "{w:?} missing from {e:?}");
+    }
+    lines[0].to_string()
+}
+
+/// The names in a folder, sorted ([] when it does not exist).
+fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = match std::fs::read_dir(dir) {
+        Ok(r) => r
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect(),
+        Err(_) => Vec::new(),
+    };
+    v.sort();
+    v
+}
+
+/// True (and says so) when a stage is still a stub.
+fn not_written_yet(o: &Output, what: &str) -> bool {
+    if !o.status.success() && stderr(o).contains("not written yet") {
+        eprintln!("{what}: {}, skipped", stderr(o).trim());
+        return true;
+    }
+    false
+}
+
+const GEN_FILES: [&str; 9] = [
+    "INDAT",
+    "IPART",
+    "matlabin",
+    "obstacle",
+    "gate",
+    "wavemaker",
+    "Tsunami_Landslide.txt",
+    "Floating_Bodies.txt",
+    "precision_kind.2D",
+];
+
+fn assert_generated(dir: &Path) {
+    for f in GEN_FILES {
+        assert!(dir.join(f).is_file(), "{} missing", dir.join(f).display());
+    }
+}
+
+// ---- help --------------------------------------------------------------------------------
+
+fn help(args: &[&str]) -> String {
+    let o = sphysics(Path::new("."), args, None);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    stdout(&o)
+}
+
+#[test]
+fn top_help_maps_the_old_workflow() {
+    let h = help(&["--help"]);
+    for w in [
+        "SPHYSICSgen_2D < CaseN.txt",
+        "sphysics gen CaseN.txt",
+        "SPHYSICS_2D",
+        "sphysics run",
+        "CaseN_unix_gfortran.bat",
+        "sphysics case CaseN.txt",
+        "Exit status",
+        "SPHYSICS_NO_PROGRESS",
+        "FILE:LINE",
+    ] {
+        assert!(h.contains(w), "--help lacks {w:?}");
+    }
+    let short = help(&["-h"]);
+    assert!(short.len() < h.len() / 2, "-h should be short");
+    for c in ["gen", "run", "case"] {
+        assert!(short.contains(c));
+    }
+}
+
+#[test]
+fn gen_help_explains_files_and_the_prompt_tree() {
+    let h = help(&["gen", "--help"]);
+    // files read and written
+    for w in [
+        "stdin",
+        "--dir",
+        "INDAT",
+        "IPART",
+        "matlabin",
+        "Floating_Bodies.txt",
+        "precision_kind.2D",
+        "NORMALS.init",
+        "writes nothing",
+    ] {
+        assert!(h.contains(w), "gen --help lacks {w:?}");
+    }
+    // the prompt tree, in the deck's order
+    let order = [
+        "restart",
+        "kernel",
+        "Wendland",
+        "time integration",
+        "ndt_VerletPerform",
+        "density filter",
+        "ndt_FilterPerform",
+        "kernel correction",
+        "viscosity",
+        "vorticity",
+        "equation of state",
+        "h_SWL",
+        "coef",
+        "TE0",
+        "boundary",
+        "ndt_DBCPerform",
+        "geometry",
+        "lattice",
+        "tmax, out",
+        "trec_ini",
+        "dt, ivar_dt",
+        "CFL",
+        "coefficient",
+        "Riemann solver",
+        "iTVD, beta_lim",
+        "compiler",
+        "precision",
+        "BOX (geometry 1)",
+        "BEACH (geometry 2)",
+        "Paddle",
+        "Floating body",
+    ];
+    let mut at = 0;
+    for w in order {
+        match h[at..].find(w) {
+            Some(i) => at += i + w.len(),
+            None => panic!("gen --help: {w:?} missing or out of order"),
+        }
+    }
+    let short = help(&["gen", "-h"]);
+    assert!(!short.contains("ndt_VerletPerform"), "-h should be short");
+}
+
+#[test]
+fn run_and_case_help_name_their_files() {
+    let h = help(&["run", "--help"]);
+    for w in [
+        "INDAT",
+        "IPART",
+        "PART_nnnn",
+        "EPART",
+        "DT",
+        "ENERGY",
+        "RESTART",
+        "sph.out",
+        "--resume",
+    ] {
+        assert!(h.contains(w), "run --help lacks {w:?}");
+    }
+    let h = help(&["case", "--help"]);
+    for w in [
+        "CaseN_unix_gfortran.bat",
+        "deck's folder",
+        "CaseN.out",
+        "--dir",
+        "paddle motion file",
+    ] {
+        assert!(h.contains(w), "case --help lacks {w:?}");
+    }
+}
+
+// ---- command-line and missing-file errors ------------------------------------------------
+
+#[test]
+fn bad_command_lines_exit_2_with_one_line() {
+    let d = scratch("usage");
+    let o = sphysics(&d, &["gen", "--bogus"], None);
+    assert_fails(&o, 2, &["--bogus", "usage: sphysics gen"]);
+    let o = sphysics(&d, &["case"], None);
+    assert_fails(&o, 2, &["DECK"]);
+    let o = sphysics(&d, &["frobnicate"], None);
+    assert_fails(&o, 2, &["frobnicate"]);
+    let o = sphysics(&d, &[], None);
+    assert_fails(&o, 2, &["no command"]);
+    assert!(stdout(&o).contains("Usage"));
+    assert!(names(&d).is_empty());
+}
+
+#[test]
+fn run_names_the_missing_file() {
+    let d = scratch("run_missing");
+    let o = sphysics(&d, &["run"], None);
+    assert_fails(&o, 1, &["INDAT", "not found"]);
+    let o = sphysics(&d, &["run", "nowhere"], None);
+    assert_fails(&o, 1, &["nowhere", "no such folder"]);
+    assert!(names(&d).is_empty());
+}
+
+#[test]
+fn case_and_gen_name_a_missing_deck() {
+    let d = scratch("deck_missing");
+    let o = sphysics(&d, &["case", "Case9.txt"], None);
+    assert_fails(&o, 1, &["Case9.txt", "deck not found"]);
+    let o = sphysics(&d, &["gen", "sub/Case9.txt", "--dir", "out"], None);
+    assert_fails(&o, 1, &["sub/Case9.txt", "deck not found"]);
+    assert!(names(&d).is_empty());
+}
+
+// ---- bad decks ----------------------------------------------------------------------------
+
+/// The tiny dam-break deck with line `n` (1-based) replaced.
+fn with_line(n: usize, new: &str) -> String {
+    let mut l: Vec<String> = tiny_deck().lines().map(str::to_string).collect();
+    l[n - 1] = new.to_string();
+    l.join("\n") + "\n"
+}
+
+/// (name, deck text, the line the error must name, a word of the message)
+fn bad_decks() -> Vec<(&'static str, String, usize, &'static str)> {
+    let truncated: String = tiny_deck()
+        .lines()
+        .take(20)
+        .map(|l| l.to_string() + "\n")
+        .collect();
+    vec![
+        ("truncated", truncated, 21, "end of file"),
+        (
+            "non_numeric",
+            with_line(11, "abc   sound speed"),
+            11,
+            "\"abc\"",
+        ),
+        (
+            "too_few",
+            with_line(16, "0.3   tank length only"),
+            16,
+            "2 reals",
+        ),
+        ("unknown_option", with_line(2, "4    kernel"), 2, "Wendland"),
+    ]
+}
+
+#[test]
+fn gen_on_a_bad_deck_writes_nothing() {
+    for (name, text, line, word) in bad_decks() {
+        let d = scratch(&format!("bad_gen_{name}"));
+        std::fs::write(d.join("bad.txt"), &text).unwrap();
+        // from a file, into a folder that does not exist yet
+        let o = sphysics(&d, &["gen", "bad.txt", "--dir", "out"], None);
+        assert_fails(&o, 1, &[&format!("bad.txt:{line}:"), word]);
+        assert!(!d.join("out").exists(), "{name}: gen created its folder");
+        // into the current folder
+        let o = sphysics(&d, &["gen", "bad.txt"], None);
+        assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
+        assert_eq!(names(&d), ["bad.txt"], "{name}: gen wrote files");
+        // from stdin
+        let o = sphysics(&d, &["gen", "--dir", "."], Some(&text));
+        assert_fails(&o, 1, &[&format!("<stdin>:{line}:"), word]);
+        assert_eq!(names(&d), ["bad.txt"], "{name}: gen < deck wrote files");
+        assert!(o.stdout.is_empty(), "{name}: a log for a bad deck");
+    }
+}
+
+#[test]
+fn case_on_a_bad_deck_writes_nothing() {
+    for (name, text, line, _) in bad_decks() {
+        let d = scratch(&format!("bad_case_{name}"));
+        std::fs::write(d.join("bad.txt"), &text).unwrap();
+        let o = sphysics(&d, &["case", "bad.txt"], None);
+        assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
+        let o = sphysics(&d, &["case", "bad.txt", "--dir", "run"], None);
+        assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
+        assert_eq!(names(&d), ["bad.txt"], "{name}: case wrote files");
+    }
+}
+
+// ---- success paths ------------------------------------------------------------------------
+
+#[test]
+fn gen_reads_stdin_and_creates_its_folder() {
+    let d = scratch("gen_stdin");
+    let o = sphysics(&d, &["gen", "--dir", "a/b"], Some(&tiny_deck()));
+    if not_written_yet(&o, "gen < deck") {
+        assert!(!d.join("a").exists(), "a failed gen left its folder behind");
+        return;
+    }
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(o.stderr.is_empty(), "stderr: {}", stderr(&o));
+    assert!(!o.stdout.is_empty(), "no generator log on stdout");
+    assert_generated(&d.join("a/b"));
+    assert_eq!(names(&d), ["a"]);
+}
+
+#[test]
+fn gen_with_a_deck_writes_into_the_current_folder() {
+    let d = scratch("gen_cwd");
+    std::fs::write(d.join("tiny.txt"), tiny_deck()).unwrap();
+    let o = sphysics(&d, &["gen", "tiny.txt"], None);
+    if not_written_yet(&o, "gen DECK") {
+        assert_eq!(names(&d), ["tiny.txt"]);
+        return;
+    }
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_generated(&d);
+    // the same bytes as through stdin
+    let o2 = sphysics(&d, &["gen", "--dir", "again"], Some(&tiny_deck()));
+    assert!(o2.status.success(), "{}", stderr(&o2));
+    for f in GEN_FILES {
+        assert_eq!(
+            std::fs::read(d.join(f)).unwrap(),
+            std::fs::read(d.join("again").join(f)).unwrap(),
+            "{f} differs between gen DECK and gen < DECK"
+        );
+    }
+}
+
+/// `case` in the deck's folder, and with --dir leaving the deck's folder alone.
+#[test]
+fn case_generates_and_runs_in_the_decks_folder() {
+    let d = scratch("case");
+    std::fs::create_dir(d.join("decks")).unwrap();
+    std::fs::write(d.join("decks/tiny.txt"), tiny_deck()).unwrap();
+
+    // --dir: the deck's folder stays as it was
+    let o = sphysics(&d, &["case", "decks/tiny.txt", "--dir", "run"], None);
+    assert_eq!(
+        names(&d.join("decks")),
+        ["tiny.txt"],
+        "case --dir wrote next to the deck"
+    );
+    if not_written_yet(&o, "case --dir") {
+        if stderr(&o).contains("solver") {
+            assert_generated(&d.join("run"));
+            assert!(
+                d.join("run/tiny.out").is_file(),
+                "no generator log tiny.out"
+            );
+        }
+        return;
+    }
+    assert!(o.status.success(), "{}", stderr(&o));
+    let run = d.join("run");
+    assert_generated(&run);
+    assert!(run.join("tiny.out").is_file(), "no generator log tiny.out");
+    assert!(run.join("tiny.txt").is_file(), "the deck was not copied");
+    assert!(run.join("PART_0001").is_file(), "no PART_0001");
+    assert!(run.join("EPART").is_file() && run.join("DT").is_file());
+
+    // in the deck's folder, as the batch file did
+    let o = sphysics(&d.join("decks"), &["case", "tiny.txt"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let decks = d.join("decks");
+    assert_generated(&decks);
+    assert!(decks.join("tiny.out").is_file());
+    for f in ["INDAT", "IPART", "PART_0001", "EPART", "DT", "ENERGY"] {
+        assert_eq!(
+            std::fs::read(decks.join(f)).unwrap(),
+            std::fs::read(run.join(f)).unwrap(),
+            "{f}: case and case --dir differ"
+        );
+    }
+
+    // run again on the generated folder
+    let o = sphysics(&d, &["run", "run"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+}

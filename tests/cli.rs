@@ -427,3 +427,77 @@ fn case_generates_and_runs_in_the_decks_folder() {
     let o = sphysics(&d, &["run", "run"], None);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+// ---- data files named by the deck (golden Case7: a type-3 paddle) -------------------------
+
+/// The golden folder, or None (test skipped) when it is absent and SPHYSICS_GOLDEN is unset.
+fn golden() -> Option<PathBuf> {
+    match std::env::var_os("SPHYSICS_GOLDEN") {
+        Some(p) => {
+            let p = PathBuf::from(p);
+            assert!(
+                p.is_dir(),
+                "SPHYSICS_GOLDEN={} is not a folder",
+                p.display()
+            );
+            Some(p)
+        }
+        None => {
+            let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/golden");
+            if p.is_dir() {
+                Some(p)
+            } else {
+                eprintln!("golden files not found at {}, skipped", p.display());
+                None
+            }
+        }
+    }
+}
+
+const PADDLE_FILE: &str = "FocusWavePaddle.dat";
+
+#[test]
+fn gen_finds_the_paddle_file_next_to_the_deck() {
+    let Some(g) = golden() else { return };
+    let src = g.join("Case7/short");
+    let d = scratch("paddle_found");
+    std::fs::create_dir(d.join("decks")).unwrap();
+    for f in ["Case7.txt", PADDLE_FILE] {
+        std::fs::copy(src.join(f), d.join("decks").join(f)).unwrap();
+    }
+    // run from elsewhere: the motion file is looked up in the deck's folder
+    let o = sphysics(&d, &["gen", "decks/Case7.txt", "--dir", "out"], None);
+    if not_written_yet(&o, "gen Case7") {
+        return;
+    }
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_generated(&d.join("out"));
+    for f in ["INDAT", "IPART", "wavemaker", "NORMALS.init"] {
+        assert_eq!(
+            std::fs::read(d.join("out").join(f)).unwrap(),
+            std::fs::read(src.join(f)).unwrap(),
+            "Case7 {f} differs from the Fortran's"
+        );
+    }
+    assert_eq!(names(&d.join("decks")), ["Case7.txt", PADDLE_FILE]);
+}
+
+#[test]
+fn gen_without_the_paddle_file_writes_nothing() {
+    let Some(g) = golden() else { return };
+    let d = scratch("paddle_missing");
+    std::fs::copy(g.join("Case7/short/Case7.txt"), d.join("Case7.txt")).unwrap();
+    for args in [
+        &["gen", "Case7.txt", "--dir", "out"][..],
+        &["case", "Case7.txt", "--dir", "out"][..],
+        &["case", "Case7.txt"][..],
+    ] {
+        let o = sphysics(&d, args, None);
+        if not_written_yet(&o, "gen Case7 without its paddle file") {
+            assert_fails(&o, 1, &[]);
+        } else {
+            assert_fails(&o, 1, &[PADDLE_FILE]);
+        }
+        assert_eq!(names(&d), ["Case7.txt"], "{args:?} wrote files");
+    }
+}

@@ -19,8 +19,8 @@ ignored.";
 
 pub const TOP_AFTER: &str = "\
 Exit status: 0 when the command finished; 1 when it failed, with one line
-`sphysics: <reason>` on stderr (deck errors read `FILE:LINE: what was expected, found ...`);
-2 for a bad command line.
+`sphysics: <reason>` on stderr, after any progress lines (deck errors read
+`FILE:LINE: what was expected, found ...`); 2 for a bad command line.
 
 Progress: `sphysics run` and `sphysics case` show the simulated time, steps per second and the
 time left on stderr (a bar on a terminal, a line every 10 s otherwise). SPHYSICS_NO_PROGRESS=1

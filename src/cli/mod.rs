@@ -152,6 +152,25 @@ fn unmake_dir(created: &[PathBuf]) {
     }
 }
 
+/// The generator log on stdout. A reader that goes away (`sphysics gen DECK | head`) does not
+/// stop the generator: the rest of the log is dropped, the files are still written.
+struct Log<W: Write>(W);
+
+impl<W: Write> Write for Log<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match self.0.write(buf) {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(buf.len()),
+            r => r,
+        }
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        match self.0.flush() {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+            r => r,
+        }
+    }
+}
+
 /// `sphysics gen [DECK] [--dir DIR]`.
 pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
     let deck = match deck {
@@ -161,8 +180,7 @@ pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
     let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
     let out = dir.unwrap_or(Path::new("."));
     let created = make_dir(out)?;
-    let stdout = std::io::stdout();
-    let mut log = stdout.lock();
+    let mut log = Log(std::io::stdout().lock());
     let r = sphysics::gen::generate(&case, &deck.dir, out, &mut log);
     if r.is_err() {
         unmake_dir(&created);

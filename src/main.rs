@@ -70,7 +70,10 @@ fn main() -> ExitCode {
         Cmd::Gen { deck, dir } => gen(deck.as_deref(), dir.as_deref().unwrap_or(Path::new("."))),
         Cmd::Run { dir, resume } => sphysics::solver::run(
             dir.as_deref().unwrap_or(Path::new(".")),
-            &sphysics::solver::RunOptions { resume },
+            &sphysics::solver::RunOptions {
+                resume,
+                ..Default::default()
+            },
         ),
         Cmd::Case { deck } => {
             let folder = deck

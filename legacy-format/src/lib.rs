@@ -9,6 +9,7 @@ pub mod fortran;
 pub mod indat;
 pub mod listread;
 pub mod part;
+pub mod runfiles;
 pub mod sidefiles;
 
 pub use error::{FormatError, Result};

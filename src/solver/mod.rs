@@ -1,15 +1,213 @@
-//! The solver (SPHYSICS_2D).
+//! The solver (SPHYSICS_2D): the generator's files in, PART_nnnn / DT / ENERGY / EPART /
+//! RESTART / Floating_Bodies.RESTART / sph.out out, byte for byte as the Fortran writes them.
+//!
+//! One module per physical piece, with SPHysics' names: [`getdata`], [`particles`], [`cells`],
+//! [`kernels`], [`eos`], [`viscosity`], [`boundary`], [`ac`] (the pair sweep, written once),
+//! [`correct`], [`step`], [`timestep`], [`filter`], [`moving`], [`energy`], [`poute`],
+//! [`checkpoint`]. The options that act per pair (kernel, viscosity, boundary treatment) and the
+//! position kind K are chosen once here and monomorphised into [`simulate::Sim::run_loop`]; the
+//! integrator and the density filter are matched once per step.
 
+pub mod ac;
+pub mod boundary;
+pub mod cells;
+pub mod checkpoint;
+pub mod correct;
+pub mod energy;
+pub mod eos;
+pub mod filter;
+pub mod getdata;
+pub mod kernels;
+pub mod moving;
+pub mod particles;
+pub mod poute;
+pub mod real;
+pub mod simulate;
+pub mod step;
+pub mod timestep;
+pub mod viscosity;
+
+use anyhow::{bail, Context};
+use boundary::Dalrymple;
+use kernels::{Cubic, Gaussian, Quadratic, Wendland};
+use real::Real;
+use simulate::Sim;
 use std::path::Path;
+use viscosity::{Artificial, Laminar, LaminarSps};
 
 /// Options of `sphysics run`.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct RunOptions {
     /// continue bit-identically from the project's full-precision checkpoint
     pub resume: bool,
+    /// kind of the positions (4 or 8); otherwise from `precision_kind.2D` or the deck in DIR
+    pub precision: Option<u8>,
+    /// stop (successfully) after the iteration that wrote PART_n, its checkpoint written
+    pub stop_after_part: Option<i32>,
+    /// stop after this many time steps without writing EPART (benchmarks)
+    pub max_steps: Option<u64>,
+    /// write `sphysics.ckpt` at every PART output
+    pub checkpoint: bool,
+    /// no progress lines on stdout
+    pub quiet: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            resume: false,
+            precision: None,
+            stop_after_part: None,
+            max_steps: None,
+            checkpoint: true,
+            quiet: false,
+        }
+    }
+}
+
+/// What a run did (for benchmarks).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RunStats {
+    pub steps: u64,
+    pub np: usize,
+    /// number of `ac` sweeps (two per predictor–corrector step)
+    pub kernel_calls: u64,
+}
+
+/// The position kind: `--precision`-like option, `precision_kind.2D`, or the single deck.
+pub fn resolve_precision(dir: &Path, opts: &RunOptions) -> anyhow::Result<u8> {
+    if let Some(k) = opts.precision {
+        if k == 4 || k == 8 {
+            return Ok(k);
+        }
+        bail!("precision kind must be 4 or 8, found {k}");
+    }
+    let pk = dir.join("precision_kind.2D");
+    if let Ok(t) = std::fs::read_to_string(&pk) {
+        let l = t.lines().next().unwrap_or("");
+        let v = l
+            .split_once('=')
+            .map(|(_, r)| r.trim_end().trim_end_matches(')').trim());
+        return match v {
+            Some("4") => Ok(4),
+            Some("8") => Ok(8),
+            _ => bail!(
+                "{}:1: expected `      parameter(kind_XZ= 4)` or `= 8)`, found {:?}",
+                pk.display(),
+                l
+            ),
+        };
+    }
+    let mut decks: Vec<_> = std::fs::read_dir(dir)
+        .with_context(|| format!("{}: cannot list the run folder", dir.display()))?
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "txt"))
+        .filter_map(|p| {
+            let text = std::fs::read_to_string(&p).ok()?;
+            deck_precision(&p, &text).map(|k| (p, k))
+        })
+        .collect();
+    decks.sort();
+    match decks.len() {
+        1 => Ok(decks[0].1),
+        0 => bail!(
+            "{}: cannot tell the precision of the positions: no precision_kind.2D and no deck (*.txt); \
+             run `sphysics gen` there or write `      parameter(kind_XZ= 4)` (single) or `= 8)` (double) into precision_kind.2D",
+            dir.display()
+        ),
+        _ => bail!(
+            "{}: several decks ({}); keep one, or write precision_kind.2D",
+            dir.display(),
+            decks
+                .iter()
+                .map(|d| d.0.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// The precision answer of a deck: through the deck parser, or (while a deck the parser
+/// refuses is all there is) the first value of the deck's last non-blank line, which is
+/// always the precision prompt (1 single, 2 double).
+fn deck_precision(p: &Path, text: &str) -> Option<u8> {
+    use legacy_format::deck::Precision;
+    if let Ok(c) = legacy_format::deck::parse_deck(&p.display().to_string(), text) {
+        return Some(match c.precision {
+            Precision::Single => 4,
+            Precision::Double => 8,
+        });
+    }
+    let last = text.lines().rev().find(|l| !l.trim().is_empty())?;
+    let first = last.split_whitespace().next()?;
+    // the deck must look like one: its earlier answers include the restart option
+    if !text.contains("Precision") && !text.contains("precision") {
+        return None;
+    }
+    match first {
+        "1" => Some(4),
+        "2" => Some(8),
+        _ => None,
+    }
 }
 
 /// Runs the case whose generator files are in `dir`, writing the outputs there.
-pub fn run(_dir: &Path, _opts: &RunOptions) -> anyhow::Result<()> {
-    anyhow::bail!("the solver is not written yet")
+pub fn run(dir: &Path, opts: &RunOptions) -> anyhow::Result<()> {
+    run_with_stats(dir, opts).map(|_| ())
+}
+
+/// [`run`], returning what was done.
+pub fn run_with_stats(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> {
+    match resolve_precision(dir, opts)? {
+        4 => run_kind::<f32>(dir, opts),
+        _ => run_kind::<f64>(dir, opts),
+    }
+}
+
+fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> {
+    let mut sim = Sim::<K>::start(dir, opts)?;
+    if opts.resume {
+        let p = dir.join(checkpoint::CKPT_NAME);
+        let data = std::fs::read(&p).with_context(|| {
+            format!(
+                "{}: --resume needs the checkpoint an earlier run of this case wrote",
+                p.display()
+            )
+        })?;
+        sim.restore_checkpoint(&data)?;
+    } else {
+        sim.write_initial_files()?;
+    }
+    let ind = &sim.cfg.ind;
+    macro_rules! go {
+        ($kern:ty, $visc:ty, $bc:ty) => {
+            sim.run_loop::<$kern, $visc, $bc>(opts)
+        };
+    }
+    macro_rules! visc {
+        ($kern:ty, $bc:ty) => {
+            match ind.i_viscos {
+                1 => go!($kern, Artificial, $bc),
+                2 => go!($kern, Laminar, $bc),
+                3 => go!($kern, LaminarSps, $bc),
+                n => bail!("INDAT line 4: i_viscos must be 1, 2 or 3, found {n}"),
+            }
+        };
+    }
+    macro_rules! kern {
+        ($bc:ty) => {
+            match ind.i_kernel {
+                1 => visc!(Gaussian, $bc),
+                2 => visc!(Quadratic, $bc),
+                3 => visc!(Cubic, $bc),
+                5 => visc!(Wendland, $bc),
+                n => bail!("INDAT line 1: i_kernel must be 1, 2, 3 or 5, found {n}"),
+            }
+        };
+    }
+    match ind.ibc {
+        2 => kern!(Dalrymple),
+        n => bail!("INDAT line 5: IBC = {n} is not ported yet"),
+    }
 }

@@ -1,0 +1,190 @@
+//! What SPHYSICS_2D writes while it runs: the DT header and lines, ENERGY records, the
+//! `Floating_Bodies.RESTART` text, sph.out's fixed lines, and the project's own full-precision
+//! binary checkpoint (`sphysics.ckpt`), which is not a legacy file.
+
+use crate::fortran::{e16_8_f32, list_record, Item};
+use byteorder::{LittleEndian, ReadBytesExt, WriteBytesExt};
+use std::io::{self, Read, Write};
+
+/// The first line of a new run's DT (`write(19,*) 'time dt1 dt2 dt_new'`).
+pub fn dt_header() -> String {
+    format!("{}\n", list_record(&[Item::S("time dt1 dt2 dt_new")]))
+}
+
+/// One DT line (`write(19,*) time, dt_1, dt_2, dt_new`).
+pub fn dt_line(time: f32, dt_1: f32, dt_2: f32, dt_new: f32) -> String {
+    format!(
+        "{}\n",
+        list_record(&[
+            Item::R4(time),
+            Item::R4(dt_1),
+            Item::R4(dt_2),
+            Item::R4(dt_new)
+        ])
+    )
+}
+
+/// One ENERGY record, `(7e16.8)`: time, Ek, Ep, TE of the fluid, then of the boundary.
+pub fn energy_record(v: &[f32; 7]) -> String {
+    let mut s = String::with_capacity(113);
+    for x in v {
+        s.push_str(&e16_8_f32(*x));
+    }
+    s.push('\n');
+    s
+}
+
+/// The banner SPHYSICS_2D writes to sph.out (and, with blank lines for `print*`, to stdout).
+pub fn banner_lines() -> Vec<String> {
+    let mut v = vec![list_record(&[Item::S(" ")])];
+    for s in [
+        "<SPHYSICS>  Copyright (C) <2009>",
+        "<Prof. Robert Dalrymple, Prof. M. Gomez Gesteira, ",
+        "Dr Benedict Rogers, Dr Alejandro Crespo, ",
+        "Dr Muthukumar Narayanaswamy, Dr Shan Zou, & Dr Andrea Panizzo >",
+        "This program comes with ABSOLUTELY NO WARRANTY;    ",
+        "This is free software, and you are welcome to      ",
+        "redistribute it under conditions stated in         ",
+        "the GPL License;                                   ",
+        " ",
+        " ---     SPHYSICS_2D.F       ---",
+        " ---   Distributed under     ---",
+        " ---    the GPL License      ---",
+    ] {
+        v.push(list_record(&[Item::S(s)]));
+    }
+    v.push(String::new());
+    v
+}
+
+/// Magic of the binary checkpoint.
+pub const CKPT_MAGIC: &[u8; 8] = b"SPHCKPT1";
+
+/// A little-endian writer of checkpoint fields.
+pub struct CkptWriter {
+    pub buf: Vec<u8>,
+}
+
+impl Default for CkptWriter {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl CkptWriter {
+    pub fn new() -> Self {
+        let mut buf = Vec::new();
+        buf.extend_from_slice(CKPT_MAGIC);
+        CkptWriter { buf }
+    }
+    pub fn u8(&mut self, v: u8) {
+        self.buf.push(v);
+    }
+    pub fn i32(&mut self, v: i32) {
+        self.buf.write_i32::<LittleEndian>(v).unwrap();
+    }
+    pub fn u64(&mut self, v: u64) {
+        self.buf.write_u64::<LittleEndian>(v).unwrap();
+    }
+    /// An f32, bit for bit.
+    pub fn f32(&mut self, v: f32) {
+        self.buf.write_u32::<LittleEndian>(v.to_bits()).unwrap();
+    }
+    pub fn f64(&mut self, v: f64) {
+        self.buf.write_u64::<LittleEndian>(v.to_bits()).unwrap();
+    }
+    pub fn bytes(&mut self, b: &[u8]) {
+        self.u64(b.len() as u64);
+        self.buf.write_all(b).unwrap();
+    }
+    pub fn str(&mut self, s: &str) {
+        self.bytes(s.as_bytes());
+    }
+}
+
+/// The matching reader; every read fails cleanly on a truncated file.
+pub struct CkptReader<'a> {
+    r: &'a [u8],
+}
+
+impl<'a> CkptReader<'a> {
+    /// Checks the magic.
+    pub fn new(data: &'a [u8]) -> io::Result<Self> {
+        if data.len() < 8 || &data[..8] != CKPT_MAGIC {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidData,
+                "not a sphysics checkpoint (bad magic)",
+            ));
+        }
+        Ok(CkptReader { r: &data[8..] })
+    }
+    pub fn u8(&mut self) -> io::Result<u8> {
+        self.r.read_u8()
+    }
+    pub fn i32(&mut self) -> io::Result<i32> {
+        self.r.read_i32::<LittleEndian>()
+    }
+    pub fn u64(&mut self) -> io::Result<u64> {
+        self.r.read_u64::<LittleEndian>()
+    }
+    pub fn f32(&mut self) -> io::Result<f32> {
+        Ok(f32::from_bits(self.r.read_u32::<LittleEndian>()?))
+    }
+    pub fn f64(&mut self) -> io::Result<f64> {
+        Ok(f64::from_bits(self.r.read_u64::<LittleEndian>()?))
+    }
+    pub fn bytes(&mut self) -> io::Result<Vec<u8>> {
+        let n = self.u64()? as usize;
+        if n > self.r.len() {
+            return Err(io::Error::new(
+                io::ErrorKind::UnexpectedEof,
+                "checkpoint truncated",
+            ));
+        }
+        let mut v = vec![0; n];
+        self.r.read_exact(&mut v)?;
+        Ok(v)
+    }
+    pub fn string(&mut self) -> io::Result<String> {
+        String::from_utf8(self.bytes()?)
+            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))
+    }
+    /// True when everything was consumed.
+    pub fn at_end(&self) -> bool {
+        self.r.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn golden_lines() {
+        assert_eq!(dt_header(), " time dt1 dt2 dt_new\n");
+        assert_eq!(
+            dt_line(2.03292146E-02, 2.04347335E-02, 8.49752745E-04, 1.69950552E-04),
+            "   2.03292146E-02   2.04347335E-02   8.49752745E-04   1.69950552E-04\n"
+        );
+        assert_eq!(
+            energy_record(&[0.0, 0.0, 0.19237682E+05, 0.0, 0.0, 0.46939346E+04, 0.0]),
+            "  0.00000000E+00  0.00000000E+00  0.19237682E+05  0.00000000E+00  0.00000000E+00  0.46939346E+04  0.00000000E+00\n"
+        );
+    }
+
+    #[test]
+    fn ckpt_round_trip() {
+        let mut w = CkptWriter::new();
+        w.i32(-5);
+        w.f32(f32::from_bits(0x7fc0_0001));
+        w.f64(0.1);
+        w.str("DT text");
+        let mut r = CkptReader::new(&w.buf).unwrap();
+        assert_eq!(r.i32().unwrap(), -5);
+        assert_eq!(r.f32().unwrap().to_bits(), 0x7fc0_0001);
+        assert_eq!(r.f64().unwrap(), 0.1);
+        assert_eq!(r.string().unwrap(), "DT text");
+        assert!(r.at_end());
+        assert!(r.i32().is_err());
+    }
+}

@@ -1,0 +1,288 @@
+//! The pair sweep (`ac_2D.f`, and the identical traversals of `ac_Shepard`/`ac_MLS`), written
+//! once: cells row by row (x fastest), for each home cell East, North, North-West, North-East,
+//! then every cell with itself, then the x-periodic seams; boundary-home cells first (SPEC §5.5).
+//! A [`PairOp`] receives each pair that passes the neighbour test, in the Fortran's visiting
+//! order, and scatters into both particles.
+
+use super::boundary::BoundaryTreatment;
+use super::cells::Grid;
+use super::kernels::{Kernel, KernelConsts};
+use super::particles::{Acc, Particle, Rates};
+use super::real::Real;
+use super::viscosity::Viscosity;
+use std::marker::PhantomData;
+
+/// What the x-periodicity correction needs (`periodicityCorrection_2D.f`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Periodic {
+    /// `i_periodicOBs(1) == 1`: the seam cells are swept too
+    pub on: bool,
+    pub four_h: f32,
+    pub xmin_d: f64,
+    pub xmax_d: f64,
+}
+
+/// One operation on a pair `(i, j)`, `i` in the home cell; `drx = x_i - x_j` (after the
+/// periodic correction), `rr2` rounded to f32.
+pub trait PairOp<K: Real> {
+    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32);
+}
+
+/// `periodicityCorrection(i, j, drx, drz, lx2)`; called for every celij pair, as the Fortran does.
+#[inline(always)]
+fn periodicity_correction<K: Real>(per: &Periodic, ncx: usize, lx2: usize, xi: K, xj: K, drx: K) -> K {
+    if lx2 > ncx {
+        if drx > K::from_f32(per.four_h) {
+            let d1 = per.xmax_d - xi.to_f64();
+            let d2 = xj.to_f64() - per.xmin_d;
+            return K::from_f32(-((d1 + d2) as f32));
+        }
+    } else if lx2 < 3 && drx < K::from_f32(-per.four_h) {
+        let d1 = xi.to_f64() - per.xmin_d;
+        let d2 = per.xmax_d - xj.to_f64();
+        return K::from_f32((d1 + d2) as f32);
+    }
+    drx
+}
+
+struct Sweep<'a, K, O> {
+    g: &'a Grid,
+    p: &'a [Particle<K>],
+    per: &'a Periodic,
+    fourh2: f32,
+    op: &'a mut O,
+}
+
+impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
+    #[inline(always)]
+    fn test(&mut self, i: usize, j: usize, drx: K, drz: K) {
+        let rr2 = (drx * drx + drz * drz).to_f32();
+        if rr2 < self.fourh2 && rr2 > 1.0e-18 {
+            self.op.pair(self.p, i, j, drx, drz, rr2);
+        }
+    }
+
+    /// `celij(j1, j2, kind_p1, ini_kind_p2, lx2)`, cells 0-based.
+    fn celij(&mut self, j1: usize, j2: usize, k1: usize, ini2: usize, lx2: usize) {
+        let g = self.g;
+        let p = self.p;
+        for k2 in ini2..2 {
+            let l2 = &g.lists[k2][j2];
+            if l2.is_empty() {
+                continue;
+            }
+            for &i in &g.lists[k1][j1] {
+                let i = i as usize;
+                let (xi, zi) = (p[i].x, p[i].z);
+                for &j in l2 {
+                    let j = j as usize;
+                    let drx = xi - p[j].x;
+                    let drz = zi - p[j].z;
+                    let drx = periodicity_correction(self.per, g.ncx, lx2, xi, p[j].x, drx);
+                    self.test(i, j, drx, drz);
+                }
+            }
+        }
+    }
+
+    /// `self(j1, kind_p1, ini_kind_p2)`: pairs within one cell.
+    fn self_cell(&mut self, j1: usize, k1: usize, ini2: usize) {
+        let g = self.g;
+        let p = self.p;
+        for k2 in ini2..2 {
+            if k1 > k2 {
+                continue;
+            }
+            let l1 = &g.lists[k1][j1];
+            let l2 = &g.lists[k2][j1];
+            for (ii, &i) in l1.iter().enumerate() {
+                let i = i as usize;
+                let (xi, zi) = (p[i].x, p[i].z);
+                let start = if k1 == k2 { ii + 1 } else { 0 };
+                for &j in &l2[start.min(l2.len())..] {
+                    let j = j as usize;
+                    self.test(i, j, xi - p[j].x, zi - p[j].z);
+                }
+            }
+        }
+    }
+
+    fn run(&mut self, fluid_only: bool) {
+        let g = self.g;
+        let (ncx, ncz, nct) = (g.ncx, g.ncz, g.nct);
+        for k1 in 0..2 {
+            if fluid_only && k1 == 0 {
+                continue;
+            }
+            // Fortran: ini_kind_p2 = mod(kind_p1,2)+1; a filter only sees fluid-fluid pairs
+            let ini2 = if fluid_only || k1 == 0 { 1 } else { 0 };
+            for lz in 1..=ncz {
+                for lx in 1..=ncx {
+                    let j1 = lx + (lz - 1) * ncx - 1;
+                    if g.lists[k1][j1].is_empty() {
+                        continue;
+                    }
+                    let lx2 = lx + 1;
+                    if lx2 <= ncx {
+                        self.celij(j1, j1 + 1, k1, ini2, lx2);
+                    }
+                    if lz < ncz {
+                        self.celij(j1, j1 + ncx, k1, ini2, lx2);
+                        if lx2 > 2 {
+                            self.celij(j1, j1 + ncx - 1, k1, ini2, lx2);
+                        }
+                        if lx2 <= ncx {
+                            self.celij(j1, j1 + ncx + 1, k1, ini2, lx2);
+                        }
+                    }
+                }
+            }
+            for j1 in 0..nct {
+                if !g.lists[k1][j1].is_empty() {
+                    self.self_cell(j1, k1, ini2);
+                }
+            }
+            if self.per.on {
+                // right column: East and North-East across the seam
+                let lx = ncx;
+                let lx2 = lx + 1;
+                for lz in 1..ncz {
+                    let j1 = lx + (lz - 1) * ncx - 1;
+                    self.celij(j1, j1 + 1 - ncx, k1, ini2, lx2);
+                    self.celij(j1, j1 + 1, k1, ini2, lx2);
+                }
+                let j1 = lx + (ncz - 1) * ncx - 1;
+                self.celij(j1, j1 + 1 - ncx, k1, ini2, lx2);
+                // left column: North-West across the seam
+                let lx = 1;
+                let lx2 = lx + 1;
+                for lz in 1..ncz {
+                    let j1 = lx + (lz - 1) * ncx - 1;
+                    self.celij(j1, j1 + 2 * ncx - 1, k1, ini2, lx2);
+                }
+            }
+        }
+    }
+}
+
+/// Visits every neighbour pair in the Fortran order. `fluid_only` restricts to fluid–fluid
+/// pairs (the density filters' `i, j >= nb+1` test).
+pub fn sweep<K: Real, O: PairOp<K>>(
+    g: &Grid,
+    p: &[Particle<K>],
+    per: &Periodic,
+    fourh2: f32,
+    fluid_only: bool,
+    op: &mut O,
+) {
+    Sweep {
+        g,
+        p,
+        per,
+        fourh2,
+        op,
+    }
+    .run(fluid_only);
+}
+
+/// Constants the pair interaction reads.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PairConsts {
+    pub kc: KernelConsts,
+    pub h: f32,
+    pub eta2: f32,
+    /// `viscos_val`: alpha (artificial) or nu (laminar)
+    pub viscos_val: f32,
+    pub visc_wall: f32,
+    pub nb: usize,
+}
+
+/// The mutable side of `ac`: accumulators and the running `visc_dt`.
+pub struct AcCtx<'a> {
+    pub acc: &'a mut [Acc],
+    pub tau: &'a [[f32; 3]],
+    pub c: &'a PairConsts,
+    pub visc_dt: f32,
+    /// `ipoute == 1 && i_vort == 1`
+    pub vort: bool,
+}
+
+struct AcOp<'a, 'b, Kern, Visc, Bc> {
+    ctx: &'b mut AcCtx<'a>,
+    _m: PhantomData<(Kern, Visc, Bc)>,
+}
+
+impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
+    for AcOp<'_, '_, Kern, Visc, Bc>
+{
+    #[inline(always)]
+    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        Bc::pair::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
+    }
+}
+
+/// `ac_main`: zero the accumulators, sweep, copy into the rates. Returns the new `visc_dt`.
+#[allow(clippy::too_many_arguments)]
+pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+    g: &Grid,
+    p: &mut [Particle<K>],
+    acc: &mut [Acc],
+    rates: &mut [Rates],
+    tau: &[[f32; 3]],
+    c: &PairConsts,
+    per: &Periodic,
+    nbfm: usize,
+    nstart: usize,
+    eps: f32,
+    visc_dt: f32,
+    vort: bool,
+) -> f32 {
+    let nb = c.nb;
+    for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
+        q.pr = q.p / (q.rho * q.rho);
+        q.one_over_rho = 1.0 / q.rho;
+        a.ax = 0.0;
+        a.az = 0.0;
+        a.ar = 0.0;
+        a.ux = 0.0;
+        a.wx = 0.0;
+        a.ate = 0.0;
+    }
+    for (q, a) in p[nstart..].iter_mut().zip(&mut acc[nstart..]) {
+        q.pr = q.p / (q.rho * q.rho);
+        q.one_over_rho = 1.0 / q.rho;
+        a.ax = 0.0;
+        a.az = 0.0;
+        a.ar = 0.0;
+        a.ux = 0.0;
+        a.wx = 0.0;
+        a.ate = 0.0;
+        a.grad = [0.0; 8];
+        if vort {
+            a.curl_a = 0.0;
+            a.curl_b = 0.0;
+        }
+    }
+    let mut ctx = AcCtx {
+        acc,
+        tau,
+        c,
+        visc_dt,
+        vort,
+    };
+    let mut op = AcOp::<Kern, Visc, Bc> {
+        ctx: &mut ctx,
+        _m: PhantomData,
+    };
+    sweep(g, p, per, c.kc.fourh2, false, &mut op);
+    let visc_dt = ctx.visc_dt;
+    for (r, a) in rates[nstart..].iter_mut().zip(&ctx.acc[nstart..]) {
+        r.udot = a.ax;
+        r.wdot = a.az;
+        r.rdot = a.ar;
+        r.xcor = eps * a.ux;
+        r.zcor = eps * a.wx;
+        r.tedot = a.ate;
+    }
+    visc_dt
+}

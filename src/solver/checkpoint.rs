@@ -1,0 +1,216 @@
+//! The project's own full-precision checkpoint (`sphysics.ckpt`), written atomically at the end
+//! of every iteration that wrote a PART file. `sphysics run --resume` continues from it bit for
+//! bit: every particle array, the loop's counters, and the texts of DT, ENERGY, sph.out and
+//! MovingBodyHistory.out are stored exactly (raw IEEE bits, little endian).
+//!
+//! Not stored, because start-up rebuilds them identically: the configuration (INDAT and the
+//! side files are read again), the fixed boundary cell lists, and the grid, which each step's
+//! check_limits recomputes.
+
+use super::particles::{Acc, Old, Particle, Rates};
+use super::real::Real;
+use super::simulate::Sim;
+use anyhow::{bail, Context};
+use legacy_format::runfiles::{CkptReader, CkptWriter};
+
+/// The checkpoint's file name.
+pub const CKPT_NAME: &str = "sphysics.ckpt";
+const VERSION: i32 = 1;
+
+fn w_k<K: Real>(w: &mut CkptWriter, x: K) {
+    w.u64(x.to_bits64());
+}
+fn r_k<K: Real>(r: &mut CkptReader) -> std::io::Result<K> {
+    Ok(K::from_bits64(r.u64()?))
+}
+
+impl<K: Real> Sim<K> {
+    /// The checkpoint bytes.
+    pub fn checkpoint_bytes(&self) -> Vec<u8> {
+        let mut w = CkptWriter::new();
+        w.i32(VERSION);
+        w.u8(K::KIND);
+        w.u64(self.cfg.np as u64);
+        for v in [
+            self.time,
+            self.dt,
+            self.grab_p,
+            self.grab_e,
+            self.tdetail,
+            self.visc_dt,
+            self.dt_1,
+            self.dt_2,
+            self.dt_new,
+        ] {
+            w.f32(v);
+        }
+        for v in [self.itime, self.ngrab, self.ngrabdet, self.nstep_dbc] {
+            w.i32(v);
+        }
+        w.u64(self.lost_total as u64);
+        w.u64(self.kernel_calls);
+        for q in &self.st.p {
+            w_k(&mut w, q.x);
+            w_k(&mut w, q.z);
+            for v in [q.u, q.w, q.rho, q.p, q.pm, q.cs, q.te, q.pr, q.pvol, q.one_over_rho] {
+                w.f32(v);
+            }
+            w.i32(q.iflag);
+        }
+        for o in &self.st.old {
+            w_k(&mut w, o.x);
+            w_k(&mut w, o.z);
+            for v in [o.u, o.w, o.p, o.rho, o.te] {
+                w.f32(v);
+            }
+        }
+        for r in &self.st.rates {
+            for v in [r.udot, r.wdot, r.rdot, r.tedot, r.xcor, r.zcor, r.xdot, r.zdot] {
+                w.f32(v);
+            }
+        }
+        for a in &self.st.acc {
+            for v in [a.ax, a.az, a.ar, a.ux, a.wx, a.ate, a.curl_a, a.curl_b] {
+                w.f32(v);
+            }
+            for v in a.grad {
+                w.f32(v);
+            }
+        }
+        for t in &self.st.tau {
+            for v in t {
+                w.f32(*v);
+            }
+        }
+        w.str(&self.bodies.to_text());
+        w.str(&self.out.dt_text);
+        w.str(&self.out.energy_text);
+        w.str(&self.out.log.sph);
+        w.str(&self.mbh_text);
+        w.buf
+    }
+
+    pub fn write_checkpoint(&self) -> anyhow::Result<()> {
+        self.out.write(CKPT_NAME, &self.checkpoint_bytes())
+    }
+
+    /// Restores the state saved by [`Sim::checkpoint_bytes`] into a freshly started run.
+    pub fn restore_checkpoint(&mut self, data: &[u8]) -> anyhow::Result<()> {
+        let f = || format!("{CKPT_NAME}: a checkpoint of this run");
+        let mut r = CkptReader::new(data).with_context(f)?;
+        let v = r.i32()?;
+        if v != VERSION {
+            bail!("{CKPT_NAME}: version {v}, expected {VERSION}");
+        }
+        let kind = r.u8()?;
+        if kind != K::KIND {
+            bail!(
+                "{CKPT_NAME}: positions of kind {kind}, but this run uses kind {}",
+                K::KIND
+            );
+        }
+        let np = r.u64()? as usize;
+        if np != self.cfg.np {
+            bail!("{CKPT_NAME}: {np} particles, but INDAT has np = {}", self.cfg.np);
+        }
+        self.time = r.f32()?;
+        self.dt = r.f32()?;
+        self.grab_p = r.f32()?;
+        self.grab_e = r.f32()?;
+        self.tdetail = r.f32()?;
+        self.visc_dt = r.f32()?;
+        self.dt_1 = r.f32()?;
+        self.dt_2 = r.f32()?;
+        self.dt_new = r.f32()?;
+        self.itime = r.i32()?;
+        self.ngrab = r.i32()?;
+        self.ngrabdet = r.i32()?;
+        self.nstep_dbc = r.i32()?;
+        self.lost_total = r.u64()? as usize;
+        self.kernel_calls = r.u64()?;
+        for q in &mut self.st.p {
+            let x = r_k(&mut r)?;
+            let z = r_k(&mut r)?;
+            let mut v = [0f32; 10];
+            for e in &mut v {
+                *e = r.f32()?;
+            }
+            *q = Particle {
+                x,
+                z,
+                u: v[0],
+                w: v[1],
+                rho: v[2],
+                p: v[3],
+                pm: v[4],
+                cs: v[5],
+                te: v[6],
+                pr: v[7],
+                pvol: v[8],
+                one_over_rho: v[9],
+                iflag: r.i32()?,
+            };
+        }
+        for o in &mut self.st.old {
+            let x = r_k(&mut r)?;
+            let z = r_k(&mut r)?;
+            *o = Old {
+                x,
+                z,
+                u: r.f32()?,
+                w: r.f32()?,
+                p: r.f32()?,
+                rho: r.f32()?,
+                te: r.f32()?,
+            };
+        }
+        for q in &mut self.st.rates {
+            *q = Rates {
+                udot: r.f32()?,
+                wdot: r.f32()?,
+                rdot: r.f32()?,
+                tedot: r.f32()?,
+                xcor: r.f32()?,
+                zcor: r.f32()?,
+                xdot: r.f32()?,
+                zdot: r.f32()?,
+            };
+        }
+        for a in &mut self.st.acc {
+            let mut v = [0f32; 8];
+            for e in &mut v {
+                *e = r.f32()?;
+            }
+            let mut grad = [0f32; 8];
+            for e in &mut grad {
+                *e = r.f32()?;
+            }
+            *a = Acc {
+                ax: v[0],
+                az: v[1],
+                ar: v[2],
+                ux: v[3],
+                wx: v[4],
+                ate: v[5],
+                curl_a: v[6],
+                curl_b: v[7],
+                grad,
+            };
+        }
+        for t in &mut self.st.tau {
+            for e in t.iter_mut() {
+                *e = r.f32()?;
+            }
+        }
+        let bodies = r.string()?;
+        self.bodies = legacy_format::sidefiles::FloatingBodiesFile::parse(CKPT_NAME, &bodies)?;
+        self.out.dt_text = r.string()?;
+        self.out.energy_text = r.string()?;
+        self.out.log.sph = r.string()?;
+        self.mbh_text = r.string()?;
+        if !r.at_end() {
+            bail!("{CKPT_NAME}: unexpected data after the end of the checkpoint");
+        }
+        Ok(())
+    }
+}

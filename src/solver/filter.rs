@@ -1,0 +1,301 @@
+//! Density filters (SPEC §5.11): Shepard (`densityFilter_Shepard_2D.f`) and moving least
+//! squares (`densityFilter_MLS_2D.f` with `LU_decomposition_2D.f`). Both use the cell lists the
+//! corrector left and visit only fluid–fluid pairs, in the §5.5 order.
+
+use super::ac::{sweep, PairOp, Periodic};
+use super::cells::Grid;
+use super::eos::Eos;
+use super::kernels::{Kernel, KernelConsts};
+use super::particles::Particle;
+use super::real::Real;
+
+/// `i_densityFilter`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Filter {
+    None,
+    Shepard,
+    Mls,
+}
+
+/// Scratch arrays of the filters (kept between calls to avoid reallocation).
+#[derive(Debug, Clone, Default)]
+pub struct FilterWork {
+    sum_wab: Vec<f32>,
+    rhop_sum: Vec<f32>,
+    /// A_MLS 11, 12, 13, 22, 23, 33
+    a: Vec<[f32; 6]>,
+    beta: Vec<[f32; 3]>,
+}
+
+struct ShepardOp<'a, Kern> {
+    kc: &'a KernelConsts,
+    sum_wab: &'a mut [f32],
+    rhop_sum: &'a mut [f32],
+    _k: std::marker::PhantomData<Kern>,
+}
+
+impl<K: Real, Kern: Kernel> PairOp<K> for ShepardOp<'_, Kern> {
+    #[inline(always)]
+    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
+        self.sum_wab[i] += wab * p[j].pvol;
+        self.rhop_sum[i] += p[j].pm * wab;
+        self.sum_wab[j] += wab * p[i].pvol;
+        self.rhop_sum[j] += p[i].pm * wab;
+    }
+}
+
+/// Shepard filter: `rho = Σ m W / Σ V W` with the self contribution, then pVol and the EoS.
+pub fn shepard<K: Real, Kern: Kernel>(
+    g: &Grid,
+    p: &mut [Particle<K>],
+    per: &Periodic,
+    kc: &KernelConsts,
+    eos: &Eos,
+    nb: usize,
+    w: &mut FilterWork,
+) {
+    let np = p.len();
+    w.sum_wab.clear();
+    w.sum_wab.resize(np, 0.0);
+    w.rhop_sum.clear();
+    w.rhop_sum.resize(np, 0.0);
+    let mut op = ShepardOp::<Kern> {
+        kc,
+        sum_wab: &mut w.sum_wab,
+        rhop_sum: &mut w.rhop_sum,
+        _k: std::marker::PhantomData,
+    };
+    sweep(g, p, per, kc.fourh2, true, &mut op);
+    for i in nb..np {
+        let q = &mut p[i];
+        let s = w.sum_wab[i] + (kc.adh * q.pm) / q.rho;
+        let r = w.rhop_sum[i] + kc.adh * q.pm;
+        q.rho = r / s;
+        q.pvol = q.pm / q.rho;
+        let (pp, cs) = eos.eval(q.rho, q.te);
+        q.p = pp;
+        q.cs = cs;
+    }
+}
+
+struct MlsOp1<'a, Kern> {
+    kc: &'a KernelConsts,
+    a: &'a mut [[f32; 6]],
+    _k: std::marker::PhantomData<Kern>,
+}
+
+impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp1<'_, Kern> {
+    #[inline(always)]
+    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
+        let vj = p[j].pvol;
+        let vi = p[i].pvol;
+        let w = K::from_f32(wab);
+        let add = |a: f32, t: K| (K::from_f32(a) + t).to_f32();
+        let sub = |a: f32, t: K| (K::from_f32(a) - t).to_f32();
+        {
+            let kv = K::from_f32(vj);
+            let ai = &mut self.a[i];
+            ai[0] += wab * vj;
+            ai[1] = add(ai[1], (drx * w) * kv);
+            ai[2] = add(ai[2], (drz * w) * kv);
+            ai[3] = add(ai[3], ((drx * drx) * w) * kv);
+            ai[4] = add(ai[4], ((drx * drz) * w) * kv);
+            ai[5] = add(ai[5], ((drz * drz) * w) * kv);
+        }
+        {
+            let kv = K::from_f32(vi);
+            let aj = &mut self.a[j];
+            aj[0] += wab * vi;
+            aj[1] = sub(aj[1], (drx * w) * kv);
+            aj[2] = sub(aj[2], (drz * w) * kv);
+            aj[3] = add(aj[3], ((drx * drx) * w) * kv);
+            aj[4] = add(aj[4], ((drx * drz) * w) * kv);
+            aj[5] = add(aj[5], ((drz * drz) * w) * kv);
+        }
+    }
+}
+
+struct MlsOp2<'a, Kern> {
+    kc: &'a KernelConsts,
+    beta: &'a [[f32; 3]],
+    rs: &'a mut [f32],
+    _k: std::marker::PhantomData<Kern>,
+}
+
+impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp2<'_, Kern> {
+    #[inline(always)]
+    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
+        let w = K::from_f32(wab);
+        let bi = self.beta[i];
+        let bj = self.beta[j];
+        let wi = ((K::from_f32(bi[0]) + K::from_f32(bi[1]) * drx + K::from_f32(bi[2]) * drz) * w)
+            .to_f32();
+        let wj = ((K::from_f32(bj[0]) - K::from_f32(bj[1]) * drx - K::from_f32(bj[2]) * drz) * w)
+            .to_f32();
+        self.rs[i] += p[j].pm * wi;
+        self.rs[j] += p[i].pm * wj;
+    }
+}
+
+/// The LU factors of `LU_decomposition` step 1 (L with U's strict upper part), or `None` when
+/// the matrix is judged singular.
+pub fn lu_decompose(a: &[[f32; 3]; 3]) -> Option<[[f32; 3]; 3]> {
+    const N: usize = 3;
+    let mut amax: f32 = 0.0;
+    let mut row_min: f32 = 10.0e8;
+    for row in a {
+        let mut s: f32 = 0.0;
+        for &v in row {
+            let av = v.abs();
+            s += av;
+            if av > amax {
+                amax = av;
+            }
+        }
+        if s < row_min {
+            row_min = s;
+        }
+    }
+    if amax < 1.0e-8 || row_min < 1.0e-16 {
+        return None;
+    }
+    let mut l = [[0.0f32; N]; N];
+    let mut u = [[0.0f32; N]; N];
+    for i in 0..N {
+        l[i][0] = a[i][0];
+    }
+    for j in 0..N {
+        u[0][j] = a[0][j] / l[0][0];
+    }
+    for j in 1..N {
+        for i in j..N {
+            let mut s: f32 = 0.0;
+            for k in 0..j {
+                s += l[i][k] * u[k][j];
+            }
+            l[i][j] = a[i][j] - s;
+        }
+        u[j][j] = 1.0;
+        for i in (j + 1)..N {
+            let mut s: f32 = 0.0;
+            for k in 0..j {
+                s += l[j][k] * u[k][i];
+            }
+            u[j][i] = (a[j][i] - s) / l[j][j];
+        }
+    }
+    let mut al_min: f32 = 1.0e8;
+    let mut al_max: f32 = -1.0e8;
+    for i in 0..N {
+        if l[i][i] > al_max {
+            al_max = l[i][i];
+        }
+        if l[i][i] < al_min {
+            al_min = l[i][i];
+        }
+    }
+    if al_min.abs() < 1e-14 * al_max.abs() {
+        return None;
+    }
+    let mut lu = [[0.0f32; N]; N];
+    for i in 0..N {
+        for j in (i + 1)..N {
+            lu[i][j] = u[i][j];
+        }
+        for j in 0..=i {
+            lu[i][j] = l[i][j];
+        }
+    }
+    Some(lu)
+}
+
+/// `LU_decomposition` step 2: solves `LU x = b`.
+pub fn lu_solve(lu: &[[f32; 3]; 3], b: &[f32; 3]) -> [f32; 3] {
+    const N: usize = 3;
+    let mut y = [0.0f32; N];
+    let mut x = [0.0f32; N];
+    y[0] = b[0] / lu[0][0];
+    for i in 1..N {
+        let mut s: f32 = 0.0;
+        for j in 0..i {
+            s += lu[i][j] * y[j];
+        }
+        y[i] = (b[i] - s) / lu[i][i];
+    }
+    x[N - 1] = y[N - 1];
+    for i in (0..N - 1).rev() {
+        let mut s: f32 = 0.0;
+        for j in (i + 1)..N {
+            s += lu[i][j] * x[j];
+        }
+        x[i] = y[i] - s;
+    }
+    x
+}
+
+/// The MLS filter. Errors if a particle's A11 is exactly 0 (the Fortran stops there).
+#[allow(clippy::too_many_arguments)]
+pub fn mls<K: Real, Kern: Kernel>(
+    g: &Grid,
+    p: &mut [Particle<K>],
+    per: &Periodic,
+    kc: &KernelConsts,
+    eos: &Eos,
+    nb: usize,
+    w: &mut FilterWork,
+) -> Result<(), usize> {
+    let np = p.len();
+    w.a.clear();
+    w.a.resize(np, [0.0; 6]);
+    w.beta.clear();
+    w.beta.resize(np, [0.0; 3]);
+    w.rhop_sum.clear();
+    w.rhop_sum.resize(np, 0.0);
+    for q in &mut p[nb..] {
+        q.pvol = q.pm / q.rho;
+    }
+    let mut op = MlsOp1::<Kern> {
+        kc,
+        a: &mut w.a,
+        _k: std::marker::PhantomData,
+    };
+    sweep(g, p, per, kc.fourh2, true, &mut op);
+    for i in nb..np {
+        let q = &p[i];
+        let e = &mut w.a[i];
+        e[0] += (kc.adh * q.pm) / q.rho;
+        let a11 = e[0];
+        let m = [[e[0], e[1], e[2]], [e[1], e[3], e[4]], [e[2], e[4], e[5]]];
+        match lu_decompose(&m) {
+            None => {
+                if a11 == 0.0 {
+                    return Err(i);
+                }
+                w.beta[i] = [1.0 / a11, 0.0, 0.0];
+            }
+            Some(lu) => {
+                let c1 = lu_solve(&lu, &[1.0, 0.0, 0.0]);
+                w.beta[i] = [c1[0], c1[1], c1[2]];
+            }
+        }
+    }
+    let mut op = MlsOp2::<Kern> {
+        kc,
+        beta: &w.beta,
+        rs: &mut w.rhop_sum,
+        _k: std::marker::PhantomData,
+    };
+    sweep(g, p, per, kc.fourh2, true, &mut op);
+    for i in nb..np {
+        let q = &mut p[i];
+        let r = w.rhop_sum[i] + (w.beta[i][0] * kc.adh) * q.pm;
+        q.rho = r;
+        let (pp, cs) = eos.eval(q.rho, q.te);
+        q.p = pp;
+        q.cs = cs;
+    }
+    Ok(())
+}

@@ -1,0 +1,388 @@
+//! `getdata_2D.f`: INDAT, the initial particles (IPART, or PART_ngrab on a restart), the side
+//! files, and the derived constants, with the sph.out/stdout lines in the Fortran's order.
+
+use super::cells::{setup_grid, Container, Grid};
+use super::correct::SpsConsts;
+use super::eos::Eos;
+use super::kernels::{Cubic, Gaussian, Kernel, KernelConsts, Quadratic, Wendland};
+use super::particles::Particle;
+use super::poute::Log;
+use super::real::Real;
+use anyhow::{bail, Context};
+use legacy_format::fortran::{char_n, list_record, Item};
+use legacy_format::indat::Indat;
+use legacy_format::sidefiles::{
+    FloatingBodiesFile, GateFile, GateRecord, RestartRecord, TsunamiFile, WavemakerFile,
+};
+use std::path::Path;
+
+/// Everything getdata leaves in the commons, apart from the particles.
+#[derive(Debug, Clone)]
+pub struct Config {
+    pub ind: Indat,
+    pub dx0: f32,
+    pub dy0: f32,
+    pub dz0: f32,
+    pub np: usize,
+    pub nb: usize,
+    pub nbf: usize,
+    pub nbfm: usize,
+    /// 0-based first particle of the "all" loops: 0 for IBC=2, nb for IBC=1
+    pub nstart: usize,
+    pub eos: Eos,
+    pub cs0: f32,
+    pub vnorm_mass: f32,
+    pub one_over_beta_coef2: f32,
+    pub one_over_beta_coef: f32,
+    pub pi: f32,
+    pub kc: KernelConsts,
+    pub eta2: f32,
+    pub sps: SpsConsts,
+    pub gate: Option<GateRecord>,
+    pub wavemaker: WavemakerFile,
+    pub tsunami: TsunamiFile,
+    pub iopt_moving_object: bool,
+    pub periodic_x: bool,
+}
+
+/// What a restart read from RESTART.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StartPoint {
+    pub itime: i32,
+    pub time: f32,
+    pub ngrab: i32,
+    pub dt: f32,
+    /// true for a restart from PART_ngrab (i_restartRun 1/3 with itime > 0)
+    pub restarted: bool,
+}
+
+/// The result of getdata.
+pub struct Loaded<K> {
+    pub cfg: Config,
+    pub start: StartPoint,
+    pub particles: Vec<Particle<K>>,
+    pub bodies: FloatingBodiesFile<K>,
+    pub grid: Grid,
+    pub container: Container,
+}
+
+fn read(dir: &Path, name: &str) -> anyhow::Result<String> {
+    let p = dir.join(name);
+    std::fs::read_to_string(&p).with_context(|| format!("{}: cannot read", p.display()))
+}
+
+/// Kernel constants for `i_kernel`, and the sph.out lines.
+pub fn kernel_consts(i_kernel: i32, h: f32, pi: f32) -> Option<(KernelConsts, Vec<String>)> {
+    Some(match i_kernel {
+        Gaussian::ID => Gaussian::consts(h, pi),
+        Quadratic::ID => Quadratic::consts(h, pi),
+        Cubic::ID => Cubic::consts(h, pi),
+        Wendland::ID => Wendland::consts(h, pi),
+        _ => return None,
+    })
+}
+
+/// Reads INDAT and everything it points to.
+pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> {
+    let ind = Indat::parse("INDAT", &read(dir, "INDAT")?)?;
+    log.blank_print();
+    log.both(&list_record(&[Item::S("Periodicity ")]));
+    log.both(&list_record(&[Item::S("i_periodicOBs")]));
+    for (n, v) in ["X-Direction: ", "Y-Direction: ", "Z-Direction: "]
+        .iter()
+        .zip(ind.i_periodic_obs)
+    {
+        log.both(&list_record(&[Item::S(n), Item::I(v)]));
+    }
+    log.blank_print();
+    if ind.np < 1 || ind.nb < 0 || ind.nb > ind.np || ind.nbf < 0 || ind.nbf > ind.nb {
+        bail!(
+            "INDAT: np = {}, nb = {}, nbf = {}: expected 0 <= nbf <= nb <= np and np >= 1",
+            ind.np,
+            ind.nb,
+            ind.nbf
+        );
+    }
+    let dx0 = ind.dx0_f32();
+    let dy0 = ind.dy0_f32();
+    let dz0 = ind.dz0_f32();
+    let h = ind.h;
+    log.both(&list_record(&[
+        Item::S("np, nb, nbf, ivar_dt, dt "),
+        Item::I(ind.np),
+        Item::I(ind.nb),
+        Item::I(ind.nbf),
+        Item::I(ind.ivar_dt),
+        Item::R4(ind.dt),
+    ]));
+    log.both(&list_record(&[Item::S("h = "), Item::R4(h)]));
+    log.both(&list_record(&[
+        Item::S("(dx0,dy0,dz0)="),
+        Item::R4(dx0),
+        Item::R4(dy0),
+        Item::R4(dz0),
+    ]));
+    log.both(&list_record(&[
+        Item::R4(ind.b),
+        Item::R4(ind.viscos_val),
+        Item::R4(ind.gamma),
+        Item::R4(ind.rho0),
+    ]));
+    log.both(&list_record(&[
+        Item::S("Still Water Depth h_SWL = "),
+        Item::R4(ind.h_swl),
+    ]));
+    log.both(&list_record(&[
+        Item::S("CFL_number = "),
+        Item::R4(ind.cfl_number),
+    ]));
+    if ind.i_tvd == 1 {
+        log.both(&list_record(&[
+            Item::S("Using TVD, beta_lim =  "),
+            Item::R4(ind.beta_lim),
+        ]));
+    }
+    let np = ind.np as usize;
+    let nb = ind.nb as usize;
+    let nbf = ind.nbf as usize;
+    let mut cs0 = 0.0f32;
+    let eos = match ind.i_eos {
+        1 => {
+            cs0 = ((ind.gamma * ind.b) / ind.rho0).sqrt();
+            log.both(&list_record(&[
+                Item::S("cs0=sqrt(gamma*B/rho0)= "),
+                Item::R4(cs0),
+            ]));
+            let i_gamma = (ind.gamma as f64).round() as i32;
+            log.both(&list_record(&[
+                Item::S("Integer gamma, i_gamma = nint(gamma) = "),
+                Item::I(i_gamma),
+            ]));
+            Eos::Tait {
+                b: ind.b,
+                rho0: ind.rho0,
+                i_gamma,
+                cs0,
+            }
+        }
+        2 => Eos::IdealGas { gamma: ind.gamma },
+        3 => Eos::Morris {
+            cs0: 0.0,
+            rho0: ind.rho0,
+        },
+        n => bail!("INDAT line 10: i_EoS must be 1 (Tait), 2 (ideal gas) or 3 (Morris), found {n}"),
+    };
+    if ind.ibc == 2 {
+        log.both(&list_record(&[
+            Item::S("ndt_DBCPerform "),
+            Item::I(ind.ndt_dbc_perform),
+        ]));
+    }
+    let vnorm_mass = match ind.lattice {
+        1 => 1.0,
+        2 => 0.5,
+        _ => 0.0,
+    };
+    log.both(&list_record(&[Item::S("lattice    "), Item::I(ind.lattice)]));
+    log.both(&list_record(&[Item::S("vnorm_mass "), Item::R4(vnorm_mass)]));
+    let (one_over_beta_coef2, one_over_beta_coef) = if ind.ibc == 1 {
+        let bc = ind.coef / 10.0;
+        let bc2 = bc * bc;
+        (1.0 / bc2, 1.0 / bc)
+    } else {
+        (0.0, 0.0)
+    };
+    if ind.i_density_filter > 0 {
+        log.both(&list_record(&[
+            Item::S("Initialising ndt_FilterPerform "),
+            Item::I(ind.ndt_filter_perform),
+        ]));
+    }
+    // restart selection
+    let mut start = StartPoint {
+        dt: ind.dt,
+        ..Default::default()
+    };
+    if ind.i_restart_run >= 1 {
+        let path = dir.join("RESTART");
+        let text = std::fs::read_to_string(&path).with_context(|| {
+            format!(
+                "{}: i_restartRun = {} needs the RESTART record of an earlier run",
+                path.display(),
+                ind.i_restart_run
+            )
+        })?;
+        let r = RestartRecord::parse("RESTART", &text)?;
+        if r.itime > 0 {
+            start = StartPoint {
+                itime: r.itime,
+                time: r.time,
+                ngrab: r.ngrab,
+                dt: r.dt,
+                restarted: true,
+            };
+        }
+    }
+    let (name_ini, bodies_file) = if start.restarted {
+        (
+            format!(
+                "PART_{}",
+                legacy_format::fortran::i_w_zero(start.ngrab as i64, 4)
+            ),
+            "Floating_Bodies.RESTART",
+        )
+    } else {
+        ("IPART".to_string(), "Floating_Bodies.txt")
+    };
+    log.out(&list_record(&[Item::S(&char_n(&name_ini, 40))]));
+    log.sph(&list_record(&[
+        Item::S("i_restartRun "),
+        Item::I(ind.i_restart_run),
+    ]));
+    let reading = [
+        Item::S("Reading in "),
+        Item::S(&char_n(&name_ini, 40)),
+        Item::S(&char_n("NORMALS.init", 40)),
+    ];
+    log.sph(&list_record(&reading));
+    log.sph(&list_record(&[Item::S("Using dt "), Item::R4(start.dt)]));
+    log.out(&list_record(&[Item::S(" ")]));
+    log.out(&list_record(&[
+        Item::S("i_restartRun "),
+        Item::I(ind.i_restart_run),
+    ]));
+    log.out(&list_record(&reading));
+    log.out(&list_record(&[Item::S("Using dt "), Item::R4(start.dt)]));
+
+    // particles; the pressure column is recomputed by the EoS
+    let recs = legacy_format::part::parse::<K>(&name_ini, &read(dir, &name_ini)?, np)?;
+    let particles: Vec<Particle<K>> = recs
+        .iter()
+        .map(|r| {
+            let (p, cs) = eos.eval(r.rho, 0.0);
+            Particle {
+                x: r.x,
+                z: r.z,
+                u: r.u,
+                w: r.w,
+                rho: r.rho,
+                p,
+                pm: r.m,
+                cs,
+                te: 0.0,
+                pr: 0.0,
+                pvol: r.m / r.rho,
+                one_over_rho: 0.0,
+                iflag: 1,
+            }
+        })
+        .collect();
+    let nstart = match ind.ibc {
+        2 => 0,
+        1 => bail!("IBC = 1 (Monaghan repulsive boundary) is not ported yet"),
+        n => bail!("INDAT line 5: IBC must be 1 or 2, found {n}"),
+    };
+    // gate
+    let gf = GateFile::parse("gate", &read(dir, "gate")?)?;
+    let gate = if gf.first_answer == 1 {
+        Some(*gf.gates.first().ok_or_else(|| {
+            anyhow::anyhow!("gate:2: the gate record (ngate_ini, ngate_end, VXgate VZgate, tgate) is missing")
+        })?)
+    } else {
+        None
+    };
+    let wavemaker = WavemakerFile::parse("wavemaker", &read(dir, "wavemaker")?)?;
+    let tsunami = TsunamiFile::parse("Tsunami_Landslide.txt", &read(dir, "Tsunami_Landslide.txt")?)?;
+    let bodies = FloatingBodiesFile::<K>::parse(bodies_file, &read(dir, bodies_file)?)?;
+    let iopt_wavemaker = wavemaker.first_answer == 1;
+    let iopt_wedge = tsunami.iopt_wedge == 1;
+    let iopt_fb = bodies.first_answer == 1;
+    if iopt_wavemaker {
+        bail!("wavemaker: paddles are not ported yet");
+    }
+    if iopt_wedge {
+        bail!("Tsunami_Landslide.txt: the sliding wedge is not ported yet");
+    }
+    if iopt_fb {
+        bail!("{bodies_file}: floating bodies are not ported yet");
+    }
+    let nbfm = if iopt_fb { bodies.nbfm.max(0) as usize } else { 0 };
+    let iopt_moving_object = gate.is_some() || iopt_wavemaker || iopt_wedge || iopt_fb;
+    log.blank_both();
+    log.both(&list_record(&[
+        Item::S("Moving Objects:iopt_movingObject "),
+        Item::I(iopt_moving_object as i32),
+    ]));
+    log.blank_both();
+    let dp = (dx0 * dx0 + dz0 * dz0).sqrt() / 2.0;
+    let t = 0.12 * dp;
+    let two_thirds = 2.0f32 / 3.0;
+    let sps = SpsConsts {
+        smag: t * t,
+        two_thirds,
+        blin_const: ((two_thirds * 0.0066) * dp) * dp,
+    };
+    log.both(&list_record(&[
+        Item::S(" All "),
+        Item::I(ind.np),
+        Item::S(" initial points read successfully"),
+    ]));
+    let pi = (4.0f64 * 1.0f64.atan()) as f32;
+    log.sph("  ");
+    log.sph(&list_record(&[Item::S(" -- Kernel Information --")]));
+    log.sph(&list_record(&[
+        Item::S("Kernel Choice = "),
+        Item::I(ind.i_kernel),
+    ]));
+    log.sph("  ");
+    let Some((kc, klines)) = kernel_consts(ind.i_kernel, h, pi) else {
+        bail!(
+            "INDAT line 1: i_kernel={} is not a valid option (1 Gaussian, 2 quadratic, 3 cubic spline, 5 Wendland)",
+            ind.i_kernel
+        );
+    };
+    for l in &klines {
+        log.sph(l);
+    }
+    let eta = 0.1 * h;
+    let eta2 = eta * eta;
+    if nb == 0 {
+        bail!("INDAT: nb = 0; the grid is set up from the boundary particles");
+    }
+    let periodic_x = ind.i_periodic_obs[0] == 1;
+    let gs = setup_grid(&particles, nb, h, periodic_x, vnorm_mass, dx0, None, log)
+        .map_err(|e| anyhow::anyhow!("{}", e.0))?;
+    let cfg = Config {
+        dx0,
+        dy0,
+        dz0,
+        np,
+        nb,
+        nbf,
+        nbfm,
+        nstart,
+        eos,
+        cs0,
+        vnorm_mass,
+        one_over_beta_coef2,
+        one_over_beta_coef,
+        pi,
+        kc,
+        eta2,
+        sps,
+        gate,
+        wavemaker,
+        tsunami,
+        iopt_moving_object,
+        periodic_x,
+        ind,
+    };
+    Ok(Loaded {
+        cfg,
+        start,
+        particles,
+        bodies,
+        grid: gs.grid,
+        container: gs.container,
+    })
+}

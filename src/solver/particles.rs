@@ -1,0 +1,102 @@
+//! Particle state, array of structs, generic over the position kind `K`.
+//!
+//! Indices are 0-based: Fortran particle `i` is `i-1` here, so boundary particles are
+//! `0..nb` (fixed `0..nbf`, moving `nbf..nb`) and fluid particles `nb..np`.
+
+use super::real::Real;
+
+/// What every routine reads of a particle (common `/ccloc/`, `/ccloc2/`, `pr`, `pVol`, `iflag`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Particle<K> {
+    pub x: K,
+    pub z: K,
+    pub u: f32,
+    pub w: f32,
+    pub rho: f32,
+    pub p: f32,
+    pub pm: f32,
+    pub cs: f32,
+    /// thermal energy `TEp`
+    pub te: f32,
+    /// `p/(rho*rho)`, refreshed at the start of every `ac`
+    pub pr: f32,
+    /// `pm/rhop`
+    pub pvol: f32,
+    pub one_over_rho: f32,
+    /// 1 inside the container, 0 once lost (check_limits)
+    pub iflag: i32,
+}
+
+/// The state at the start of a step (`xo zo uo wo po rhoo TEo`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Old<K> {
+    pub x: K,
+    pub z: K,
+    pub u: f32,
+    pub w: f32,
+    pub p: f32,
+    pub rho: f32,
+    pub te: f32,
+}
+
+/// Time derivatives produced by `ac` and `correct`.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Rates {
+    pub udot: f32,
+    pub wdot: f32,
+    pub rdot: f32,
+    pub tedot: f32,
+    pub xcor: f32,
+    pub zcor: f32,
+    pub xdot: f32,
+    pub zdot: f32,
+}
+
+/// The accumulators the pair sweep scatters into.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Acc {
+    pub ax: f32,
+    pub az: f32,
+    pub ar: f32,
+    pub ux: f32,
+    pub wx: f32,
+    pub ate: f32,
+    /// CSPH gradients (`gradients_calc`): du/dx, du/dz, dw/dx, dw/dz, drho/dx, drho/dz,
+    /// dTE/dx, dTE/dz
+    pub grad: [f32; 8],
+    pub curl_a: f32,
+    pub curl_b: f32,
+}
+
+/// Every per-particle array of the run.
+#[derive(Debug, Clone, Default)]
+pub struct State<K> {
+    pub p: Vec<Particle<K>>,
+    pub old: Vec<Old<K>>,
+    pub rates: Vec<Rates>,
+    pub acc: Vec<Acc>,
+    /// `tau_xx/xz/zz_uno_rho2` (SPS); zero unless the SPS viscosity fills them
+    pub tau: Vec<[f32; 3]>,
+}
+
+impl<K: Real> State<K> {
+    pub fn new(p: Vec<Particle<K>>) -> Self {
+        let n = p.len();
+        State {
+            p,
+            old: vec![Old::default(); n],
+            rates: vec![Rates::default(); n],
+            acc: vec![Acc::default(); n],
+            tau: vec![[0.0; 3]; n],
+        }
+    }
+}
+
+/// Two distinct elements of one slice, mutably (the scatter of a pair `i != j`).
+#[inline(always)]
+pub fn pair_mut<T>(v: &mut [T], i: usize, j: usize) -> (&mut T, &mut T) {
+    assert!(i != j && i < v.len() && j < v.len());
+    let ptr = v.as_mut_ptr();
+    // SAFETY: i != j and both are in bounds, so the two references do not alias.
+    unsafe { (&mut *ptr.add(i), &mut *ptr.add(j)) }
+}

@@ -1,0 +1,391 @@
+//! The main program (`SPHYSICS_2D.f`): start-up, the time loop and its output schedule
+//! (SPEC §3.3), generic over the position kind and the per-pair options.
+
+use super::ac::{PairConsts, Periodic};
+use super::boundary::BoundaryTreatment;
+use super::cells::{Container, Grid};
+use super::energy::energy;
+use super::filter::{Filter, FilterWork};
+use super::getdata::{getdata, Config};
+use super::kernels::Kernel;
+use super::particles::State;
+use super::poute::{poute, vort_text, Log, Outputs, PouteInfo};
+use super::real::Real;
+use super::step::Integrator;
+use super::viscosity::Viscosity;
+use super::{RunOptions, RunStats};
+use anyhow::{anyhow, bail};
+use legacy_format::fortran::{char_n, i_w_zero, list_record, Item};
+use legacy_format::sidefiles::{FloatingBodiesFile, RestartRecord};
+use std::path::Path;
+
+/// The whole state of a run.
+pub struct Sim<K> {
+    pub cfg: Config,
+    pub st: State<K>,
+    pub grid: Grid,
+    pub container: Container,
+    pub per: Periodic,
+    pub pc: PairConsts,
+    pub out: Outputs,
+    pub bodies: FloatingBodiesFile<K>,
+    pub integrator: Integrator,
+    pub filter: Filter,
+    pub fwork: FilterWork,
+    // common /cctime/, /restartruns/, /time_step/, /DBC/ and the main program's locals
+    pub time: f32,
+    pub dt: f32,
+    pub itime: i32,
+    pub ngrab: i32,
+    pub grab_p: f32,
+    pub grab_e: f32,
+    pub tdetail: f32,
+    pub ngrabdet: i32,
+    pub visc_dt: f32,
+    pub dt_1: f32,
+    pub dt_2: f32,
+    pub dt_new: f32,
+    pub nstep_dbc: i32,
+    pub ipoute: bool,
+    pub grx: f32,
+    pub grz: f32,
+    pub g: f32,
+    /// MovingBodyHistory.out (unit 54): only the DETPART vorticity spill writes here
+    pub mbh_text: String,
+    pub lost_total: usize,
+    pub kernel_calls: u64,
+}
+
+impl<K: Real> Sim<K> {
+    /// An error naming time, step and cause; sph.out is written first.
+    pub(crate) fn failure(&self, cause: &str) -> anyhow::Error {
+        let _ = self.out.flush_sph();
+        anyhow!(
+            "run stopped at time {:e} (itime {}): {}",
+            self.time,
+            self.itime,
+            cause
+        )
+    }
+
+    /// Start-up: banner, getdata, the first lists. Writes nothing yet.
+    pub fn start(dir: &Path, opts: &RunOptions) -> anyhow::Result<Self> {
+        let mut log = Log {
+            sph: String::new(),
+            echo: !opts.quiet,
+        };
+        let banner = legacy_format::runfiles::banner_lines();
+        for l in &banner {
+            log.sph(l);
+        }
+        log.out("");
+        for l in &banner[1..banner.len() - 1] {
+            log.out(l);
+        }
+        log.out("  ");
+        let ld = getdata::<K>(dir, &mut log)?;
+        let cfg = ld.cfg;
+        let integrator = match cfg.ind.i_algorithm {
+            1 => Integrator::PredictorCorrector,
+            2 => bail!("INDAT line 2: i_algorithm = 2 (Verlet) is not ported yet"),
+            3 => bail!("INDAT line 2: i_algorithm = 3 (symplectic) is not ported yet"),
+            4 => bail!(
+                "INDAT line 2: i_algorithm = 4 (Beeman) is refused: the Fortran never advances time with it (both step sizes start at 0)"
+            ),
+            n => bail!("INDAT line 2: i_algorithm must be 1..4, found {n}"),
+        };
+        let filter = match cfg.ind.i_density_filter {
+            0 => Filter::None,
+            1 => Filter::Shepard,
+            2 => Filter::Mls,
+            n => bail!("INDAT line 3: i_densityFilter must be 0, 1 or 2, found {n}"),
+        };
+        if filter != Filter::None && cfg.ind.ndt_filter_perform < 1 {
+            bail!(
+                "INDAT line 46: ndt_FilterPerform must be >= 1 with a density filter, found {}",
+                cfg.ind.ndt_filter_perform
+            );
+        }
+        if cfg.ind.i_kernel_correction != 0 {
+            bail!("INDAT line 38: kernel corrections (KC/KGC) are not ported yet");
+        }
+        if cfg.ind.i_riemann_solver != 0 {
+            bail!("INDAT line 39: Riemann solvers are not ported yet");
+        }
+        let per = Periodic {
+            on: cfg.periodic_x,
+            four_h: 4.0 * cfg.ind.h,
+            xmin_d: ld.container.xmin_d,
+            xmax_d: ld.container.xmax_d,
+        };
+        let pc = PairConsts {
+            kc: cfg.kc,
+            h: cfg.ind.h,
+            eta2: cfg.eta2,
+            viscos_val: cfg.ind.viscos_val,
+            visc_wall: cfg.ind.visc_wall,
+            nb: cfg.nb,
+        };
+        let bodies = FloatingBodiesFile {
+            first_answer: ld.bodies.first_answer,
+            nbfm: if ld.bodies.first_answer == 1 {
+                ld.bodies.nbfm
+            } else {
+                0
+            },
+            bodies: ld.bodies.bodies.clone(),
+        };
+        let s = ld.start;
+        let mut sim = Sim {
+            st: State::new(ld.particles),
+            grid: ld.grid,
+            container: ld.container,
+            per,
+            pc,
+            out: Outputs {
+                dir: dir.to_path_buf(),
+                log,
+                dt_text: String::new(),
+                energy_text: String::new(),
+            },
+            bodies,
+            integrator,
+            filter,
+            fwork: FilterWork::default(),
+            time: s.time,
+            dt: s.dt,
+            itime: s.itime,
+            ngrab: s.ngrab,
+            grab_p: 0.0,
+            grab_e: 0.0,
+            tdetail: 0.0,
+            ngrabdet: 0,
+            visc_dt: 0.0,
+            dt_1: 0.0,
+            dt_2: 0.0,
+            dt_new: 0.0,
+            nstep_dbc: if cfg.ind.ibc == 2 { 0 } else { -1 },
+            ipoute: false,
+            grx: 0.0,
+            grz: 0.0,
+            g: 9.81,
+            mbh_text: String::new(),
+            lost_total: 0,
+            kernel_calls: 0,
+            cfg,
+        };
+        sim.grid.ini_divide(0);
+        let nbf = sim.cfg.nbf;
+        sim.grid
+            .divide(&sim.st.p, 0..nbf, 0, sim.itime)
+            .map_err(|e| anyhow!("{}", e.0))?;
+        sim.grid.keep_list();
+        Ok(sim)
+    }
+
+    fn energy_record(&self) -> [f32; 7] {
+        energy(&self.st.p, self.cfg.nstart, self.cfg.nb, self.g, self.time)
+    }
+
+    /// The files a new run (or a Fortran restart) writes before the loop.
+    pub fn write_initial_files(&mut self) -> anyhow::Result<()> {
+        self.out.flush_sph()?;
+        self.out.write("MovingBodyHistory.out", b"")?;
+        let e = self.energy_record();
+        self.out.add_energy(&e)?;
+        let restart = self.cfg.ind.i_restart_run == 1 || self.cfg.ind.i_restart_run == 3;
+        if restart {
+            let p = self.out.path("DT");
+            self.out.dt_text = std::fs::read_to_string(&p).unwrap_or_default();
+        } else {
+            self.out.dt_text = legacy_format::runfiles::dt_header();
+        }
+        self.out.write("DT", self.out.dt_text.as_bytes())?;
+        Ok(())
+    }
+
+    fn vort_values(&self) -> Vec<f32> {
+        let nb = self.cfg.nb;
+        (0..self.cfg.np)
+            .map(|i| {
+                if i < nb {
+                    0.0
+                } else {
+                    self.st.acc[i].curl_a - self.st.acc[i].curl_b
+                }
+            })
+            .collect()
+    }
+
+    fn do_poute(&mut self, name: &str) -> anyhow::Result<()> {
+        let info = PouteInfo {
+            time: self.time,
+            dt: self.dt,
+            itime: self.itime,
+            dt_1: self.dt_1,
+            dt_2: self.dt_2,
+            dt_new: self.dt_new,
+            bodies_text: self.bodies.to_text(),
+        };
+        poute(&mut self.out, name, &self.st.p, info)
+    }
+
+    /// A NaN/Inf in a particle, or a time step that no longer advances time.
+    fn check_stability(&self, t_before: f32) -> anyhow::Result<()> {
+        for (i, q) in self.st.p.iter().enumerate() {
+            if !(q.x.is_finite() && q.z.is_finite() && q.rho.is_finite() && q.u.is_finite() && q.w.is_finite())
+            {
+                return Err(self.failure(&format!(
+                    "particle {} became non-finite (x {:?}, z {:?}, u {}, w {}, rho {}): the run went unstable",
+                    i + 1,
+                    q.x,
+                    q.z,
+                    q.u,
+                    q.w,
+                    q.rho
+                )));
+            }
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) || self.time <= t_before {
+            return Err(self.failure(&format!(
+                "the time step dt = {:e} no longer advances time ({:e} -> {:e})",
+                self.dt, t_before, self.time
+            )));
+        }
+        Ok(())
+    }
+
+    /// The density filter after a step.
+    fn density_filter<Kern: Kernel>(&mut self) -> anyhow::Result<()> {
+        let eos = self.cfg.eos;
+        let nb = self.cfg.nb;
+        match self.filter {
+            Filter::None => {}
+            Filter::Shepard => super::filter::shepard::<K, Kern>(
+                &self.grid,
+                &mut self.st.p,
+                &self.per,
+                &self.cfg.kc,
+                &eos,
+                nb,
+                &mut self.fwork,
+            ),
+            Filter::Mls => {
+                if let Err(i) = super::filter::mls::<K, Kern>(
+                    &self.grid,
+                    &mut self.st.p,
+                    &self.per,
+                    &self.cfg.kc,
+                    &eos,
+                    nb,
+                    &mut self.fwork,
+                ) {
+                    self.out.log.sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));
+                    return Err(self.failure(&format!(
+                        "MLS filter: particle {} has A_MLS_11 = 0 (no neighbours and zero mass)",
+                        i + 1
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The time loop and the final EPART.
+    pub fn run_loop<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+        opts: &RunOptions,
+    ) -> anyhow::Result<RunStats> {
+        let ind = self.cfg.ind.clone();
+        self.grx = 0.0;
+        self.grz = -self.g;
+        let mut steps: u64 = 0;
+        while self.time < ind.tmax {
+            if let Some(m) = opts.max_steps {
+                if steps >= m {
+                    break;
+                }
+            }
+            self.visc_dt = 0.0;
+            self.ipoute = (self.time - ind.trec_ini) - ind.out * self.ngrab as f32 >= ind.out;
+            let t_before = self.time;
+            match self.integrator {
+                Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
+            }
+            self.itime += 1;
+            self.time += self.dt;
+            steps += 1;
+            self.check_stability(t_before)?;
+            if self.ipoute {
+                self.ngrab += 1;
+                let supp = i_w_zero(self.ngrab as i64, 4);
+                let name = format!("PART_{supp}");
+                self.out.log.both(&list_record(&[Item::S(&char_n(&name, 40))]));
+                self.do_poute(&name)?;
+                if ind.i_vort == 1 {
+                    let t = vort_text(&self.vort_values());
+                    self.out.write(&format!("VORT_{supp}"), t.as_bytes())?;
+                }
+                let r = RestartRecord {
+                    itime: self.itime,
+                    time: self.time,
+                    ngrab: self.ngrab,
+                    dt: self.dt,
+                };
+                self.out.write("RESTART", r.to_text().as_bytes())?;
+                self.out.flush_sph()?;
+                self.grab_p = 0.0;
+            } else {
+                self.grab_p += self.dt;
+            }
+            if self.filter != Filter::None && self.itime % ind.ndt_filter_perform == 0 {
+                self.density_filter::<Kern>()?;
+            }
+            if self.grab_e > ind.out || self.time == ind.trec_ini {
+                let e = self.energy_record();
+                self.out.add_energy(&e)?;
+                self.grab_e = 0.0;
+            } else {
+                self.grab_e += self.dt;
+            }
+            self.tdetail += self.dt;
+            if self.time >= ind.t_sta_det && self.time <= ind.t_end_det && self.tdetail >= ind.dtrec_det {
+                self.tdetail = 0.0;
+                self.ngrabdet += 1;
+                let name = format!("DETPART_{}", i_w_zero(self.ngrabdet as i64, 4));
+                self.out.log.out(&list_record(&[Item::S(&char_n(&name, 40))]));
+                self.do_poute(&name)?;
+                if ind.i_vort == 1 {
+                    // unit 53+1 is MovingBodyHistory.out (the Fortran's quirk)
+                    self.mbh_text.push_str(&vort_text(&self.vort_values()));
+                    self.out.write("MovingBodyHistory.out", self.mbh_text.as_bytes())?;
+                }
+            }
+            if self.ipoute && opts.checkpoint {
+                self.write_checkpoint()?;
+                if opts.stop_after_part == Some(self.ngrab) {
+                    return Ok(self.stats(steps));
+                }
+            }
+        }
+        if opts.max_steps.is_none() || self.time >= ind.tmax {
+            self.do_poute("EPART")?;
+            if ind.i_vort == 1 {
+                // unit 33+1 is not open: gfortran writes fort.34
+                let t = vort_text(&self.vort_values());
+                self.out.write("fort.34", t.as_bytes())?;
+            }
+            self.out.log.both(&list_record(&[Item::S("End ")]));
+            self.out.flush_sph()?;
+        }
+        Ok(self.stats(steps))
+    }
+
+    fn stats(&self, steps: u64) -> RunStats {
+        RunStats {
+            steps,
+            np: self.cfg.np,
+            kernel_calls: self.kernel_calls,
+        }
+    }
+}

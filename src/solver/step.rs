@@ -1,0 +1,252 @@
+//! Time integrators. `step_predictor_corrector_2D.f` now (SPEC §5.2); symplectic, Verlet and
+//! Beeman plug in beside it through [`Integrator`], matched once per step.
+
+use super::ac::ac_main;
+use super::boundary::BoundaryTreatment;
+use super::cells::check_limits;
+use super::correct::{correct, correct_sps};
+use super::kernels::Kernel;
+use super::moving::moving_objects_1;
+use super::real::Real;
+use super::simulate::Sim;
+use super::timestep::{variable_time_step, VtsParams};
+use super::viscosity::Viscosity;
+use legacy_format::fortran::{list_record, Item};
+
+/// `i_algorithm`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Integrator {
+    PredictorCorrector,
+}
+
+impl<K: Real> Sim<K> {
+    /// check_limits, ini_divide(2), divide the fluid, re-divide the moving boundary particles.
+    pub(crate) fn neighbour_lists(&mut self) -> anyhow::Result<()> {
+        let nb = self.cfg.nb;
+        let nbf = self.cfg.nbf;
+        let lost = check_limits(
+            &mut self.grid,
+            &self.container,
+            &mut self.st.p,
+            &mut self.st.old,
+            nb,
+            nbf,
+            self.time,
+            self.itime,
+            &mut self.out.log,
+        )
+        .map_err(|e| self.failure(&e.0))?;
+        self.lost_total += lost;
+        self.grid.ini_divide(1);
+        let np = self.cfg.np;
+        let itime = self.itime;
+        self.grid
+            .divide(&self.st.p, nb..np, 1, itime)
+            .map_err(|e| self.failure(&e.0))?;
+        if self.cfg.iopt_moving_object {
+            self.grid.recover_list();
+            self.grid
+                .divide(&self.st.p, nbf..nb, 0, itime)
+                .map_err(|e| self.failure(&e.0))?;
+        }
+        Ok(())
+    }
+
+    /// `ac` + `correct`; returns nothing, updates `visc_dt`.
+    pub(crate) fn ac_correct<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(&mut self) {
+        let vort = self.ipoute && self.cfg.ind.i_vort == 1;
+        self.visc_dt = ac_main::<K, Kern, Visc, Bc>(
+            &self.grid,
+            &mut self.st.p,
+            &mut self.st.acc,
+            &mut self.st.rates,
+            &self.st.tau,
+            &self.pc,
+            &self.per,
+            self.cfg.nbfm,
+            self.cfg.nstart,
+            self.cfg.ind.eps,
+            self.visc_dt,
+            vort,
+        );
+        let nb = self.cfg.nb;
+        if Visc::SPS {
+            correct_sps(
+                &self.st.p,
+                &mut self.st.rates,
+                &self.st.acc,
+                &mut self.st.tau,
+                nb,
+                self.grx,
+                self.grz,
+                &self.cfg.sps,
+            );
+        } else {
+            correct(&self.st.p, &mut self.st.rates, nb, self.grx, self.grz);
+        }
+        self.kernel_calls += 1;
+    }
+
+    pub(crate) fn vts(&mut self) -> f32 {
+        let v = VtsParams {
+            nb: self.cfg.nb,
+            nstart_vts: self.cfg.nb,
+            nbfm_bodies: None,
+            grx: self.grx,
+            grz: self.grz,
+            h: self.cfg.ind.h,
+            cfl: self.cfg.ind.cfl_number,
+            visc_dt: self.visc_dt,
+        };
+        let s = variable_time_step(&self.st.p, &self.st.acc, &v);
+        self.dt_1 = s.dt_1;
+        self.dt_2 = s.dt_2;
+        self.dt_new = s.dt_new;
+        s.dt_new
+    }
+
+    /// One predictor–corrector step.
+    pub(crate) fn step_pc<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+    ) -> anyhow::Result<()> {
+        let dt2 = 0.5 * self.dt;
+        let t1000 = (self.time * 1.0) / 1000.0;
+        if t1000 == (t1000 as i32) as f32 {
+            let l = list_record(&[
+                Item::S("In step:   time = "),
+                Item::R4(self.time),
+                Item::S(" itime = "),
+                Item::I(self.itime),
+            ]);
+            self.out.log.both(&l);
+        }
+        self.neighbour_lists()?;
+        self.ac_correct::<Kern, Visc, Bc>();
+        let mut ddt_p = 0.0;
+        if self.cfg.ind.ivar_dt == 1 {
+            ddt_p = self.vts();
+        }
+        let nb = self.cfg.nb;
+        let ns = self.cfg.nstart;
+        let eos = self.cfg.eos;
+        let rho0 = self.cfg.ind.rho0;
+        {
+            let st = &mut self.st;
+            for (q, o) in st.p[ns..].iter().zip(&mut st.old[ns..]) {
+                *o = super::particles::Old {
+                    x: q.x,
+                    z: q.z,
+                    u: q.u,
+                    w: q.w,
+                    p: q.p,
+                    rho: q.rho,
+                    te: q.te,
+                };
+            }
+            for i in nb..st.p.len() {
+                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                q.rho = o.rho + dt2 * r.rdot;
+                q.pvol = q.pm / q.rho;
+                q.te = o.te + dt2 * r.tedot;
+                (q.p, q.cs) = eos.eval(q.rho, q.te);
+            }
+        }
+        let mut idbc = false;
+        if self.cfg.ind.ibc == 2 {
+            self.nstep_dbc += 1;
+            if self.nstep_dbc % self.cfg.ind.ndt_dbc_perform.max(1) == 0 {
+                let st = &mut self.st;
+                for i in 0..nb {
+                    let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                    q.rho = o.rho + dt2 * r.rdot;
+                    if q.rho < rho0 {
+                        q.rho = rho0;
+                    }
+                    q.pvol = q.pm / q.rho;
+                    q.te = o.te + dt2 * r.tedot;
+                    (q.p, q.cs) = eos.eval(q.rho, q.te);
+                }
+                idbc = true;
+                self.nstep_dbc = 0;
+            }
+        }
+        self.half_update(dt2);
+        // movingObjects(0): only the rigid bodies (not ported yet)
+        self.neighbour_lists()?;
+        self.ac_correct::<Kern, Visc, Bc>();
+        if self.cfg.ind.ivar_dt == 1 {
+            let ddt_c = self.vts();
+            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
+        }
+        {
+            let st = &mut self.st;
+            for i in nb..st.p.len() {
+                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                q.rho = o.rho + dt2 * r.rdot;
+                q.te = o.te + dt2 * r.tedot;
+            }
+            if idbc {
+                for i in 0..nb {
+                    let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                    q.rho = o.rho + dt2 * r.rdot;
+                    if q.rho < rho0 {
+                        q.rho = rho0;
+                    }
+                    q.te = o.te + dt2 * r.tedot;
+                }
+            }
+        }
+        self.half_update(dt2);
+        {
+            let st = &mut self.st;
+            for i in nb..st.p.len() {
+                let (q, o) = (&mut st.p[i], &st.old[i]);
+                q.rho = 2.0 * q.rho - o.rho;
+                q.pvol = q.pm / q.rho;
+                q.te = 2.0 * q.te - o.te;
+                (q.p, q.cs) = eos.eval(q.rho, q.te);
+            }
+            if idbc {
+                for i in 0..nb {
+                    let (q, o) = (&mut st.p[i], &st.old[i]);
+                    q.rho = 2.0 * q.rho - o.rho;
+                    if q.rho < rho0 {
+                        q.rho = rho0;
+                    }
+                    q.pvol = q.pm / q.rho;
+                    q.te = 2.0 * q.te - o.te;
+                    (q.p, q.cs) = eos.eval(q.rho, q.te);
+                }
+            }
+            let two = K::from_f32(2.0);
+            for i in nb..st.p.len() {
+                let (q, o) = (&mut st.p[i], &st.old[i]);
+                q.x = two * q.x - o.x;
+                q.z = two * q.z - o.z;
+                q.u = 2.0 * q.u - o.u;
+                q.w = 2.0 * q.w - o.w;
+            }
+        }
+        moving_objects_1(
+            &mut self.st.p,
+            self.cfg.gate.as_ref(),
+            self.time,
+            self.dt,
+            self.grid.zmax_ini,
+        );
+        Ok(())
+    }
+
+    /// Fluid `xp = xo + dt2*xdot`, `zp`, `up = uo + dt2*udot`, `wp`.
+    fn half_update(&mut self, dt2: f32) {
+        let nb = self.cfg.nb;
+        let st = &mut self.st;
+        for i in nb..st.p.len() {
+            let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+            q.x = o.x + K::from_f32(dt2 * r.xdot);
+            q.z = o.z + K::from_f32(dt2 * r.zdot);
+            q.u = o.u + dt2 * r.udot;
+            q.w = o.w + dt2 * r.wdot;
+        }
+    }
+}

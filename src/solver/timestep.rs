@@ -1,0 +1,84 @@
+//! `variable_time_step_2D.f`: the CFL step from the largest acceleration (raw `ac` value, no
+//! gravity; ties go to the later particle), the largest sound speed and `visc_dt`.
+
+use super::particles::{Acc, Particle};
+use super::real::Real;
+
+/// `(dt_1, dt_2, dt_new)`.
+pub struct StepSizes {
+    pub dt_1: f32,
+    pub dt_2: f32,
+    pub dt_new: f32,
+}
+
+/// Inputs besides the particles.
+pub struct VtsParams {
+    pub nb: usize,
+    /// start of the fluid loop, 0-based (nb+1 in Fortran for both boundary kinds)
+    pub nstart_vts: usize,
+    /// floating bodies present (num_FB > 0): their particles nbfm..nb take part
+    pub nbfm_bodies: Option<usize>,
+    pub grx: f32,
+    pub grz: f32,
+    pub h: f32,
+    pub cfl: f32,
+    pub visc_dt: f32,
+}
+
+pub fn variable_time_step<K: Real>(p: &[Particle<K>], acc: &[Acc], v: &VtsParams) -> StepSizes {
+    let mut fa_max: f32 = -1000.0;
+    let mut cs_max: f32 = -1000.0;
+    let mut i_fa: i64 = -1000;
+    for i in v.nstart_vts..p.len() {
+        let a = &acc[i];
+        let fa = (a.ax * a.ax + a.az * a.az).sqrt();
+        if fa >= fa_max {
+            i_fa = i as i64;
+            fa_max = fa;
+        }
+        if p[i].cs >= cs_max {
+            cs_max = p[i].cs;
+        }
+    }
+    if let Some(nbfm) = v.nbfm_bodies {
+        for i in nbfm..v.nb {
+            let a = &acc[i];
+            let fa = (a.ax * a.ax + a.az * a.az).sqrt() / p[i].pm;
+            if fa >= fa_max {
+                i_fa = i as i64;
+                fa_max = fa;
+            }
+            if p[i].cs >= cs_max {
+                cs_max = p[i].cs;
+            }
+            let vel = (p[i].u * p[i].u + p[i].w * p[i].w).sqrt();
+            if vel >= cs_max {
+                cs_max = vel;
+            }
+        }
+        // the Fortran's i_fa is 1-based: "not > 0" means no particle
+        if !(fa_max.abs() > 0.0) {
+            i_fa = -1;
+        }
+    }
+    let fs = if i_fa >= 0 {
+        let a = &acc[i_fa as usize];
+        let x = a.ax + v.grx;
+        let z = a.az + v.grz;
+        (x * x + z * z).powf(0.25)
+    } else {
+        (v.grx * v.grx + v.grz * v.grz).powf(0.25)
+    };
+    let dt_1 = v.h.sqrt() / fs;
+    let dt_2 = if cs_max > 0.0 {
+        v.h / (cs_max + v.h * v.visc_dt)
+    } else {
+        dt_1
+    };
+    let m = if dt_2 < dt_1 { dt_2 } else { dt_1 };
+    StepSizes {
+        dt_1,
+        dt_2,
+        dt_new: v.cfl * m,
+    }
+}

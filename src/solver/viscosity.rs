@@ -1,0 +1,143 @@
+//! Viscosity terms (`viscosity_*_2D.f`), applied inside the pair interaction after the pressure
+//! force. Each returns `(term2i, term2j)`, the viscous work for the energy equation.
+
+use super::ac::PairConsts;
+use super::particles::Acc;
+use super::real::Real;
+
+/// The pair quantities a viscosity term reads.
+#[derive(Debug, Clone, Copy)]
+pub struct PairTerms<K> {
+    pub dot: f32,
+    pub drx: K,
+    pub drz: K,
+    pub dux: f32,
+    pub duz: f32,
+    pub rr2: f32,
+    pub cbar: f32,
+    pub robar: f32,
+    pub one_over_rhobar: f32,
+    pub frxi: f32,
+    pub frzi: f32,
+    pub frxj: f32,
+    pub frzj: f32,
+    pub pmi: f32,
+    pub pmj: f32,
+}
+
+/// A viscosity model.
+pub trait Viscosity: Copy + Send + Sync + 'static {
+    /// `i_viscos`
+    const ID: i32;
+    /// true if `correct` must compute the SPS stresses from the CSPH gradients
+    const SPS: bool;
+    fn pair<K: Real>(
+        c: &PairConsts,
+        t: &PairTerms<K>,
+        ai: &mut Acc,
+        aj: &mut Acc,
+        tau_i: &[f32; 3],
+        tau_j: &[f32; 3],
+    ) -> (f32, f32);
+}
+
+/// 1: artificial (Monaghan), alpha = viscos_val.
+#[derive(Debug, Clone, Copy)]
+pub struct Artificial;
+impl Viscosity for Artificial {
+    const ID: i32 = 1;
+    const SPS: bool = false;
+    #[inline(always)]
+    fn pair<K: Real>(
+        c: &PairConsts,
+        t: &PairTerms<K>,
+        ai: &mut Acc,
+        aj: &mut Acc,
+        _tau_i: &[f32; 3],
+        _tau_j: &[f32; 3],
+    ) -> (f32, f32) {
+        let pi_visc = if t.dot <= 0.0 {
+            let amubar = (c.h * t.dot) / (t.rr2 + c.eta2);
+            -(((c.viscos_val * t.cbar) * amubar) / t.robar)
+        } else {
+            0.0
+        };
+        ai.ax -= (t.pmj * pi_visc) * t.frxi;
+        ai.az -= (t.pmj * pi_visc) * t.frzi;
+        aj.ax += (t.pmi * pi_visc) * t.frxj;
+        aj.az += (t.pmi * pi_visc) * t.frzj;
+        let term2i = (0.5 * pi_visc) * (t.frxi * t.dux + t.frzi * t.duz);
+        let term2j = (0.5 * pi_visc) * (t.frxj * t.dux + t.frzj * t.duz);
+        (term2i, term2j)
+    }
+}
+
+#[inline(always)]
+fn laminar<K: Real>(c: &PairConsts, t: &PairTerms<K>, ai: &mut Acc, aj: &mut Acc) -> (f32, f32) {
+    let k = (2.0 * c.viscos_val) * t.one_over_rhobar;
+    let den = K::from_f32(t.rr2 + c.eta2);
+    let tempi = (K::from_f32(k)
+        * ((t.drx * K::from_f32(t.frxi) + t.drz * K::from_f32(t.frzi)) / den))
+        .to_f32();
+    let tempj = (K::from_f32(k)
+        * ((t.drx * K::from_f32(t.frxj) + t.drz * K::from_f32(t.frzj)) / den))
+        .to_f32();
+    ai.ax += (t.pmj * tempi) * t.dux;
+    ai.az += (t.pmj * tempi) * t.duz;
+    aj.ax -= (t.pmi * tempj) * t.dux;
+    aj.az -= (t.pmi * tempj) * t.duz;
+    (tempi, tempj)
+}
+
+/// 2: laminar (Lo & Shao), nu = viscos_val.
+#[derive(Debug, Clone, Copy)]
+pub struct Laminar;
+impl Viscosity for Laminar {
+    const ID: i32 = 2;
+    const SPS: bool = false;
+    #[inline(always)]
+    fn pair<K: Real>(
+        c: &PairConsts,
+        t: &PairTerms<K>,
+        ai: &mut Acc,
+        aj: &mut Acc,
+        _tau_i: &[f32; 3],
+        _tau_j: &[f32; 3],
+    ) -> (f32, f32) {
+        let (tempi, tempj) = laminar(c, t, ai, aj);
+        let s = t.dux * t.dux + t.duz * t.duz;
+        (-((0.5 * tempi) * s), -((0.5 * tempj) * s))
+    }
+}
+
+/// 3: laminar + SPS turbulence (the τ of the previous `ac`).
+#[derive(Debug, Clone, Copy)]
+pub struct LaminarSps;
+impl Viscosity for LaminarSps {
+    const ID: i32 = 3;
+    const SPS: bool = true;
+    #[inline(always)]
+    fn pair<K: Real>(
+        c: &PairConsts,
+        t: &PairTerms<K>,
+        ai: &mut Acc,
+        aj: &mut Acc,
+        tau_i: &[f32; 3],
+        tau_j: &[f32; 3],
+    ) -> (f32, f32) {
+        let txx = tau_i[0] + tau_j[0];
+        let txz = tau_i[1] + tau_j[1];
+        let tzz = tau_i[2] + tau_j[2];
+        ai.ax += t.pmj * (txx * t.frxi + txz * t.frzi);
+        ai.az += t.pmj * (txz * t.frxi + tzz * t.frzi);
+        aj.ax -= t.pmi * (txx * t.frxj + txz * t.frzj);
+        aj.az -= t.pmi * (txz * t.frxj + tzz * t.frzj);
+        let (tempi, tempj) = laminar(c, t, ai, aj);
+        let s = t.dux * t.dux + t.duz * t.duz;
+        let ti = -((0.5 * tempi) * s)
+            - 0.5 * (t.dux * (txx * t.frxi + txz * t.frzi) + t.duz * (txz * t.frxi + tzz * t.frzi));
+        let tj = -((0.5 * tempj) * s)
+            - 0.5 * (t.dux * (txx * t.frxj + txz * t.frzj) + t.duz * (txz * t.frxj + tzz * t.frzj));
+        (ti, tj)
+    }
+}

@@ -146,8 +146,7 @@ impl<'a> CkptReader<'a> {
         Ok(v)
     }
     pub fn string(&mut self) -> io::Result<String> {
-        String::from_utf8(self.bytes()?)
-            .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))
+        String::from_utf8(self.bytes()?).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))
     }
     /// True when everything was consumed.
     pub fn at_end(&self) -> bool {
@@ -163,7 +162,12 @@ mod tests {
     fn golden_lines() {
         assert_eq!(dt_header(), " time dt1 dt2 dt_new\n");
         assert_eq!(
-            dt_line(2.03292146E-02, 2.04347335E-02, 8.49752745E-04, 1.69950552E-04),
+            dt_line(
+                2.03292146E-02,
+                2.04347335E-02,
+                8.49752745E-04,
+                1.69950552E-04
+            ),
             "   2.03292146E-02   2.04347335E-02   8.49752745E-04   1.69950552E-04\n"
         );
         assert_eq!(

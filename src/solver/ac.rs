@@ -30,7 +30,14 @@ pub trait PairOp<K: Real> {
 
 /// `periodicityCorrection(i, j, drx, drz, lx2)`; called for every celij pair, as the Fortran does.
 #[inline(always)]
-fn periodicity_correction<K: Real>(per: &Periodic, ncx: usize, lx2: usize, xi: K, xj: K, drx: K) -> K {
+fn periodicity_correction<K: Real>(
+    per: &Periodic,
+    ncx: usize,
+    lx2: usize,
+    xi: K,
+    xj: K,
+    drx: K,
+) -> K {
     if lx2 > ncx {
         if drx > K::from_f32(per.four_h) {
             let d1 = per.xmax_d - xi.to_f64();
@@ -205,6 +212,8 @@ pub struct AcCtx<'a> {
     pub visc_dt: f32,
     /// `ipoute == 1 && i_vort == 1`
     pub vort: bool,
+    /// neighbour interactions evaluated (statistics)
+    pub pairs: u64,
 }
 
 struct AcOp<'a, 'b, Kern, Visc, Bc> {
@@ -217,11 +226,13 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
 {
     #[inline(always)]
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        self.ctx.pairs += 1;
         Bc::pair::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
     }
 }
 
-/// `ac_main`: zero the accumulators, sweep, copy into the rates. Returns the new `visc_dt`.
+/// `ac_main`: zero the accumulators, sweep, copy into the rates. Returns the new `visc_dt` and
+/// the number of interacting pairs.
 #[allow(clippy::too_many_arguments)]
 pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     g: &Grid,
@@ -236,7 +247,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     eps: f32,
     visc_dt: f32,
     vort: bool,
-) -> f32 {
+) -> (f32, u64) {
     let nb = c.nb;
     for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
         q.pr = q.p / (q.rho * q.rho);
@@ -269,6 +280,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         c,
         visc_dt,
         vort,
+        pairs: 0,
     };
     let mut op = AcOp::<Kern, Visc, Bc> {
         ctx: &mut ctx,
@@ -284,5 +296,5 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         r.zcor = eps * a.wx;
         r.tedot = a.ate;
     }
-    visc_dt
+    (visc_dt, ctx.pairs)
 }

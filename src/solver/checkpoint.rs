@@ -52,7 +52,18 @@ impl<K: Real> Sim<K> {
         for q in &self.st.p {
             w_k(&mut w, q.x);
             w_k(&mut w, q.z);
-            for v in [q.u, q.w, q.rho, q.p, q.pm, q.cs, q.te, q.pr, q.pvol, q.one_over_rho] {
+            for v in [
+                q.u,
+                q.w,
+                q.rho,
+                q.p,
+                q.pm,
+                q.cs,
+                q.te,
+                q.pr,
+                q.pvol,
+                q.one_over_rho,
+            ] {
                 w.f32(v);
             }
             w.i32(q.iflag);
@@ -65,7 +76,9 @@ impl<K: Real> Sim<K> {
             }
         }
         for r in &self.st.rates {
-            for v in [r.udot, r.wdot, r.rdot, r.tedot, r.xcor, r.zcor, r.xdot, r.zdot] {
+            for v in [
+                r.udot, r.wdot, r.rdot, r.tedot, r.xcor, r.zcor, r.xdot, r.zdot,
+            ] {
                 w.f32(v);
             }
         }
@@ -111,7 +124,10 @@ impl<K: Real> Sim<K> {
         }
         let np = r.u64()? as usize;
         if np != self.cfg.np {
-            bail!("{CKPT_NAME}: {np} particles, but INDAT has np = {}", self.cfg.np);
+            bail!(
+                "{CKPT_NAME}: {np} particles, but INDAT has np = {}",
+                self.cfg.np
+            );
         }
         self.time = r.f32()?;
         self.dt = r.f32()?;

@@ -23,6 +23,7 @@ pub struct SpsConsts {
     pub blin_const: f32,
 }
 
+#[allow(clippy::too_many_arguments)]
 /// `correct_SPS`: gravity, XSPH, then τ/ρ from the latest CSPH gradients.
 pub fn correct_sps<K: Real>(
     p: &[Particle<K>],

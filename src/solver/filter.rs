@@ -2,6 +2,8 @@
 //! squares (`densityFilter_MLS_2D.f` with `LU_decomposition_2D.f`). Both use the cell lists the
 //! corrector left and visit only fluid–fluid pairs, in the §5.5 order.
 
+#![allow(clippy::needless_range_loop)] // the Fortran's index loops over several arrays
+
 use super::ac::{sweep, PairOp, Periodic};
 use super::cells::Grid;
 use super::eos::Eos;

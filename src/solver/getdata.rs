@@ -183,8 +183,14 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         2 => 0.5,
         _ => 0.0,
     };
-    log.both(&list_record(&[Item::S("lattice    "), Item::I(ind.lattice)]));
-    log.both(&list_record(&[Item::S("vnorm_mass "), Item::R4(vnorm_mass)]));
+    log.both(&list_record(&[
+        Item::S("lattice    "),
+        Item::I(ind.lattice),
+    ]));
+    log.both(&list_record(&[
+        Item::S("vnorm_mass "),
+        Item::R4(vnorm_mass),
+    ]));
     let (one_over_beta_coef2, one_over_beta_coef) = if ind.ibc == 1 {
         let bc = ind.coef / 10.0;
         let bc2 = bc * bc;
@@ -286,13 +292,18 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     let gf = GateFile::parse("gate", &read(dir, "gate")?)?;
     let gate = if gf.first_answer == 1 {
         Some(*gf.gates.first().ok_or_else(|| {
-            anyhow::anyhow!("gate:2: the gate record (ngate_ini, ngate_end, VXgate VZgate, tgate) is missing")
+            anyhow::anyhow!(
+                "gate:2: the gate record (ngate_ini, ngate_end, VXgate VZgate, tgate) is missing"
+            )
         })?)
     } else {
         None
     };
     let wavemaker = WavemakerFile::parse("wavemaker", &read(dir, "wavemaker")?)?;
-    let tsunami = TsunamiFile::parse("Tsunami_Landslide.txt", &read(dir, "Tsunami_Landslide.txt")?)?;
+    let tsunami = TsunamiFile::parse(
+        "Tsunami_Landslide.txt",
+        &read(dir, "Tsunami_Landslide.txt")?,
+    )?;
     let bodies = FloatingBodiesFile::<K>::parse(bodies_file, &read(dir, bodies_file)?)?;
     let iopt_wavemaker = wavemaker.first_answer == 1;
     let iopt_wedge = tsunami.iopt_wedge == 1;
@@ -306,7 +317,11 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     if iopt_fb {
         bail!("{bodies_file}: floating bodies are not ported yet");
     }
-    let nbfm = if iopt_fb { bodies.nbfm.max(0) as usize } else { 0 };
+    let nbfm = if iopt_fb {
+        bodies.nbfm.max(0) as usize
+    } else {
+        0
+    };
     let iopt_moving_object = gate.is_some() || iopt_wavemaker || iopt_wedge || iopt_fb;
     log.blank_both();
     log.both(&list_record(&[

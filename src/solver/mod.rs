@@ -72,6 +72,8 @@ pub struct RunStats {
     pub np: usize,
     /// number of `ac` sweeps (two per predictor–corrector step)
     pub kernel_calls: u64,
+    /// neighbour interactions evaluated by `ac` (each pair once per sweep)
+    pub pairs: u64,
 }
 
 /// The position kind: `--precision`-like option, `precision_kind.2D`, or the single deck.

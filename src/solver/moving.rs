@@ -7,7 +7,13 @@ use legacy_format::sidefiles::GateRecord;
 
 /// `movingGate`: particles ngate_ini..ngate_end move with (VXgate, VZgate) once `time >= tgate`;
 /// z is capped at `zmax_ini`. `time` is the start-of-step time, `dt` the new step.
-pub fn moving_gate<K: Real>(p: &mut [Particle<K>], g: &GateRecord, time: f32, dt: f32, zmax_ini: f32) {
+pub fn moving_gate<K: Real>(
+    p: &mut [Particle<K>],
+    g: &GateRecord,
+    time: f32,
+    dt: f32,
+    zmax_ini: f32,
+) {
     if g.ngate_ini < 1 || g.ngate_end < g.ngate_ini {
         return;
     }

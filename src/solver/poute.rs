@@ -71,7 +71,13 @@ impl Outputs {
     pub fn flush_sph(&self) -> anyhow::Result<()> {
         self.write("sph.out", self.log.sph.as_bytes())
     }
-    pub fn add_dt_line(&mut self, time: f32, dt_1: f32, dt_2: f32, dt_new: f32) -> anyhow::Result<()> {
+    pub fn add_dt_line(
+        &mut self,
+        time: f32,
+        dt_1: f32,
+        dt_2: f32,
+        dt_new: f32,
+    ) -> anyhow::Result<()> {
         self.dt_text
             .push_str(&legacy_format::runfiles::dt_line(time, dt_1, dt_2, dt_new));
         self.write("DT", self.dt_text.as_bytes())

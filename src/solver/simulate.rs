@@ -54,6 +54,8 @@ pub struct Sim<K> {
     pub mbh_text: String,
     pub lost_total: usize,
     pub kernel_calls: u64,
+    /// neighbour interactions evaluated by `ac` so far
+    pub pairs: u64,
 }
 
 impl<K: Real> Sim<K> {
@@ -172,6 +174,7 @@ impl<K: Real> Sim<K> {
             mbh_text: String::new(),
             lost_total: 0,
             kernel_calls: 0,
+            pairs: 0,
             cfg,
         };
         sim.grid.ini_divide(0);
@@ -233,7 +236,11 @@ impl<K: Real> Sim<K> {
     /// A NaN/Inf in a particle, or a time step that no longer advances time.
     fn check_stability(&self, t_before: f32) -> anyhow::Result<()> {
         for (i, q) in self.st.p.iter().enumerate() {
-            if !(q.x.is_finite() && q.z.is_finite() && q.rho.is_finite() && q.u.is_finite() && q.w.is_finite())
+            if !(q.x.is_finite()
+                && q.z.is_finite()
+                && q.rho.is_finite()
+                && q.u.is_finite()
+                && q.w.is_finite())
             {
                 return Err(self.failure(&format!(
                     "particle {} became non-finite (x {:?}, z {:?}, u {}, w {}, rho {}): the run went unstable",
@@ -280,7 +287,9 @@ impl<K: Real> Sim<K> {
                     nb,
                     &mut self.fwork,
                 ) {
-                    self.out.log.sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));
+                    self.out
+                        .log
+                        .sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));
                     return Err(self.failure(&format!(
                         "MLS filter: particle {} has A_MLS_11 = 0 (no neighbours and zero mass)",
                         i + 1
@@ -320,7 +329,9 @@ impl<K: Real> Sim<K> {
                 self.ngrab += 1;
                 let supp = i_w_zero(self.ngrab as i64, 4);
                 let name = format!("PART_{supp}");
-                self.out.log.both(&list_record(&[Item::S(&char_n(&name, 40))]));
+                self.out
+                    .log
+                    .both(&list_record(&[Item::S(&char_n(&name, 40))]));
                 self.do_poute(&name)?;
                 if ind.i_vort == 1 {
                     let t = vort_text(&self.vort_values());
@@ -349,16 +360,22 @@ impl<K: Real> Sim<K> {
                 self.grab_e += self.dt;
             }
             self.tdetail += self.dt;
-            if self.time >= ind.t_sta_det && self.time <= ind.t_end_det && self.tdetail >= ind.dtrec_det {
+            if self.time >= ind.t_sta_det
+                && self.time <= ind.t_end_det
+                && self.tdetail >= ind.dtrec_det
+            {
                 self.tdetail = 0.0;
                 self.ngrabdet += 1;
                 let name = format!("DETPART_{}", i_w_zero(self.ngrabdet as i64, 4));
-                self.out.log.out(&list_record(&[Item::S(&char_n(&name, 40))]));
+                self.out
+                    .log
+                    .out(&list_record(&[Item::S(&char_n(&name, 40))]));
                 self.do_poute(&name)?;
                 if ind.i_vort == 1 {
                     // unit 53+1 is MovingBodyHistory.out (the Fortran's quirk)
                     self.mbh_text.push_str(&vort_text(&self.vort_values()));
-                    self.out.write("MovingBodyHistory.out", self.mbh_text.as_bytes())?;
+                    self.out
+                        .write("MovingBodyHistory.out", self.mbh_text.as_bytes())?;
                 }
             }
             if self.ipoute && opts.checkpoint {
@@ -386,6 +403,7 @@ impl<K: Real> Sim<K> {
             steps,
             np: self.cfg.np,
             kernel_calls: self.kernel_calls,
+            pairs: self.pairs,
         }
     }
 }

@@ -55,7 +55,7 @@ impl<K: Real> Sim<K> {
     /// `ac` + `correct`; returns nothing, updates `visc_dt`.
     pub(crate) fn ac_correct<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(&mut self) {
         let vort = self.ipoute && self.cfg.ind.i_vort == 1;
-        self.visc_dt = ac_main::<K, Kern, Visc, Bc>(
+        let (visc_dt, pairs) = ac_main::<K, Kern, Visc, Bc>(
             &self.grid,
             &mut self.st.p,
             &mut self.st.acc,
@@ -69,6 +69,8 @@ impl<K: Real> Sim<K> {
             self.visc_dt,
             vort,
         );
+        self.visc_dt = visc_dt;
+        self.pairs += pairs;
         let nb = self.cfg.nb;
         if Visc::SPS {
             correct_sps(

@@ -57,6 +57,7 @@ pub fn variable_time_step<K: Real>(p: &[Particle<K>], acc: &[Acc], v: &VtsParams
             }
         }
         // the Fortran's i_fa is 1-based: "not > 0" means no particle
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN counts as "not > 0"
         if !(fa_max.abs() > 0.0) {
             i_fa = -1;
         }

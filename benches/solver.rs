@@ -1,0 +1,101 @@
+//! Solver throughput on a golden case (default Case1 short: 5123 particles, 0.1 s of physical
+//! time, 473 predictor–corrector steps). Prints particle-steps/s and neighbour interactions/s.
+//!
+//! Environment:
+//! - `SPHYSICS_GOLDEN`: the golden folder (default `../shared/golden`);
+//! - `SPHYSICS_BENCH_CASE`: e.g. `Case2` (default `Case1`), the `short/` inputs are used;
+//! - `SPHYSICS_BENCH_STEPS`: stop after this many steps (default: run the case to its tmax);
+//! - `SPHYSICS_FORTRAN_BIN`: a Fortran SPHYSICS_2D built for that case; it is timed on the same
+//!   files (to tmax, so leave SPHYSICS_BENCH_STEPS unset for a fair ratio) and the ratio printed.
+
+use sphysics::solver::{run_with_stats, RunOptions};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+const INPUTS: &[&str] = &[
+    "INDAT",
+    "IPART",
+    "matlabin",
+    "gate",
+    "obstacle",
+    "wavemaker",
+    "Floating_Bodies.txt",
+    "Tsunami_Landslide.txt",
+    "NORMALS.init",
+];
+
+fn prepare(src: &Path, tag: &str, case: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("sphysics-bench-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    for f in INPUTS
+        .iter()
+        .map(|s| s.to_string())
+        .chain([format!("{case}.txt")])
+    {
+        if src.join(&f).exists() {
+            std::fs::copy(src.join(&f), d.join(&f)).unwrap();
+        }
+    }
+    d
+}
+
+fn main() {
+    let golden = std::env::var_os("SPHYSICS_GOLDEN")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/golden"));
+    let case = std::env::var("SPHYSICS_BENCH_CASE").unwrap_or_else(|_| "Case1".into());
+    let src = golden.join(&case).join("short");
+    if !src.is_dir() {
+        eprintln!("golden files not found at {}, bench skipped", src.display());
+        return;
+    }
+    let steps = std::env::var("SPHYSICS_BENCH_STEPS")
+        .ok()
+        .and_then(|s| s.parse().ok());
+    let dir = prepare(&src, "rust", &case);
+    let opts = RunOptions {
+        quiet: true,
+        checkpoint: false,
+        max_steps: steps,
+        ..Default::default()
+    };
+    let t = Instant::now();
+    let st = run_with_stats(&dir, &opts).expect("the solver run failed");
+    let secs = t.elapsed().as_secs_f64();
+    let ps = st.steps as f64 * st.np as f64;
+    println!(
+        "{case}: {} steps of {} particles in {:.3} s: {:.3e} particle-steps/s, {:.3e} neighbour interactions/s ({} interactions in {} ac sweeps)",
+        st.steps,
+        st.np,
+        secs,
+        ps / secs,
+        st.pairs as f64 / secs,
+        st.pairs,
+        st.kernel_calls
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    if let Some(bin) = std::env::var_os("SPHYSICS_FORTRAN_BIN") {
+        let fdir = prepare(&src, "fortran", &case);
+        let t = Instant::now();
+        let out = std::process::Command::new(&bin)
+            .current_dir(&fdir)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .expect("cannot start SPHYSICS_FORTRAN_BIN");
+        let fsecs = t.elapsed().as_secs_f64();
+        println!(
+            "Fortran {}: {:.3} s ({}); Fortran time / Rust time = {:.2}{}",
+            Path::new(&bin).display(),
+            fsecs,
+            out,
+            fsecs / secs,
+            if steps.is_some() {
+                " (not comparable: the Rust run was cut at SPHYSICS_BENCH_STEPS)"
+            } else {
+                ""
+            }
+        );
+        let _ = std::fs::remove_dir_all(&fdir);
+    }
+}

@@ -7,7 +7,8 @@ function F = sph_test_fields (file, width, nfields)
 % converts each with str2double, independently of load/textread/sscanf,
 % so that the tests can compare what those calls return with the text.
 % Fails when a line is not NFIELDS*WIDTH characters long or a field is not
-% a number.
+% a number. A field with a 3-digit exponent and no E (0.12345678-100) is
+% read as Fortran means it.
 %
 % Part of sphysics-rs matlab-compat tests. GPL-3.0-or-later.
 
@@ -20,9 +21,13 @@ function F = sph_test_fields (file, width, nfields)
   end
   L = char (lines);                              % n x (width*nfields)
   cells = cellstr (reshape (L', width, [])');    % one row per field
-  F = reshape (str2double (cells), nfields, [])';
-  bad = find (isnan (F), 1);
+  % Fortran drops the E of a 3-digit exponent: 0.12345678-100
+  cells = regexprep (cells, '^(\s*[-+]?[0-9.]+)([-+][0-9]{3})$', '$1E$2');
+  G = reshape (str2double (cells), nfields, []);
+  bad = find (isnan (G), 1);
   if (~isempty (bad))
-    error ('%s: field %d is not a number', file, bad);
+    error ('%s:%d: field %d is not a number: "%s"', file, ceil (bad / nfields), ...
+           mod (bad - 1, nfields) + 1, cells{bad});
   end
+  F = G';
 end

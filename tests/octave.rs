@@ -47,7 +47,11 @@ fn golden_dir() -> Option<PathBuf> {
     match std::env::var_os("SPHYSICS_GOLDEN") {
         Some(g) => {
             let g = PathBuf::from(g);
-            assert!(g.is_dir(), "SPHYSICS_GOLDEN={} is not a folder", g.display());
+            assert!(
+                g.is_dir(),
+                "SPHYSICS_GOLDEN={} is not a folder",
+                g.display()
+            );
             Some(g)
         }
         None => {
@@ -216,7 +220,11 @@ fn expect_pass(
     let r = run_octave(bin, dir, extra, code, answers);
     let passed = r.ok && r.stdout.lines().any(|l| l.trim() == format!("PASS {name}"));
     if passed {
-        eprintln!("{name}: passed in {:.1} s ({})", t.elapsed().as_secs_f64(), dir.display());
+        eprintln!(
+            "{name}: passed in {:.1} s ({})",
+            t.elapsed().as_secs_f64(),
+            dir.display()
+        );
         None
     } else {
         Some(format!(
@@ -235,10 +243,15 @@ fn tail(s: &str, n: usize) -> String {
 
 /// The project's own Octave tests on a folder of output; returns the failures.
 fn project_scripts(bin: &str, dir: &Path) -> Vec<String> {
-    ["test_readers", "test_shims", "test_plot_frames", "test_shell"]
-        .iter()
-        .filter_map(|name| expect_pass(bin, dir, &[], name, "", name))
-        .collect()
+    [
+        "test_readers",
+        "test_shims",
+        "test_plot_frames",
+        "test_shell",
+    ]
+    .iter()
+    .filter_map(|name| expect_pass(bin, dir, &[], name, "", name))
+    .collect()
 }
 
 /// Extracts the original SPHysics 2D MATLAB routines from the mirror into `dst` (test time
@@ -301,7 +314,13 @@ fn original_routines(bin: &str, case_dir: &Path, work: &Path) -> Vec<String> {
 
     // SPHYSICS2D_Plot -> NoMovingObjects2D: run complete, save jpg, no zoom
     let d = fresh("plot");
-    check(&d, &[&orig], "SPHYSICS2D_Plot; check_orig_plot", "1\n1\n0\n", "check_orig_plot");
+    check(
+        &d,
+        &[&orig],
+        "SPHYSICS2D_Plot; check_orig_plot",
+        "1\n1\n0\n",
+        "check_orig_plot",
+    );
 
     // SPHYSICS2D_Plot -> MovingObjects2D: the same frames with nbf < nb in matlabin
     let d = fresh("plot-moving");
@@ -310,15 +329,33 @@ fn original_routines(bin: &str, case_dir: &Path, work: &Path) -> Vec<String> {
     let nb: i64 = lines[5].trim().parse().unwrap();
     lines[6] = format!("{:>12}", nb / 2);
     std::fs::write(d.join("matlabin"), lines.join("\n") + "\n").unwrap();
-    check(&d, &[&orig], "SPHYSICS2D_Plot; check_orig_plot", "1\n0\n0\n", "check_orig_plot");
+    check(
+        &d,
+        &[&orig],
+        "SPHYSICS2D_Plot; check_orig_plot",
+        "1\n0\n0\n",
+        "check_orig_plot",
+    );
 
     // SPHYSICSgen2D_Plot: no questions
     let d = fresh("gen-plot");
-    check(&d, &[&orig], "SPHYSICSgen2D_Plot; check_orig_gen", "", "check_orig_gen");
+    check(
+        &d,
+        &[&orig],
+        "SPHYSICSgen2D_Plot; check_orig_gen",
+        "",
+        "check_orig_gen",
+    );
 
     // PART2VTU_2D (calls PVDinput): run complete
     let d = fresh("vtu");
-    check(&d, &[&orig], "PART2VTU_2D; check_orig_vtu", "1\n", "check_orig_vtu");
+    check(
+        &d,
+        &[&orig],
+        "PART2VTU_2D; check_orig_vtu",
+        "1\n",
+        "check_orig_vtu",
+    );
 
     // SPHYSICS2D_Plot_Magnitude, with the opt-in shell folder for its !copy
     let d = fresh("magnitude");

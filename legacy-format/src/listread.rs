@@ -154,6 +154,13 @@ impl<'a> ListReader<'a> {
         self.pos >= self.lines.len()
     }
 
+    /// True when only blank lines (or none) are left.
+    pub fn rest_is_blank(&self) -> bool {
+        self.lines[self.pos.min(self.lines.len())..]
+            .iter()
+            .all(|l| l.trim().is_empty())
+    }
+
     /// The raw text of 1-based line `n` (empty past the end).
     pub fn line_text(&self, n: usize) -> &'a str {
         self.lines.get(n.wrapping_sub(1)).copied().unwrap_or("")
@@ -189,6 +196,31 @@ impl<'a> ListReader<'a> {
             }
         }
         Ok(out)
+    }
+
+    /// One READ that must be satisfied by a single record: returns the line number and the
+    /// value tokens of the next line, `r*c` repeats expanded. Unlike [`ListReader::read`] it never
+    /// carries on into the following line, so a short line can be reported as such by the caller.
+    /// `what` names the prompt in the end-of-file error.
+    pub fn record(&mut self, what: &str) -> Result<(usize, Vec<&'a str>)> {
+        let Some(line) = self.lines.get(self.pos) else {
+            return Err(FormatError::new(
+                &self.file,
+                self.pos + 1,
+                what.to_string(),
+                "end of file",
+            ));
+        };
+        self.pos += 1;
+        let (vals, _slash) = split_values(line);
+        let mut out = Vec::with_capacity(vals.len());
+        for v in vals {
+            match split_repeat(v) {
+                Some((r, c)) => out.extend(std::iter::repeat_n(c, r)),
+                None => out.push(v),
+            }
+        }
+        Ok((self.pos, out))
     }
 
     /// The error for a token that is not what `what` expects.
@@ -247,6 +279,20 @@ impl<'a> ListReader<'a> {
     }
 }
 
+/// A list-directed repeat `r*c` (r a positive integer, c a non-empty value): `Some((r, c))`.
+/// A null repeat `r*` and anything else give `None` (the token is then taken as it stands).
+pub fn split_repeat(tok: &str) -> Option<(usize, &str)> {
+    if tok.starts_with(['\'', '"']) {
+        return None;
+    }
+    let (r, c) = tok.split_once('*')?;
+    if r.is_empty() || c.is_empty() || !r.chars().all(|ch| ch.is_ascii_digit()) {
+        return None;
+    }
+    let r: usize = r.parse().ok()?;
+    (r > 0).then_some((r, c))
+}
+
 /// A Fortran integer literal (optional sign, digits).
 pub fn parse_int(s: &str) -> Option<i32> {
     let d = s.strip_prefix(['+', '-']).unwrap_or(s);
@@ -272,6 +318,60 @@ mod tests {
         assert_eq!(parse_real_f64_text("."), None);
         assert_eq!(parse_int("12"), Some(12));
         assert_eq!(parse_int("1.0"), None);
+    }
+
+    #[test]
+    fn one_record_per_read() {
+        let text = "1,2 3\tcomment, more\n\n4\n  2*0.5 , 7 / 8\n'a b.dat' x\nlast";
+        let mut r = ListReader::new("t", text);
+        assert_eq!(
+            r.record("a").unwrap(),
+            (1, vec!["1", "2", "3", "comment", "more"])
+        );
+        assert_eq!(r.record("b").unwrap(), (2, vec![]));
+        assert_eq!(r.record("c").unwrap(), (3, vec!["4"]));
+        assert_eq!(r.record("d").unwrap(), (4, vec!["0.5", "0.5", "7"]));
+        assert_eq!(r.record("e").unwrap(), (5, vec!["'a b.dat'", "x"]));
+        assert_eq!(r.record("f").unwrap(), (6, vec!["last"]));
+        let e = r.record("\"g\" expects an integer").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "t:7: \"g\" expects an integer, found end of file"
+        );
+    }
+
+    #[test]
+    fn repeats() {
+        assert_eq!(split_repeat("3*0"), Some((3, "0")));
+        assert_eq!(split_repeat("2*1.5e-3"), Some((2, "1.5e-3")));
+        assert_eq!(split_repeat("3*"), None);
+        assert_eq!(split_repeat("0*1"), None);
+        assert_eq!(split_repeat("a*1"), None);
+        assert_eq!(split_repeat("'2*x'"), None);
+    }
+
+    #[test]
+    fn reals_round_once_to_their_kind() {
+        use crate::fortran::FortranReal;
+        // just above the midpoint of 1 and the next f32: f32 rounds up directly, but the
+        // nearest f64 is the midpoint itself, which would then tie to even (down)
+        let t = "1.00000005960464477550";
+        assert_eq!(f32::parse_field(t), Some(1.000_000_1));
+        assert_eq!(t.parse::<f64>().unwrap() as f32, 1.0);
+        assert_eq!(f64::parse_field("1.0d-3"), Some(1.0e-3));
+        assert_eq!(f64::parse_field("1.0D-3"), Some(1.0e-3));
+        assert_eq!(f32::parse_field("1."), Some(1.0));
+        assert_eq!(f32::parse_field(".5"), Some(0.5));
+        assert_eq!(f32::parse_field("-1.5E+2"), Some(-150.0));
+        assert_eq!(f32::parse_field("0.0e-3"), Some(0.0));
+        assert_eq!(f32::parse_field("1+5"), Some(1.0e5));
+        assert_eq!(f32::parse_field("1e"), None);
+        assert_eq!(f32::parse_field("e5"), None);
+        assert_eq!(f32::parse_field("1.0.0"), None);
+        assert_eq!(parse_int("+3"), Some(3));
+        assert_eq!(parse_int("-0"), Some(0));
+        assert_eq!(parse_int("3e0"), None);
+        assert_eq!(parse_int("99999999999"), None);
     }
 
     #[test]

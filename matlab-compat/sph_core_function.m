@@ -9,7 +9,8 @@ function fh = sph_core_function (name)
 % in a private temporary folder that is appended to the END of the path;
 % the returned handle calls it. Removing this folder from the path to reach
 % the original does not work: the original's callbacks (e.g. colorbar's
-% listeners) later fail to find its subfunctions.
+% listeners) later fail to find its subfunctions. The temporary folder is
+% removed when Octave exits (sph_core_cleanup).
 %
 % Part of sphysics-rs matlab-compat. GPL-3.0-or-later.
 
@@ -31,6 +32,7 @@ function fh = sph_core_function (name)
     tmp = fullfile (tempdir (), sprintf ('sph-matlab-compat-%d', getpid ()));
     if (~exist (tmp, 'dir'))
       mkdir (tmp);
+      atexit ('sph_core_cleanup');
     end
     link = fullfile (tmp, [alias '.m']);
     if (~exist (link, 'file'))

@@ -5,8 +5,8 @@ function M = moviein (n, varargin)
 %   M = moviein(N, H, RECT)   the same; H and RECT are accepted and ignored
 %
 % The frames have the fields of a getframe result (cdata, colormap), so
-% M(:,k) = getframe(gcf) works. SPHYSICS2D_Plot.m calls M=moviein(Nframes)
-% before its frame loop.
+% M(:,k) = getframe(gcf) works. SPHYSICS2D_Plot.m preallocates its movie
+% with moviein (one frame per PART file) before its frame loop.
 %
 % Part of sphysics-rs matlab-compat. GPL-3.0-or-later.
 

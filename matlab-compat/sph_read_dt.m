@@ -8,10 +8,9 @@ function [dt, header] = sph_read_dt (file)
 % one line per output (every PART_nnnn, DETPART_nnnn and the final EPART)
 % with 4 numbers. dt is a struct with the columns as fields time, dt1, dt2,
 % dt_new (column vectors) and all, the N-by-4 matrix; header is the header
-% line as written. The original routines read the same data with
-%   [time,DT1,DT2,DT] = textread('DT','%f %f %f %f','headerlines',1);
-% and take length(time)-1 as the number of PART files (the last line is
-% EPART's).
+% line as written. The original routines read the same data with textread
+% (four %f columns, one header line) and take the number of records minus
+% one as the number of PART files (the last record is EPART's).
 %
 % Errors name the file, the line, what was expected and what was found.
 %

@@ -10,7 +10,7 @@ function varargout = eval (try_code, catch_code)
 % Octave's built-in eval for the whole session. Octave's parser has no '!'
 % shell escape ("parse error: syntax error >>> !copy ..."), and no shim can
 % change the parser; SPHYSICS2D_Plot_Magnitude.m reaches the shell only
-% through eval(['!copy ' name ' PART']), so wrapping eval is enough for it.
+% through eval of a '!copy <file> PART' string, so wrapping eval is enough.
 % A string whose first non-blank character is '!' runs in the shell, with
 % the DOS commands copy, del/erase and move/ren done by copyfile, delete
 % and movefile where there is no DOS; any other string goes to Octave's

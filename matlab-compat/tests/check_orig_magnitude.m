@@ -1,6 +1,6 @@
 % CHECK_ORIG_MAGNITUDE  Checks after an unchanged SPHYSICS2D_Plot_Magnitude.m ran.
 %
-% Needs matlab-compat/shell on the path (for eval(['!copy ' name ' PART'])).
+% Needs matlab-compat/shell on the path (for its eval of a '!copy' string).
 % The test answers: images 1 to 1, property 6 (pressure), automatic limits,
 % tick step 1000, first particle np-40, save 1. The routine copies PART_0001
 % to PART, plots it coloured by pressure with cb = colorbar('horiz') and

@@ -3,7 +3,7 @@
 % Run in a case folder (matlabin, IPART, DT, PART_nnnn, EPART) with
 % matlab-compat and matlab-compat/tests on the path. Checks that
 %   load matlabin                          (SPHYSICS2D_Plot.m and others)
-%   textread('DT','%f %f %f %f','headerlines',1)
+%   textread of DT (4 columns of %f, 'headerlines' 1)
 %   PART = load('PART_nnnn') / load('IPART') / load('EPART')
 % give exactly the numbers written in the files, and that sph_read_matlabin,
 % sph_read_dt and sph_read_part agree with them.
@@ -24,23 +24,23 @@ assert (np > 0 && nb > 0 && nbf <= nb && nb < np, 'matlabin: implausible np=%d n
 printf ('matlabin: np=%d nb=%d nbf=%d box %gx%g out=%g\n', np, nb, nbf, vlx, vlz, out);
 
 % DT: one header line, then 4 numbers a line
-[time, DT1, DT2, DT] = textread ('DT', '%f %f %f %f', 'headerlines', 1);
+[t_dt, dt_1, dt_2, dt_n] = textread ('DT', '%f %f %f %f', 'headerlines', 1);
 text = sph_text_lines ('DT');
 nrec = numel (text) - 1;
 assert (nrec >= 1, 'DT: expected at least one record after the header');
-assert (numel (time) == nrec, 'DT: textread gave %d records, the file has %d', numel (time), nrec);
+assert (numel (t_dt) == nrec, 'DT: textread gave %d records, the file has %d', numel (t_dt), nrec);
 fromtext = zeros (nrec, 4);
 for k = 1:nrec
   w = strsplit (strtrim (text{k+1}));
   assert (numel (w) == 4, 'DT:%d: expected 4 numbers, found %d', k + 1, numel (w));
   fromtext(k, :) = str2double (w);
 end
-assert (isequal ([time DT1 DT2 DT], fromtext), 'DT: textread differs from the text');
+assert (isequal ([t_dt dt_1 dt_2 dt_n], fromtext), 'DT: textread differs from the text');
 [dt, header] = sph_read_dt ('.');
 assert (strcmp (header, text{1}), 'DT: header "%s" expected, found "%s"', text{1}, header);
-assert (isequal (dt.all, fromtext) && isequal (dt.time, time) && isequal (dt.dt_new, DT));
-assert (all (diff (time) > 0), 'DT: times not increasing');
-printf ('DT: header "%s", %d records, last time %.9g\n', header, nrec, time(end));
+assert (isequal (dt.all, fromtext) && isequal (dt.time, t_dt) && isequal (dt.dt_new, dt_n));
+assert (all (diff (t_dt) > 0), 'DT: times not increasing');
+printf ('DT: header "%s", %d records, last time %.9g\n', header, nrec, t_dt(end));
 
 % particle files: np lines of 7 E16.8 fields
 parts = {dir('PART_*').name};
@@ -64,7 +64,7 @@ assert (isequal (sph_read_part (1), load ('PART_0001')));
 
 % the routines take length(time)-1 as the number of PART files
 if (isempty (dir ('DETPART_*')) && exist ('EPART', 'file'))
-  assert (numel (time) - 1 == nparts, 'DT has %d records, expected %d PART files + EPART', ...
-          numel (time), nparts);
+  assert (numel (t_dt) - 1 == nparts, 'DT has %d records, expected %d PART files + EPART', ...
+          numel (t_dt), nparts);
 end
 disp ('PASS test_readers');

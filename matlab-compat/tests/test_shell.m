@@ -2,7 +2,7 @@
 %
 % Run in a case folder with matlab-compat and matlab-compat/tests on the
 % path; adds matlab-compat/shell itself. Checks
-% eval(['!copy ' name ' PART']) as SPHYSICS2D_Plot_Magnitude.m makes it,
+% an eval of a '!copy <file> PART' string (SPHYSICS2D_Plot_Magnitude.m),
 % and that ordinary eval calls (statements, outputs, try/catch strings,
 % variables of the caller) behave as Octave's built-in eval.
 %
@@ -11,14 +11,14 @@
 addpath (fullfile (fileparts (which ('moviein')), 'shell'));
 assert (~isempty (strfind (which ('eval'), 'shell')), 'eval is not the matlab-compat/shell one: %s', which ('eval'));
 
-name = sprintf ('PART_000%d', 1);
+src = sprintf ('PART_%04d', 1);
 if (exist ('PART', 'file'))
   delete ('PART');
 end
-eval (['!copy ' name ' PART']);
+eval (sprintf ('!copy %s PART', src));
 a = fileread ('PART');
-b = fileread (name);
-assert (strcmp (a, b), '!copy did not copy %s to PART', name);
+b = fileread (src);
+assert (strcmp (a, b), '!copy did not copy %s to PART', src);
 eval ('!del PART');
 assert (~exist ('PART', 'file'), '!del did not delete PART');
 eval ('!echo shell-escape-works > shell_echo.txt');
@@ -29,9 +29,9 @@ delete ('shell_echo.txt');
 eval ('x_from_eval = 6 * 7;');
 assert (x_from_eval == 42);
 fn = '';
-eval (['fn =', '''PART_000', int2str(1), '''', ';']);
+eval (sprintf ('fn = ''PART_%04d'';', 1));
 assert (strcmp (fn, 'PART_0001'));
-fid = eval (['fopen(''', 'shell_eval_out.txt', ''',''w'' );']);
+fid = eval (sprintf ('fopen (''%s'', ''w'')', 'shell_eval_out.txt'));
 assert (fid > 2);
 fclose (fid);
 delete ('shell_eval_out.txt');

@@ -3,8 +3,9 @@
 % Run with matlab-compat and matlab-compat/tests on the path, in a folder
 % with matlabin and PART_0001 (a case folder); writes shim_*.png there.
 % Makes the calls SPHYSICS2D_Plot.m / NoMovingObjects2D.m make -
-% M=moviein(N), figure, plot, M1(:,ll)=getframe(gcf), print -djpeg - and
-% SPHYSICS2D_Plot_Magnitude.m's cb=colorbar('horiz'); set(cb,'Xtick',...).
+% moviein, figure, plot, getframe(gcf) stored into a struct array in a
+% loop, print -djpeg - and SPHYSICS2D_Plot_Magnitude.m's colorbar('horiz')
+% followed by setting the bar's Xtick and Xticklabel.
 %
 % Part of sphysics-rs matlab-compat tests. GPL-3.0-or-later.
 
@@ -26,24 +27,24 @@ end
 
 % a frame loop as in NoMovingObjects2D.m
 m = sph_read_matlabin ('.');
-PART = load ('PART_0001');
+P = load ('PART_0001');
 XF = figure;
 set (XF, 'Units', 'normalized');
-set (gcf, 'Position', [0.05, 0.5, 0.95, 0.4]);
-ll = 0;
+set (gcf, 'Position', [0.1, 0.3, 0.8, 0.5]);
+k = 0;
 for ii = 1:2
   figure (XF)
-  plot (PART(1:m.nb, 1), PART(1:m.nb, 2), 'r.', 'MarkerSize', 12);
+  plot (P(1:m.nb, 1), P(1:m.nb, 2), 'r.', 'MarkerSize', 8);
   hold on;
-  plot (PART(m.nb+1:m.np, 1), PART(m.nb+1:m.np, 2) + ii, 'b.', 'MarkerSize', 12);
+  plot (P(m.nb+1:m.np, 1), P(m.nb+1:m.np, 2) + ii, 'b.', 'MarkerSize', 8);
   hold off;
   title (sprintf ('FRAME=%d', ii));
-  ll = ll + 1;
-  M1(:, ll) = getframe (gcf);
+  k = k + 1;
+  frames(:, k) = getframe (gcf);
 end
-assert (isequal (size (M1), [1 2]));
+assert (isequal (size (frames), [1 2]));
 for k = 1:2
-  c = M1(k).cdata;
+  c = frames(k).cdata;
   assert (isa (c, 'uint8') && ndims (c) == 3 && size (c, 3) == 3, 'frame %d: expected uint8 HxWx3', k);
   assert (size (c, 1) >= 100 && size (c, 2) >= 100, 'frame %d: only %dx%d pixels', k, size (c, 1), size (c, 2));
   assert (numel (unique (c(:))) > 2, 'frame %d: the image is blank', k);
@@ -51,17 +52,17 @@ for k = 1:2
   blue = c(:, :, 3) > 200 & c(:, :, 1) < 80 & c(:, :, 2) < 80;
   assert (any (red(:)) && any (blue(:)), 'frame %d: no red boundary or blue fluid pixels', k);
 end
-assert (isequal (size (M1(1).cdata), size (M1(2).cdata)), 'frames of one figure differ in size');
-assert (~isequal (M1(1).cdata, M1(2).cdata), 'two different plots gave the same frame');
-imwrite (M1(2).cdata, 'shim_frame.png');
+assert (isequal (size (frames(1).cdata), size (frames(2).cdata)), 'frames of one figure differ in size');
+assert (~isequal (frames(1).cdata, frames(2).cdata), 'two different plots gave the same frame');
+imwrite (frames(2).cdata, 'shim_frame.png');
 
 % getframe of the axes and of a rectangle
-set (gca, 'Position', [0.07 0.14 0.90 0.75]);   % as SPHYSICS2D_Plot.m
+set (gca, 'Position', [0.1 0.15 0.85 0.7]);   % the routines place their axes too
 ff = getframe (XF);
 c = ff.cdata;
 [rows, cols, ~] = size (c);
 fa = getframe (gca);
-r = round ([0.07*cols 0.14*rows 0.90*cols 0.75*rows]);
+r = round ([0.1*cols 0.15*rows 0.85*cols 0.7*rows]);
 assert (isequal (fa.cdata, c(rows-r(2)-r(4)+1:rows-r(2), r(1)+1:r(1)+r(3), :)), ...
         'getframe(gca) is not the axes part of getframe(gcf)');
 fr = getframe (XF, [11 21 40 30]);
@@ -71,14 +72,14 @@ f0 = getframe ();
 assert (isequal (f0.cdata, fa.cdata), 'getframe() is not the current axes');
 
 % print -djpeg as the routines' "save images" branch
-eval (['print -djpeg -r300 ', '''shim_frame',num2str(1),'.jpg''', ';']);
+eval (sprintf ('print -djpeg -r300 ''shim_frame%d.jpg'';', 1));
 d = dir ('shim_frame1.jpg');
 assert (numel (d) == 1 && d.bytes > 1000, 'print -djpeg wrote no image');
 close all
 
 % colorbar('horiz') as in SPHYSICS2D_Plot_Magnitude.m
 figure;
-plot (PART(m.nb+1:end, 1), PART(m.nb+1:end, 2), '.');
+plot (P(m.nb+1:end, 1), P(m.nb+1:end, 2), '.');
 cb = colorbar ('horiz');
 assert (ishghandle (cb) && strcmp (get (cb, 'Location'), 'southoutside'));
 set (cb, 'Xtick', [0 32 64]);

@@ -779,6 +779,38 @@ const DERIVED: &[(&str, u32, &[Edit], Option<(i32, i32, i32)>)] = &[
         )],
         Some((5257, 935, 801)),
     ),
+    (
+        "s_obst_ibc1_60",
+        1,
+        &[
+            (13, &["1"]),
+            (14, &["1.0e-5"]),
+            (19, &["4"]),
+            (
+                22,
+                &[
+                    "1", "1", "2", "3", "1.0,1.5", "0.03,0.6", "60", "1", "1", "2", "1", "2.5,2.7",
+                    "0.3,0.9", "120", "0",
+                ],
+            ),
+        ],
+        Some((4909, 658, 658)),
+    ),
+    (
+        "s_obst_ibc2_hollow_slope",
+        1,
+        &[
+            (19, &["4"]),
+            (
+                22,
+                &[
+                    "1", "1", "2", "1", "1.0,1.5", "0.03,0.6", "60", "1", "1", "1", "1", "2.5,2.7",
+                    "0.3,0.9", "120", "0",
+                ],
+            ),
+        ],
+        Some((5389, 1096, 1096)),
+    ),
 ];
 
 /// FNV-1a 64 fingerprints of the files the Fortran SPHYSICSgen_2D (gfortran 12 -O3) wrote for
@@ -872,6 +904,8 @@ const FORTRAN_FINGERPRINTS: &[(&str, u64)] = &[
     ("v_two_wm", 0xb675f22760ef4bbe),
     ("t_wall_ibc1", 0x4614c18f2daed671),
     ("t_two_gates", 0x6e382205d0290b0d),
+    ("s_obst_ibc1_60", 0x33a97e895383fae4),
+    ("s_obst_ibc2_hollow_slope", 0x603b155608589dad),
 ];
 
 /// The generator files compared, in fingerprint order.

@@ -126,9 +126,20 @@ fn compare(
             (Err(_), Err(_)) => {}
         }
     }
+    // the precision answer is the deck's last non-blank line: 1 single (kind 4), 2 double (8)
+    let deck = std::fs::read_to_string(want_dir.join(format!("Case{n}.txt"))).unwrap();
+    let answer = deck.lines().rev().find(|l| !l.trim().is_empty()).unwrap();
+    let kind = if answer.split_whitespace().next() == Some("1") {
+        4
+    } else {
+        8
+    };
+    let want = format!("      parameter(kind_XZ= {kind})\n");
     let pk = std::fs::read_to_string(got_dir.join("precision_kind.2D")).unwrap_or_default();
-    if pk != "      parameter(kind_XZ= 4)\n" && pk != "      parameter(kind_XZ= 8)\n" {
-        errs.push(format!("Case{n}/{which}: precision_kind.2D is {pk:?}"));
+    if pk != want {
+        errs.push(format!(
+            "Case{n}/{which}: precision_kind.2D is {pk:?}, want {want:?}"
+        ));
     }
     errs
 }

@@ -72,8 +72,8 @@ given when the answer above them asks for them.
         1:                wall viscosity
         2:                ndt_DBCPerform (steps between wall density updates; 0 means 1;
                           must be 1 with Verlet)
-  13  geometry            1 BOX, 2 BEACH, 3 external INI_POS_VEL (refused: the Fortran reads
-                          uninitialised values there)
+  13  geometry            1 BOX, 2 BEACH, 3 external INI_POS_VEL (read from the deck's
+                          folder; no lattice prompt; particles start at rho0, p = 0)
   14  lattice             1 simple cubic, 2 body-centred cubic
       ...                 the geometry's answers (below)
   15  tmax, out           simulated time and interval between PART files (s)

@@ -4,7 +4,7 @@
 //! A [`PairOp`] receives each pair that passes the neighbour test, in the Fortran's visiting
 //! order, and scatters into both particles.
 
-use super::boundary::BoundaryTreatment;
+use super::boundary::{BoundaryTreatment, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::{Acc, Particle, Rates};
@@ -202,6 +202,16 @@ pub struct PairConsts {
     pub viscos_val: f32,
     pub visc_wall: f32,
     pub nb: usize,
+    // Monaghan's repulsive boundary
+    pub one_over_2h: f32,
+    pub one_over_h: f32,
+    /// `one_over_beta_coef2`, `one_over_beta_coef`
+    pub obc2: f32,
+    pub obc: f32,
+    pub h_swl: f32,
+    pub grz: f32,
+    pub cs0: f32,
+    pub pi: f32,
 }
 
 /// The mutable side of `ac`: accumulators and the running `visc_dt`.
@@ -209,6 +219,7 @@ pub struct AcCtx<'a> {
     pub acc: &'a mut [Acc],
     pub tau: &'a [[f32; 3]],
     pub c: &'a PairConsts,
+    pub normals: &'a Normals,
     pub visc_dt: f32,
     /// `ipoute == 1 && i_vort == 1`
     pub vort: bool,
@@ -241,6 +252,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     rates: &mut [Rates],
     tau: &[[f32; 3]],
     c: &PairConsts,
+    normals: &Normals,
     per: &Periodic,
     nbfm: usize,
     nstart: usize,
@@ -278,6 +290,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         acc,
         tau,
         c,
+        normals,
         visc_dt,
         vort,
         pairs: 0,

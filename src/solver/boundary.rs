@@ -1,10 +1,10 @@
 //! Boundary treatments: the pair interaction of `celij_BC_*`/`self_BC_*` (the two are
-//! identical per pair). Dalrymple's dynamic boundary (IBC = 2) for now; Monaghan's repulsive
-//! boundary (IBC = 1) implements the same trait.
+//! identical per pair). Dalrymple's dynamic boundary (IBC = 2) and Monaghan's repulsive
+//! boundary (IBC = 1, `monaghanBC_2D.f`, with the normals of `updateNormals_2D.f`).
 
-use super::ac::AcCtx;
+use super::ac::{AcCtx, Periodic};
 use super::kernels::Kernel;
-use super::particles::{pair_mut, Particle};
+use super::particles::{pair_mut, Acc, Particle};
 use super::real::Real;
 use super::viscosity::{PairTerms, Viscosity};
 
@@ -24,6 +24,149 @@ pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
     );
 }
 
+/// The start of every pair interaction: kernel, averages, `visc_dt`, `p_v` (with the tensile
+/// correction for the kernels that use it).
+struct Prelude<K> {
+    t: PairTerms<K>,
+    wab: f32,
+    p_v: f32,
+}
+
+#[inline(always)]
+fn prelude<K: Real, Kern: Kernel>(
+    ctx: &mut AcCtx,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    drx: K,
+    drz: K,
+    rr2: f32,
+) -> Prelude<K> {
+    let c = ctx.c;
+    let dux = pi.u - pj.u;
+    let duz = pi.w - pj.w;
+    let (wab, frx, frz) = Kern::eval(&c.kc, rr2, drx, drz);
+    // kernel_correction_NC
+    let (frxi, frzi, frxj, frzj) = (frx, frz, frx, frz);
+    let robar = 0.5 * (pi.rho + pj.rho);
+    let one_over_rhobar = 2.0 / (pi.rho + pj.rho);
+    let cbar = 0.5 * (pi.cs + pj.cs);
+    let dot = (drx * K::from_f32(dux) + drz * K::from_f32(duz)).to_f32();
+    let vd = dot / (rr2 + c.eta2);
+    if vd > ctx.visc_dt {
+        ctx.visc_dt = vd;
+    }
+    let mut p_v = pi.pr + pj.pr;
+    if Kern::TENSILE {
+        let mut fab = wab * c.kc.od_wdeltap;
+        fab = fab * fab;
+        fab = fab * fab;
+        let ra = if pi.p > 0.0 {
+            0.01 * pi.pr
+        } else {
+            0.2 * pi.pr.abs()
+        };
+        let rb = if pj.p > 0.0 {
+            0.01 * pj.pr
+        } else {
+            0.2 * pj.pr.abs()
+        };
+        p_v += (ra + rb) * fab;
+    }
+    Prelude {
+        t: PairTerms {
+            dot,
+            drx,
+            drz,
+            dux,
+            duz,
+            rr2,
+            cbar,
+            robar,
+            one_over_rhobar,
+            frxi,
+            frzi,
+            frxj,
+            frzj,
+            pmi: pi.pm,
+            pmj: pj.pm,
+        },
+        wab,
+        p_v,
+    }
+}
+
+/// Pressure, CSPH gradients, viscosity, energy, continuity, XSPH and vorticity of a pair
+/// (the whole Dalrymple interaction, and Monaghan's fluid–fluid one).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn full_pair<K: Real, V: Viscosity>(
+    ctx: &mut AcCtx,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    i: usize,
+    j: usize,
+    pre: &Prelude<K>,
+) {
+    let c = ctx.c;
+    let t = &pre.t;
+    let p_v = pre.p_v;
+    let (pmi, pmj) = (t.pmi, t.pmj);
+    let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
+    let (dux, duz) = (t.dux, t.duz);
+    let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
+    ai.ax -= (pmj * p_v) * frxi;
+    ai.az -= (pmj * p_v) * frzi;
+    aj.ax += (pmi * p_v) * frxj;
+    aj.az += (pmi * p_v) * frzj;
+    if V::SPS {
+        // gradients_calc (basic): the CSPH velocity gradients feed correct_SPS; the
+        // density and energy gradients are only read by the Riemann variants.
+        let fni = pj.pvol * frxi;
+        let fzi = pj.pvol * frzi;
+        let fnj = pi.pvol * frxj;
+        let fzj = pi.pvol * frzj;
+        ai.grad[0] -= dux * fni;
+        ai.grad[1] -= dux * fzi;
+        ai.grad[2] -= duz * fni;
+        ai.grad[3] -= duz * fzi;
+        aj.grad[0] -= dux * fnj;
+        aj.grad[1] -= dux * fzj;
+        aj.grad[2] -= duz * fnj;
+        aj.grad[3] -= duz * fzj;
+        let drho = pi.rho - pj.rho;
+        ai.grad[4] -= drho * fni;
+        ai.grad[5] -= drho * fzi;
+        aj.grad[4] -= drho * fnj;
+        aj.grad[5] -= drho * fzj;
+        let dte = pi.te - pj.te;
+        ai.grad[6] -= dte * fni;
+        ai.grad[7] -= dte * fzi;
+        aj.grad[6] -= dte * fnj;
+        aj.grad[7] -= dte * fzj;
+    }
+    let (term2i, term2j) = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
+    let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);
+    let term1j = (0.5 * p_v) * (frxj * dux + frzj * duz);
+    ai.ate += pmj * (term1i + term2i);
+    aj.ate += pmi * (term1j + term2j);
+    ai.ar += pmj * (dux * frxi + duz * frzi);
+    aj.ar += pmi * (dux * frxj + duz * frzj);
+    let a = (pmj * pre.wab) * t.one_over_rhobar;
+    ai.ux -= dux * a;
+    ai.wx -= duz * a;
+    let b = (pmi * pre.wab) * t.one_over_rhobar;
+    aj.ux += dux * b;
+    aj.wx += duz * b;
+    if ctx.vort && i >= c.nb && j >= c.nb {
+        let cc = pmj / pi.rho;
+        ai.curl_a += (duz * frxi) * cc;
+        ai.curl_b += (dux * frzi) * cc;
+        let d = pmi / pj.rho;
+        aj.curl_a += (duz * frxj) * d;
+        aj.curl_b += (dux * frzj) * d;
+    }
+}
+
 /// 2: Dalrymple (dynamic boundary particles), non-floating version.
 #[derive(Debug, Clone, Copy)]
 pub struct Dalrymple;
@@ -40,108 +183,211 @@ impl BoundaryTreatment for Dalrymple {
         drz: K,
         rr2: f32,
     ) {
-        let c = ctx.c;
-        let pi = &p[i];
-        let pj = &p[j];
-        let dux = pi.u - pj.u;
-        let duz = pi.w - pj.w;
-        let (wab, frx, frz) = Kern::eval(&c.kc, rr2, drx, drz);
-        // kernel_correction_NC
-        let (frxi, frzi, frxj, frzj) = (frx, frz, frx, frz);
-        let robar = 0.5 * (pi.rho + pj.rho);
-        let one_over_rhobar = 2.0 / (pi.rho + pj.rho);
-        let cbar = 0.5 * (pi.cs + pj.cs);
-        let dot = (drx * K::from_f32(dux) + drz * K::from_f32(duz)).to_f32();
-        let vd = dot / (rr2 + c.eta2);
-        if vd > ctx.visc_dt {
-            ctx.visc_dt = vd;
-        }
-        let mut p_v = pi.pr + pj.pr;
-        if Kern::TENSILE {
-            let mut fab = wab * c.kc.od_wdeltap;
-            fab = fab * fab;
-            fab = fab * fab;
-            let ra = if pi.p > 0.0 {
-                0.01 * pi.pr
-            } else {
-                0.2 * pi.pr.abs()
-            };
-            let rb = if pj.p > 0.0 {
-                0.01 * pj.pr
-            } else {
-                0.2 * pj.pr.abs()
-            };
-            p_v += (ra + rb) * fab;
-        }
-        let (pmi, pmj) = (pi.pm, pj.pm);
-        let (ai, aj) = pair_mut(ctx.acc, i, j);
-        ai.ax -= (pmj * p_v) * frxi;
-        ai.az -= (pmj * p_v) * frzi;
-        aj.ax += (pmi * p_v) * frxj;
-        aj.az += (pmi * p_v) * frzj;
-        if V::SPS {
-            // gradients_calc (basic): the CSPH velocity gradients feed correct_SPS; the
-            // density and energy gradients are only read by the Riemann variants.
-            let fni = pj.pvol * frxi;
-            let fzi = pj.pvol * frzi;
-            let fnj = pi.pvol * frxj;
-            let fzj = pi.pvol * frzj;
-            ai.grad[0] -= dux * fni;
-            ai.grad[1] -= dux * fzi;
-            ai.grad[2] -= duz * fni;
-            ai.grad[3] -= duz * fzi;
-            aj.grad[0] -= dux * fnj;
-            aj.grad[1] -= dux * fzj;
-            aj.grad[2] -= duz * fnj;
-            aj.grad[3] -= duz * fzj;
-            let drho = pi.rho - pj.rho;
-            ai.grad[4] -= drho * fni;
-            ai.grad[5] -= drho * fzi;
-            aj.grad[4] -= drho * fnj;
-            aj.grad[5] -= drho * fzj;
-            let dte = pi.te - pj.te;
-            ai.grad[6] -= dte * fni;
-            ai.grad[7] -= dte * fzi;
-            aj.grad[6] -= dte * fnj;
-            aj.grad[7] -= dte * fzj;
-        }
-        let t = PairTerms {
-            dot,
-            drx,
-            drz,
-            dux,
-            duz,
-            rr2,
-            cbar,
-            robar,
-            one_over_rhobar,
-            frxi,
-            frzi,
-            frxj,
-            frzj,
-            pmi,
-            pmj,
+        let (pi, pj) = (&p[i], &p[j]);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        full_pair::<K, V>(ctx, pi, pj, i, j, &pre);
+    }
+}
+
+/// Boundary-particle normals and tangents (common `/BP_Normals/`), 0-based, one per boundary
+/// particle, with the neighbour pointers of NORMALS.init.
+#[derive(Debug, Clone, Default)]
+pub struct Normals {
+    pub xnb: Vec<f32>,
+    pub znb: Vec<f32>,
+    pub xtb: Vec<f32>,
+    pub ztb: Vec<f32>,
+    /// `deltaptb(i,1..2)`: distance to the previous and the next boundary particle
+    pub delta: Vec<[f32; 2]>,
+    /// 0-based indices of the i-1 and i+1 neighbours
+    pub minus: Vec<usize>,
+    pub plus: Vec<usize>,
+}
+
+/// `updateNormals_2D(i_start, i_stop)` over the 0-based `range`. Positions are taken in f32
+/// (the routine's locals are implicitly REAL).
+pub fn update_normals<K: Real>(
+    n: &mut Normals,
+    p: &[Particle<K>],
+    range: std::ops::Range<usize>,
+    per: &Periodic,
+    nbfm: usize,
+    h: f32,
+) {
+    for i in range {
+        let xp_i = p[i].x.to_f32();
+        let zp_i = p[i].z.to_f32();
+        let im = n.minus[i];
+        let ip = n.plus[i];
+        let (xm, zm) = (p[im].x.to_f32(), p[im].z.to_f32());
+        let (xq, zq) = (p[ip].x.to_f32(), p[ip].z.to_f32());
+        let (xprev, zprev, xnext, znext) = if i == im {
+            (xp_i - (xq - xp_i), zp_i - (zq - zp_i), xq, zq)
+        } else if i == ip {
+            (xm, zm, xp_i + (xp_i - xm), zp_i + (zp_i - zm))
+        } else {
+            (xm, zm, xq, zq)
         };
-        let (term2i, term2j) = V::pair(c, &t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
-        let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);
-        let term1j = (0.5 * p_v) * (frxj * dux + frzj * duz);
-        ai.ate += pmj * (term1i + term2i);
-        aj.ate += pmi * (term1j + term2j);
-        ai.ar += pmj * (dux * frxi + duz * frzi);
-        aj.ar += pmi * (dux * frxj + duz * frzj);
-        let a = (pmj * wab) * one_over_rhobar;
-        ai.ux -= dux * a;
-        ai.wx -= duz * a;
-        let b = (pmi * wab) * one_over_rhobar;
-        aj.ux += dux * b;
-        aj.wx += duz * b;
-        if ctx.vort && i >= c.nb && j >= c.nb {
-            let cc = pmj / pi.rho;
-            ai.curl_a += (duz * frxi) * cc;
-            ai.curl_b += (dux * frzi) * cc;
-            let d = pmi / pj.rho;
-            aj.curl_a += (duz * frxj) * d;
-            aj.curl_b += (dux * frzj) * d;
+        let mut dxn_forward = xnext - xp_i;
+        let dzn_forward = znext - zp_i;
+        let mut dxn_back = xp_i - xprev;
+        let dzn_back = zp_i - zprev;
+        if per.on && i >= nbfm {
+            let wrap = |mut d: f32, xi: f32, xj: f32| {
+                if d > per.four_h {
+                    let d1 = (per.xmax_d - xi as f64) as f32;
+                    let d2 = (xj as f64 - per.xmin_d) as f32;
+                    d = -(d1 + d2);
+                }
+                if -d > per.four_h {
+                    let d1 = (xi as f64 - per.xmin_d) as f32;
+                    let d2 = (per.xmax_d - xj as f64) as f32;
+                    d = d1 + d2;
+                }
+                d
+            };
+            dxn_forward = wrap(dxn_forward, xnext, xp_i);
+            dxn_back = wrap(dxn_back, xp_i, xprev);
+        }
+        let rbn_back = (dxn_back * dxn_back + dzn_back * dzn_back).sqrt();
+        let rbn_forward = (dxn_forward * dxn_forward + dzn_forward * dzn_forward).sqrt();
+        let dzn = dzn_forward + dzn_back;
+        let dxn = dxn_forward + dxn_back;
+        let rb = dxn * dxn + dzn * dzn;
+        n.xnb[i] = -dzn / rb.sqrt();
+        n.znb[i] = dxn / rb.sqrt();
+        n.xtb[i] = n.znb[i];
+        n.ztb[i] = -n.xnb[i];
+        n.delta[i][0] = if rbn_back.abs() > 0.0 {
+            rbn_back
+        } else {
+            h * 1.0e-3
+        };
+        n.delta[i][1] = if rbn_forward.abs() > 0.0 {
+            rbn_forward
+        } else {
+            h * 1.0e-3
+        };
+    }
+}
+
+/// `monaghanBC(W, P, drx, drz, dux, duz)`: the repulsive force of boundary particle `bp` on
+/// fluid particle `fp`; `drx = x_W - x_P`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn monaghan_bc<K: Real>(
+    ctx: &AcCtx,
+    p: &[Particle<K>],
+    fp: usize,
+    bp: usize,
+    drx: K,
+    drz: K,
+    duxp: f32,
+    duzp: f32,
+) -> (f32, f32) {
+    let c = ctx.c;
+    let n = ctx.normals;
+    let (xnb, znb) = (n.xnb[bp], n.znb[bp]);
+    let pdot3 = (drx * K::from_f32(xnb) + drz * K::from_f32(znb)).to_f32();
+    let drx_proj = (drx - K::from_f32(pdot3 * xnb)).to_f32();
+    let drz_proj = (drz - K::from_f32(pdot3 * znb)).to_f32();
+    let xpp = drx_proj * n.xtb[bp] + drz_proj * n.ztb[bp];
+    let deltappt = if xpp > 0.0 {
+        n.delta[bp][1]
+    } else {
+        n.delta[bp][0]
+    };
+    let q = if pdot3 > 0.0 {
+        pdot3 * c.one_over_2h
+    } else if pdot3 < 0.0 {
+        (0.2 * pdot3.abs()) * c.one_over_2h
+    } else {
+        (c.h * 1.0e-3) * c.one_over_2h
+    };
+    if q < 1.0 && pdot3 > 0.0 && xpp.abs() < deltappt {
+        let csw = p[fp].cs;
+        let u_normal = duxp * xnb + duzp * znb;
+        let app = if u_normal > 0.0 {
+            (((0.01 * csw) * csw) * c.obc2 - (csw * u_normal) * c.obc) * c.one_over_h
+        } else {
+            (0.01 * ((csw * csw) * c.obc2)) * c.one_over_h
+        };
+        let eps_min: f32 = 0.02;
+        let mut eps_z = (K::from_f32(1.0) - p[bp].z / K::from_f32(c.h_swl))
+            .abs()
+            .to_f32();
+        let (ub, wb) = (p[bp].u, p[bp].w);
+        let dyn_head = (ub * ub + wb * wb) / ((2.0 * c.grz.abs()) * c.h_swl);
+        if eps_z > 1.0 - eps_min {
+            eps_z = 1.0;
+        } else if p[fp].z > K::from_f32(c.h_swl) {
+            eps_z = eps_min + dyn_head;
+        } else {
+            eps_z = (eps_min + eps_z) + dyn_head;
+        }
+        let mut eps_dyn = if u_normal > 0.0 {
+            0.0
+        } else {
+            (40.0 * u_normal.abs()) / c.cs0
+        };
+        if eps_dyn > 1.0 {
+            eps_dyn = 1.0;
+        }
+        let appc = app * (eps_z + eps_dyn);
+        let facp =
+            (0.5 * (1.0 + ((c.pi * xpp.abs()) / deltappt).cos())) * ((appc * (1.0 - q)) / q.sqrt());
+        (xnb * facp, znb * facp)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+/// 1: Monaghan's repulsive boundary, non-floating version.
+#[derive(Debug, Clone, Copy)]
+pub struct Monaghan;
+
+impl BoundaryTreatment for Monaghan {
+    const IBC: i32 = 1;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        let (pi, pj) = (&p[i], &p[j]);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let nb = ctx.c.nb;
+        let t = &pre.t;
+        if i >= nb && j >= nb {
+            full_pair::<K, V>(ctx, pi, pj, i, j, &pre);
+        } else if i >= nb {
+            let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
+            let c = ctx.c;
+            let temp = (K::from_f32(pi.pvol * c.visc_wall)
+                * ((drx * K::from_f32(t.frxi) + drz * K::from_f32(t.frzi))
+                    / K::from_f32(rr2 + c.eta2)))
+            .to_f32();
+            let a = &mut ctx.acc[i];
+            a.ax += fx;
+            a.az += fz;
+            a.ax += temp * t.dux;
+            a.az += temp * t.duz;
+        } else if j >= nb {
+            let (fx, fz) = monaghan_bc(ctx, p, j, i, -drx, -drz, -t.dux, -t.duz);
+            let c = ctx.c;
+            let temp = (K::from_f32(pj.pvol * c.visc_wall)
+                * ((drx * K::from_f32(t.frxj) + drz * K::from_f32(t.frzj))
+                    / K::from_f32(rr2 + c.eta2)))
+            .to_f32();
+            let a = &mut ctx.acc[j];
+            a.ax += fx;
+            a.az += fz;
+            a.ax -= temp * t.dux;
+            a.az -= temp * t.duz;
         }
     }
 }

@@ -1,10 +1,13 @@
 //! `getdata_2D.f`: INDAT, the initial particles (IPART, or PART_ngrab on a restart), the side
 //! files, and the derived constants, with the sph.out/stdout lines in the Fortran's order.
 
+use super::ac::Periodic;
+use super::boundary::{update_normals, Normals};
 use super::cells::{setup_grid, Container, Grid};
 use super::correct::SpsConsts;
 use super::eos::Eos;
 use super::kernels::{Cubic, Gaussian, Kernel, KernelConsts, Quadratic, Wendland};
+use super::moving::{Paddle, Wedge};
 use super::particles::Particle;
 use super::poute::Log;
 use super::real::Real;
@@ -45,6 +48,13 @@ pub struct Config {
     pub periodic_x: bool,
 }
 
+/// The moving objects getdata prepared.
+#[derive(Debug, Clone, Default)]
+pub struct Movers {
+    pub paddle: Option<Paddle>,
+    pub wedge: Option<Wedge>,
+}
+
 /// What a restart read from RESTART.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct StartPoint {
@@ -64,6 +74,8 @@ pub struct Loaded<K> {
     pub bodies: FloatingBodiesFile<K>,
     pub grid: Grid,
     pub container: Container,
+    pub normals: Normals,
+    pub movers: Movers,
 }
 
 fn read(dir: &Path, name: &str) -> anyhow::Result<String> {
@@ -283,9 +295,50 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
             }
         })
         .collect();
+    let mut normals = Normals::default();
     let nstart = match ind.ibc {
         2 => 0,
-        1 => bail!("IBC = 1 (Monaghan repulsive boundary) is not ported yet"),
+        1 => {
+            let recs = legacy_format::sidefiles::parse_normals(
+                "NORMALS.init",
+                &read(dir, "NORMALS.init")?,
+                nb,
+            )?;
+            let idx = |v: i32, k: usize, what: &str| -> anyhow::Result<usize> {
+                if v < 1 || v as usize > np {
+                    bail!(
+                        "NORMALS.init:{}: the {what} neighbour {v} is not a particle index 1..{np}",
+                        k + 1
+                    );
+                }
+                Ok(v as usize - 1)
+            };
+            normals = Normals {
+                xnb: recs.iter().map(|r| r.xnb).collect(),
+                znb: recs.iter().map(|r| r.znb).collect(),
+                xtb: vec![0.0; nb],
+                ztb: vec![0.0; nb],
+                delta: vec![[0.0; 2]; nb],
+                minus: recs
+                    .iter()
+                    .enumerate()
+                    .map(|(k, r)| idx(r.minus, k, "i-1"))
+                    .collect::<anyhow::Result<_>>()?,
+                plus: recs
+                    .iter()
+                    .enumerate()
+                    .map(|(k, r)| idx(r.plus, k, "i+1"))
+                    .collect::<anyhow::Result<_>>()?,
+            };
+            // getdata calls updateNormals before the containers and four_h are set: the
+            // periodic wrap then sees zeros (reproduced).
+            let per0 = Periodic {
+                on: ind.i_periodic_obs[0] == 1,
+                ..Default::default()
+            };
+            update_normals(&mut normals, &particles, 0..nb, &per0, 0, h);
+            nb
+        }
         n => bail!("INDAT line 5: IBC must be 1 or 2, found {n}"),
     };
     // gate
@@ -308,11 +361,105 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     let iopt_wavemaker = wavemaker.first_answer == 1;
     let iopt_wedge = tsunami.iopt_wedge == 1;
     let iopt_fb = bodies.first_answer == 1;
+    let mut movers = Movers::default();
     if iopt_wavemaker {
-        bail!("wavemaker: paddles are not ported yet");
+        let Some(w) = wavemaker.paddles.first() else {
+            bail!("wavemaker:2: iopt_wavemaker is 1 but the paddle record is missing");
+        };
+        let nf = w.freqs.len();
+        let mut pd = Paddle {
+            i_paddle_type: w.i_paddle_type,
+            range: if w.nwavemaker_end >= w.nwavemaker_ini && w.nwavemaker_ini >= 1 {
+                (w.nwavemaker_ini - 1) as usize..w.nwavemaker_end as usize
+            } else {
+                0..0
+            },
+            x_paddle_centre: w.x_paddle_centre,
+            paddle_swl: w.paddle_swl,
+            flap_length: w.flap_length,
+            stroke: w.stroke,
+            nfreq: nf,
+            a: vec![0.0; nf + 2],
+            period: vec![0.0; nf + 2],
+            phase: vec![0.0; nf + 2],
+            tw: vec![0.0; nf + 2],
+            ind_wm: 0,
+            ind1_wm: 1,
+            xp_ini: particles[..nb].iter().map(|q| q.x.to_f32()).collect(),
+            data: Vec::new(),
+        };
+        if pd.range.end > nb {
+            bail!(
+                "wavemaker: paddle particles {}..{} are not boundary particles (nb = {nb})",
+                w.nwavemaker_ini,
+                w.nwavemaker_end
+            );
+        }
+        for (k, f) in w.freqs.iter().enumerate() {
+            pd.a[k + 1] = f.a;
+            pd.period[k + 1] = f.period;
+            pd.phase[k + 1] = f.phase;
+            pd.tw[k + 1] = f.tw_initial;
+        }
+        pd.a[nf + 1] = pd.a[nf];
+        pd.period[nf + 1] = pd.period[nf];
+        pd.phase[nf + 1] = 0.0;
+        pd.tw[nf + 1] = 100.0 * ind.tmax;
+        if w.i_paddle_type == 3 {
+            log.out("");
+            log.out(&list_record(&[
+                Item::S("Opening prescribed paddle file = "),
+                Item::S(&char_n(&w.file_name, 40)),
+            ]));
+            let text = read(dir, &w.file_name)?;
+            let mut r = legacy_format::listread::ListReader::new(w.file_name.clone(), &text);
+            while !r.at_end() {
+                if r.rest_is_blank() {
+                    break;
+                }
+                let v = r.reals::<f32>(3, "a paddle record expects time, x, u")?;
+                pd.data.push((v[0], v[1], v[2]));
+                if pd.data.len() > 20000 {
+                    bail!(
+                        "{}: too many timesteps in prescribed paddle motion (at most 20000)",
+                        w.file_name
+                    );
+                }
+            }
+        }
+        movers.paddle = Some(pd);
     }
     if iopt_wedge {
-        bail!("Tsunami_Landslide.txt: the sliding wedge is not ported yet");
+        let bslope = tsunami
+            .bslope
+            .ok_or_else(|| anyhow::anyhow!("Tsunami_Landslide.txt:2: bslope is missing"))?;
+        log.blank_both();
+        log.both(&list_record(&[Item::S(
+            "-- Opening Raichlen Wedge Input Files --",
+        )]));
+        log.blank_both();
+        let name = "Benchmark_4_run30.txt";
+        let text = read(dir, name)?;
+        let mut r = legacy_format::listread::ListReader::new(name, &text);
+        let n = r.int("the number of time measurements expects an integer")?;
+        log.both(&list_record(&[
+            Item::S("Number of time measurements, i_RBend "),
+            Item::I(n),
+        ]));
+        let mut wd = Wedge {
+            bslope,
+            ..Default::default()
+        };
+        for _ in 0..n.max(0) {
+            let v = r.reals::<f32>(2, "a wedge record expects time, x (cm)")?;
+            wd.rbtime.push(v[0]);
+            wd.rbxpos.push(v[1] * 0.01);
+        }
+        wd.x0 = particles[nbf..nb].iter().map(|q| q.x.to_f32()).collect();
+        wd.z0 = particles[nbf..nb].iter().map(|q| q.z.to_f32()).collect();
+        log.both(&list_record(&[Item::S("Wedge info loaded")]));
+        log.blank_both();
+        movers.wedge = Some(wd);
     }
     if iopt_fb {
         bail!("{bodies_file}: floating bodies are not ported yet");
@@ -365,8 +512,22 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         bail!("INDAT: nb = 0; the grid is set up from the boundary particles");
     }
     let periodic_x = ind.i_periodic_obs[0] == 1;
-    let gs = setup_grid(&particles, nb, h, periodic_x, vnorm_mass, dx0, None, log)
-        .map_err(|e| anyhow::anyhow!("{}", e.0))?;
+    let paddle_xmin = movers
+        .paddle
+        .as_ref()
+        .filter(|p| p.i_paddle_type == 2)
+        .map(|p| p.x_paddle_centre - 1.5 * p.stroke);
+    let gs = setup_grid(
+        &particles,
+        nb,
+        h,
+        periodic_x,
+        vnorm_mass,
+        dx0,
+        paddle_xmin,
+        log,
+    )
+    .map_err(|e| anyhow::anyhow!("{}", e.0))?;
     let cfg = Config {
         dx0,
         dy0,
@@ -399,5 +560,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         bodies,
         grid: gs.grid,
         container: gs.container,
+        normals,
+        movers,
     })
 }

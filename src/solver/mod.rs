@@ -28,7 +28,7 @@ pub mod timestep;
 pub mod viscosity;
 
 use anyhow::{bail, Context};
-use boundary::Dalrymple;
+use boundary::{Dalrymple, Monaghan};
 use kernels::{Cubic, Gaussian, Quadratic, Wendland};
 use real::Real;
 use simulate::Sim;
@@ -209,7 +209,8 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         };
     }
     match ind.ibc {
+        1 => kern!(Monaghan),
         2 => kern!(Dalrymple),
-        n => bail!("INDAT line 5: IBC = {n} is not ported yet"),
+        n => bail!("INDAT line 5: IBC must be 1 or 2, found {n}"),
     }
 }

@@ -30,15 +30,139 @@ pub fn moving_gate<K: Real>(
     }
 }
 
-/// The movers that run after the corrector (`movingObjects(1)`), in the Fortran's order.
-pub fn moving_objects_1<K: Real>(
-    p: &mut [Particle<K>],
-    gate: Option<&GateRecord>,
-    time: f32,
-    dt: f32,
-    zmax_ini: f32,
-) {
-    if let Some(g) = gate {
-        moving_gate(p, g, time, dt, zmax_ini);
+/// The wavemaker of `wavemaker` (`movingPaddle_2D.f`), with the arrays getdata prepares.
+#[derive(Debug, Clone, Default)]
+pub struct Paddle {
+    pub i_paddle_type: i32,
+    /// 0-based particles nwavemaker_ini-1..nwavemaker_end
+    pub range: std::ops::Range<usize>,
+    pub x_paddle_centre: f32,
+    pub paddle_swl: f32,
+    pub flap_length: f32,
+    pub stroke: f32,
+    pub nfreq: usize,
+    /// 0-based arrays 0..=Nfreq+1, as the Fortran's `(0:1000)` ones (index 0 is 0)
+    pub a: Vec<f32>,
+    pub period: Vec<f32>,
+    pub phase: Vec<f32>,
+    pub tw: Vec<f32>,
+    pub ind_wm: usize,
+    pub ind1_wm: usize,
+    /// `xp_ini` of every boundary particle (f32)
+    pub xp_ini: Vec<f32>,
+    /// type 3: `time, x, u` rows
+    pub data: Vec<(f32, f32, f32)>,
+}
+
+impl Paddle {
+    /// `movingPaddle`: moves the paddle particles (the caller then updates the normals).
+    pub fn apply<K: Real>(&mut self, p: &mut [Particle<K>], time: f32, pi: f32) {
+        if self.range.is_empty() || self.range.end > p.len() {
+            return;
+        }
+        match self.i_paddle_type {
+            1 => {
+                let iw = self.ind_wm;
+                if time > (self.tw[iw] + self.tw[iw + 1]) * 0.5 {
+                    self.ind_wm += 1;
+                    self.ind1_wm = self.ind_wm + 1;
+                }
+                let (iw, i1) = (
+                    self.ind_wm.min(self.a.len() - 1),
+                    self.ind1_wm.min(self.a.len() - 1),
+                );
+                if self.nfreq > 1 {
+                    let th = (time - self.tw[iw]).tanh();
+                    let two_pi = 2.0 * pi;
+                    for i in self.range.clone() {
+                        let x = self.xp_ini[i]
+                            + 0.5
+                                * ((self.a[iw] * (1.0 - th))
+                                    * ((two_pi * (time - self.tw[iw])) / self.period[iw]).sin()
+                                    + (self.a[i1] * (1.0 + th))
+                                        * ((two_pi * (time - self.tw[i1])) / self.period[i1])
+                                            .sin());
+                        p[i].x = K::from_f32(x);
+                        p[i].u = ((0.5 * 2.0) * pi)
+                            * (((self.a[iw] / self.period[iw]) * (1.0 - th))
+                                * ((two_pi * (time - self.tw[iw])) / self.period[iw]).cos()
+                                + ((self.a[i1] / self.period[i1]) * (1.0 + th))
+                                    * ((two_pi * (time - self.tw[i1])) / self.period[i1]).cos());
+                    }
+                } else {
+                    let wave_freq = (2.0 * pi) / self.period[1];
+                    for i in self.range.clone() {
+                        p[i].x = K::from_f32(self.xp_ini[i] + self.a[1] * (wave_freq * time).sin());
+                        p[i].u = (wave_freq * self.a[1]) * (wave_freq * time).cos();
+                    }
+                }
+            }
+            2 => {
+                let t = time;
+                let t_factor: f32 = 1.0;
+                let wave_freq = (2.0 * pi) / self.period[1];
+                let den = K::from_f32(self.paddle_swl + self.flap_length);
+                for i in self.range.clone() {
+                    let z_factor =
+                        (K::from_f32(1.0) + (p[i].z - K::from_f32(self.paddle_swl)) / den).to_f32();
+                    let x = self.x_paddle_centre
+                        + (((z_factor * t_factor) * 0.5) * self.stroke) * (wave_freq * t).cos();
+                    p[i].x = K::from_f32(x);
+                    p[i].u = -(((((wave_freq * z_factor) * t_factor) * 0.5) * self.stroke)
+                        * (wave_freq * t).sin());
+                }
+            }
+            3 => {
+                let t = time;
+                for k in 1..self.data.len() {
+                    let (t0, x0, u0) = self.data[k - 1];
+                    let (t1, x1, u1) = self.data[k];
+                    if t > t0 && t <= t1 {
+                        let f = (t - t0) / (t1 - t0);
+                        for i in self.range.clone() {
+                            p[i].x = K::from_f32(x0 + f * (x1 - x0));
+                            p[i].u = u0 + f * (u1 - u0);
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// The sliding wedge of `Tsunami_Landslide.txt` (`movingWedge_2D.f`).
+#[derive(Debug, Clone, Default)]
+pub struct Wedge {
+    pub bslope: f32,
+    pub rbtime: Vec<f32>,
+    /// metres (the file's centimetres times 0.01)
+    pub rbxpos: Vec<f32>,
+    /// initial f32 positions of particles nbf..nb
+    pub x0: Vec<f32>,
+    pub z0: Vec<f32>,
+}
+
+impl Wedge {
+    /// `movingWedge`: the moving boundary particles nbf..nb follow the measured positions.
+    pub fn apply<K: Real>(&self, p: &mut [Particle<K>], nbf: usize, nb: usize, time: f32, dt: f32) {
+        let t = time;
+        for i in 1..self.rbtime.len() {
+            if t > self.rbtime[i - 1] && t <= self.rbtime[i] {
+                let f = (t - self.rbtime[i - 1]) / (self.rbtime[i] - self.rbtime[i - 1]);
+                for iip in nbf..nb {
+                    let k = iip - nbf;
+                    let xp_old = p[iip].x.to_f32();
+                    let zp_old = p[iip].z.to_f32();
+                    let x = (self.x0[k] - self.rbxpos[i - 1])
+                        - f * (self.rbxpos[i] - self.rbxpos[i - 1]);
+                    p[iip].x = K::from_f32(x);
+                    p[iip].z = K::from_f32(self.z0[k])
+                        - (K::from_f32(self.x0[k]) - p[iip].x) * K::from_f32(self.bslope);
+                    p[iip].u = ((p[iip].x - K::from_f32(xp_old)) / K::from_f32(dt)).to_f32();
+                    p[iip].w = ((p[iip].z - K::from_f32(zp_old)) / K::from_f32(dt)).to_f32();
+                }
+            }
+        }
     }
 }

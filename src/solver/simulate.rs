@@ -30,6 +30,8 @@ pub struct Sim<K> {
     pub out: Outputs,
     pub bodies: FloatingBodiesFile<K>,
     pub integrator: Integrator,
+    pub normals: super::boundary::Normals,
+    pub movers: super::getdata::Movers,
     pub filter: Filter,
     pub fwork: FilterWork,
     // common /cctime/, /restartruns/, /time_step/, /DBC/ and the main program's locals
@@ -90,7 +92,7 @@ impl<K: Real> Sim<K> {
         let integrator = match cfg.ind.i_algorithm {
             1 => Integrator::PredictorCorrector,
             2 => bail!("INDAT line 2: i_algorithm = 2 (Verlet) is not ported yet"),
-            3 => bail!("INDAT line 2: i_algorithm = 3 (symplectic) is not ported yet"),
+            3 => Integrator::Symplectic,
             4 => bail!(
                 "INDAT line 2: i_algorithm = 4 (Beeman) is refused: the Fortran never advances time with it (both step sizes start at 0)"
             ),
@@ -127,6 +129,14 @@ impl<K: Real> Sim<K> {
             viscos_val: cfg.ind.viscos_val,
             visc_wall: cfg.ind.visc_wall,
             nb: cfg.nb,
+            one_over_2h: 1.0 / (2.0 * cfg.ind.h),
+            one_over_h: 1.0 / cfg.ind.h,
+            obc2: cfg.one_over_beta_coef2,
+            obc: cfg.one_over_beta_coef,
+            h_swl: cfg.ind.h_swl,
+            grz: -9.81,
+            cs0: cfg.cs0,
+            pi: cfg.pi,
         };
         let bodies = FloatingBodiesFile {
             first_answer: ld.bodies.first_answer,
@@ -152,6 +162,8 @@ impl<K: Real> Sim<K> {
             },
             bodies,
             integrator,
+            normals: ld.normals,
+            movers: ld.movers,
             filter,
             fwork: FilterWork::default(),
             time: s.time,
@@ -320,6 +332,7 @@ impl<K: Real> Sim<K> {
             let t_before = self.time;
             match self.integrator {
                 Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
+                Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
             }
             self.itime += 1;
             self.time += self.dt;

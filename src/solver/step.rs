@@ -2,11 +2,12 @@
 //! Beeman plug in beside it through [`Integrator`], matched once per step.
 
 use super::ac::ac_main;
+use super::boundary::update_normals;
 use super::boundary::BoundaryTreatment;
 use super::cells::check_limits;
 use super::correct::{correct, correct_sps};
 use super::kernels::Kernel;
-use super::moving::moving_objects_1;
+use super::moving::moving_gate;
 use super::real::Real;
 use super::simulate::Sim;
 use super::timestep::{variable_time_step, VtsParams};
@@ -17,6 +18,7 @@ use legacy_format::fortran::{list_record, Item};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Integrator {
     PredictorCorrector,
+    Symplectic,
 }
 
 impl<K: Real> Sim<K> {
@@ -62,6 +64,7 @@ impl<K: Real> Sim<K> {
             &mut self.st.rates,
             &self.st.tau,
             &self.pc,
+            &self.normals,
             &self.per,
             self.cfg.nbfm,
             self.cfg.nstart,
@@ -112,6 +115,98 @@ impl<K: Real> Sim<K> {
         &mut self,
     ) -> anyhow::Result<()> {
         let dt2 = 0.5 * self.dt;
+        let (ddt_p, idbc) = self.first_half::<Kern, Visc, Bc>(dt2)?;
+        let nb = self.cfg.nb;
+        let eos = self.cfg.eos;
+        let rho0 = self.cfg.ind.rho0;
+        if self.cfg.ind.ivar_dt == 1 {
+            let ddt_c = self.vts();
+            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
+        }
+        {
+            let st = &mut self.st;
+            for i in nb..st.p.len() {
+                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                q.rho = o.rho + dt2 * r.rdot;
+                q.te = o.te + dt2 * r.tedot;
+            }
+            if idbc {
+                for i in 0..nb {
+                    let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                    q.rho = o.rho + dt2 * r.rdot;
+                    if q.rho < rho0 {
+                        q.rho = rho0;
+                    }
+                    q.te = o.te + dt2 * r.tedot;
+                }
+            }
+        }
+        self.half_update(dt2);
+        {
+            let st = &mut self.st;
+            for i in nb..st.p.len() {
+                let (q, o) = (&mut st.p[i], &st.old[i]);
+                q.rho = 2.0 * q.rho - o.rho;
+                q.pvol = q.pm / q.rho;
+                q.te = 2.0 * q.te - o.te;
+                (q.p, q.cs) = eos.eval(q.rho, q.te);
+            }
+            if idbc {
+                for i in 0..nb {
+                    let (q, o) = (&mut st.p[i], &st.old[i]);
+                    q.rho = 2.0 * q.rho - o.rho;
+                    if q.rho < rho0 {
+                        q.rho = rho0;
+                    }
+                    q.pvol = q.pm / q.rho;
+                    q.te = 2.0 * q.te - o.te;
+                    (q.p, q.cs) = eos.eval(q.rho, q.te);
+                }
+            }
+            let two = K::from_f32(2.0);
+            for i in nb..st.p.len() {
+                let (q, o) = (&mut st.p[i], &st.old[i]);
+                q.x = two * q.x - o.x;
+                q.z = two * q.z - o.z;
+                q.u = 2.0 * q.u - o.u;
+                q.w = 2.0 * q.w - o.w;
+            }
+        }
+        self.moving_objects_1();
+        Ok(())
+    }
+
+    /// `movingObjects(1)`: gate, paddle (then the normals with IBC=1), wedge.
+    fn moving_objects_1(&mut self) {
+        if let Some(g) = &self.cfg.gate {
+            moving_gate(&mut self.st.p, g, self.time, self.dt, self.grid.zmax_ini);
+        }
+        let (nbf, nb) = (self.cfg.nbf, self.cfg.nb);
+        if let Some(pd) = &mut self.movers.paddle {
+            pd.apply(&mut self.st.p, self.time, self.cfg.pi);
+            if self.cfg.ind.ibc == 1 {
+                update_normals(
+                    &mut self.normals,
+                    &self.st.p,
+                    nbf..nb,
+                    &self.per,
+                    self.cfg.nbfm,
+                    self.cfg.ind.h,
+                );
+            }
+        }
+        if let Some(w) = &self.movers.wedge {
+            w.apply(&mut self.st.p, nbf, nb, self.time, self.dt);
+        }
+    }
+
+    /// The first half of a step, common to the predictor–corrector and the symplectic scheme:
+    /// lists, ac, correct, the predictor's dt, the saved state, the half-step update, and
+    /// then the lists, ac and correct again at the half step. Returns `(ddt_p, iDBC)`.
+    fn first_half<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+        dt2: f32,
+    ) -> anyhow::Result<(f32, bool)> {
         let t1000 = (self.time * 1.0) / 1000.0;
         if t1000 == (t1000 as i32) as f32 {
             let l = list_record(&[
@@ -176,66 +271,55 @@ impl<K: Real> Sim<K> {
         // movingObjects(0): only the rigid bodies (not ported yet)
         self.neighbour_lists()?;
         self.ac_correct::<Kern, Visc, Bc>();
+        Ok((ddt_p, idbc))
+    }
+
+    /// One symplectic step (`step_symplectic_2D.f`).
+    pub(crate) fn step_symplectic<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+    ) -> anyhow::Result<()> {
+        let dt = self.dt;
+        let dt2 = 0.5 * dt;
+        let (ddt_p, idbc) = self.first_half::<Kern, Visc, Bc>(dt2)?;
+        let nb = self.cfg.nb;
+        let eos = self.cfg.eos;
+        let rho0 = self.cfg.ind.rho0;
+        {
+            let st = &mut self.st;
+            let upd = |q: &mut super::particles::Particle<K>,
+                       o: &super::particles::Old<K>,
+                       r: &super::particles::Rates,
+                       clamp: bool| {
+                let e = -(r.rdot / q.rho);
+                q.rho = (o.rho * (2.0 - e * dt)) / (2.0 + e * dt);
+                if clamp && q.rho < rho0 {
+                    q.rho = rho0;
+                }
+                q.pvol = q.pm / q.rho;
+                q.te += dt2 * r.tedot;
+                (q.p, q.cs) = eos.eval(q.rho, q.te);
+            };
+            for i in nb..st.p.len() {
+                upd(&mut st.p[i], &st.old[i], &st.rates[i], false);
+            }
+            if idbc {
+                for i in 0..nb {
+                    upd(&mut st.p[i], &st.old[i], &st.rates[i], true);
+                }
+            }
+            for i in nb..st.p.len() {
+                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                q.u = o.u + dt * r.udot;
+                q.w = o.w + dt * r.wdot;
+                q.x = o.x + K::from_f32(dt2 * (o.u + q.u));
+                q.z = o.z + K::from_f32(dt2 * (o.w + q.w));
+            }
+        }
+        self.moving_objects_1();
         if self.cfg.ind.ivar_dt == 1 {
             let ddt_c = self.vts();
             self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
         }
-        {
-            let st = &mut self.st;
-            for i in nb..st.p.len() {
-                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
-                q.rho = o.rho + dt2 * r.rdot;
-                q.te = o.te + dt2 * r.tedot;
-            }
-            if idbc {
-                for i in 0..nb {
-                    let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
-                    q.rho = o.rho + dt2 * r.rdot;
-                    if q.rho < rho0 {
-                        q.rho = rho0;
-                    }
-                    q.te = o.te + dt2 * r.tedot;
-                }
-            }
-        }
-        self.half_update(dt2);
-        {
-            let st = &mut self.st;
-            for i in nb..st.p.len() {
-                let (q, o) = (&mut st.p[i], &st.old[i]);
-                q.rho = 2.0 * q.rho - o.rho;
-                q.pvol = q.pm / q.rho;
-                q.te = 2.0 * q.te - o.te;
-                (q.p, q.cs) = eos.eval(q.rho, q.te);
-            }
-            if idbc {
-                for i in 0..nb {
-                    let (q, o) = (&mut st.p[i], &st.old[i]);
-                    q.rho = 2.0 * q.rho - o.rho;
-                    if q.rho < rho0 {
-                        q.rho = rho0;
-                    }
-                    q.pvol = q.pm / q.rho;
-                    q.te = 2.0 * q.te - o.te;
-                    (q.p, q.cs) = eos.eval(q.rho, q.te);
-                }
-            }
-            let two = K::from_f32(2.0);
-            for i in nb..st.p.len() {
-                let (q, o) = (&mut st.p[i], &st.old[i]);
-                q.x = two * q.x - o.x;
-                q.z = two * q.z - o.z;
-                q.u = 2.0 * q.u - o.u;
-                q.w = 2.0 * q.w - o.w;
-            }
-        }
-        moving_objects_1(
-            &mut self.st.p,
-            self.cfg.gate.as_ref(),
-            self.time,
-            self.dt,
-            self.grid.zmax_ini,
-        );
         Ok(())
     }
 

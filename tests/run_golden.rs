@@ -38,6 +38,8 @@ const INPUTS: &[&str] = &[
     "Floating_Bodies.txt",
     "Tsunami_Landslide.txt",
     "NORMALS.init",
+    "Benchmark_4_run30.txt",
+    "FocusWavePaddle.dat",
 ];
 
 /// Every run output a golden short folder may hold.
@@ -134,6 +136,16 @@ fn case1_short() {
     short_case("Case1");
 }
 
+#[test]
+fn case3_short() {
+    short_case("Case3");
+}
+
+#[test]
+fn case4_short() {
+    short_case("Case4");
+}
+
 /// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
 /// every file of the first run must be identical in the second.
 #[test]
@@ -180,17 +192,18 @@ fn resume_is_bit_identical() {
     let _ = std::fs::remove_dir_all(&b);
 }
 
-/// The full Case1 run (3 s of physical time): every file against `MANIFEST.sha256`.
-#[test]
-#[ignore]
-fn full_case1() {
+/// A full demo run (the distributed tmax): the short folder's inputs with the full INDAT and
+/// data files, every file against `MANIFEST.sha256`.
+fn full_case(case: &str) {
     let Some(root) = golden_root() else { return };
-    let s = root.join("Case1").join("short");
-    let f = root.join("Case1").join("full");
-    let dir = scratch("Case1-full");
-    copy_inputs(&s, &dir, "Case1.txt");
-    std::fs::copy(f.join("INDAT"), dir.join("INDAT")).unwrap();
-    std::fs::copy(f.join("Case1.txt"), dir.join("Case1.txt")).unwrap();
+    let s = root.join(case).join("short");
+    let f = root.join(case).join("full");
+    let dir = scratch(&format!("{case}-full"));
+    copy_inputs(&s, &dir, &format!("{case}.txt"));
+    for e in std::fs::read_dir(&f).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), dir.join(e.file_name())).unwrap();
+    }
     run(&dir, &quiet()).unwrap();
     let manifest = std::fs::read_to_string(f.join("MANIFEST.sha256")).unwrap();
     let mut errs = Vec::new();
@@ -208,9 +221,28 @@ fn full_case1() {
             Err(e) => errs.push(format!("{name}: {e}")),
         }
     }
-    assert!(n > 100, "the manifest lists only {n} files");
+    assert!(n > 10, "the manifest lists only {n} files");
     assert!(errs.is_empty(), "{}", errs.join("\n"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The full Case1 run (3 s of physical time, about 17 600 steps).
+#[test]
+#[ignore]
+fn full_case1() {
+    full_case("Case1");
+}
+
+#[test]
+#[ignore]
+fn full_case3() {
+    full_case("Case3");
+}
+
+#[test]
+#[ignore]
+fn full_case4() {
+    full_case("Case4");
 }
 
 /// SHA-256 (FIPS 180-4), enough for checking a manifest.

@@ -114,7 +114,7 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
         }
     }
 
-    fn run(&mut self, fluid_only: bool) {
+    fn run(&mut self, fluid_only: bool, boundary_pairs: bool) {
         let g = self.g;
         let (ncx, ncz, nct) = (g.ncx, g.ncz, g.nct);
         for k1 in 0..2 {
@@ -122,7 +122,12 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
                 continue;
             }
             // Fortran: ini_kind_p2 = mod(kind_p1,2)+1; a filter only sees fluid-fluid pairs
-            let ini2 = if fluid_only || k1 == 0 { 1 } else { 0 };
+            // the floating-body variants also pair boundary with boundary
+            let ini2 = if fluid_only || (k1 == 0 && !boundary_pairs) {
+                1
+            } else {
+                0
+            };
             for lz in 1..=ncz {
                 for lx in 1..=ncx {
                     let j1 = lx + (lz - 1) * ncx - 1;
@@ -182,6 +187,20 @@ pub fn sweep<K: Real, O: PairOp<K>>(
     fluid_only: bool,
     op: &mut O,
 ) {
+    sweep_with(g, p, per, fourh2, fluid_only, false, op)
+}
+
+/// [`sweep`], optionally with boundary–boundary pairs (boundary-home cells start their
+/// neighbour kinds at the boundary, as in the floating-body celij/self).
+pub fn sweep_with<K: Real, O: PairOp<K>>(
+    g: &Grid,
+    p: &[Particle<K>],
+    per: &Periodic,
+    fourh2: f32,
+    fluid_only: bool,
+    boundary_pairs: bool,
+    op: &mut O,
+) {
     Sweep {
         g,
         p,
@@ -189,7 +208,7 @@ pub fn sweep<K: Real, O: PairOp<K>>(
         fourh2,
         op,
     }
-    .run(fluid_only);
+    .run(fluid_only, boundary_pairs);
 }
 
 /// Constants the pair interaction reads.
@@ -202,6 +221,8 @@ pub struct PairConsts {
     pub viscos_val: f32,
     pub visc_wall: f32,
     pub nb: usize,
+    /// first floating-body particle (0-based; 0 without bodies)
+    pub nbfm: usize,
     // Monaghan's repulsive boundary
     pub one_over_2h: f32,
     pub one_over_h: f32,
@@ -299,7 +320,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         ctx: &mut ctx,
         _m: PhantomData,
     };
-    sweep(g, p, per, c.kc.fourh2, false, &mut op);
+    sweep_with(g, p, per, c.kc.fourh2, false, Bc::BOUNDARY_PAIRS, &mut op);
     let visc_dt = ctx.visc_dt;
     for (r, a) in rates[nstart..].iter_mut().zip(&ctx.acc[nstart..]) {
         r.udot = a.ax;

@@ -12,6 +12,8 @@ use super::viscosity::{PairTerms, Viscosity};
 pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
     /// `iBC`
     const IBC: i32;
+    /// boundary–boundary pairs are evaluated (floating-body variants)
+    const BOUNDARY_PAIRS: bool = false;
     #[allow(clippy::too_many_arguments)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(
         ctx: &mut AcCtx,
@@ -99,7 +101,7 @@ fn prelude<K: Real, Kern: Kernel>(
 /// (the whole Dalrymple interaction, and Monaghan's fluid–fluid one).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn full_pair<K: Real, V: Viscosity>(
+fn full_pair<K: Real, V: Viscosity, const FB: bool>(
     ctx: &mut AcCtx,
     pi: &Particle<K>,
     pj: &Particle<K>,
@@ -114,10 +116,29 @@ fn full_pair<K: Real, V: Viscosity>(
     let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
     let (dux, duz) = (t.dux, t.duz);
     let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
-    ai.ax -= (pmj * p_v) * frxi;
-    ai.az -= (pmj * p_v) * frzi;
-    aj.ax += (pmi * p_v) * frxj;
-    aj.az += (pmi * p_v) * frzj;
+    if !FB {
+        ai.ax -= (pmj * p_v) * frxi;
+        ai.az -= (pmj * p_v) * frzi;
+        aj.ax += (pmi * p_v) * frxj;
+        aj.az += (pmi * p_v) * frzj;
+    } else {
+        // floating bodies: a body particle collects the force (times its own mass); the
+        // fixed boundary none
+        if i >= c.nb {
+            ai.ax -= (pmj * p_v) * frxi;
+            ai.az -= (pmj * p_v) * frzi;
+        } else if i >= c.nbfm {
+            ai.ax -= ((pmj * p_v) * frxi) * pmi;
+            ai.az -= ((pmj * p_v) * frzi) * pmi;
+        }
+        if j >= c.nb {
+            aj.ax += (pmi * p_v) * frxj;
+            aj.az += (pmi * p_v) * frzj;
+        } else if j >= c.nbfm {
+            aj.ax += ((pmi * p_v) * frxj) * pmj;
+            aj.az += ((pmi * p_v) * frzj) * pmj;
+        }
+    }
     if V::SPS {
         // gradients_calc (basic): the CSPH velocity gradients feed correct_SPS; the
         // density and energy gradients are only read by the Riemann variants.
@@ -185,7 +206,31 @@ impl BoundaryTreatment for Dalrymple {
     ) {
         let (pi, pj) = (&p[i], &p[j]);
         let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
-        full_pair::<K, V>(ctx, pi, pj, i, j, &pre);
+        full_pair::<K, V, false>(ctx, pi, pj, i, j, &pre);
+    }
+}
+
+/// 2 with floating bodies (`celij/self_BC_Dalrymple_FloatingBodies_2D.f`): boundary–boundary
+/// pairs interact too, and the pressure force on a body particle is a force.
+#[derive(Debug, Clone, Copy)]
+pub struct DalrympleFloating;
+
+impl BoundaryTreatment for DalrympleFloating {
+    const IBC: i32 = 2;
+    const BOUNDARY_PAIRS: bool = true;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        let (pi, pj) = (&p[i], &p[j]);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        full_pair::<K, V, true>(ctx, pi, pj, i, j, &pre);
     }
 }
 
@@ -363,7 +408,7 @@ impl BoundaryTreatment for Monaghan {
         let nb = ctx.c.nb;
         let t = &pre.t;
         if i >= nb && j >= nb {
-            full_pair::<K, V>(ctx, pi, pj, i, j, &pre);
+            full_pair::<K, V, false>(ctx, pi, pj, i, j, &pre);
         } else if i >= nb {
             let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
             let c = ctx.c;

@@ -95,7 +95,11 @@ impl<K: Real> Sim<K> {
                 w.f32(*v);
             }
         }
-        w.str(&self.bodies.to_text());
+        w.str(&self.rigid.file.to_text());
+        for (x, z) in self.rigid.xr.iter().zip(&self.rigid.zr) {
+            w_k(&mut w, *x);
+            w_k(&mut w, *z);
+        }
         w.str(&self.out.dt_text);
         w.str(&self.out.energy_text);
         w.str(&self.out.log.sph);
@@ -219,7 +223,11 @@ impl<K: Real> Sim<K> {
             }
         }
         let bodies = r.string()?;
-        self.bodies = legacy_format::sidefiles::FloatingBodiesFile::parse(CKPT_NAME, &bodies)?;
+        self.rigid.file = legacy_format::sidefiles::FloatingBodiesFile::parse(CKPT_NAME, &bodies)?;
+        for k in 0..self.rigid.xr.len() {
+            self.rigid.xr[k] = r_k(&mut r)?;
+            self.rigid.zr[k] = r_k(&mut r)?;
+        }
         self.out.dt_text = r.string()?;
         self.out.energy_text = r.string()?;
         self.out.log.sph = r.string()?;

@@ -461,11 +461,39 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         log.blank_both();
         movers.wedge = Some(wd);
     }
-    if iopt_fb {
-        bail!("{bodies_file}: floating bodies are not ported yet");
-    }
     let nbfm = if iopt_fb {
-        bodies.nbfm.max(0) as usize
+        let nbfm = bodies.nbfm;
+        if nbfm < 0 || nbfm as usize > nb {
+            bail!("{bodies_file}:2: nbfm = {nbfm} must lie in 0..=nb ({nb})");
+        }
+        let mut last = nbfm;
+        for (k, b) in bodies.bodies.iter().enumerate() {
+            if b.num_fb != k as i32 + 1 {
+                bail!(
+                    "{bodies_file}: body {} is numbered {}; the bodies must be numbered 1, 2, ... in order",
+                    k + 1,
+                    b.num_fb
+                );
+            }
+            if b.nb_fb < last || b.nb_fb as usize > nb {
+                bail!(
+                    "{bodies_file}: body {} ends at particle {}, expected {}..={nb}",
+                    k + 1,
+                    b.nb_fb,
+                    last
+                );
+            }
+            last = b.nb_fb;
+        }
+        log.out("");
+        log.out(&list_record(&[Item::S(
+            "-- Opening Floating Body Input Files --",
+        )]));
+        log.out(&list_record(&[
+            Item::S("Number of Floating Bodies, num_FB "),
+            Item::I(bodies.bodies.len() as i32),
+        ]));
+        nbfm as usize
     } else {
         0
     };

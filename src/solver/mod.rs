@@ -28,7 +28,7 @@ pub mod timestep;
 pub mod viscosity;
 
 use anyhow::{bail, Context};
-use boundary::{Dalrymple, Monaghan};
+use boundary::{Dalrymple, DalrympleFloating, Monaghan};
 use kernels::{Cubic, Gaussian, Quadratic, Wendland};
 use real::Real;
 use simulate::Sim;
@@ -208,8 +208,13 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
             }
         };
     }
+    let floating = sim.rigid.file.first_answer == 1;
     match ind.ibc {
+        1 if floating => {
+            bail!("IBC = 1 with floating bodies (monaghanBC_FloatingBodies) is not ported yet")
+        }
         1 => kern!(Monaghan),
+        2 if floating => kern!(DalrympleFloating),
         2 => kern!(Dalrymple),
         n => bail!("INDAT line 5: IBC must be 1 or 2, found {n}"),
     }

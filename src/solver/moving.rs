@@ -166,3 +166,128 @@ impl Wedge {
         }
     }
 }
+
+/// Floating bodies (`rigid_body_motion_2D.f`): the `Floating_Bodies.txt` records (kept current,
+/// so `Floating_Bodies.RESTART` is their text) and each body particle's offset from its centre.
+#[derive(Debug, Clone, Default)]
+pub struct RigidBodies<K> {
+    pub file: legacy_format::sidefiles::FloatingBodiesFile<K>,
+    /// 0-based first particle of the bodies (`nbfm`)
+    pub nbfm: usize,
+    /// `xp_minus_R0`, `zp_minus_R0` of boundary particles (0 outside the bodies)
+    pub xr: Vec<K>,
+    pub zr: Vec<K>,
+}
+
+/// What the rigid-body update needs besides the bodies.
+pub struct RigidParams {
+    pub dt2: f32,
+    pub grx: f32,
+    pub grz: f32,
+    pub periodic_x: bool,
+    pub xmax_c: f32,
+    pub xmin_c: f32,
+    pub xmax_d: f64,
+    pub xmin_d: f64,
+    pub vlx: f32,
+}
+
+impl<K: Real> RigidBodies<K> {
+    /// The particle range of body `k` (0-based).
+    pub fn range(&self, k: usize) -> std::ops::Range<usize> {
+        let start = if k == 0 {
+            self.nbfm
+        } else {
+            self.file.bodies[k - 1].nb_fb.max(0) as usize
+        };
+        let end = self.file.bodies[k].nb_fb.max(0) as usize;
+        start..end.max(start)
+    }
+
+    /// `xp_minus_R0 = xp - Box_XC` (getdata).
+    pub fn init_offsets(&mut self, p: &[Particle<K>], nb: usize) {
+        self.xr = vec![K::default(); nb];
+        self.zr = vec![K::default(); nb];
+        for k in 0..self.file.bodies.len() {
+            let (xc, zc) = (self.file.bodies[k].box_xc, self.file.bodies[k].box_zc);
+            for i in self.range(k) {
+                self.xr[i] = p[i].x - xc;
+                self.zr[i] = p[i].z - zc;
+            }
+        }
+    }
+
+    /// `rigid_body_motion(i_midPoint)`: forces and torque from the body particles' `ax, az`
+    /// (forces, not accelerations), the centre and the velocities advanced by dt2, then the
+    /// particles moved rigidly.
+    pub fn apply(
+        &mut self,
+        p: &mut [Particle<K>],
+        acc: &[super::particles::Acc],
+        rp: &RigidParams,
+    ) {
+        for k in 0..self.file.bodies.len() {
+            let r = self.range(k);
+            let b = self.file.bodies[k];
+            let (u_old, w_old, om_old) = (b.big_u, b.big_w, b.big_omega);
+            let (xc_old, zc_old) = (b.box_xc, b.box_zc);
+            let mut udot: f32 = 0.0;
+            let mut wdot: f32 = 0.0;
+            let mut omdot: f32 = 0.0;
+            for i in r.clone() {
+                udot += acc[i].ax;
+                wdot += acc[i].az;
+                omdot = (K::from_f32(omdot)
+                    + (self.zr[i] * K::from_f32(acc[i].ax) - self.xr[i] * K::from_f32(acc[i].az)))
+                .to_f32();
+            }
+            udot += b.big_mass * rp.grx;
+            wdot += b.big_mass * rp.grz;
+            udot /= b.big_mass;
+            wdot /= b.big_mass;
+            omdot /= b.big_inertia_yy;
+            let mut xc = xc_old + K::from_f32(rp.dt2 * b.big_u);
+            let zc = zc_old + K::from_f32(rp.dt2 * b.big_w);
+            let bu = u_old + rp.dt2 * udot;
+            let bw = w_old + rp.dt2 * wdot;
+            let bom = om_old + rp.dt2 * omdot;
+            if rp.periodic_x {
+                if xc > K::from_f32(rp.xmax_c) {
+                    let d = xc.to_f64() - rp.xmax_d;
+                    xc = K::from_f32((d + rp.xmin_d) as f32);
+                } else if xc < K::from_f32(rp.xmin_c) {
+                    let d = rp.xmin_d - xc.to_f64();
+                    xc = K::from_f32((rp.xmax_d - d) as f32);
+                }
+            }
+            for i in r {
+                let q = &mut p[i];
+                q.x = q.x + K::from_f32(rp.dt2 * q.u);
+                q.z = q.z + K::from_f32(rp.dt2 * q.w);
+                self.xr[i] = q.x - xc;
+                self.zr[i] = q.z - zc;
+                if rp.periodic_x {
+                    let half = K::from_f32(0.5 * rp.vlx);
+                    if self.xr[i] > half {
+                        let d1 = rp.xmax_d - q.x.to_f64();
+                        let d2 = xc.to_f64() - rp.xmin_d;
+                        self.xr[i] = K::from_f32(-((d1 + d2) as f32));
+                    }
+                    if -self.xr[i] > half {
+                        let d1 = q.x.to_f64() - rp.xmin_d;
+                        let d2 = rp.xmax_d - xc.to_f64();
+                        self.xr[i] = K::from_f32((d1 + d2) as f32);
+                    }
+                }
+                q.u = (K::from_f32(bu) + K::from_f32(bom) * self.zr[i]).to_f32();
+                q.w = (K::from_f32(bw) - K::from_f32(bom) * self.xr[i]).to_f32();
+            }
+            let bm = &mut self.file.bodies[k];
+            bm.box_xc = xc;
+            bm.box_zc = zc;
+            bm.big_u = bu;
+            bm.big_w = bw;
+            bm.big_omega = bom;
+        }
+    }
+}

@@ -28,7 +28,8 @@ pub struct Sim<K> {
     pub per: Periodic,
     pub pc: PairConsts,
     pub out: Outputs,
-    pub bodies: FloatingBodiesFile<K>,
+    /// floating bodies (their records are Floating_Bodies.RESTART)
+    pub rigid: super::moving::RigidBodies<K>,
     pub integrator: Integrator,
     pub normals: super::boundary::Normals,
     pub movers: super::getdata::Movers,
@@ -37,6 +38,8 @@ pub struct Sim<K> {
     // common /cctime/, /restartruns/, /time_step/, /DBC/ and the main program's locals
     pub time: f32,
     pub dt: f32,
+    /// `dt2 = 0.5*dt` at the start of the step
+    pub dt2: f32,
     pub itime: i32,
     pub ngrab: i32,
     pub grab_p: f32,
@@ -129,6 +132,7 @@ impl<K: Real> Sim<K> {
             viscos_val: cfg.ind.viscos_val,
             visc_wall: cfg.ind.visc_wall,
             nb: cfg.nb,
+            nbfm: cfg.nbfm,
             one_over_2h: 1.0 / (2.0 * cfg.ind.h),
             one_over_h: 1.0 / cfg.ind.h,
             obc2: cfg.one_over_beta_coef2,
@@ -138,15 +142,22 @@ impl<K: Real> Sim<K> {
             cs0: cfg.cs0,
             pi: cfg.pi,
         };
-        let bodies = FloatingBodiesFile {
-            first_answer: ld.bodies.first_answer,
-            nbfm: if ld.bodies.first_answer == 1 {
-                ld.bodies.nbfm
-            } else {
-                0
+        let iopt_fb = ld.bodies.first_answer == 1;
+        let mut rigid = super::moving::RigidBodies {
+            file: FloatingBodiesFile {
+                first_answer: ld.bodies.first_answer,
+                nbfm: if iopt_fb { ld.bodies.nbfm } else { 0 },
+                bodies: if iopt_fb {
+                    ld.bodies.bodies.clone()
+                } else {
+                    Vec::new()
+                },
             },
-            bodies: ld.bodies.bodies.clone(),
+            nbfm: cfg.nbfm,
+            xr: Vec::new(),
+            zr: Vec::new(),
         };
+        rigid.init_offsets(&ld.particles, cfg.nb);
         let s = ld.start;
         let mut sim = Sim {
             st: State::new(ld.particles),
@@ -160,7 +171,7 @@ impl<K: Real> Sim<K> {
                 dt_text: String::new(),
                 energy_text: String::new(),
             },
-            bodies,
+            rigid,
             integrator,
             normals: ld.normals,
             movers: ld.movers,
@@ -168,6 +179,7 @@ impl<K: Real> Sim<K> {
             fwork: FilterWork::default(),
             time: s.time,
             dt: s.dt,
+            dt2: 0.5 * s.dt,
             itime: s.itime,
             ngrab: s.ngrab,
             grab_p: 0.0,
@@ -240,7 +252,7 @@ impl<K: Real> Sim<K> {
             dt_1: self.dt_1,
             dt_2: self.dt_2,
             dt_new: self.dt_new,
-            bodies_text: self.bodies.to_text(),
+            bodies_text: self.rigid.file.to_text(),
         };
         poute(&mut self.out, name, &self.st.p, info)
     }

@@ -96,7 +96,11 @@ impl<K: Real> Sim<K> {
         let v = VtsParams {
             nb: self.cfg.nb,
             nstart_vts: self.cfg.nb,
-            nbfm_bodies: None,
+            nbfm_bodies: if self.rigid.file.bodies.is_empty() {
+                None
+            } else {
+                Some(self.cfg.nbfm)
+            },
             grx: self.grx,
             grz: self.grz,
             h: self.cfg.ind.h,
@@ -198,6 +202,38 @@ impl<K: Real> Sim<K> {
         if let Some(w) = &self.movers.wedge {
             w.apply(&mut self.st.p, nbf, nb, self.time, self.dt);
         }
+        // the bodies use common dt2, the half of the step's entry dt
+        self.rigid_motion(self.dt2);
+    }
+
+    /// `rigid_body_motion` when there are bodies and `itime > 0`; then the normals (IBC=1).
+    fn rigid_motion(&mut self, dt2: f32) {
+        if self.rigid.file.first_answer != 1 || self.itime <= 0 {
+            return;
+        }
+        let rp = super::moving::RigidParams {
+            dt2,
+            grx: self.grx,
+            grz: self.grz,
+            periodic_x: self.cfg.periodic_x,
+            xmax_c: self.container.xmax,
+            xmin_c: self.container.xmin,
+            xmax_d: self.container.xmax_d,
+            xmin_d: self.container.xmin_d,
+            vlx: self.cfg.ind.vlx,
+        };
+        self.rigid.apply(&mut self.st.p, &self.st.acc, &rp);
+        if self.cfg.ind.ibc == 1 {
+            let nb = self.cfg.nb;
+            update_normals(
+                &mut self.normals,
+                &self.st.p,
+                self.cfg.nbfm..nb,
+                &self.per,
+                self.cfg.nbfm,
+                self.cfg.ind.h,
+            );
+        }
     }
 
     /// The first half of a step, common to the predictor–corrector and the symplectic scheme:
@@ -207,6 +243,7 @@ impl<K: Real> Sim<K> {
         &mut self,
         dt2: f32,
     ) -> anyhow::Result<(f32, bool)> {
+        self.dt2 = dt2;
         let t1000 = (self.time * 1.0) / 1000.0;
         if t1000 == (t1000 as i32) as f32 {
             let l = list_record(&[
@@ -268,7 +305,8 @@ impl<K: Real> Sim<K> {
             }
         }
         self.half_update(dt2);
-        // movingObjects(0): only the rigid bodies (not ported yet)
+        // movingObjects(0): only the rigid bodies
+        self.rigid_motion(dt2);
         self.neighbour_lists()?;
         self.ac_correct::<Kern, Visc, Bc>();
         Ok((ddt_p, idbc))

@@ -146,6 +146,11 @@ fn case4_short() {
     short_case("Case4");
 }
 
+#[test]
+fn case8_short() {
+    short_case("Case8");
+}
+
 /// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
 /// every file of the first run must be identical in the second.
 #[test]
@@ -182,6 +187,25 @@ fn resume_is_bit_identical() {
         .collect();
     names.sort();
     for n in &names {
+        if n == "sph.out" {
+            // the closing CPU-time lines cannot agree
+            let strip = |p: &Path| -> String {
+                std::fs::read_to_string(p)
+                    .unwrap()
+                    .lines()
+                    .filter(|l| {
+                        !(l.starts_with(" time_begin")
+                            || l.starts_with(" time_end")
+                            || l.starts_with(" Time of operation"))
+                    })
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            };
+            if strip(&a.join(n)) != strip(&b.join(n)) {
+                errs.push("sph.out differs (beyond the CPU-time lines)".to_string());
+            }
+            continue;
+        }
         if let Err(e) = same_file(&b.join(n), &a.join(n)) {
             errs.push(e);
         }
@@ -243,6 +267,12 @@ fn full_case3() {
 #[ignore]
 fn full_case4() {
     full_case("Case4");
+}
+
+#[test]
+#[ignore]
+fn full_case8() {
+    full_case("Case8");
 }
 
 /// SHA-256 (FIPS 180-4), enough for checking a manifest.

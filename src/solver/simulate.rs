@@ -59,6 +59,8 @@ pub struct Sim<K> {
     pub mbh_text: String,
     pub lost_total: usize,
     pub kernel_calls: u64,
+    /// start of this process's run (for the closing CPU-time lines)
+    pub started: std::time::Instant,
     /// neighbour interactions evaluated by `ac` so far
     pub pairs: u64,
 }
@@ -198,6 +200,7 @@ impl<K: Real> Sim<K> {
             mbh_text: String::new(),
             lost_total: 0,
             kernel_calls: 0,
+            started: std::time::Instant::now(),
             pairs: 0,
             cfg,
         };
@@ -418,6 +421,20 @@ impl<K: Real> Sim<K> {
                 self.out.write("fort.34", t.as_bytes())?;
             }
             self.out.log.both(&list_record(&[Item::S("End ")]));
+            // CPU_TIME cannot be reproduced: the wall-clock seconds of this run stand in
+            let t_begin = 0.0f32;
+            let t_end = self.started.elapsed().as_secs_f32();
+            for (what, v) in [
+                ("time_begin", t_begin),
+                ("time_end", t_end),
+                ("Time of operation was", t_end - t_begin),
+            ] {
+                self.out.log.both(&list_record(&[
+                    Item::S(what),
+                    Item::R4(v),
+                    Item::S("seconds"),
+                ]));
+            }
             self.out.flush_sph()?;
         }
         Ok(self.stats(steps))

@@ -4,7 +4,7 @@
 //! A [`PairOp`] receives each pair that passes the neighbour test, in the Fortran's visiting
 //! order, and scatters into both particles.
 
-use super::boundary::BoundaryTreatment;
+use super::boundary::{BoundaryTreatment, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::{Acc, Particle, Rates};
@@ -114,7 +114,7 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
         }
     }
 
-    fn run(&mut self, fluid_only: bool) {
+    fn run(&mut self, fluid_only: bool, boundary_pairs: bool) {
         let g = self.g;
         let (ncx, ncz, nct) = (g.ncx, g.ncz, g.nct);
         for k1 in 0..2 {
@@ -122,7 +122,12 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
                 continue;
             }
             // Fortran: ini_kind_p2 = mod(kind_p1,2)+1; a filter only sees fluid-fluid pairs
-            let ini2 = if fluid_only || k1 == 0 { 1 } else { 0 };
+            // the floating-body variants also pair boundary with boundary
+            let ini2 = if fluid_only || (k1 == 0 && !boundary_pairs) {
+                1
+            } else {
+                0
+            };
             for lz in 1..=ncz {
                 for lx in 1..=ncx {
                     let j1 = lx + (lz - 1) * ncx - 1;
@@ -182,6 +187,20 @@ pub fn sweep<K: Real, O: PairOp<K>>(
     fluid_only: bool,
     op: &mut O,
 ) {
+    sweep_with(g, p, per, fourh2, fluid_only, false, op)
+}
+
+/// [`sweep`], optionally with boundary–boundary pairs (boundary-home cells start their
+/// neighbour kinds at the boundary, as in the floating-body celij/self).
+pub fn sweep_with<K: Real, O: PairOp<K>>(
+    g: &Grid,
+    p: &[Particle<K>],
+    per: &Periodic,
+    fourh2: f32,
+    fluid_only: bool,
+    boundary_pairs: bool,
+    op: &mut O,
+) {
     Sweep {
         g,
         p,
@@ -189,7 +208,7 @@ pub fn sweep<K: Real, O: PairOp<K>>(
         fourh2,
         op,
     }
-    .run(fluid_only);
+    .run(fluid_only, boundary_pairs);
 }
 
 /// Constants the pair interaction reads.
@@ -202,6 +221,18 @@ pub struct PairConsts {
     pub viscos_val: f32,
     pub visc_wall: f32,
     pub nb: usize,
+    /// first floating-body particle (0-based; 0 without bodies)
+    pub nbfm: usize,
+    // Monaghan's repulsive boundary
+    pub one_over_2h: f32,
+    pub one_over_h: f32,
+    /// `one_over_beta_coef2`, `one_over_beta_coef`
+    pub obc2: f32,
+    pub obc: f32,
+    pub h_swl: f32,
+    pub grz: f32,
+    pub cs0: f32,
+    pub pi: f32,
 }
 
 /// The mutable side of `ac`: accumulators and the running `visc_dt`.
@@ -209,6 +240,7 @@ pub struct AcCtx<'a> {
     pub acc: &'a mut [Acc],
     pub tau: &'a [[f32; 3]],
     pub c: &'a PairConsts,
+    pub normals: &'a Normals,
     pub visc_dt: f32,
     /// `ipoute == 1 && i_vort == 1`
     pub vort: bool,
@@ -241,6 +273,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     rates: &mut [Rates],
     tau: &[[f32; 3]],
     c: &PairConsts,
+    normals: &Normals,
     per: &Periodic,
     nbfm: usize,
     nstart: usize,
@@ -278,6 +311,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         acc,
         tau,
         c,
+        normals,
         visc_dt,
         vort,
         pairs: 0,
@@ -286,7 +320,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         ctx: &mut ctx,
         _m: PhantomData,
     };
-    sweep(g, p, per, c.kc.fourh2, false, &mut op);
+    sweep_with(g, p, per, c.kc.fourh2, false, Bc::BOUNDARY_PAIRS, &mut op);
     let visc_dt = ctx.visc_dt;
     for (r, a) in rates[nstart..].iter_mut().zip(&ctx.acc[nstart..]) {
         r.udot = a.ax;

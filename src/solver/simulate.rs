@@ -28,13 +28,18 @@ pub struct Sim<K> {
     pub per: Periodic,
     pub pc: PairConsts,
     pub out: Outputs,
-    pub bodies: FloatingBodiesFile<K>,
+    /// floating bodies (their records are Floating_Bodies.RESTART)
+    pub rigid: super::moving::RigidBodies<K>,
     pub integrator: Integrator,
+    pub normals: super::boundary::Normals,
+    pub movers: super::getdata::Movers,
     pub filter: Filter,
     pub fwork: FilterWork,
     // common /cctime/, /restartruns/, /time_step/, /DBC/ and the main program's locals
     pub time: f32,
     pub dt: f32,
+    /// `dt2 = 0.5*dt` at the start of the step
+    pub dt2: f32,
     pub itime: i32,
     pub ngrab: i32,
     pub grab_p: f32,
@@ -54,6 +59,8 @@ pub struct Sim<K> {
     pub mbh_text: String,
     pub lost_total: usize,
     pub kernel_calls: u64,
+    /// start of this process's run (for the closing CPU-time lines)
+    pub started: std::time::Instant,
     /// neighbour interactions evaluated by `ac` so far
     pub pairs: u64,
 }
@@ -90,7 +97,7 @@ impl<K: Real> Sim<K> {
         let integrator = match cfg.ind.i_algorithm {
             1 => Integrator::PredictorCorrector,
             2 => bail!("INDAT line 2: i_algorithm = 2 (Verlet) is not ported yet"),
-            3 => bail!("INDAT line 2: i_algorithm = 3 (symplectic) is not ported yet"),
+            3 => Integrator::Symplectic,
             4 => bail!(
                 "INDAT line 2: i_algorithm = 4 (Beeman) is refused: the Fortran never advances time with it (both step sizes start at 0)"
             ),
@@ -127,16 +134,32 @@ impl<K: Real> Sim<K> {
             viscos_val: cfg.ind.viscos_val,
             visc_wall: cfg.ind.visc_wall,
             nb: cfg.nb,
+            nbfm: cfg.nbfm,
+            one_over_2h: 1.0 / (2.0 * cfg.ind.h),
+            one_over_h: 1.0 / cfg.ind.h,
+            obc2: cfg.one_over_beta_coef2,
+            obc: cfg.one_over_beta_coef,
+            h_swl: cfg.ind.h_swl,
+            grz: -9.81,
+            cs0: cfg.cs0,
+            pi: cfg.pi,
         };
-        let bodies = FloatingBodiesFile {
-            first_answer: ld.bodies.first_answer,
-            nbfm: if ld.bodies.first_answer == 1 {
-                ld.bodies.nbfm
-            } else {
-                0
+        let iopt_fb = ld.bodies.first_answer == 1;
+        let mut rigid = super::moving::RigidBodies {
+            file: FloatingBodiesFile {
+                first_answer: ld.bodies.first_answer,
+                nbfm: if iopt_fb { ld.bodies.nbfm } else { 0 },
+                bodies: if iopt_fb {
+                    ld.bodies.bodies.clone()
+                } else {
+                    Vec::new()
+                },
             },
-            bodies: ld.bodies.bodies.clone(),
+            nbfm: cfg.nbfm,
+            xr: Vec::new(),
+            zr: Vec::new(),
         };
+        rigid.init_offsets(&ld.particles, cfg.nb);
         let s = ld.start;
         let mut sim = Sim {
             st: State::new(ld.particles),
@@ -150,12 +173,15 @@ impl<K: Real> Sim<K> {
                 dt_text: String::new(),
                 energy_text: String::new(),
             },
-            bodies,
+            rigid,
             integrator,
+            normals: ld.normals,
+            movers: ld.movers,
             filter,
             fwork: FilterWork::default(),
             time: s.time,
             dt: s.dt,
+            dt2: 0.5 * s.dt,
             itime: s.itime,
             ngrab: s.ngrab,
             grab_p: 0.0,
@@ -174,6 +200,7 @@ impl<K: Real> Sim<K> {
             mbh_text: String::new(),
             lost_total: 0,
             kernel_calls: 0,
+            started: std::time::Instant::now(),
             pairs: 0,
             cfg,
         };
@@ -228,7 +255,7 @@ impl<K: Real> Sim<K> {
             dt_1: self.dt_1,
             dt_2: self.dt_2,
             dt_new: self.dt_new,
-            bodies_text: self.bodies.to_text(),
+            bodies_text: self.rigid.file.to_text(),
         };
         poute(&mut self.out, name, &self.st.p, info)
     }
@@ -320,6 +347,7 @@ impl<K: Real> Sim<K> {
             let t_before = self.time;
             match self.integrator {
                 Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
+                Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
             }
             self.itime += 1;
             self.time += self.dt;
@@ -393,6 +421,20 @@ impl<K: Real> Sim<K> {
                 self.out.write("fort.34", t.as_bytes())?;
             }
             self.out.log.both(&list_record(&[Item::S("End ")]));
+            // CPU_TIME cannot be reproduced: the wall-clock seconds of this run stand in
+            let t_begin = 0.0f32;
+            let t_end = self.started.elapsed().as_secs_f32();
+            for (what, v) in [
+                ("time_begin", t_begin),
+                ("time_end", t_end),
+                ("Time of operation was", t_end - t_begin),
+            ] {
+                self.out.log.both(&list_record(&[
+                    Item::S(what),
+                    Item::R4(v),
+                    Item::S("seconds"),
+                ]));
+            }
             self.out.flush_sph()?;
         }
         Ok(self.stats(steps))

@@ -39,6 +39,7 @@ const INPUTS: &[&str] = &[
     "Tsunami_Landslide.txt",
     "NORMALS.init",
     "Benchmark_4_run30.txt",
+    "Benchmark_4_initialPositions.dat",
     "FocusWavePaddle.dat",
 ];
 
@@ -144,6 +145,11 @@ fn case3_short() {
 #[test]
 fn case4_short() {
     short_case("Case4");
+}
+
+#[test]
+fn case7_short() {
+    short_case("Case7");
 }
 
 #[test]
@@ -267,6 +273,12 @@ fn full_case3() {
 #[ignore]
 fn full_case4() {
     full_case("Case4");
+}
+
+#[test]
+#[ignore]
+fn full_case7() {
+    full_case("Case7");
 }
 
 #[test]

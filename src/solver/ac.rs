@@ -7,8 +7,9 @@
 use super::boundary::{BoundaryTreatment, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
-use super::particles::{Acc, Particle, Rates};
+use super::particles::{Acc, Cons, Particle, Rates};
 use super::real::Real;
+use super::riemann::RiemannConsts;
 use super::viscosity::Viscosity;
 use std::marker::PhantomData;
 
@@ -212,7 +213,7 @@ pub fn sweep_with<K: Real, O: PairOp<K>>(
 }
 
 /// Constants the pair interaction reads.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct PairConsts {
     pub kc: KernelConsts,
     pub h: f32,
@@ -223,6 +224,8 @@ pub struct PairConsts {
     pub nb: usize,
     /// first floating-body particle (0-based; 0 without bodies)
     pub nbfm: usize,
+    /// the Riemann solver's constants (conservative formulation)
+    pub riemann: RiemannConsts,
     // Monaghan's repulsive boundary
     pub one_over_2h: f32,
     pub one_over_h: f32,
@@ -246,6 +249,28 @@ pub struct AcCtx<'a> {
     pub vort: bool,
     /// neighbour interactions evaluated (statistics)
     pub pairs: u64,
+    /// conservative formulation: the conserved variables, this sweep's gradients and the
+    /// previous sweep's (empty otherwise)
+    pub cons: &'a [Cons],
+    pub cgrad: &'a mut [[f32; 8]],
+    pub cgrad_o: &'a [[f32; 8]],
+    /// the first pair the Riemann solver could not resolve
+    pub riemann_fail: Option<(usize, usize)>,
+}
+
+/// Sweeps all pairs with the interaction of `Bc` into `ctx`.
+pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+    g: &Grid,
+    p: &[Particle<K>],
+    per: &Periodic,
+    ctx: &mut AcCtx,
+) {
+    let fourh2 = ctx.c.kc.fourh2;
+    let mut op = AcOp::<Kern, Visc, Bc> {
+        ctx,
+        _m: PhantomData,
+    };
+    sweep_with(g, p, per, fourh2, false, Bc::BOUNDARY_PAIRS, &mut op);
 }
 
 struct AcOp<'a, 'b, Kern, Visc, Bc> {
@@ -315,12 +340,12 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         visc_dt,
         vort,
         pairs: 0,
+        cons: &[],
+        cgrad: &mut [],
+        cgrad_o: &[],
+        riemann_fail: None,
     };
-    let mut op = AcOp::<Kern, Visc, Bc> {
-        ctx: &mut ctx,
-        _m: PhantomData,
-    };
-    sweep_with(g, p, per, c.kc.fourh2, false, Bc::BOUNDARY_PAIRS, &mut op);
+    ac_sweep::<K, Kern, Visc, Bc>(g, p, per, &mut ctx);
     let visc_dt = ctx.visc_dt;
     for (r, a) in rates[nstart..].iter_mut().zip(&ctx.acc[nstart..]) {
         r.udot = a.ax;

@@ -28,14 +28,14 @@ pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
 
 /// The start of every pair interaction: kernel, averages, `visc_dt`, `p_v` (with the tensile
 /// correction for the kernels that use it).
-struct Prelude<K> {
-    t: PairTerms<K>,
-    wab: f32,
-    p_v: f32,
+pub(crate) struct Prelude<K> {
+    pub t: PairTerms<K>,
+    pub wab: f32,
+    pub p_v: f32,
 }
 
 #[inline(always)]
-fn prelude<K: Real, Kern: Kernel>(
+pub(crate) fn prelude<K: Real, Kern: Kernel>(
     ctx: &mut AcCtx,
     pi: &Particle<K>,
     pj: &Particle<K>,
@@ -320,7 +320,7 @@ pub fn update_normals<K: Real>(
 /// fluid particle `fp`; `drx = x_W - x_P`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn monaghan_bc<K: Real>(
+pub(crate) fn monaghan_bc<K: Real>(
     ctx: &AcCtx,
     p: &[Particle<K>],
     fp: usize,

@@ -95,6 +95,30 @@ impl<K: Real> Sim<K> {
                 w.f32(*v);
             }
         }
+        for a in &self.st.acc {
+            w.f32(a.avol);
+        }
+        for c in &self.st.cons {
+            for v in [
+                c.vol_rho,
+                c.vol_rhou,
+                c.vol_rhow,
+                c.vol_total_e,
+                c.total_e,
+                c.vol_o,
+                c.vol_rho_o,
+                c.vol_rhou_o,
+                c.vol_rhow_o,
+                c.vol_total_e_o,
+            ] {
+                w.f32(v);
+            }
+        }
+        for g in self.st.cgrad.iter().chain(&self.st.cgrad_o) {
+            for v in g {
+                w.f32(*v);
+            }
+        }
         w.str(&self.rigid.file.to_text());
         for (x, z) in self.rigid.xr.iter().zip(&self.rigid.zr) {
             w_k(&mut w, *x);
@@ -206,6 +230,7 @@ impl<K: Real> Sim<K> {
                 *e = r.f32()?;
             }
             *a = Acc {
+                avol: 0.0,
                 ax: v[0],
                 az: v[1],
                 ar: v[2],
@@ -219,6 +244,32 @@ impl<K: Real> Sim<K> {
         }
         for t in &mut self.st.tau {
             for e in t.iter_mut() {
+                *e = r.f32()?;
+            }
+        }
+        for a in &mut self.st.acc {
+            a.avol = r.f32()?;
+        }
+        for c in &mut self.st.cons {
+            let mut v = [0f32; 10];
+            for e in &mut v {
+                *e = r.f32()?;
+            }
+            *c = super::particles::Cons {
+                vol_rho: v[0],
+                vol_rhou: v[1],
+                vol_rhow: v[2],
+                vol_total_e: v[3],
+                total_e: v[4],
+                vol_o: v[5],
+                vol_rho_o: v[6],
+                vol_rhou_o: v[7],
+                vol_rhow_o: v[8],
+                vol_total_e_o: v[9],
+            };
+        }
+        for g in self.st.cgrad.iter_mut().chain(self.st.cgrad_o.iter_mut()) {
+            for e in g.iter_mut() {
                 *e = r.f32()?;
             }
         }

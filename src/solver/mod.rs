@@ -12,6 +12,7 @@ pub mod ac;
 pub mod boundary;
 pub mod cells;
 pub mod checkpoint;
+pub mod conservative;
 pub mod correct;
 pub mod energy;
 pub mod eos;
@@ -22,6 +23,7 @@ pub mod moving;
 pub mod particles;
 pub mod poute;
 pub mod real;
+pub mod riemann;
 pub mod simulate;
 pub mod step;
 pub mod timestep;
@@ -209,6 +211,15 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         };
     }
     let floating = sim.rigid.file.first_answer == 1;
+    if ind.i_riemann_solver == 1 {
+        return match ind.ibc {
+            1 if floating => bail!(
+                "IBC = 1 with floating bodies and the conservative Riemann solver is not ported yet"
+            ),
+            1 => kern!(conservative::MonaghanConservative),
+            n => bail!("the conservative Riemann solver with IBC = {n} is not ported yet"),
+        };
+    }
     match ind.ibc {
         1 if floating => {
             bail!("IBC = 1 with floating bodies (monaghanBC_FloatingBodies) is not ported yet")

@@ -66,6 +66,24 @@ pub struct Acc {
     pub grad: [f32; 8],
     pub curl_a: f32,
     pub curl_b: f32,
+    /// rate of the volume (conservative formulation)
+    pub avol: f32,
+}
+
+/// The conserved variables of the conservative (Riemann) formulation, and their values at the
+/// start of the step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Cons {
+    pub vol_rho: f32,
+    pub vol_rhou: f32,
+    pub vol_rhow: f32,
+    pub vol_total_e: f32,
+    pub total_e: f32,
+    pub vol_o: f32,
+    pub vol_rho_o: f32,
+    pub vol_rhou_o: f32,
+    pub vol_rhow_o: f32,
+    pub vol_total_e_o: f32,
 }
 
 /// Every per-particle array of the run.
@@ -77,6 +95,11 @@ pub struct State<K> {
     pub acc: Vec<Acc>,
     /// `tau_xx/xz/zz_uno_rho2` (SPS); zero unless the SPS viscosity fills them
     pub tau: Vec<[f32; 3]>,
+    /// conservative formulation only (empty otherwise): conserved variables, and the
+    /// gradients of rho, rho u, rho w, E of the latest and the previous ac
+    pub cons: Vec<Cons>,
+    pub cgrad: Vec<[f32; 8]>,
+    pub cgrad_o: Vec<[f32; 8]>,
 }
 
 impl<K: Real> State<K> {
@@ -88,6 +111,9 @@ impl<K: Real> State<K> {
             rates: vec![Rates::default(); n],
             acc: vec![Acc::default(); n],
             tau: vec![[0.0; 3]; n],
+            cons: Vec::new(),
+            cgrad: Vec::new(),
+            cgrad_o: Vec::new(),
         }
     }
 }

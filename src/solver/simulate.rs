@@ -95,9 +95,14 @@ impl<K: Real> Sim<K> {
         let ld = getdata::<K>(dir, &mut log)?;
         let cfg = ld.cfg;
         let integrator = match cfg.ind.i_algorithm {
+            1 if cfg.ind.i_riemann_solver == 1 => bail!(
+                "INDAT line 2: the predictor-corrector with the conservative Riemann solver is not ported yet"
+            ),
             1 => Integrator::PredictorCorrector,
             2 => bail!("INDAT line 2: i_algorithm = 2 (Verlet) is not ported yet"),
+            3 if cfg.ind.i_riemann_solver == 1 => Integrator::SymplecticConservative,
             3 => Integrator::Symplectic,
+
             4 => bail!(
                 "INDAT line 2: i_algorithm = 4 (Beeman) is refused: the Fortran never advances time with it (both step sizes start at 0)"
             ),
@@ -118,8 +123,10 @@ impl<K: Real> Sim<K> {
         if cfg.ind.i_kernel_correction != 0 {
             bail!("INDAT line 38: kernel corrections (KC/KGC) are not ported yet");
         }
-        if cfg.ind.i_riemann_solver != 0 {
-            bail!("INDAT line 39: Riemann solvers are not ported yet");
+        match cfg.ind.i_riemann_solver {
+            0 | 1 => {}
+            2 => bail!("INDAT line 39: the non-conservative Riemann solver is not ported yet"),
+            n => bail!("INDAT line 39: iRiemannSolver must be 0, 1 or 2, found {n}"),
         }
         let per = Periodic {
             on: cfg.periodic_x,
@@ -143,6 +150,17 @@ impl<K: Real> Sim<K> {
             grz: -9.81,
             cs0: cfg.cs0,
             pi: cfg.pi,
+            riemann: super::riemann::RiemannConsts {
+                eos: cfg.eos,
+                i_eos: cfg.ind.i_eos,
+                gamma: cfg.ind.gamma,
+                b: cfg.ind.b,
+                rho0: cfg.ind.rho0,
+                cs0: cfg.cs0,
+                i_gamma: (cfg.ind.gamma as f64).round() as i32,
+                tvd: cfg.ind.i_tvd == 1,
+                beta_lim: cfg.ind.beta_lim,
+            },
         };
         let iopt_fb = ld.bodies.first_answer == 1;
         let mut rigid = super::moving::RigidBodies {
@@ -204,6 +222,12 @@ impl<K: Real> Sim<K> {
             pairs: 0,
             cfg,
         };
+        if sim.cfg.ind.i_riemann_solver == 1 {
+            let n = sim.cfg.np;
+            sim.st.cons = super::conservative::init_cons(&sim.st.p);
+            sim.st.cgrad = vec![[0.0; 8]; n];
+            sim.st.cgrad_o = vec![[0.0; 8]; n];
+        }
         sim.grid.ini_divide(0);
         let nbf = sim.cfg.nbf;
         sim.grid
@@ -257,7 +281,12 @@ impl<K: Real> Sim<K> {
             dt_new: self.dt_new,
             bodies_text: self.rigid.file.to_text(),
         };
-        poute(&mut self.out, name, &self.st.p, info)
+        let col7: Option<Vec<f32>> = if self.st.cons.is_empty() {
+            None
+        } else {
+            Some(self.st.cons.iter().map(|c| c.vol_rho).collect())
+        };
+        poute(&mut self.out, name, &self.st.p, col7.as_deref(), info)
     }
 
     /// A NaN/Inf in a particle, or a time step that no longer advances time.
@@ -348,6 +377,9 @@ impl<K: Real> Sim<K> {
             match self.integrator {
                 Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
                 Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
+                Integrator::SymplecticConservative => {
+                    self.step_symplectic_cons::<Kern, Visc, Bc>()?
+                }
             }
             self.itime += 1;
             self.time += self.dt;

@@ -19,6 +19,8 @@ use legacy_format::fortran::{list_record, Item};
 pub enum Integrator {
     PredictorCorrector,
     Symplectic,
+    /// symplectic, conservative formulation (`iRiemannSolver = 1`)
+    SymplecticConservative,
 }
 
 impl<K: Real> Sim<K> {
@@ -180,8 +182,22 @@ impl<K: Real> Sim<K> {
         Ok(())
     }
 
-    /// `movingObjects(1)`: gate, paddle (then the normals with IBC=1), wedge.
-    fn moving_objects_1(&mut self) {
+    /// The "In step" line, written when `time/1000` is a whole number (in practice at 0).
+    pub(crate) fn step_banner(&mut self) {
+        let t1000 = (self.time * 1.0) / 1000.0;
+        if t1000 == (t1000 as i32) as f32 {
+            let l = list_record(&[
+                Item::S("In step:   time = "),
+                Item::R4(self.time),
+                Item::S(" itime = "),
+                Item::I(self.itime),
+            ]);
+            self.out.log.both(&l);
+        }
+    }
+
+    /// `movingObjects(1)`: gate, paddle (then the normals with IBC=1), wedge, bodies.
+    pub(crate) fn moving_objects_1(&mut self) {
         if let Some(g) = &self.cfg.gate {
             moving_gate(&mut self.st.p, g, self.time, self.dt, self.grid.zmax_ini);
         }
@@ -207,7 +223,7 @@ impl<K: Real> Sim<K> {
     }
 
     /// `rigid_body_motion` when there are bodies and `itime > 0`; then the normals (IBC=1).
-    fn rigid_motion(&mut self, dt2: f32) {
+    pub(crate) fn rigid_motion(&mut self, dt2: f32) {
         if self.rigid.file.first_answer != 1 || self.itime <= 0 {
             return;
         }
@@ -244,16 +260,7 @@ impl<K: Real> Sim<K> {
         dt2: f32,
     ) -> anyhow::Result<(f32, bool)> {
         self.dt2 = dt2;
-        let t1000 = (self.time * 1.0) / 1000.0;
-        if t1000 == (t1000 as i32) as f32 {
-            let l = list_record(&[
-                Item::S("In step:   time = "),
-                Item::R4(self.time),
-                Item::S(" itime = "),
-                Item::I(self.itime),
-            ]);
-            self.out.log.both(&l);
-        }
+        self.step_banner();
         self.neighbour_lists()?;
         self.ac_correct::<Kern, Visc, Bc>();
         let mut ddt_p = 0.0;

@@ -1,0 +1,431 @@
+//! The conservative (Riemann) formulation (`iRiemannSolver = 1`): `ac_Conservative_2D.f`,
+//! the pair interaction of `celij/self_BC_Monaghan_RiemannConservative_2D.f`,
+//! `gradients_calc_Conservative_2D.f`, `correct_Conservative_2D.f`,
+//! `variable_time_step_Conservative_2D.f` and `step_symplectic_Conservative_2D.f`.
+//! The state is carried as volume-weighted conserved variables ([`Cons`]); PART files then
+//! hold `Volrho` in column 7.
+
+use super::ac::{ac_sweep, AcCtx};
+use super::boundary::{monaghan_bc, prelude, BoundaryTreatment};
+use super::kernels::Kernel;
+use super::particles::{pair_mut, Cons, Particle};
+use super::real::Real;
+use super::riemann::solve;
+use super::simulate::Sim;
+use super::viscosity::Viscosity;
+
+/// Monaghan's repulsive boundary with the conservative Riemann fluid–fluid interaction.
+#[derive(Debug, Clone, Copy)]
+pub struct MonaghanConservative;
+
+impl BoundaryTreatment for MonaghanConservative {
+    const IBC: i32 = 1;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        let (pi, pj) = (&p[i], &p[j]);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let nb = ctx.c.nb;
+        let t = &pre.t;
+        if i >= nb && j >= nb {
+            riemann_pair::<K, V>(ctx, pi, pj, i, j, drx, drz, rr2, &pre);
+        } else if i >= nb {
+            let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
+            let a = &mut ctx.acc[i];
+            a.ax += fx * pi.rho;
+            a.az += fz * pi.rho;
+        } else if j >= nb {
+            let (fx, fz) = monaghan_bc(ctx, p, j, i, -drx, -drz, -t.dux, -t.duz);
+            let a = &mut ctx.acc[j];
+            a.ax += fx * pj.rho;
+            a.az += fz * pj.rho;
+        }
+    }
+}
+
+/// The fluid–fluid interaction through the Riemann solver.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
+    ctx: &mut AcCtx,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    rr2: f32,
+    pre: &super::boundary::Prelude<K>,
+) {
+    let c = ctx.c;
+    let t = &pre.t;
+    let (ci, cj) = (&ctx.cons[i], &ctx.cons[j]);
+    let drho = pi.rho - pj.rho;
+    let drhou = ci.vol_rhou / pi.pvol - cj.vol_rhou / pj.pvol;
+    let drhow = ci.vol_rhow / pi.pvol - cj.vol_rhow / pj.pvol;
+    let dtotal_e = ci.total_e - cj.total_e;
+    let Some(s) = solve(
+        &c.riemann,
+        pi,
+        pj,
+        &ctx.cgrad_o[i],
+        &ctx.cgrad_o[j],
+        ci.total_e,
+        cj.total_e,
+        drx,
+        drz,
+        rr2,
+        drho,
+        drhou,
+        drhow,
+        dtotal_e,
+    ) else {
+        if ctx.riemann_fail.is_none() {
+            ctx.riemann_fail = Some((i, j));
+        }
+        return;
+    };
+    let p_v_x1 = ((s.rho_a * s.u_a) * (s.u_a - s.u_0)) + s.p_a;
+    let p_v_x2 = (s.rho_a * s.w_a) * (s.u_a - s.u_0);
+    let p_v_z1 = (s.rho_a * s.u_a) * (s.w_a - s.w_0);
+    let p_v_z2 = ((s.rho_a * s.w_a) * (s.w_a - s.w_0)) + s.p_a;
+    let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
+    let frx_tmpj = (pj.pvol * 2.0) * frxi;
+    let frz_tmpj = (pj.pvol * 2.0) * frzi;
+    let frx_tmpi = (pi.pvol * 2.0) * frxj;
+    let frz_tmpi = (pi.pvol * 2.0) * frzj;
+    let (ai, aj) = pair_mut(ctx.acc, i, j);
+    ai.ax -= p_v_x1 * frx_tmpj + p_v_x2 * frz_tmpj;
+    ai.az -= p_v_z1 * frx_tmpj + p_v_z2 * frz_tmpj;
+    aj.ax += p_v_x1 * frx_tmpi + p_v_x2 * frz_tmpi;
+    aj.az += p_v_z1 * frx_tmpi + p_v_z2 * frz_tmpi;
+    {
+        // gradients_calc (conservative)
+        let fni = pj.pvol * frxi;
+        let fzi = pj.pvol * frzi;
+        let fnj = pi.pvol * frxj;
+        let fzj = pi.pvol * frzj;
+        let (gi, gj) = pair_mut(ctx.cgrad, i, j);
+        gi[0] -= drho * fni;
+        gi[1] -= drho * fzi;
+        gi[2] -= drhou * fni;
+        gi[3] -= drhou * fzi;
+        gi[4] -= drhow * fni;
+        gi[5] -= drhow * fzi;
+        gj[0] -= drho * fnj;
+        gj[1] -= drho * fzj;
+        gj[2] -= drhou * fnj;
+        gj[3] -= drhou * fzj;
+        gj[4] -= drhow * fnj;
+        gj[5] -= drhow * fzj;
+        gi[6] -= dtotal_e * fni;
+        gi[7] -= dtotal_e * fzi;
+        gj[6] -= dtotal_e * fnj;
+        gj[7] -= dtotal_e * fzj;
+    }
+    let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
+    let dot2ai = (s.u_a - s.u_0) * frx_tmpi + (s.w_a - s.w_0) * frz_tmpi;
+    let dot2aj = (s.u_a - s.u_0) * frx_tmpj + (s.w_a - s.w_0) * frz_tmpj;
+    ai.ar -= s.rho_a * dot2aj;
+    aj.ar += s.rho_a * dot2ai;
+    let (dux, duz) = (t.dux, t.duz);
+    let dot2i = dux * frxi + duz * frzi;
+    let dot2j = dux * frxj + duz * frzj;
+    ai.avol -= dot2i * pj.pvol;
+    aj.avol -= dot2j * pi.pvol;
+    ai.ate -= s.e_a * dot2aj + s.p_a * (s.u_a * frx_tmpj + s.w_a * frz_tmpj);
+    aj.ate += s.e_a * dot2ai + s.p_a * (s.u_a * frx_tmpi + s.w_a * frz_tmpi);
+    let a = (t.pmj * pre.wab) * t.one_over_rhobar;
+    ai.ux -= dux * a;
+    ai.wx -= duz * a;
+    let b = (t.pmi * pre.wab) * t.one_over_rhobar;
+    aj.ux += dux * b;
+    aj.wx += duz * b;
+    if ctx.vort && i >= c.nb && j >= c.nb {
+        let cc = t.pmj / pi.rho;
+        ai.curl_a += (duz * frxi) * cc;
+        ai.curl_b += (dux * frzi) * cc;
+        let d = t.pmi / pj.rho;
+        aj.curl_a += (duz * frxj) * d;
+        aj.curl_b += (dux * frzj) * d;
+    }
+}
+
+/// The initial conserved variables (getdata, `iRiemannSolver == 1`).
+pub fn init_cons<K: Real>(p: &[Particle<K>]) -> Vec<Cons> {
+    p.iter()
+        .map(|q| {
+            let total_e = q.rho * (q.te + 0.5 * (q.u * q.u + q.w * q.w));
+            Cons {
+                vol_rho: q.pm,
+                vol_rhou: (q.pvol * q.rho) * q.u,
+                vol_rhow: (q.pvol * q.rho) * q.w,
+                total_e,
+                vol_total_e: q.pvol * total_e,
+                ..Default::default()
+            }
+        })
+        .collect()
+}
+
+impl<K: Real> Sim<K> {
+    /// `ac` (conservative) and `correct` (conservative).
+    fn ac_correct_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+    ) -> anyhow::Result<()> {
+        let vort = self.ipoute && self.cfg.ind.i_vort == 1;
+        let nb = self.cfg.nb;
+        let nbfm = self.cfg.nbfm;
+        let ns = self.cfg.nstart;
+        let st = &mut self.st;
+        for a in &mut st.acc[nbfm..nb] {
+            a.ax = 0.0;
+            a.az = 0.0;
+            a.ar = 0.0;
+            a.avol = 0.0;
+            a.ate = 0.0;
+        }
+        for i in ns..st.p.len() {
+            let a = &mut st.acc[i];
+            a.ax = 0.0;
+            a.az = 0.0;
+            a.ar = 0.0;
+            a.avol = 0.0;
+            a.ate = 0.0;
+            a.ux = 0.0;
+            a.wx = 0.0;
+            a.grad = [0.0; 8];
+            st.cgrad_o[i] = st.cgrad[i];
+            st.cgrad[i] = [0.0; 8];
+            if vort {
+                a.curl_a = 0.0;
+                a.curl_b = 0.0;
+            }
+        }
+        let mut ctx = AcCtx {
+            acc: &mut st.acc,
+            tau: &st.tau,
+            c: &self.pc,
+            normals: &self.normals,
+            visc_dt: self.visc_dt,
+            vort,
+            pairs: 0,
+            cons: &st.cons,
+            cgrad: &mut st.cgrad,
+            cgrad_o: &st.cgrad_o,
+            riemann_fail: None,
+        };
+        ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &st.p, &self.per, &mut ctx);
+        self.visc_dt = ctx.visc_dt;
+        self.pairs += ctx.pairs;
+        if let Some((i, j)) = ctx.riemann_fail {
+            return Err(self.failure(&format!(
+                "Problem in Riemann Solver: no wave configuration fits the pair ({}, {})",
+                i + 1,
+                j + 1
+            )));
+        }
+        let eps = self.cfg.ind.eps;
+        let st = &mut self.st;
+        for i in ns..st.p.len() {
+            st.rates[i].xcor = eps * st.acc[i].ux;
+            st.rates[i].zcor = eps * st.acc[i].wx;
+        }
+        // correct (conservative)
+        let (grx, grz) = (self.grx, self.grz);
+        for i in nb..st.p.len() {
+            let (q, a, c) = (&st.p[i], &mut st.acc[i], &st.cons[i]);
+            let fl = q.iflag as f32;
+            a.avol *= q.pvol;
+            a.ar *= q.pvol;
+            a.ax = q.pvol * a.ax + (c.vol_rho * grx) * fl;
+            a.az = q.pvol * a.az + (c.vol_rho * grz) * fl;
+            a.ate *= q.pvol;
+        }
+        for i in nb..st.p.len() {
+            let r = &mut st.rates[i];
+            r.xdot = st.p[i].u + r.xcor;
+            r.zdot = st.p[i].w + r.zcor;
+        }
+        self.kernel_calls += 1;
+        Ok(())
+    }
+
+    /// `variable_time_step` (conservative).
+    fn vts_cons(&mut self) -> f32 {
+        let st = &self.st;
+        let (grx, grz) = (self.grx, self.grz);
+        let mut fa_max: f32 = -1000.0;
+        let mut cs_max: f32 = -1000.0;
+        let mut i_fa: i64 = -1000;
+        for i in self.cfg.nb..st.p.len() {
+            let (a, c) = (&st.acc[i], &st.cons[i]);
+            let x = a.ax - c.vol_rho * grx;
+            let z = a.az - c.vol_rho * grz;
+            let fa = (x * x + z * z).sqrt();
+            if fa >= fa_max {
+                i_fa = i as i64;
+                fa_max = fa;
+            }
+            if st.p[i].cs >= cs_max {
+                cs_max = st.p[i].cs;
+            }
+        }
+        if !self.rigid.file.bodies.is_empty() {
+            for i in self.cfg.nbfm..self.cfg.nb {
+                let a = &st.acc[i];
+                let fa = (a.ax * a.ax + a.az * a.az).sqrt();
+                if fa >= fa_max {
+                    i_fa = i as i64;
+                    fa_max = fa;
+                }
+                let q = &st.p[i];
+                if q.cs >= cs_max {
+                    cs_max = q.cs;
+                }
+                let vel = (q.u * q.u + q.w * q.w).sqrt();
+                if vel >= cs_max {
+                    cs_max = vel;
+                }
+            }
+            #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN counts as "not > 0"
+            if !(fa_max.abs() > 0.0) {
+                i_fa = -1;
+            }
+        }
+        let h = self.cfg.ind.h;
+        let fs = if i_fa >= 0 {
+            let a = &st.acc[i_fa as usize];
+            (a.ax * a.ax + a.az * a.az).powf(0.25) / st.cons[i_fa as usize].vol_rho.sqrt()
+        } else {
+            (grx * grx + grz * grz).powf(0.25)
+        };
+        let dt_1 = h.sqrt() / fs;
+        let dt_2 = if cs_max > 0.0 {
+            h / (cs_max + h * self.visc_dt)
+        } else {
+            dt_1
+        };
+        let m = if dt_2 < dt_1 { dt_2 } else { dt_1 };
+        self.dt_1 = dt_1;
+        self.dt_2 = dt_2;
+        self.dt_new = self.cfg.ind.cfl_number * m;
+        self.dt_new
+    }
+
+    /// TEp from the total energy, then the EoS, for particles `range`.
+    fn energy_eos(&mut self, range: std::ops::Range<usize>, dt2: f32, from_old: bool) {
+        let eos = self.cfg.eos;
+        let st = &mut self.st;
+        for i in range {
+            let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+            c.vol_total_e = if from_old {
+                c.vol_total_e_o + dt2 * a.ate
+            } else {
+                c.vol_total_e + dt2 * a.ate
+            };
+            c.total_e = c.vol_total_e / q.pvol;
+            q.te = (c.total_e / q.rho) - 0.5 * (q.u * q.u + q.w * q.w);
+            (q.p, q.cs) = eos.eval(q.rho, q.te);
+        }
+    }
+
+    /// One step of `step_symplectic_Conservative_2D.f`.
+    pub(crate) fn step_symplectic_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+    ) -> anyhow::Result<()> {
+        let dt = self.dt;
+        let dt2 = 0.5 * dt;
+        self.dt2 = dt2;
+        self.step_banner();
+        self.neighbour_lists()?;
+        self.ac_correct_cons::<Kern, Visc, Bc>()?;
+        let mut ddt_p = 0.0;
+        if self.cfg.ind.ivar_dt == 1 {
+            ddt_p = self.vts_cons();
+        }
+        let nb = self.cfg.nb;
+        let ns = self.cfg.nstart;
+        let np = self.cfg.np;
+        {
+            let st = &mut self.st;
+            for i in ns..np {
+                let q = &st.p[i];
+                st.old[i] = super::particles::Old {
+                    x: q.x,
+                    z: q.z,
+                    u: q.u,
+                    w: q.w,
+                    p: q.p,
+                    rho: q.rho,
+                    te: q.te,
+                };
+                let c = &mut st.cons[i];
+                c.vol_o = q.pvol;
+                c.vol_rho_o = c.vol_rho;
+                c.vol_rhou_o = c.vol_rhou;
+                c.vol_rhow_o = c.vol_rhow;
+                c.vol_total_e_o = c.vol_total_e;
+            }
+            for i in ns..np {
+                let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+                q.pvol = c.vol_o + dt2 * a.avol;
+                c.vol_rho = c.vol_rho_o + dt2 * a.ar;
+                q.rho = c.vol_rho / q.pvol;
+            }
+            for i in nb..np {
+                let (q, c, a, o, r) = (
+                    &mut st.p[i],
+                    &mut st.cons[i],
+                    &st.acc[i],
+                    &st.old[i],
+                    &st.rates[i],
+                );
+                q.x = o.x + K::from_f32(dt2 * r.xdot);
+                q.z = o.z + K::from_f32(dt2 * r.zdot);
+                c.vol_rhou = c.vol_rhou_o + dt2 * a.ax;
+                c.vol_rhow = c.vol_rhow_o + dt2 * a.az;
+                q.u = c.vol_rhou / c.vol_rho;
+                q.w = c.vol_rhow / c.vol_rho;
+            }
+        }
+        self.energy_eos(ns..np, dt2, true);
+        self.rigid_motion(dt2);
+        self.neighbour_lists()?;
+        self.ac_correct_cons::<Kern, Visc, Bc>()?;
+        {
+            let st = &mut self.st;
+            for i in ns..np {
+                let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+                let e = a.avol / q.pvol;
+                q.pvol = (c.vol_o * (2.0 + e * dt)) / (2.0 - e * dt);
+                c.vol_rho =
+                    (c.vol_rho_o * (2.0 * c.vol_rho + a.ar * dt)) / (2.0 * c.vol_rho - a.ar * dt);
+                q.rho = c.vol_rho / q.pvol;
+            }
+            for i in nb..np {
+                let (q, c, a, o) = (&mut st.p[i], &mut st.cons[i], &st.acc[i], &st.old[i]);
+                c.vol_rhou = c.vol_rhou_o + dt * a.ax;
+                c.vol_rhow = c.vol_rhow_o + dt * a.az;
+                q.u = c.vol_rhou / c.vol_rho;
+                q.w = c.vol_rhow / c.vol_rho;
+                q.x = o.x + K::from_f32(dt2 * (o.u + q.u));
+                q.z = o.z + K::from_f32(dt2 * (o.w + q.w));
+            }
+        }
+        self.energy_eos(ns..np, dt2, false);
+        self.moving_objects_1();
+        if self.cfg.ind.ivar_dt == 1 {
+            let ddt_c = self.vts_cons();
+            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
+        }
+        Ok(())
+    }
+}

@@ -148,6 +148,11 @@ fn case4_short() {
 }
 
 #[test]
+fn case6_short() {
+    short_case("Case6");
+}
+
+#[test]
 fn case7_short() {
     short_case("Case7");
 }
@@ -273,6 +278,12 @@ fn full_case3() {
 #[ignore]
 fn full_case4() {
     full_case("Case4");
+}
+
+#[test]
+#[ignore]
+fn full_case6() {
+    full_case("Case6");
 }
 
 #[test]

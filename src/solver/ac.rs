@@ -256,6 +256,8 @@ pub struct AcCtx<'a> {
     pub cgrad_o: &'a [[f32; 8]],
     /// the first pair the Riemann solver could not resolve
     pub riemann_fail: Option<(usize, usize)>,
+    /// floating bodies with Monaghan's boundary: the friction sums (empty otherwise)
+    pub fb: super::boundary::FbSweep<'a>,
 }
 
 /// Sweeps all pairs with the interaction of `Bc` into `ctx`.
@@ -344,6 +346,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         cgrad: &mut [],
         cgrad_o: &[],
         riemann_fail: None,
+        fb: super::boundary::FbSweep::empty(),
     };
     ac_sweep::<K, Kern, Visc, Bc>(g, p, per, &mut ctx);
     let visc_dt = ctx.visc_dt;

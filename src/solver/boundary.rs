@@ -436,3 +436,202 @@ impl BoundaryTreatment for Monaghan {
         }
     }
 }
+
+/// What `monaghanBC_FloatingBodies` reads and accumulates during a sweep: the friction sums
+/// per body (zeroed by every ac), the previous rigid-body update's non-friction forces, and
+/// each boundary particle's body (1-based, 0 for none).
+pub struct FbSweep<'a> {
+    pub x_friction: &'a mut [f32],
+    pub z_friction: &'a mut [f32],
+    pub nb_in_friction: &'a mut [i32],
+    pub x_nonfriction: &'a [f32],
+    pub z_nonfriction: &'a [f32],
+    pub friction_coeff: &'a [f32],
+    pub body_of: &'a [u32],
+    pub one_over_u_parallel_max: f32,
+    pub vnorm_mass: f32,
+}
+
+impl FbSweep<'_> {
+    /// No bodies.
+    pub fn empty() -> Self {
+        FbSweep {
+            x_friction: &mut [],
+            z_friction: &mut [],
+            nb_in_friction: &mut [],
+            x_nonfriction: &[],
+            z_nonfriction: &[],
+            friction_coeff: &[],
+            body_of: &[],
+            one_over_u_parallel_max: 0.0,
+            vnorm_mass: 0.0,
+        }
+    }
+}
+
+/// `monaghanBC` of `monaghanBC_FloatingBodies_2D.f`: the repulsive force on `iip` (a fluid
+/// particle, or a body particle) from boundary particle `jjp`, with the friction between
+/// sliding body faces.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn monaghan_bc_fb<K: Real>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    iip: usize,
+    jjp: usize,
+    drx: K,
+    drz: K,
+    duxp: f32,
+    duzp: f32,
+) -> (f32, f32) {
+    let c = ctx.c;
+    let n = ctx.normals;
+    let nb = c.nb;
+    let (xnb, znb) = (n.xnb[jjp], n.znb[jjp]);
+    let pdot3 = (drx * K::from_f32(xnb) + drz * K::from_f32(znb)).to_f32();
+    let drx_proj = (drx - K::from_f32(pdot3 * xnb)).to_f32();
+    let drz_proj = (drz - K::from_f32(pdot3 * znb)).to_f32();
+    let xpp = drx_proj * n.xtb[jjp] + drz_proj * n.ztb[jjp];
+    let deltappt = if xpp > 0.0 {
+        n.delta[jjp][1]
+    } else {
+        n.delta[jjp][0]
+    };
+    let prx = xpp.abs() / deltappt;
+    let mut q = if pdot3 > 0.0 {
+        pdot3 * c.one_over_2h
+    } else if pdot3 < 0.0 {
+        (0.2 * pdot3.abs()) * c.one_over_2h
+    } else {
+        (c.h * 1.0e-3) * c.one_over_2h
+    };
+    if !(q < 1.0 && xpp.abs() < deltappt && ((iip >= nb && pdot3 > 0.0) || iip < nb)) {
+        return (0.0, 0.0);
+    }
+    let u_normal = duxp * xnb + duzp * znb;
+    let app;
+    if iip >= nb {
+        let cs = p[iip].cs;
+        app = if u_normal > 0.0 {
+            (((0.01 * cs) * cs) * c.obc2 - (cs * u_normal) * c.obc) * c.one_over_h
+        } else {
+            (0.01 * ((cs * cs) * c.obc2)) * c.one_over_h
+        };
+    } else {
+        let cs_i = c.cs0;
+        app = if u_normal > 0.0 {
+            let cs2_diff = 0.5 * (cs_i * cs_i).abs();
+            ((0.01 * cs2_diff) * c.obc2 - (cs_i * u_normal) * c.obc) * c.one_over_h
+        } else {
+            let cs2_diff: f32 = 0.0;
+            let repulsion_factor: f32 = 10.0;
+            ((0.01 * cs2_diff) * c.obc2 - ((repulsion_factor * cs_i) * u_normal) * c.obc)
+                * c.one_over_h
+        };
+        if q < 0.2 && jjp != n.minus[jjp] && jjp != n.plus[jjp] {
+            q = (c.h * 1.0e-3) * c.one_over_2h;
+            q *= q;
+        }
+    }
+    let eps_min: f32 = 0.02;
+    let mut eps_z = (K::from_f32(1.0) - p[jjp].z / K::from_f32(c.h_swl))
+        .abs()
+        .to_f32();
+    let (ub, wb) = (p[jjp].u, p[jjp].w);
+    let dyn_head = (ub * ub + wb * wb) / ((2.0 * c.grz.abs()) * c.h_swl);
+    if iip >= nb {
+        if eps_z > 1.0 - eps_min {
+            eps_z = 1.0;
+        } else if p[iip].z > K::from_f32(c.h_swl) {
+            eps_z = eps_min + dyn_head;
+        } else {
+            eps_z = (eps_min + eps_z) + dyn_head;
+        }
+    } else {
+        eps_z = 1.0 + dyn_head;
+    }
+    let mut eps_dyn = if u_normal > 0.0 {
+        0.0
+    } else {
+        (40.0 * u_normal.abs()) / c.cs0
+    };
+    if eps_dyn > 1.0 {
+        eps_dyn = 1.0;
+    }
+    let fb = &mut ctx.fb;
+    let appc = app * (eps_z + eps_dyn);
+    let q_fn = (1.0 - q) / q.sqrt();
+    let facp =
+        ((0.5 * (1.0 + ((c.pi * xpp.abs()) / deltappt).cos())) * (appc * q_fn)) * fb.vnorm_mass;
+    let mut fxbp = xnb * facp;
+    let mut fzbp = znb * facp;
+    if iip < nb {
+        let fmax = (appc * q_fn) * fb.vnorm_mass;
+        let chi_x = 1.0 - prx;
+        let (xtb_r, ztb_r) = (n.xtb[jjp], n.ztb[jjp]);
+        let abs_t_dot_t = (n.xtb[iip] * xtb_r + n.ztb[iip] * ztb_r).abs();
+        let id_i = fb.body_of[iip] as usize;
+        let mut pmu = if id_i > 0 {
+            fb.friction_coeff[id_i - 1]
+        } else {
+            0.0
+        };
+        let facp_f;
+        if abs_t_dot_t < 0.6 {
+            pmu = 0.0;
+            fxbp = 0.0;
+            fzbp = 0.0;
+            facp_f = 0.0;
+        } else {
+            facp_f = fmax;
+        }
+        let u_parallel = duxp * xtb_r + duzp * ztb_r;
+        let sign_u = if u_parallel > 0.0 {
+            1.0
+        } else if u_parallel < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        let (xnf, znf) = if id_i > 0 {
+            (fb.x_nonfriction[id_i - 1], fb.z_nonfriction[id_i - 1])
+        } else {
+            (0.0, 0.0)
+        };
+        let f_static_abs = (xnf * xtb_r + znf * ztb_r).abs();
+        if iip >= c.nbfm && id_i > 0 {
+            let f_dynamic = (pmu * facp_f) * p[iip].pm;
+            let ratio = u_parallel.abs() * fb.one_over_u_parallel_max;
+            let mn = |a: f32, b: f32| if b < a { b } else { a };
+            let f_temp = if ratio < 1.0 {
+                -((sign_u * chi_x) * mn(f_dynamic, f_static_abs))
+            } else if ratio < 2.0 {
+                let f_sd = f_static_abs + (f_dynamic - f_static_abs) * (ratio - 1.0);
+                -((sign_u * chi_x) * mn(f_dynamic, f_sd))
+            } else {
+                -((sign_u * chi_x) * f_dynamic)
+            };
+            let fx = f_temp * xtb_r;
+            let fz = f_temp * ztb_r;
+            fb.x_friction[id_i - 1] += fx;
+            fb.z_friction[id_i - 1] += fz;
+            fxbp += fx / p[iip].pm;
+            fzbp += fz / p[iip].pm;
+            let sliding = chi_x > 0.5 && abs_t_dot_t > 0.6;
+            if sliding {
+                fb.nb_in_friction[id_i - 1] += 1;
+            }
+            if jjp >= c.nbfm {
+                let id_j = fb.body_of[jjp] as usize;
+                if id_j > 0 {
+                    fb.x_friction[id_j - 1] -= fx;
+                    fb.z_friction[id_j - 1] -= fz;
+                    if sliding {
+                        fb.nb_in_friction[id_j - 1] += 1;
+                    }
+                }
+            }
+        }
+    }
+    (fxbp, fzbp)
+}

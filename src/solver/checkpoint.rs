@@ -124,6 +124,15 @@ impl<K: Real> Sim<K> {
             w_k(&mut w, *x);
             w_k(&mut w, *z);
         }
+        for (x, z) in self
+            .rigid
+            .x_nonfriction
+            .iter()
+            .zip(&self.rigid.z_nonfriction)
+        {
+            w.f32(*x);
+            w.f32(*z);
+        }
         w.str(&self.out.dt_text);
         w.str(&self.out.energy_text);
         w.str(&self.out.log.sph);
@@ -278,6 +287,10 @@ impl<K: Real> Sim<K> {
         for k in 0..self.rigid.xr.len() {
             self.rigid.xr[k] = r_k(&mut r)?;
             self.rigid.zr[k] = r_k(&mut r)?;
+        }
+        for k in 0..self.rigid.x_nonfriction.len() {
+            self.rigid.x_nonfriction[k] = r.f32()?;
+            self.rigid.z_nonfriction[k] = r.f32()?;
         }
         self.out.dt_text = r.string()?;
         self.out.energy_text = r.string()?;

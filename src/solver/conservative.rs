@@ -6,7 +6,7 @@
 //! hold `Volrho` in column 7.
 
 use super::ac::{ac_sweep, AcCtx};
-use super::boundary::{monaghan_bc, prelude, BoundaryTreatment};
+use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment, FbSweep};
 use super::kernels::Kernel;
 use super::particles::{pair_mut, Cons, Particle};
 use super::real::Real;
@@ -209,6 +209,21 @@ impl<K: Real> Sim<K> {
                 a.curl_b = 0.0;
             }
         }
+        let rb = &mut self.rigid;
+        rb.x_friction.iter_mut().for_each(|v| *v = 0.0);
+        rb.z_friction.iter_mut().for_each(|v| *v = 0.0);
+        rb.nb_in_friction.iter_mut().for_each(|v| *v = 0);
+        let fb = FbSweep {
+            x_friction: &mut rb.x_friction,
+            z_friction: &mut rb.z_friction,
+            nb_in_friction: &mut rb.nb_in_friction,
+            x_nonfriction: &rb.x_nonfriction,
+            z_nonfriction: &rb.z_nonfriction,
+            friction_coeff: &rb.friction_coeff,
+            body_of: &rb.body_of,
+            one_over_u_parallel_max: rb.one_over_u_parallel_max,
+            vnorm_mass: self.cfg.vnorm_mass,
+        };
         let mut ctx = AcCtx {
             acc: &mut st.acc,
             tau: &st.tau,
@@ -221,6 +236,7 @@ impl<K: Real> Sim<K> {
             cgrad: &mut st.cgrad,
             cgrad_o: &st.cgrad_o,
             riemann_fail: None,
+            fb,
         };
         ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &st.p, &self.per, &mut ctx);
         self.visc_dt = ctx.visc_dt;
@@ -427,5 +443,73 @@ impl<K: Real> Sim<K> {
             self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
         }
         Ok(())
+    }
+}
+
+/// Monaghan's boundary with floating bodies, conservative formulation
+/// (`celij/self_BC_Monaghan_FloatingBodies_RiemannConservative_2D.f` with
+/// `monaghanBC_FloatingBodies_2D.f`): body particles also repel each other and the fixed
+/// boundary, with friction between sliding faces.
+#[derive(Debug, Clone, Copy)]
+pub struct MonaghanFloatingConservative;
+
+impl BoundaryTreatment for MonaghanFloatingConservative {
+    const IBC: i32 = 1;
+    const BOUNDARY_PAIRS: bool = true;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        let (pi, pj) = (&p[i], &p[j]);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let nb = ctx.c.nb;
+        let nbfm = ctx.c.nbfm;
+        let (dux, duz) = (pre.t.dux, pre.t.duz);
+        if i >= nb && j >= nb {
+            riemann_pair::<K, V>(ctx, pi, pj, i, j, drx, drz, rr2, &pre);
+        } else if i >= nb {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+            let vr = ctx.cons[i].vol_rho;
+            ctx.acc[i].ax += fx * pi.rho;
+            ctx.acc[i].az += fz * pi.rho;
+            if j >= nbfm {
+                ctx.acc[j].ax -= fx * vr;
+                ctx.acc[j].az -= fz * vr;
+            }
+        } else if j >= nb {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+            let vr = ctx.cons[j].vol_rho;
+            ctx.acc[j].ax += fx * pj.rho;
+            ctx.acc[j].az += fz * pj.rho;
+            if i >= nbfm {
+                ctx.acc[i].ax -= fx * vr;
+                ctx.acc[i].az -= fz * vr;
+            }
+        } else if i >= nbfm {
+            if j >= nbfm {
+                let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
+                if ctx.fb.x_friction.len() > 1 && bi != bj {
+                    let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+                    ctx.acc[i].ax += fx * pj.pm;
+                    ctx.acc[i].az += fz * pj.pm;
+                    ctx.acc[j].ax -= fx * pj.pm;
+                    ctx.acc[j].az -= fz * pj.pm;
+                }
+            } else {
+                let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+                ctx.acc[i].ax += fx * pj.pm;
+                ctx.acc[i].az += fz * pj.pm;
+            }
+        } else if j >= nbfm {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+            ctx.acc[j].ax += fx * pi.pm;
+            ctx.acc[j].az += fz * pi.pm;
+        }
     }
 }

@@ -213,9 +213,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
     let floating = sim.rigid.file.first_answer == 1;
     if ind.i_riemann_solver == 1 {
         return match ind.ibc {
-            1 if floating => bail!(
-                "IBC = 1 with floating bodies and the conservative Riemann solver is not ported yet"
-            ),
+            1 if floating => kern!(conservative::MonaghanFloatingConservative),
             1 => kern!(conservative::MonaghanConservative),
             n => bail!("the conservative Riemann solver with IBC = {n} is not ported yet"),
         };

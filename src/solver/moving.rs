@@ -177,6 +177,17 @@ pub struct RigidBodies<K> {
     /// `xp_minus_R0`, `zp_minus_R0` of boundary particles (0 outside the bodies)
     pub xr: Vec<K>,
     pub zr: Vec<K>,
+    /// per body: friction sums of the latest sweep, the bodies' non-friction forces, the
+    /// friction coefficients
+    pub x_friction: Vec<f32>,
+    pub z_friction: Vec<f32>,
+    pub nb_in_friction: Vec<i32>,
+    pub x_nonfriction: Vec<f32>,
+    pub z_nonfriction: Vec<f32>,
+    pub friction_coeff: Vec<f32>,
+    /// per boundary particle: its body (1-based), 0 for none (`i_FB_Pointer_Info`)
+    pub body_of: Vec<u32>,
+    pub one_over_u_parallel_max: f32,
 }
 
 /// What the rigid-body update needs besides the bodies.
@@ -204,11 +215,26 @@ impl<K: Real> RigidBodies<K> {
         start..end.max(start)
     }
 
-    /// `xp_minus_R0 = xp - Box_XC` (getdata).
-    pub fn init_offsets(&mut self, p: &[Particle<K>], nb: usize) {
+    /// `xp_minus_R0 = xp - Box_XC` and the per-body arrays (getdata).
+    pub fn init_offsets(&mut self, p: &[Particle<K>], nb: usize, cs0: f32) {
         self.xr = vec![K::default(); nb];
         self.zr = vec![K::default(); nb];
-        for k in 0..self.file.bodies.len() {
+        let nf = self.file.bodies.len();
+        self.x_friction = vec![0.0; nf];
+        self.z_friction = vec![0.0; nf];
+        self.nb_in_friction = vec![0; nf];
+        self.x_nonfriction = vec![0.0; nf];
+        self.z_nonfriction = vec![0.0; nf];
+        self.friction_coeff = self.file.bodies.iter().map(|b| b.friction_coeff).collect();
+        self.body_of = vec![0; nb];
+        let u_parallel_max = cs0 * 1.0e-4;
+        self.one_over_u_parallel_max = 1.0 / u_parallel_max;
+        for k in 0..nf {
+            for i in self.range(k) {
+                self.body_of[i] = k as u32 + 1;
+            }
+        }
+        for k in 0..nf {
             let (xc, zc) = (self.file.bodies[k].box_xc, self.file.bodies[k].box_zc);
             for i in self.range(k) {
                 self.xr[i] = p[i].x - xc;
@@ -243,6 +269,16 @@ impl<K: Real> RigidBodies<K> {
             }
             udot += b.big_mass * rp.grx;
             wdot += b.big_mass * rp.grz;
+            if let Some(&nf) = self.nb_in_friction.get(k) {
+                let (xf, zf) = (self.x_friction[k], self.z_friction[k]);
+                if nf > 0 {
+                    self.x_nonfriction[k] = (udot - xf) / nf as f32;
+                    self.z_nonfriction[k] = (wdot - zf) / nf as f32;
+                } else {
+                    self.x_nonfriction[k] = (udot + b.big_mass * rp.grx) - xf;
+                    self.z_nonfriction[k] = (wdot + b.big_mass * rp.grz) - zf;
+                }
+            }
             udot /= b.big_mass;
             wdot /= b.big_mass;
             omdot /= b.big_inertia_yy;

@@ -174,10 +174,9 @@ impl<K: Real> Sim<K> {
                 },
             },
             nbfm: cfg.nbfm,
-            xr: Vec::new(),
-            zr: Vec::new(),
+            ..Default::default()
         };
-        rigid.init_offsets(&ld.particles, cfg.nb);
+        rigid.init_offsets(&ld.particles, cfg.nb, cfg.cs0);
         let s = ld.start;
         let mut sim = Sim {
             st: State::new(ld.particles),

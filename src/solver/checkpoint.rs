@@ -95,10 +95,43 @@ impl<K: Real> Sim<K> {
                 w.f32(*v);
             }
         }
+        for a in &self.st.acc {
+            w.f32(a.avol);
+        }
+        for c in &self.st.cons {
+            for v in [
+                c.vol_rho,
+                c.vol_rhou,
+                c.vol_rhow,
+                c.vol_total_e,
+                c.total_e,
+                c.vol_o,
+                c.vol_rho_o,
+                c.vol_rhou_o,
+                c.vol_rhow_o,
+                c.vol_total_e_o,
+            ] {
+                w.f32(v);
+            }
+        }
+        for g in self.st.cgrad.iter().chain(&self.st.cgrad_o) {
+            for v in g {
+                w.f32(*v);
+            }
+        }
         w.str(&self.rigid.file.to_text());
         for (x, z) in self.rigid.xr.iter().zip(&self.rigid.zr) {
             w_k(&mut w, *x);
             w_k(&mut w, *z);
+        }
+        for (x, z) in self
+            .rigid
+            .x_nonfriction
+            .iter()
+            .zip(&self.rigid.z_nonfriction)
+        {
+            w.f32(*x);
+            w.f32(*z);
         }
         w.str(&self.out.dt_text);
         w.str(&self.out.energy_text);
@@ -206,6 +239,7 @@ impl<K: Real> Sim<K> {
                 *e = r.f32()?;
             }
             *a = Acc {
+                avol: 0.0,
                 ax: v[0],
                 az: v[1],
                 ar: v[2],
@@ -222,11 +256,41 @@ impl<K: Real> Sim<K> {
                 *e = r.f32()?;
             }
         }
+        for a in &mut self.st.acc {
+            a.avol = r.f32()?;
+        }
+        for c in &mut self.st.cons {
+            let mut v = [0f32; 10];
+            for e in &mut v {
+                *e = r.f32()?;
+            }
+            *c = super::particles::Cons {
+                vol_rho: v[0],
+                vol_rhou: v[1],
+                vol_rhow: v[2],
+                vol_total_e: v[3],
+                total_e: v[4],
+                vol_o: v[5],
+                vol_rho_o: v[6],
+                vol_rhou_o: v[7],
+                vol_rhow_o: v[8],
+                vol_total_e_o: v[9],
+            };
+        }
+        for g in self.st.cgrad.iter_mut().chain(self.st.cgrad_o.iter_mut()) {
+            for e in g.iter_mut() {
+                *e = r.f32()?;
+            }
+        }
         let bodies = r.string()?;
         self.rigid.file = legacy_format::sidefiles::FloatingBodiesFile::parse(CKPT_NAME, &bodies)?;
         for k in 0..self.rigid.xr.len() {
             self.rigid.xr[k] = r_k(&mut r)?;
             self.rigid.zr[k] = r_k(&mut r)?;
+        }
+        for k in 0..self.rigid.x_nonfriction.len() {
+            self.rigid.x_nonfriction[k] = r.f32()?;
+            self.rigid.z_nonfriction[k] = r.f32()?;
         }
         self.out.dt_text = r.string()?;
         self.out.energy_text = r.string()?;

@@ -162,16 +162,16 @@ fn case8_short() {
     short_case("Case8");
 }
 
-/// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
-/// every file of the first run must be identical in the second.
-#[test]
-fn resume_is_bit_identical() {
+/// Run a short case to the end; run it again, stop after PART_0002, resume from the
+/// checkpoint; every file of the first run must be identical in the second.
+fn resume_case(case: &str) {
     let Some(root) = golden_root() else { return };
-    let g = root.join("Case1").join("short");
-    let a = scratch("resume-a");
-    let b = scratch("resume-b");
-    copy_inputs(&g, &a, "Case1.txt");
-    copy_inputs(&g, &b, "Case1.txt");
+    let g = root.join(case).join("short");
+    let a = scratch(&format!("resume-a-{case}"));
+    let b = scratch(&format!("resume-b-{case}"));
+    let deck = format!("{case}.txt");
+    copy_inputs(&g, &a, &deck);
+    copy_inputs(&g, &b, &deck);
     run(&a, &quiet()).unwrap();
     run(
         &b,
@@ -225,6 +225,18 @@ fn resume_is_bit_identical() {
     assert!(errs.is_empty(), "{}", errs.join("\n"));
     let _ = std::fs::remove_dir_all(&a);
     let _ = std::fs::remove_dir_all(&b);
+}
+
+#[test]
+fn resume_is_bit_identical() {
+    resume_case("Case1");
+}
+
+/// The same through the conservative formulation, floating bodies with friction, a paddle
+/// and Monaghan's boundary (the most state a checkpoint carries).
+#[test]
+fn resume_is_bit_identical_case6() {
+    resume_case("Case6");
 }
 
 /// A full demo run (the distributed tmax): the short folder's inputs with the full INDAT and

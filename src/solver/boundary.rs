@@ -505,7 +505,9 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
     } else {
         (c.h * 1.0e-3) * c.one_over_2h
     };
-    if !(q < 1.0 && xpp.abs() < deltappt && ((iip >= nb && pdot3 > 0.0) || iip < nb)) {
+    // a fluid particle must be inside (pdot3 > 0); NaN compares false, as in the Fortran
+    let active = q < 1.0 && xpp.abs() < deltappt && (iip < nb || pdot3 > 0.0);
+    if !active {
         return (0.0, 0.0);
     }
     let u_normal = duxp * xnb + duzp * znb;

@@ -1,7 +1,10 @@
 //! The project's own full-precision checkpoint (`sphysics.ckpt`), written atomically at the end
 //! of every iteration that wrote a PART file. `sphysics run --resume` continues from it bit for
-//! bit: every particle array, the loop's counters, and the texts of DT, ENERGY, sph.out and
-//! MovingBodyHistory.out are stored exactly (raw IEEE bits, little endian).
+//! bit: every particle array (with the conserved variables and gradients of the Riemann
+//! formulation), the loop's counters, the floating bodies, the boundary normals, the paddle's
+//! frequency index, and the texts of DT, ENERGY, sph.out and MovingBodyHistory.out are stored
+//! exactly (raw IEEE bits, little endian; the body records as their list-directed text, which
+//! round-trips: 9 digits for REAL(4), 17 for REAL(8)).
 //!
 //! Not stored, because start-up rebuilds them identically: the configuration (INDAT and the
 //! side files are read again), the fixed boundary cell lists, and the grid, which each step's
@@ -15,7 +18,7 @@ use legacy_format::runfiles::{CkptReader, CkptWriter};
 
 /// The checkpoint's file name.
 pub const CKPT_NAME: &str = "sphysics.ckpt";
-const VERSION: i32 = 1;
+const VERSION: i32 = 2;
 
 fn w_k<K: Real>(w: &mut CkptWriter, x: K) {
     w.u64(x.to_bits64());
@@ -133,6 +136,28 @@ impl<K: Real> Sim<K> {
             w.f32(*x);
             w.f32(*z);
         }
+        // boundary normals (moved by paddles and bodies) and the paddle's frequency index
+        let n = &self.normals;
+        w.u64(n.xnb.len() as u64);
+        for k in 0..n.xnb.len() {
+            for v in [
+                n.xnb[k],
+                n.znb[k],
+                n.xtb[k],
+                n.ztb[k],
+                n.delta[k][0],
+                n.delta[k][1],
+            ] {
+                w.f32(v);
+            }
+        }
+        let (iw, i1) = self
+            .movers
+            .paddle
+            .as_ref()
+            .map_or((0, 0), |p| (p.ind_wm as u64, p.ind1_wm as u64));
+        w.u64(iw);
+        w.u64(i1);
         w.str(&self.out.dt_text);
         w.str(&self.out.energy_text);
         w.str(&self.out.log.sph);
@@ -291,6 +316,28 @@ impl<K: Real> Sim<K> {
         for k in 0..self.rigid.x_nonfriction.len() {
             self.rigid.x_nonfriction[k] = r.f32()?;
             self.rigid.z_nonfriction[k] = r.f32()?;
+        }
+        let nn = r.u64()? as usize;
+        if nn != self.normals.xnb.len() {
+            bail!(
+                "{CKPT_NAME}: {nn} boundary normals, but this run has {}",
+                self.normals.xnb.len()
+            );
+        }
+        let n = &mut self.normals;
+        for k in 0..nn {
+            n.xnb[k] = r.f32()?;
+            n.znb[k] = r.f32()?;
+            n.xtb[k] = r.f32()?;
+            n.ztb[k] = r.f32()?;
+            n.delta[k][0] = r.f32()?;
+            n.delta[k][1] = r.f32()?;
+        }
+        let iw = r.u64()? as usize;
+        let i1 = r.u64()? as usize;
+        if let Some(p) = &mut self.movers.paddle {
+            p.ind_wm = iw;
+            p.ind1_wm = i1;
         }
         self.out.dt_text = r.string()?;
         self.out.energy_text = r.string()?;

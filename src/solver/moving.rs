@@ -1,6 +1,8 @@
 //! `movingObjects_2D.f`: the prescribed movers (gate now; paddle, wedge and the rigid bodies
 //! hook in here), called after the predictor (`i_mid_point = 0`) and the corrector (1).
 
+#![allow(clippy::needless_range_loop)] // index loops over several arrays, as the Fortran's
+
 use super::particles::Particle;
 use super::real::Real;
 use legacy_format::sidefiles::GateRecord;

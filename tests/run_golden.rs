@@ -282,6 +282,12 @@ fn full_case1() {
 
 #[test]
 #[ignore]
+fn full_case2() {
+    full_case("Case2");
+}
+
+#[test]
+#[ignore]
 fn full_case3() {
     full_case("Case3");
 }

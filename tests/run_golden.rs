@@ -146,6 +146,47 @@ fn case4_short() {
     short_case("Case4");
 }
 
+/// BOX, periodic in x, hollow obstacle, two floating squares (Dalrymple floating-body pairs).
+#[test]
+fn case8_short() {
+    short_case("Case8");
+}
+
+/// `sphysics case CaseN.txt` on the bare deck: the generator's files, then the run outputs,
+/// every run output against the Fortran's.
+fn case_command(case: &str) {
+    let Some(root) = golden_root() else { return };
+    let g = root.join(case).join("short");
+    let dir = scratch(&format!("{case}-cmd"));
+    let deck = format!("{case}.txt");
+    std::fs::copy(g.join(&deck), dir.join(&deck)).unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .current_dir(&dir)
+        .args(["case", &deck])
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "sphysics case {deck} failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let mut errs = Vec::new();
+    for f in OUTPUTS {
+        if g.join(f).exists() {
+            if let Err(e) = same_file(&dir.join(f), &g.join(f)) {
+                errs.push(e);
+            }
+        }
+    }
+    assert!(errs.is_empty(), "{}", errs.join("\n"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn case8_through_case_command() {
+    case_command("Case8");
+}
+
 /// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
 /// every file of the first run must be identical in the second.
 #[test]
@@ -243,6 +284,12 @@ fn full_case3() {
 #[ignore]
 fn full_case4() {
     full_case("Case4");
+}
+
+#[test]
+#[ignore]
+fn full_case8() {
+    full_case("Case8");
 }
 
 /// SHA-256 (FIPS 180-4), enough for checking a manifest.

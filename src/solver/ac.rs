@@ -26,6 +26,12 @@ pub struct Periodic {
 /// periodic correction), `rr2` rounded to f32.
 pub trait PairOp<K: Real> {
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32);
+    /// A pair found within one cell (`self_*`); the same as [`PairOp::pair`] unless a variant's
+    /// `self` routine differs from its `celij` (the Monaghan floating-body pair).
+    #[inline(always)]
+    fn pair_self(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        self.pair(p, i, j, drx, drz, rr2)
+    }
 }
 
 /// `periodicityCorrection(i, j, drx, drz, lx2)`; called for every celij pair, as the Fortran does.
@@ -69,6 +75,14 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
         }
     }
 
+    #[inline(always)]
+    fn test_self(&mut self, i: usize, j: usize, drx: K, drz: K) {
+        let rr2 = (drx * drx + drz * drz).to_f32();
+        if rr2 < self.fourh2 && rr2 > 1.0e-18 {
+            self.op.pair_self(self.p, i, j, drx, drz, rr2);
+        }
+    }
+
     /// `celij(j1, j2, kind_p1, ini_kind_p2, lx2)`, cells 0-based.
     fn celij(&mut self, j1: usize, j2: usize, k1: usize, ini2: usize, lx2: usize) {
         let g = self.g;
@@ -108,7 +122,7 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
                 let start = if k1 == k2 { ii + 1 } else { 0 };
                 for &j in &l2[start.min(l2.len())..] {
                     let j = j as usize;
-                    self.test(i, j, xi - p[j].x, zi - p[j].z);
+                    self.test_self(i, j, xi - p[j].x, zi - p[j].z);
                 }
             }
         }
@@ -246,6 +260,8 @@ pub struct AcCtx<'a> {
     pub vort: bool,
     /// neighbour interactions evaluated (statistics)
     pub pairs: u64,
+    /// floating-body friction (Monaghan floating-body boundary)
+    pub fric: &'a mut super::floating::Friction,
 }
 
 struct AcOp<'a, 'b, Kern, Visc, Bc> {
@@ -260,6 +276,11 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
         self.ctx.pairs += 1;
         Bc::pair::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
+    }
+    #[inline(always)]
+    fn pair_self(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        self.ctx.pairs += 1;
+        Bc::pair_self::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
     }
 }
 
@@ -280,8 +301,10 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     eps: f32,
     visc_dt: f32,
     vort: bool,
+    fric: &mut super::floating::Friction,
 ) -> (f32, u64) {
     let nb = c.nb;
+    fric.clear_sums();
     for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
         q.pr = q.p / (q.rho * q.rho);
         q.one_over_rho = 1.0 / q.rho;
@@ -315,6 +338,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         visc_dt,
         vort,
         pairs: 0,
+        fric,
     };
     let mut op = AcOp::<Kern, Visc, Bc> {
         ctx: &mut ctx,

@@ -24,18 +24,32 @@ pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
         drz: K,
         rr2: f32,
     );
+    /// A pair from `self` (within one cell); [`BoundaryTreatment::pair`] unless the variant's
+    /// `self` and `celij` routines differ.
+    #[inline(always)]
+    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        Self::pair::<K, Kern, V>(ctx, p, i, j, drx, drz, rr2)
+    }
 }
 
 /// The start of every pair interaction: kernel, averages, `visc_dt`, `p_v` (with the tensile
 /// correction for the kernels that use it).
-struct Prelude<K> {
-    t: PairTerms<K>,
-    wab: f32,
-    p_v: f32,
+pub(crate) struct Prelude<K> {
+    pub(crate) t: PairTerms<K>,
+    pub(crate) wab: f32,
+    pub(crate) p_v: f32,
 }
 
 #[inline(always)]
-fn prelude<K: Real, Kern: Kernel>(
+pub(crate) fn prelude<K: Real, Kern: Kernel>(
     ctx: &mut AcCtx,
     pi: &Particle<K>,
     pj: &Particle<K>,

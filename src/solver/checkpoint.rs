@@ -100,6 +100,11 @@ impl<K: Real> Sim<K> {
             w_k(&mut w, *x);
             w_k(&mut w, *z);
         }
+        let f = &self.rigid.friction;
+        for (x, z) in f.x_non.iter().zip(&f.z_non) {
+            w.f32(*x);
+            w.f32(*z);
+        }
         w.str(&self.out.dt_text);
         w.str(&self.out.energy_text);
         w.str(&self.out.log.sph);
@@ -227,6 +232,10 @@ impl<K: Real> Sim<K> {
         for k in 0..self.rigid.xr.len() {
             self.rigid.xr[k] = r_k(&mut r)?;
             self.rigid.zr[k] = r_k(&mut r)?;
+        }
+        for k in 0..self.rigid.friction.x_non.len() {
+            self.rigid.friction.x_non[k] = r.f32()?;
+            self.rigid.friction.z_non[k] = r.f32()?;
         }
         self.out.dt_text = r.string()?;
         self.out.energy_text = r.string()?;

@@ -16,6 +16,7 @@ pub mod correct;
 pub mod energy;
 pub mod eos;
 pub mod filter;
+pub mod floating;
 pub mod getdata;
 pub mod kernels;
 pub mod moving;
@@ -210,9 +211,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
     }
     let floating = sim.rigid.file.first_answer == 1;
     match ind.ibc {
-        1 if floating => {
-            bail!("IBC = 1 with floating bodies (monaghanBC_FloatingBodies) is not ported yet")
-        }
+        1 if floating => kern!(floating::MonaghanFloating),
         1 => kern!(Monaghan),
         2 if floating => kern!(DalrympleFloating),
         2 => kern!(Dalrymple),

@@ -177,6 +177,8 @@ pub struct RigidBodies<K> {
     /// `xp_minus_R0`, `zp_minus_R0` of boundary particles (0 outside the bodies)
     pub xr: Vec<K>,
     pub zr: Vec<K>,
+    /// friction between bodies (IBC = 1)
+    pub friction: super::floating::Friction,
 }
 
 /// What the rigid-body update needs besides the bodies.
@@ -243,6 +245,8 @@ impl<K: Real> RigidBodies<K> {
             }
             udot += b.big_mass * rp.grx;
             wdot += b.big_mass * rp.grz;
+            self.friction
+                .update_non_friction(k, udot, wdot, b.big_mass, rp.grx, rp.grz);
             udot /= b.big_mass;
             wdot /= b.big_mass;
             omdot /= b.big_inertia_yy;

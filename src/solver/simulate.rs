@@ -156,7 +156,10 @@ impl<K: Real> Sim<K> {
             nbfm: cfg.nbfm,
             xr: Vec::new(),
             zr: Vec::new(),
+            friction: Default::default(),
         };
+        rigid.friction =
+            super::floating::Friction::new(&rigid.file, cfg.nb, cfg.cs0, cfg.vnorm_mass);
         rigid.init_offsets(&ld.particles, cfg.nb);
         let s = ld.start;
         let mut sim = Sim {

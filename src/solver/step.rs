@@ -71,6 +71,7 @@ impl<K: Real> Sim<K> {
             self.cfg.ind.eps,
             self.visc_dt,
             vort,
+            &mut self.rigid.friction,
         );
         self.visc_dt = visc_dt;
         self.pairs += pairs;

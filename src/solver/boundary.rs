@@ -24,6 +24,22 @@ pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
         drz: K,
         rr2: f32,
     );
+    /// The repulsive force per unit mass of boundary particle `bp` on fluid particle `fp`,
+    /// `drx = x_fp - x_bp` (what the Riemann pair variants call; Monaghan's `monaghanBC`).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn repulsive<K: Real>(
+        _ctx: &AcCtx,
+        _p: &[Particle<K>],
+        _fp: usize,
+        _bp: usize,
+        _drx: K,
+        _drz: K,
+        _dux: f32,
+        _duz: f32,
+    ) -> (f32, f32) {
+        (0.0, 0.0)
+    }
 }
 
 /// The start of every pair interaction: kernel, averages, `visc_dt`, `p_v` (with the tensile
@@ -393,6 +409,19 @@ pub struct Monaghan;
 
 impl BoundaryTreatment for Monaghan {
     const IBC: i32 = 1;
+    #[inline(always)]
+    fn repulsive<K: Real>(
+        ctx: &AcCtx,
+        p: &[Particle<K>],
+        fp: usize,
+        bp: usize,
+        drx: K,
+        drz: K,
+        dux: f32,
+        duz: f32,
+    ) -> (f32, f32) {
+        monaghan_bc(ctx, p, fp, bp, drx, drz, dux, duz)
+    }
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(
         ctx: &mut AcCtx,

@@ -102,15 +102,17 @@ pub struct PouteInfo {
 }
 
 /// `poute(nf)`: the particle file `name`, a DT line, Floating_Bodies.RESTART and the two log
-/// lines. The caller writes the VORT records (their unit depends on `nf`).
+/// lines. The caller writes the VORT records (their unit depends on `nf`). `col7` replaces the
+/// mass column (`poute_Conservative_2D.f` writes `Volrho` there).
 pub fn poute<K: Real>(
     out: &mut Outputs,
     name: &str,
     p: &[super::particles::Particle<K>],
+    col7: Option<&[f32]>,
     info: PouteInfo,
 ) -> anyhow::Result<()> {
     let mut s = String::with_capacity(p.len() * 113);
-    for q in p {
+    for (k, q) in p.iter().enumerate() {
         legacy_format::part::push_record(
             &mut s,
             &legacy_format::part::PartRecord {
@@ -120,7 +122,7 @@ pub fn poute<K: Real>(
                 w: q.w,
                 rho: q.rho,
                 p: q.p,
-                m: q.pm,
+                m: col7.map_or(q.pm, |c| c[k]),
             },
         );
     }

@@ -30,6 +30,8 @@ pub struct Sim<K> {
     pub out: Outputs,
     /// floating bodies (their records are Floating_Bodies.RESTART)
     pub rigid: super::moving::RigidBodies<K>,
+    /// the conserved variables of the conservative Riemann formulation (`iRiemannSolver = 1`)
+    pub cons: Option<super::conservative::ConsState>,
     pub integrator: Integrator,
     pub normals: super::boundary::Normals,
     pub movers: super::getdata::Movers,
@@ -95,6 +97,7 @@ impl<K: Real> Sim<K> {
         let integrator = match cfg.ind.i_algorithm {
             1 => Integrator::PredictorCorrector,
             2 => bail!("INDAT line 2: i_algorithm = 2 (Verlet) is not ported yet"),
+            3 if cfg.ind.i_riemann_solver == 1 => Integrator::SymplecticConservative,
             3 => Integrator::Symplectic,
             4 => bail!(
                 "INDAT line 2: i_algorithm = 4 (Beeman) is refused: the Fortran never advances time with it (both step sizes start at 0)"
@@ -116,9 +119,7 @@ impl<K: Real> Sim<K> {
         if cfg.ind.i_kernel_correction != 0 {
             bail!("INDAT line 38: kernel corrections (KC/KGC) are not ported yet");
         }
-        if cfg.ind.i_riemann_solver != 0 {
-            bail!("INDAT line 39: Riemann solvers are not ported yet");
-        }
+        let cons = super::conservative::riemann_setup(&cfg, &ld.particles, opts)?;
         let per = Periodic {
             on: cfg.periodic_x,
             four_h: 4.0 * cfg.ind.h,
@@ -172,6 +173,7 @@ impl<K: Real> Sim<K> {
                 energy_text: String::new(),
             },
             rigid,
+            cons,
             integrator,
             normals: ld.normals,
             movers: ld.movers,
@@ -254,7 +256,8 @@ impl<K: Real> Sim<K> {
             dt_new: self.dt_new,
             bodies_text: self.rigid.file.to_text(),
         };
-        poute(&mut self.out, name, &self.st.p, info)
+        let col7 = self.cons.as_ref().map(|c| c.column7());
+        poute(&mut self.out, name, &self.st.p, col7.as_deref(), info)
     }
 
     /// A NaN/Inf in a particle, or a time step that no longer advances time.
@@ -345,6 +348,9 @@ impl<K: Real> Sim<K> {
             match self.integrator {
                 Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
                 Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
+                Integrator::SymplecticConservative => {
+                    self.step_symplectic_conservative::<Kern, Visc, Bc>()?
+                }
             }
             self.itime += 1;
             self.time += self.dt;

@@ -19,6 +19,8 @@ use legacy_format::fortran::{list_record, Item};
 pub enum Integrator {
     PredictorCorrector,
     Symplectic,
+    /// `step_symplectic_Conservative_2D.f` (conservative Riemann formulation)
+    SymplecticConservative,
 }
 
 impl<K: Real> Sim<K> {
@@ -181,7 +183,7 @@ impl<K: Real> Sim<K> {
     }
 
     /// `movingObjects(1)`: gate, paddle (then the normals with IBC=1), wedge.
-    fn moving_objects_1(&mut self) {
+    pub(crate) fn moving_objects_1(&mut self) {
         if let Some(g) = &self.cfg.gate {
             moving_gate(&mut self.st.p, g, self.time, self.dt, self.grid.zmax_ini);
         }

@@ -1,4 +1,4 @@
-//! `sphysics run` against the Fortran's own outputs (golden Case1/Case2), byte for byte, and the
+//! `sphysics run` against the Fortran's own outputs (golden Case1/2/3/4/7/8), byte for byte, and the
 //! bit-identical `--resume` from the project's checkpoint.
 
 use sphysics::solver::{run, RunOptions};
@@ -151,6 +151,48 @@ fn case8_short() {
     short_case("Case8");
 }
 
+#[test]
+fn case7_short() {
+    short_case("Case7");
+}
+
+/// `sphysics case DECK` on a copy of the golden deck (and its paddle file): the generator's
+/// files and every run output byte-identical to the Fortran's.
+fn case_via_cli(case: &str) {
+    let Some(root) = golden_root() else { return };
+    let g = root.join(case).join("short");
+    let dir = scratch(&format!("{case}-cli"));
+    let deck = format!("{case}.txt");
+    std::fs::copy(g.join(&deck), dir.join(&deck)).unwrap();
+    for f in ["FocusWavePaddle.dat", "Benchmark_4_run30.txt"] {
+        if g.join(f).exists() {
+            std::fs::copy(g.join(f), dir.join(f)).unwrap();
+        }
+    }
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .arg("case")
+        .arg(dir.join(&deck))
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(st.success(), "sphysics case {deck}: {st}");
+    let mut errs = Vec::new();
+    for f in INPUTS.iter().chain(OUTPUTS) {
+        if g.join(f).exists() {
+            if let Err(e) = same_file(&dir.join(f), &g.join(f)) {
+                errs.push(e);
+            }
+        }
+    }
+    assert!(errs.is_empty(), "{}", errs.join("\n"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn case7_short_via_case_command() {
+    case_via_cli("Case7");
+}
+
 /// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
 /// every file of the first run must be identical in the second.
 #[test]
@@ -273,6 +315,15 @@ fn full_case4() {
 #[ignore]
 fn full_case8() {
     full_case("Case8");
+}
+
+/// The full Case7 run (conservative Riemann solver, TVD, tabulated paddle), timed.
+#[test]
+#[ignore]
+fn full_case7() {
+    let t = std::time::Instant::now();
+    full_case("Case7");
+    eprintln!("full_case7: {:.1} s", t.elapsed().as_secs_f64());
 }
 
 /// SHA-256 (FIPS 180-4), enough for checking a manifest.

@@ -1,4 +1,4 @@
-//! `sphysics run` against the Fortran's own outputs (golden Case1/Case2), byte for byte, and the
+//! `sphysics run` against the Fortran's own outputs (golden Case1/2/3/4/7/8), byte for byte, and the
 //! bit-identical `--resume` from the project's checkpoint.
 
 use sphysics::solver::{run, RunOptions};
@@ -152,26 +152,33 @@ fn case8_short() {
     short_case("Case8");
 }
 
-/// `sphysics case CaseN.txt` on the bare deck: the generator's files, then the run outputs,
-/// every run output against the Fortran's.
-fn case_command(case: &str) {
+#[test]
+fn case7_short() {
+    short_case("Case7");
+}
+
+/// `sphysics case DECK` on a copy of the golden deck (and its paddle file): the generator's
+/// files and every run output byte-identical to the Fortran's.
+fn case_via_cli(case: &str) {
     let Some(root) = golden_root() else { return };
     let g = root.join(case).join("short");
-    let dir = scratch(&format!("{case}-cmd"));
+    let dir = scratch(&format!("{case}-cli"));
     let deck = format!("{case}.txt");
     std::fs::copy(g.join(&deck), dir.join(&deck)).unwrap();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics"))
-        .current_dir(&dir)
-        .args(["case", &deck])
-        .output()
+    for f in ["FocusWavePaddle.dat", "Benchmark_4_run30.txt"] {
+        if g.join(f).exists() {
+            std::fs::copy(g.join(f), dir.join(f)).unwrap();
+        }
+    }
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .arg("case")
+        .arg(dir.join(&deck))
+        .stdout(std::process::Stdio::null())
+        .status()
         .unwrap();
-    assert!(
-        o.status.success(),
-        "sphysics case {deck} failed: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    assert!(st.success(), "sphysics case {deck}: {st}");
     let mut errs = Vec::new();
-    for f in OUTPUTS {
+    for f in INPUTS.iter().chain(OUTPUTS) {
         if g.join(f).exists() {
             if let Err(e) = same_file(&dir.join(f), &g.join(f)) {
                 errs.push(e);
@@ -183,8 +190,13 @@ fn case_command(case: &str) {
 }
 
 #[test]
-fn case8_through_case_command() {
-    case_command("Case8");
+fn case7_short_via_case_command() {
+    case_via_cli("Case7");
+}
+
+#[test]
+fn case8_short_via_case_command() {
+    case_via_cli("Case8");
 }
 
 /// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
@@ -223,6 +235,25 @@ fn resume_is_bit_identical() {
         .collect();
     names.sort();
     for n in &names {
+        if n == "sph.out" {
+            // the closing CPU-time lines cannot agree
+            let strip = |p: &Path| -> String {
+                std::fs::read_to_string(p)
+                    .unwrap()
+                    .lines()
+                    .filter(|l| {
+                        !(l.starts_with(" time_begin")
+                            || l.starts_with(" time_end")
+                            || l.starts_with(" Time of operation"))
+                    })
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            };
+            if strip(&a.join(n)) != strip(&b.join(n)) {
+                errs.push("sph.out differs (beyond the CPU-time lines)".to_string());
+            }
+            continue;
+        }
         if let Err(e) = same_file(&b.join(n), &a.join(n)) {
             errs.push(e);
         }
@@ -286,10 +317,22 @@ fn full_case4() {
     full_case("Case4");
 }
 
+/// The full Case8 run (3 s, about 34 500 steps, two floating bodies, periodic in x), timed.
 #[test]
 #[ignore]
 fn full_case8() {
+    let t = std::time::Instant::now();
     full_case("Case8");
+    eprintln!("full_case8: {:.1} s", t.elapsed().as_secs_f64());
+}
+
+/// The full Case7 run (conservative Riemann solver, TVD, tabulated paddle), timed.
+#[test]
+#[ignore]
+fn full_case7() {
+    let t = std::time::Instant::now();
+    full_case("Case7");
+    eprintln!("full_case7: {:.1} s", t.elapsed().as_secs_f64());
 }
 
 /// SHA-256 (FIPS 180-4), enough for checking a manifest.

@@ -30,6 +30,8 @@ pub struct Sim<K> {
     pub out: Outputs,
     /// floating bodies (their records are Floating_Bodies.RESTART)
     pub rigid: super::moving::RigidBodies<K>,
+    /// the conserved variables of the conservative Riemann formulation (`iRiemannSolver = 1`)
+    pub cons: Option<super::conservative::ConsState>,
     pub integrator: Integrator,
     pub normals: super::boundary::Normals,
     pub movers: super::getdata::Movers,
@@ -59,6 +61,8 @@ pub struct Sim<K> {
     pub mbh_text: String,
     pub lost_total: usize,
     pub kernel_calls: u64,
+    /// start of this process's run (for the closing CPU-time lines)
+    pub started: std::time::Instant,
     /// neighbour interactions evaluated by `ac` so far
     pub pairs: u64,
 }
@@ -95,6 +99,7 @@ impl<K: Real> Sim<K> {
         let integrator = match cfg.ind.i_algorithm {
             1 => Integrator::PredictorCorrector,
             2 => bail!("INDAT line 2: i_algorithm = 2 (Verlet) is not ported yet"),
+            3 if cfg.ind.i_riemann_solver == 1 => Integrator::SymplecticConservative,
             3 => Integrator::Symplectic,
             4 => bail!(
                 "INDAT line 2: i_algorithm = 4 (Beeman) is refused: the Fortran never advances time with it (both step sizes start at 0)"
@@ -116,9 +121,7 @@ impl<K: Real> Sim<K> {
         if cfg.ind.i_kernel_correction != 0 {
             bail!("INDAT line 38: kernel corrections (KC/KGC) are not ported yet");
         }
-        if cfg.ind.i_riemann_solver != 0 {
-            bail!("INDAT line 39: Riemann solvers are not ported yet");
-        }
+        let cons = super::conservative::riemann_setup(&cfg, &ld.particles, opts)?;
         let per = Periodic {
             on: cfg.periodic_x,
             four_h: 4.0 * cfg.ind.h,
@@ -175,6 +178,7 @@ impl<K: Real> Sim<K> {
                 energy_text: String::new(),
             },
             rigid,
+            cons,
             integrator,
             normals: ld.normals,
             movers: ld.movers,
@@ -201,6 +205,7 @@ impl<K: Real> Sim<K> {
             mbh_text: String::new(),
             lost_total: 0,
             kernel_calls: 0,
+            started: std::time::Instant::now(),
             pairs: 0,
             cfg,
         };
@@ -257,7 +262,8 @@ impl<K: Real> Sim<K> {
             dt_new: self.dt_new,
             bodies_text: self.rigid.file.to_text(),
         };
-        poute(&mut self.out, name, &self.st.p, info)
+        let col7 = self.cons.as_ref().map(|c| c.column7());
+        poute(&mut self.out, name, &self.st.p, col7.as_deref(), info)
     }
 
     /// A NaN/Inf in a particle, or a time step that no longer advances time.
@@ -348,6 +354,9 @@ impl<K: Real> Sim<K> {
             match self.integrator {
                 Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
                 Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
+                Integrator::SymplecticConservative => {
+                    self.step_symplectic_conservative::<Kern, Visc, Bc>()?
+                }
             }
             self.itime += 1;
             self.time += self.dt;
@@ -421,6 +430,20 @@ impl<K: Real> Sim<K> {
                 self.out.write("fort.34", t.as_bytes())?;
             }
             self.out.log.both(&list_record(&[Item::S("End ")]));
+            // CPU_TIME cannot be reproduced: the wall-clock seconds of this run stand in
+            let t_begin = 0.0f32;
+            let t_end = self.started.elapsed().as_secs_f32();
+            for (what, v) in [
+                ("time_begin", t_begin),
+                ("time_end", t_end),
+                ("Time of operation was", t_end - t_begin),
+            ] {
+                self.out.log.both(&list_record(&[
+                    Item::S(what),
+                    Item::R4(v),
+                    Item::S("seconds"),
+                ]));
+            }
             self.out.flush_sph()?;
         }
         Ok(self.stats(steps))

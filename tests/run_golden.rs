@@ -335,6 +335,239 @@ fn full_case7() {
     eprintln!("full_case7: {:.1} s", t.elapsed().as_secs_f64());
 }
 
+/// A deck derived from a golden one: line `n` (1-based) gets the answer `a` (the text before the
+/// first tab or double blank is replaced); lines in `drop` are removed.
+fn derived_deck(golden: &str, edits: &[(usize, &str)], drop: &[usize]) -> String {
+    let mut out = Vec::new();
+    for (k, l) in golden.split('\n').enumerate() {
+        let n = k + 1;
+        if drop.contains(&n) {
+            continue;
+        }
+        match edits.iter().find(|e| e.0 == n) {
+            Some((_, a)) => {
+                let cut = [l.find('\t'), l.find("  ")]
+                    .into_iter()
+                    .flatten()
+                    .min()
+                    .unwrap_or(l.len());
+                out.push(format!("{a}{}", &l[cut..]));
+            }
+            None => out.push(l.to_string()),
+        }
+    }
+    out.join("\n")
+}
+
+/// `sphysics case` on a derived deck; every run output's SHA-256 against the gfortran build of
+/// the same deck (SPHYSICSgen_2D + SPHYSICS_2D, -O3, the makefile the generator wrote).
+fn derived_case(name: &str, case: &str, deck: String, expected: &[(&str, &str)]) {
+    let Some(_) = golden_root() else { return };
+    let dir = scratch(name);
+    let file = format!("{case}.txt");
+    std::fs::write(dir.join(&file), deck).unwrap();
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .arg("case")
+        .arg(dir.join(&file))
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(st.success(), "sphysics case {name}: {st}");
+    let mut errs = Vec::new();
+    for (f, sum) in expected {
+        match std::fs::read(dir.join(f)) {
+            Ok(data) => {
+                let ours = sha256_hex(&data);
+                if ours != *sum {
+                    errs.push(format!("{name}/{f}: sha256 {ours}, gfortran {sum}"));
+                }
+            }
+            Err(e) => errs.push(format!("{name}/{f}: {e}")),
+        }
+    }
+    assert!(errs.is_empty(), "{}", errs.join("\n"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+fn golden_deck(case: &str) -> Option<String> {
+    let root = golden_root()?;
+    Some(
+        std::fs::read_to_string(root.join(case).join("short").join(format!("{case}.txt"))).unwrap(),
+    )
+}
+
+/// Case8 with Monaghan's boundary (IBC = 1, wall viscosity 1e-5), both bodies resting: body 1
+/// on the floor, body 2 on body 1 (specific weight 2, friction 0.2 and 0.3), periodic in x:
+/// monaghanBC_FloatingBodies with friction against the wall and between the bodies.
+#[test]
+fn case8_monaghan_friction() {
+    let Some(g) = golden_deck("Case8") else {
+        return;
+    };
+    let deck = derived_deck(
+        &g,
+        &[
+            (13, "1"),
+            (14, "1.0e-5"),
+            (35, "2.0"),
+            (36, "3.50, 0.03"),
+            (44, "2.0"),
+            (45, "3.52, 0.30"),
+            (49, "0.30"),
+        ],
+        &[],
+    );
+    derived_case(
+        "Case8_mfric",
+        "Case8",
+        deck,
+        &[
+            (
+                "PART_0001",
+                "54a14a57185db8d33fba4cb18cf951154ccd8290ebd0d6fcb1668c8a853c9ae4",
+            ),
+            (
+                "PART_0002",
+                "41d253354cdbf199cad3e3d1f35afbbf3a0f0a2ea597c49483c1eabb2076fe51",
+            ),
+            (
+                "PART_0003",
+                "4e74e8e548602f9b03ae30f369d1174ee72a4c514b390163ddfd555d2dd02a57",
+            ),
+            (
+                "PART_0004",
+                "075287d8a5cd5eca3b8fbf8b865011a864a082f23d0dcdbb528b9202cc0fec4b",
+            ),
+            (
+                "EPART",
+                "f052ddcf68e3d5910429e5e8cc7b89b5d3530cb36801b44380a14505f08d2be4",
+            ),
+            (
+                "DT",
+                "611c812a797c163b3d51ddb840e6b123f1be05594d62f169618142ef0eb28b69",
+            ),
+            (
+                "ENERGY",
+                "5b1776ce4c2479cbcb95be22e0892e8706678ee467917197e6491f3921a9b9af",
+            ),
+            (
+                "RESTART",
+                "b91956c52c71c3b5d84b1df0f0bffdd8bcce85dc15fb114dd04587596e19f870",
+            ),
+            (
+                "Floating_Bodies.RESTART",
+                "6f9f1978c082810ab74576e1e6179345320eb9b0aa77bb725d16c7e0fc197b9d",
+            ),
+        ],
+    );
+}
+
+/// Case8 with Monaghan's boundary (IBC = 1, wall viscosity 1e-5), bodies as in the demo.
+#[test]
+#[ignore]
+fn case8_monaghan() {
+    let Some(g) = golden_deck("Case8") else {
+        return;
+    };
+    let deck = derived_deck(&g, &[(13, "1"), (14, "1.0e-5")], &[]);
+    derived_case(
+        "Case8_monaghan",
+        "Case8",
+        deck,
+        &[
+            (
+                "PART_0001",
+                "5e8ce52601d88b498074f6e86546f2c6e6534388a257ff987dc8a021b1dc8479",
+            ),
+            (
+                "PART_0002",
+                "0b441dcce05387ea96d2f5202a4e84286b8bec5e4b73839b60642564b6872696",
+            ),
+            (
+                "PART_0003",
+                "04bd0e9d746d54a99b347e35aa2cc35e40f2c6f3eee7bf4ce42343abcdb2d171",
+            ),
+            (
+                "PART_0004",
+                "ef9d8c69c2b8010d30af63c75aad6db812deb1aba1855381e2f98eebb5856dd9",
+            ),
+            (
+                "EPART",
+                "c549c797448c20d06f60f068c96f539e8faab73e597b138e639d4b83fbe7e0d8",
+            ),
+            (
+                "DT",
+                "00057ee32abc964c4dce975f2ee6074dd89ee1ba51c962fa33fd52bbfdd42616",
+            ),
+            (
+                "ENERGY",
+                "ea9c4fb300a332e2c4077ebf7265ae5e36d4b3eb44e39293893021000f566450",
+            ),
+            (
+                "RESTART",
+                "fef621cc8faef5257280a11f1ceb87c3372b6a0b0683bd1abb1eb2f092e8fde7",
+            ),
+            (
+                "Floating_Bodies.RESTART",
+                "3c0f3b5e3cd119ff79f93580c98d8b0ce7942218cc4b863565e61fa048134d69",
+            ),
+        ],
+    );
+}
+
+/// Case6 without the Riemann solver (plain symplectic step): beach, flap paddle, three
+/// floating bodies with Monaghan's boundary, quadratic kernel, laminar viscosity, K = f64.
+#[test]
+fn case6_without_riemann() {
+    let Some(g) = golden_deck("Case6") else {
+        return;
+    };
+    let deck = derived_deck(&g, &[(78, "0")], &[79]);
+    derived_case(
+        "Case6_noriemann",
+        "Case6",
+        deck,
+        &[
+            (
+                "PART_0001",
+                "7db00ee67b716461f4431ed6d008321fcd5c1d130fe85032d627f84c69c2aec8",
+            ),
+            (
+                "PART_0002",
+                "96d6b5f105bb374278a6802d521fa1eb3fccdded1dcba3b18ab66729f533a5cb",
+            ),
+            (
+                "PART_0003",
+                "8d36051b5e39756406d30983b6fd641821893b972733deb3b9f4c16903b964af",
+            ),
+            (
+                "PART_0004",
+                "fada612892f277c03ac3fde6af5c030e3bfdd3d8520ffaa365e7ec60229efcde",
+            ),
+            (
+                "EPART",
+                "bba91f1ead60b5307fcb116d7d5777a61c19ba5d6bbaf57c52b4b0558f221aa4",
+            ),
+            (
+                "DT",
+                "e62f1f6e3f9cd35f03398cad2460b5ce563e8922e221ce9fa6a7e6875f026cea",
+            ),
+            (
+                "ENERGY",
+                "816b8ea037d28792633734c7c49867aa6582da308beadc83f90f5091549123e6",
+            ),
+            (
+                "RESTART",
+                "bb0ddf1a2740ebd66fa0d8366ca6c1b8a46f2cf2fccac2c6dbe6d18998238634",
+            ),
+            (
+                "Floating_Bodies.RESTART",
+                "250390b3e91922a9da899d90c4ac64e145a12557ad0c51006331b0b431c5cf42",
+            ),
+        ],
+    );
+}
+
 /// SHA-256 (FIPS 180-4), enough for checking a manifest.
 fn sha256_hex(data: &[u8]) -> String {
     const K: [u32; 64] = [

@@ -199,6 +199,18 @@ fn case8_short_via_case_command() {
     case_via_cli("Case8");
 }
 
+/// Beach, flap paddle, three floating bodies with Monaghan's boundary, conservative Riemann
+/// solver with TVD, symplectic, K = f64.
+#[test]
+fn case6_short() {
+    short_case("Case6");
+}
+
+#[test]
+fn case6_short_via_case_command() {
+    case_via_cli("Case6");
+}
+
 /// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
 /// every file of the first run must be identical in the second.
 #[test]
@@ -324,6 +336,15 @@ fn full_case8() {
     let t = std::time::Instant::now();
     full_case("Case8");
     eprintln!("full_case8: {:.1} s", t.elapsed().as_secs_f64());
+}
+
+/// The full Case6 run, timed.
+#[test]
+#[ignore]
+fn full_case6() {
+    let t = std::time::Instant::now();
+    full_case("Case6");
+    eprintln!("full_case6: {:.1} s", t.elapsed().as_secs_f64());
 }
 
 /// The full Case7 run (conservative Riemann solver, TVD, tabulated paddle), timed.

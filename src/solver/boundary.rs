@@ -54,6 +54,36 @@ pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
     ) -> (f32, f32) {
         (0.0, 0.0)
     }
+    /// The pairs of the conservative Riemann sweep that involve a boundary particle: the
+    /// repulsive force times the fluid density (`celij/self_BC_Monaghan_RiemannConservative`);
+    /// the floating-body variant adds the reaction on the body and the boundary–boundary pairs.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn cons_boundary_pair<K: Real>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        dux: f32,
+        duz: f32,
+        _vol_rho_i: f32,
+        _vol_rho_j: f32,
+    ) {
+        let nb = ctx.c.nb;
+        if i >= nb {
+            let (fx, fz) = Self::repulsive(ctx, p, i, j, drx, drz, dux, duz);
+            let a = &mut ctx.acc[i];
+            a.ax += fx * p[i].rho;
+            a.az += fz * p[i].rho;
+        } else if j >= nb {
+            let (fx, fz) = Self::repulsive(ctx, p, j, i, -drx, -drz, -dux, -duz);
+            let a = &mut ctx.acc[j];
+            a.ax += fx * p[j].rho;
+            a.az += fz * p[j].rho;
+        }
+    }
 }
 
 /// The start of every pair interaction: kernel, averages, `visc_dt`, `p_v` (with the tensile

@@ -235,16 +235,9 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
                 aj.curl_a += (duz * frxj) * d;
                 aj.curl_b += (dux * frzj) * d;
             }
-        } else if i >= nb {
-            let (fx, fz) = Bc::repulsive(ctx, p, i, j, drx, drz, dux, duz);
-            let a = &mut ctx.acc[i];
-            a.ax += fx * pi.rho;
-            a.az += fz * pi.rho;
-        } else if j >= nb {
-            let (fx, fz) = Bc::repulsive(ctx, p, j, i, -drx, -drz, -dux, -duz);
-            let a = &mut ctx.acc[j];
-            a.ax += fx * pj.rho;
-            a.az += fz * pj.rho;
+        } else {
+            let (vi, vj) = (self.v[i].vol_rho, self.v[j].vol_rho);
+            Bc::cons_boundary_pair(ctx, p, i, j, drx, drz, dux, duz, vi, vj);
         }
     }
 }
@@ -563,14 +556,11 @@ impl<K: Real> Sim<K> {
         Ok(())
     }
 
-    /// `rigid_body_motion` (conservative twin); no bodies: nothing.
-    fn rigid_motion_conservative(&mut self, _dt2: f32) -> anyhow::Result<()> {
-        if self.rigid.file.first_answer != 1 || self.itime <= 0 {
-            return Ok(());
-        }
-        anyhow::bail!(
-            "floating bodies with the conservative Riemann formulation (rigid_body_motion_Conservative) are not ported yet"
-        )
+    /// `rigid_body_motion_Conservative`: apart from its diagnostics (never reached), the same
+    /// update as `rigid_body_motion`.
+    fn rigid_motion_conservative(&mut self, dt2: f32) -> anyhow::Result<()> {
+        self.rigid_motion(dt2);
+        Ok(())
     }
 }
 

@@ -412,29 +412,49 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
             a.ax += (temp * dux) * pj.pm;
             a.az += (temp * duz) * pj.pm;
         }
-    } else if i >= nbfm {
+    } else {
+        boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
+    }
+}
+
+/// Two boundary particles: a body particle is pushed off a fixed one, or off a particle of
+/// another body (only with several bodies); forces times the other particle's mass.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn boundary_boundary<K: Real>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    dux: f32,
+    duz: f32,
+) {
+    let nbfm = ctx.c.nbfm;
+    let (pmi, pmj) = (p[i].pm, p[j].pm);
+    if i >= nbfm {
         if j >= nbfm {
-            // two body particles: only of different bodies, and only with several bodies
             let nfb = ctx.fric.x_non.len();
             if nfb > 1 && ctx.fric.body(i) != ctx.fric.body(j) {
                 let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
                 let (ai, aj) = pair_mut(ctx.acc, i, j);
-                ai.ax += fx * pj.pm;
-                ai.az += fz * pj.pm;
-                aj.ax -= fx * pj.pm;
-                aj.az -= fz * pj.pm;
+                ai.ax += fx * pmj;
+                ai.az += fz * pmj;
+                aj.ax -= fx * pmj;
+                aj.az -= fz * pmj;
             }
         } else {
             let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
             let a = &mut ctx.acc[i];
-            a.ax += fx * pj.pm;
-            a.az += fz * pj.pm;
+            a.ax += fx * pmj;
+            a.az += fz * pmj;
         }
     } else if j >= nbfm {
         let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
         let a = &mut ctx.acc[j];
-        a.ax += fx * pi.pm;
-        a.az += fz * pi.pm;
+        a.ax += fx * pmi;
+        a.az += fz * pmi;
     }
 }
 
@@ -470,5 +490,48 @@ impl BoundaryTreatment for MonaghanFloating {
         rr2: f32,
     ) {
         monaghan_floating_pair::<K, Kern, V, true>(ctx, p, i, j, drx, drz, rr2);
+    }
+    /// `celij/self_BC_Monaghan_FloatingBodies_RiemannConservative_2D.f` (identical in these
+    /// branches): the fluid particle gets the repulsive force times its density, the body the
+    /// reaction times the fluid particle's `Volrho` (no wall viscosity), and the
+    /// boundary–boundary pairs as in the plain build.
+    #[inline(always)]
+    fn cons_boundary_pair<K: Real>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        dux: f32,
+        duz: f32,
+        vol_rho_i: f32,
+        vol_rho_j: f32,
+    ) {
+        let nb = ctx.c.nb;
+        let nbfm = ctx.c.nbfm;
+        if i >= nb {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+            let a = &mut ctx.acc[i];
+            a.ax += fx * p[i].rho;
+            a.az += fz * p[i].rho;
+            if j >= nbfm {
+                let a = &mut ctx.acc[j];
+                a.ax -= fx * vol_rho_i;
+                a.az -= fz * vol_rho_i;
+            }
+        } else if j >= nb {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+            let a = &mut ctx.acc[j];
+            a.ax += fx * p[j].rho;
+            a.az += fz * p[j].rho;
+            if i >= nbfm {
+                let a = &mut ctx.acc[i];
+                a.ax -= fx * vol_rho_j;
+                a.az -= fz * vol_rho_j;
+            }
+        } else {
+            boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
+        }
     }
 }

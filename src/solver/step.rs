@@ -210,7 +210,7 @@ impl<K: Real> Sim<K> {
     }
 
     /// `rigid_body_motion` when there are bodies and `itime > 0`; then the normals (IBC=1).
-    fn rigid_motion(&mut self, dt2: f32) {
+    pub(crate) fn rigid_motion(&mut self, dt2: f32) {
         if self.rigid.file.first_answer != 1 || self.itime <= 0 {
             return;
         }

@@ -483,6 +483,66 @@ fn case8_monaghan_friction() {
     );
 }
 
+/// The resting-bodies deck of [`case8_monaghan_friction`], stopped after PART_0002 and resumed
+/// from the checkpoint (bodies, offsets and the non-friction forces): every file as in one run.
+#[test]
+fn resume_with_floating_bodies() {
+    let Some(g) = golden_deck("Case8") else {
+        return;
+    };
+    let deck = derived_deck(
+        &g,
+        &[
+            (13, "1"),
+            (14, "1.0e-5"),
+            (35, "2.0"),
+            (36, "3.50, 0.03"),
+            (44, "2.0"),
+            (45, "3.52, 0.30"),
+            (49, "0.30"),
+        ],
+        &[],
+    );
+    let a = scratch("resume-fb-a");
+    let b = scratch("resume-fb-b");
+    for d in [&a, &b] {
+        std::fs::write(d.join("Case8.txt"), &deck).unwrap();
+        let st = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics"))
+            .args(["gen", "Case8.txt"])
+            .current_dir(d)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .unwrap();
+        assert!(st.success(), "sphysics gen: {st}");
+    }
+    run(&a, &quiet()).unwrap();
+    let stop = RunOptions {
+        stop_after_part: Some(2),
+        ..quiet()
+    };
+    run(&b, &stop).unwrap();
+    assert!(!b.join("PART_0003").exists());
+    let resume = RunOptions {
+        resume: true,
+        ..quiet()
+    };
+    run(&b, &resume).unwrap();
+    let mut errs = Vec::new();
+    let mut n = 0;
+    for f in OUTPUTS {
+        if a.join(f).exists() {
+            n += 1;
+            if let Err(e) = same_file(&b.join(f), &a.join(f)) {
+                errs.push(e);
+            }
+        }
+    }
+    assert_eq!(n, OUTPUTS.len(), "the run wrote only {n} of the outputs");
+    assert!(errs.is_empty(), "{}", errs.join("\n"));
+    let _ = std::fs::remove_dir_all(&a);
+    let _ = std::fs::remove_dir_all(&b);
+}
+
 /// Case8 with Monaghan's boundary (IBC = 1, wall viscosity 1e-5), bodies as in the demo.
 #[test]
 #[ignore]

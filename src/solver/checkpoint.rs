@@ -105,6 +105,20 @@ impl<K: Real> Sim<K> {
             w.f32(*x);
             w.f32(*z);
         }
+        // the normals follow moving boundaries (IBC = 1)
+        let n = &self.normals;
+        for k in 0..n.xnb.len() {
+            for v in [
+                n.xnb[k],
+                n.znb[k],
+                n.xtb[k],
+                n.ztb[k],
+                n.delta[k][0],
+                n.delta[k][1],
+            ] {
+                w.f32(v);
+            }
+        }
         w.str(&self.out.dt_text);
         w.str(&self.out.energy_text);
         w.str(&self.out.log.sph);
@@ -236,6 +250,15 @@ impl<K: Real> Sim<K> {
         for k in 0..self.rigid.friction.x_non.len() {
             self.rigid.friction.x_non[k] = r.f32()?;
             self.rigid.friction.z_non[k] = r.f32()?;
+        }
+        let n = &mut self.normals;
+        for k in 0..n.xnb.len() {
+            n.xnb[k] = r.f32()?;
+            n.znb[k] = r.f32()?;
+            n.xtb[k] = r.f32()?;
+            n.ztb[k] = r.f32()?;
+            n.delta[k][0] = r.f32()?;
+            n.delta[k][1] = r.f32()?;
         }
         self.out.dt_text = r.string()?;
         self.out.energy_text = r.string()?;

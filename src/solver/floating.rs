@@ -160,7 +160,9 @@ fn monaghan_bc_fb<K: Real>(
         (c.h * 1.0e-3) * c.one_over_2h
     };
     let fluid = iip >= nb;
-    if !(q < 1.0 && xpp.abs() < deltappt && ((fluid && pdot3 > 0.0) || !fluid)) {
+    // written as the Fortran tests it (a NaN fails every comparison)
+    let acts = q < 1.0 && xpp.abs() < deltappt && (!fluid || pdot3 > 0.0);
+    if !acts {
         return (0.0, 0.0);
     }
     let u_normal = duxp * xnb + duzp * znb;

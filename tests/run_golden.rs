@@ -1,4 +1,4 @@
-//! `sphysics run` against the Fortran's own outputs (golden Case1/2/3/4/7/8), byte for byte, and the
+//! `sphysics run` against the Fortran's own outputs (golden Case1/Case2), byte for byte, and the
 //! bit-identical `--resume` from the project's checkpoint.
 
 use sphysics::solver::{run, RunOptions};
@@ -39,6 +39,7 @@ const INPUTS: &[&str] = &[
     "Tsunami_Landslide.txt",
     "NORMALS.init",
     "Benchmark_4_run30.txt",
+    "Benchmark_4_initialPositions.dat",
     "FocusWavePaddle.dat",
 ];
 
@@ -146,15 +147,19 @@ fn case4_short() {
     short_case("Case4");
 }
 
-/// BOX, periodic in x, hollow obstacle, two floating squares (Dalrymple floating-body pairs).
 #[test]
-fn case8_short() {
-    short_case("Case8");
+fn case6_short() {
+    short_case("Case6");
 }
 
 #[test]
 fn case7_short() {
     short_case("Case7");
+}
+
+#[test]
+fn case8_short() {
+    short_case("Case8");
 }
 
 /// `sphysics case DECK` on a copy of the golden deck (and its paddle file): the generator's
@@ -199,28 +204,21 @@ fn case8_short_via_case_command() {
     case_via_cli("Case8");
 }
 
-/// Beach, flap paddle, three floating bodies with Monaghan's boundary, conservative Riemann
-/// solver with TVD, symplectic, K = f64.
-#[test]
-fn case6_short() {
-    short_case("Case6");
-}
-
 #[test]
 fn case6_short_via_case_command() {
     case_via_cli("Case6");
 }
 
-/// Run Case1 short to the end; run it again, stop after PART_0002, resume from the checkpoint;
-/// every file of the first run must be identical in the second.
-#[test]
-fn resume_is_bit_identical() {
+/// Run a short case to the end; run it again, stop after PART_0002, resume from the
+/// checkpoint; every file of the first run must be identical in the second.
+fn resume_case(case: &str) {
     let Some(root) = golden_root() else { return };
-    let g = root.join("Case1").join("short");
-    let a = scratch("resume-a");
-    let b = scratch("resume-b");
-    copy_inputs(&g, &a, "Case1.txt");
-    copy_inputs(&g, &b, "Case1.txt");
+    let g = root.join(case).join("short");
+    let a = scratch(&format!("resume-a-{case}"));
+    let b = scratch(&format!("resume-b-{case}"));
+    let deck = format!("{case}.txt");
+    copy_inputs(&g, &a, &deck);
+    copy_inputs(&g, &b, &deck);
     run(&a, &quiet()).unwrap();
     run(
         &b,
@@ -276,6 +274,18 @@ fn resume_is_bit_identical() {
     let _ = std::fs::remove_dir_all(&b);
 }
 
+#[test]
+fn resume_is_bit_identical() {
+    resume_case("Case1");
+}
+
+/// The same through the conservative formulation, floating bodies with friction, a paddle
+/// and Monaghan's boundary (the most state a checkpoint carries).
+#[test]
+fn resume_is_bit_identical_case6() {
+    resume_case("Case6");
+}
+
 /// A full demo run (the distributed tmax): the short folder's inputs with the full INDAT and
 /// data files, every file against `MANIFEST.sha256`.
 fn full_case(case: &str) {
@@ -329,16 +339,7 @@ fn full_case4() {
     full_case("Case4");
 }
 
-/// The full Case8 run (3 s, about 34 500 steps, two floating bodies, periodic in x), timed.
-#[test]
-#[ignore]
-fn full_case8() {
-    let t = std::time::Instant::now();
-    full_case("Case8");
-    eprintln!("full_case8: {:.1} s", t.elapsed().as_secs_f64());
-}
-
-/// The full Case6 run, timed.
+/// The full Case6 run (three floating bodies, conservative Riemann solver), timed.
 #[test]
 #[ignore]
 fn full_case6() {
@@ -347,13 +348,19 @@ fn full_case6() {
     eprintln!("full_case6: {:.1} s", t.elapsed().as_secs_f64());
 }
 
-/// The full Case7 run (conservative Riemann solver, TVD, tabulated paddle), timed.
 #[test]
 #[ignore]
 fn full_case7() {
-    let t = std::time::Instant::now();
     full_case("Case7");
-    eprintln!("full_case7: {:.1} s", t.elapsed().as_secs_f64());
+}
+
+/// The full Case8 run (two floating bodies, periodic in x), timed.
+#[test]
+#[ignore]
+fn full_case8() {
+    let t = std::time::Instant::now();
+    full_case("Case8");
+    eprintln!("full_case8: {:.1} s", t.elapsed().as_secs_f64());
 }
 
 /// A deck derived from a golden one: line `n` (1-based) gets the answer `a` (the text before the

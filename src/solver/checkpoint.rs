@@ -1,7 +1,10 @@
 //! The project's own full-precision checkpoint (`sphysics.ckpt`), written atomically at the end
 //! of every iteration that wrote a PART file. `sphysics run --resume` continues from it bit for
-//! bit: every particle array, the loop's counters, and the texts of DT, ENERGY, sph.out and
-//! MovingBodyHistory.out are stored exactly (raw IEEE bits, little endian).
+//! bit: every particle array (with the conserved variables and gradients of the Riemann
+//! formulation), the loop's counters, the floating bodies, the boundary normals, the paddle's
+//! frequency index, and the texts of DT, ENERGY, sph.out and MovingBodyHistory.out are stored
+//! exactly (raw IEEE bits, little endian; the body records as their list-directed text, which
+//! round-trips: 9 digits for REAL(4), 17 for REAL(8)).
 //!
 //! Not stored, because start-up rebuilds them identically: the configuration (INDAT and the
 //! side files are read again), the fixed boundary cell lists, and the grid, which each step's
@@ -15,7 +18,7 @@ use legacy_format::runfiles::{CkptReader, CkptWriter};
 
 /// The checkpoint's file name.
 pub const CKPT_NAME: &str = "sphysics.ckpt";
-const VERSION: i32 = 1;
+const VERSION: i32 = 2;
 
 fn w_k<K: Real>(w: &mut CkptWriter, x: K) {
     w.u64(x.to_bits64());
@@ -95,18 +98,47 @@ impl<K: Real> Sim<K> {
                 w.f32(*v);
             }
         }
+        for a in &self.st.acc {
+            w.f32(a.avol);
+        }
+        for c in &self.st.cons {
+            for v in [
+                c.vol_rho,
+                c.vol_rhou,
+                c.vol_rhow,
+                c.vol_total_e,
+                c.total_e,
+                c.vol_o,
+                c.vol_rho_o,
+                c.vol_rhou_o,
+                c.vol_rhow_o,
+                c.vol_total_e_o,
+            ] {
+                w.f32(v);
+            }
+        }
+        for g in self.st.cgrad.iter().chain(&self.st.cgrad_o) {
+            for v in g {
+                w.f32(*v);
+            }
+        }
         w.str(&self.rigid.file.to_text());
         for (x, z) in self.rigid.xr.iter().zip(&self.rigid.zr) {
             w_k(&mut w, *x);
             w_k(&mut w, *z);
         }
-        let f = &self.rigid.friction;
-        for (x, z) in f.x_non.iter().zip(&f.z_non) {
+        for (x, z) in self
+            .rigid
+            .x_nonfriction
+            .iter()
+            .zip(&self.rigid.z_nonfriction)
+        {
             w.f32(*x);
             w.f32(*z);
         }
-        // the normals follow moving boundaries (IBC = 1)
+        // boundary normals (moved by paddles and bodies) and the paddle's frequency index
         let n = &self.normals;
+        w.u64(n.xnb.len() as u64);
         for k in 0..n.xnb.len() {
             for v in [
                 n.xnb[k],
@@ -119,6 +151,13 @@ impl<K: Real> Sim<K> {
                 w.f32(v);
             }
         }
+        let (iw, i1) = self
+            .movers
+            .paddle
+            .as_ref()
+            .map_or((0, 0), |p| (p.ind_wm as u64, p.ind1_wm as u64));
+        w.u64(iw);
+        w.u64(i1);
         w.str(&self.out.dt_text);
         w.str(&self.out.energy_text);
         w.str(&self.out.log.sph);
@@ -225,6 +264,7 @@ impl<K: Real> Sim<K> {
                 *e = r.f32()?;
             }
             *a = Acc {
+                avol: 0.0,
                 ax: v[0],
                 az: v[1],
                 ar: v[2],
@@ -241,24 +281,63 @@ impl<K: Real> Sim<K> {
                 *e = r.f32()?;
             }
         }
+        for a in &mut self.st.acc {
+            a.avol = r.f32()?;
+        }
+        for c in &mut self.st.cons {
+            let mut v = [0f32; 10];
+            for e in &mut v {
+                *e = r.f32()?;
+            }
+            *c = super::particles::Cons {
+                vol_rho: v[0],
+                vol_rhou: v[1],
+                vol_rhow: v[2],
+                vol_total_e: v[3],
+                total_e: v[4],
+                vol_o: v[5],
+                vol_rho_o: v[6],
+                vol_rhou_o: v[7],
+                vol_rhow_o: v[8],
+                vol_total_e_o: v[9],
+            };
+        }
+        for g in self.st.cgrad.iter_mut().chain(self.st.cgrad_o.iter_mut()) {
+            for e in g.iter_mut() {
+                *e = r.f32()?;
+            }
+        }
         let bodies = r.string()?;
         self.rigid.file = legacy_format::sidefiles::FloatingBodiesFile::parse(CKPT_NAME, &bodies)?;
         for k in 0..self.rigid.xr.len() {
             self.rigid.xr[k] = r_k(&mut r)?;
             self.rigid.zr[k] = r_k(&mut r)?;
         }
-        for k in 0..self.rigid.friction.x_non.len() {
-            self.rigid.friction.x_non[k] = r.f32()?;
-            self.rigid.friction.z_non[k] = r.f32()?;
+        for k in 0..self.rigid.x_nonfriction.len() {
+            self.rigid.x_nonfriction[k] = r.f32()?;
+            self.rigid.z_nonfriction[k] = r.f32()?;
+        }
+        let nn = r.u64()? as usize;
+        if nn != self.normals.xnb.len() {
+            bail!(
+                "{CKPT_NAME}: {nn} boundary normals, but this run has {}",
+                self.normals.xnb.len()
+            );
         }
         let n = &mut self.normals;
-        for k in 0..n.xnb.len() {
+        for k in 0..nn {
             n.xnb[k] = r.f32()?;
             n.znb[k] = r.f32()?;
             n.xtb[k] = r.f32()?;
             n.ztb[k] = r.f32()?;
             n.delta[k][0] = r.f32()?;
             n.delta[k][1] = r.f32()?;
+        }
+        let iw = r.u64()? as usize;
+        let i1 = r.u64()? as usize;
+        if let Some(p) = &mut self.movers.paddle {
+            p.ind_wm = iw;
+            p.ind1_wm = i1;
         }
         self.out.dt_text = r.string()?;
         self.out.energy_text = r.string()?;

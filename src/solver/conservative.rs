@@ -1,285 +1,229 @@
-//! The conservative Riemann formulation (`iRiemannSolver = 1`, Vila; SPEC §5.14): the state is
-//! carried as volume-weighted conserved variables, and these routines replace their plain
-//! twins: `ac_Conservative_2D.f` (the pair sweep of [`super::ac`] with the pair of
-//! `self/celij_BC_Monaghan_RiemannConservative_2D.f` and `gradients_calc_Conservative_2D.f`),
-//! `correct_Conservative_2D.f`, `variable_time_step_Conservative_2D.f`,
-//! `step_symplectic_Conservative_2D.f`, and the PART column 7 of `poute_Conservative_2D.f`
-//! (`Volrho`).
+//! The conservative (Riemann) formulation (`iRiemannSolver = 1`): `ac_Conservative_2D.f`,
+//! the pair interaction of `celij/self_BC_Monaghan_RiemannConservative_2D.f`,
+//! `gradients_calc_Conservative_2D.f`, `correct_Conservative_2D.f`,
+//! `variable_time_step_Conservative_2D.f` and `step_symplectic_Conservative_2D.f`.
+//! The state is carried as volume-weighted conserved variables ([`Cons`]); PART files then
+//! hold `Volrho` in column 7.
 
-use super::ac::{sweep_with, AcCtx, PairOp};
-use super::boundary::BoundaryTreatment;
+use super::ac::{ac_sweep, AcCtx};
+use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment, FbSweep};
 use super::kernels::Kernel;
-use super::particles::{pair_mut, Particle};
+use super::particles::{pair_mut, Cons, Particle};
 use super::real::Real;
-use super::riemann::{solve_conservative, Jumps, RiemannConsts, RiemannProblem, Side};
+use super::riemann::solve;
 use super::simulate::Sim;
-use super::viscosity::{PairTerms, Viscosity};
-use legacy_format::fortran::{list_record, Item};
-use std::marker::PhantomData;
+use super::viscosity::Viscosity;
 
-/// The conserved variables of one particle (`Volrho`, `Volrhou`, `Volrhow`, `TotalE`,
-/// `VolTotalE`); `pVol` and `rhop` live in [`Particle`].
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct ConsVars {
-    pub vol_rho: f32,
-    pub vol_rhou: f32,
-    pub vol_rhow: f32,
-    pub total_e: f32,
-    pub vol_total_e: f32,
-}
+/// Monaghan's repulsive boundary with the conservative Riemann fluid–fluid interaction.
+#[derive(Debug, Clone, Copy)]
+pub struct MonaghanConservative;
 
-/// Their values at the start of the step (`Volo`, `Volrhoo`, `Volrhouo`, `Volrhowo`,
-/// `VolTotalEo`).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct ConsOld {
-    pub vol: f32,
-    pub vol_rho: f32,
-    pub vol_rhou: f32,
-    pub vol_rhow: f32,
-    pub vol_total_e: f32,
-}
-
-/// The extra accumulators of the conservative sweep: `aVol`, and the CSPH gradients of
-/// ρu, ρw, ρ, E (`[drhoudx, drhoudz, drhowdx, drhowdz, drhodx, drhodz, dTotalEdx,
-/// dTotalEdz]`) with their values of the previous sweep (`*_CSPHo`), which the MUSCL
-/// reconstruction reads.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct ConsAcc {
-    pub avol: f32,
-    pub grad: [f32; 8],
-    pub grad_o: [f32; 8],
-}
-
-/// Everything the conservative formulation adds to the state of a run.
-#[derive(Debug, Clone)]
-pub struct ConsState {
-    pub v: Vec<ConsVars>,
-    pub o: Vec<ConsOld>,
-    pub a: Vec<ConsAcc>,
-    pub rc: RiemannConsts,
-}
-
-impl ConsState {
-    /// getdata: `Volrho = pm`, `Volrhou = pVol*rhop*up`, `Volrhow`, `TotalE = rhop*(TEp +
-    /// ½(u²+w²))`, `VolTotalE = pVol*TotalE`, for every particle.
-    pub fn new<K: Real>(p: &[Particle<K>], rc: RiemannConsts) -> Self {
-        let v = p
-            .iter()
-            .map(|q| {
-                let total_e = q.rho * (q.te + 0.5 * (q.u * q.u + q.w * q.w));
-                ConsVars {
-                    vol_rho: q.pm,
-                    vol_rhou: (q.pvol * q.rho) * q.u,
-                    vol_rhow: (q.pvol * q.rho) * q.w,
-                    total_e,
-                    vol_total_e: q.pvol * total_e,
-                }
-            })
-            .collect();
-        ConsState {
-            v,
-            o: vec![ConsOld::default(); p.len()],
-            a: vec![ConsAcc::default(); p.len()],
-            rc,
-        }
-    }
-
-    /// PART column 7 (`Volrho`).
-    pub fn column7(&self) -> Vec<f32> {
-        self.v.iter().map(|v| v.vol_rho).collect()
-    }
-}
-
-/// The pair of `self/celij_BC_Monaghan_RiemannConservative_2D.f`.
-struct ConsOp<'a, 'b, Kern, Visc, Bc> {
-    ctx: &'b mut AcCtx<'a>,
-    v: &'b [ConsVars],
-    ca: &'b mut [ConsAcc],
-    rc: &'b RiemannConsts,
-    problem: Option<(usize, usize, RiemannProblem)>,
-    _m: PhantomData<(Kern, Visc, Bc)>,
-}
-
-impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
-    for ConsOp<'_, '_, Kern, Visc, Bc>
-{
+impl BoundaryTreatment for MonaghanConservative {
+    const IBC: i32 = 1;
     #[inline(always)]
-    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
-        let ctx = &mut *self.ctx;
-        ctx.pairs += 1;
-        let c = ctx.c;
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
         let (pi, pj) = (&p[i], &p[j]);
-        let dux = pi.u - pj.u;
-        let duz = pi.w - pj.w;
-        let (wab, frx, frz) = Kern::eval(&c.kc, rr2, drx, drz);
-        let (frxi, frzi, frxj, frzj) = (frx, frz, frx, frz);
-        let robar = 0.5 * (pi.rho + pj.rho);
-        let one_over_rhobar = 2.0 / (pi.rho + pj.rho);
-        let cbar = 0.5 * (pi.cs + pj.cs);
-        let dot = (drx * K::from_f32(dux) + drz * K::from_f32(duz)).to_f32();
-        let vd = dot / (rr2 + c.eta2);
-        if vd > ctx.visc_dt {
-            ctx.visc_dt = vd;
-        }
-        let nb = c.nb;
+        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let nb = ctx.c.nb;
+        let t = &pre.t;
         if i >= nb && j >= nb {
-            let (vi, vj) = (&self.v[i], &self.v[j]);
-            let rhou_i = vi.vol_rhou / pi.pvol;
-            let rhow_i = vi.vol_rhow / pi.pvol;
-            let jumps = Jumps {
-                drho: pi.rho - pj.rho,
-                drhou: rhou_i - vj.vol_rhou / pj.pvol,
-                drhow: rhow_i - vj.vol_rhow / pj.pvol,
-                dtotal_e: vi.total_e - vj.total_e,
-            };
-            let (gi, gj) = (self.ca[i].grad_o, self.ca[j].grad_o);
-            let side = |q: &Particle<K>, v: &ConsVars, g| Side {
-                x: q.x,
-                z: q.z,
-                u: q.u,
-                w: q.w,
-                rho: q.rho,
-                e: v.total_e,
-                grad: g,
-            };
-            let star = match solve_conservative(
-                self.rc,
-                &side(pi, vi, &gi),
-                &side(pj, vj, &gj),
-                drx,
-                drz,
-                rr2,
-                &jumps,
-            ) {
-                Ok(s) => s,
-                Err(e) => {
-                    if self.problem.is_none() {
-                        self.problem = Some((i, j, e));
-                    }
-                    return;
-                }
-            };
-            let (u_a, w_a, rho_a, p_a) = (star.u_a, star.w_a, star.rho_a, star.p_a);
-            let (u_0, w_0) = (star.u_0, star.w_0);
-            let p_v_x1 = ((rho_a * u_a) * (u_a - u_0)) + p_a;
-            let p_v_x3 = (rho_a * w_a) * (u_a - u_0);
-            let p_v_z1 = (rho_a * u_a) * (w_a - w_0);
-            let p_v_z3 = ((rho_a * w_a) * (w_a - w_0)) + p_a;
-            let frx_tmpj = (pj.pvol * 2.0) * frxi;
-            let frz_tmpj = (pj.pvol * 2.0) * frzi;
-            let frx_tmpi = (pi.pvol * 2.0) * frxj;
-            let frz_tmpi = (pi.pvol * 2.0) * frzj;
-            let (ai, aj) = pair_mut(ctx.acc, i, j);
-            ai.ax -= p_v_x1 * frx_tmpj + p_v_x3 * frz_tmpj;
-            ai.az -= p_v_z1 * frx_tmpj + p_v_z3 * frz_tmpj;
-            aj.ax += p_v_x1 * frx_tmpi + p_v_x3 * frz_tmpi;
-            aj.az += p_v_z1 * frx_tmpi + p_v_z3 * frz_tmpi;
-            // gradients_calc (conservative)
-            {
-                let (ci, cj) = pair_mut(self.ca, i, j);
-                let fni = pj.pvol * frxi;
-                let fzi = pj.pvol * frzi;
-                let fnj = pi.pvol * frxj;
-                let fzj = pi.pvol * frzj;
-                let d = [jumps.drhou, jumps.drhow, jumps.drho, jumps.dtotal_e];
-                for (k, dk) in d.iter().enumerate() {
-                    ci.grad[2 * k] -= dk * fni;
-                    ci.grad[2 * k + 1] -= dk * fzi;
-                    cj.grad[2 * k] -= dk * fnj;
-                    cj.grad[2 * k + 1] -= dk * fzj;
-                }
-            }
-            let t = PairTerms {
-                dot,
-                drx,
-                drz,
-                dux,
-                duz,
-                rr2,
-                cbar,
-                robar,
-                one_over_rhobar,
-                frxi,
-                frzi,
-                frxj,
-                frzj,
-                pmi: pi.pm,
-                pmj: pj.pm,
-            };
-            let _ = Visc::pair(c, &t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
-            let dot2ai = (u_a - u_0) * frx_tmpi + (w_a - w_0) * frz_tmpi;
-            let dot2aj = (u_a - u_0) * frx_tmpj + (w_a - w_0) * frz_tmpj;
-            ai.ar -= rho_a * dot2aj;
-            aj.ar += rho_a * dot2ai;
-            let dot2i = dux * frxi + duz * frzi;
-            let dot2j = dux * frxj + duz * frzj;
-            {
-                let (ci, cj) = pair_mut(self.ca, i, j);
-                ci.avol -= dot2i * pj.pvol;
-                cj.avol -= dot2j * pi.pvol;
-            }
-            let te_a = star.total_e_a;
-            ai.ate -= te_a * dot2aj + p_a * (u_a * frx_tmpj + w_a * frz_tmpj);
-            aj.ate += te_a * dot2ai + p_a * (u_a * frx_tmpi + w_a * frz_tmpi);
-            let a = (pj.pm * wab) * one_over_rhobar;
-            ai.ux -= dux * a;
-            ai.wx -= duz * a;
-            let b = (pi.pm * wab) * one_over_rhobar;
-            aj.ux += dux * b;
-            aj.wx += duz * b;
-            if ctx.vort {
-                let cc = pj.pm / pi.rho;
-                ai.curl_a += (duz * frxi) * cc;
-                ai.curl_b += (dux * frzi) * cc;
-                let d = pi.pm / pj.rho;
-                aj.curl_a += (duz * frxj) * d;
-                aj.curl_b += (dux * frzj) * d;
-            }
-        } else {
-            let (vi, vj) = (self.v[i].vol_rho, self.v[j].vol_rho);
-            Bc::cons_boundary_pair(ctx, p, i, j, drx, drz, dux, duz, vi, vj);
+            riemann_pair::<K, V>(ctx, pi, pj, i, j, drx, drz, rr2, &pre);
+        } else if i >= nb {
+            let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
+            let a = &mut ctx.acc[i];
+            a.ax += fx * pi.rho;
+            a.az += fz * pi.rho;
+        } else if j >= nb {
+            let (fx, fz) = monaghan_bc(ctx, p, j, i, -drx, -drz, -t.dux, -t.duz);
+            let a = &mut ctx.acc[j];
+            a.ax += fx * pj.rho;
+            a.az += fz * pj.rho;
         }
     }
+}
+
+/// The fluid–fluid interaction through the Riemann solver.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
+    ctx: &mut AcCtx,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    rr2: f32,
+    pre: &super::boundary::Prelude<K>,
+) {
+    let c = ctx.c;
+    let t = &pre.t;
+    let (ci, cj) = (&ctx.cons[i], &ctx.cons[j]);
+    let drho = pi.rho - pj.rho;
+    let drhou = ci.vol_rhou / pi.pvol - cj.vol_rhou / pj.pvol;
+    let drhow = ci.vol_rhow / pi.pvol - cj.vol_rhow / pj.pvol;
+    let dtotal_e = ci.total_e - cj.total_e;
+    let Some(s) = solve(
+        &c.riemann,
+        pi,
+        pj,
+        &ctx.cgrad_o[i],
+        &ctx.cgrad_o[j],
+        ci.total_e,
+        cj.total_e,
+        drx,
+        drz,
+        rr2,
+        drho,
+        drhou,
+        drhow,
+        dtotal_e,
+    ) else {
+        if ctx.riemann_fail.is_none() {
+            ctx.riemann_fail = Some((i, j));
+        }
+        return;
+    };
+    let p_v_x1 = ((s.rho_a * s.u_a) * (s.u_a - s.u_0)) + s.p_a;
+    let p_v_x2 = (s.rho_a * s.w_a) * (s.u_a - s.u_0);
+    let p_v_z1 = (s.rho_a * s.u_a) * (s.w_a - s.w_0);
+    let p_v_z2 = ((s.rho_a * s.w_a) * (s.w_a - s.w_0)) + s.p_a;
+    let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
+    let frx_tmpj = (pj.pvol * 2.0) * frxi;
+    let frz_tmpj = (pj.pvol * 2.0) * frzi;
+    let frx_tmpi = (pi.pvol * 2.0) * frxj;
+    let frz_tmpi = (pi.pvol * 2.0) * frzj;
+    let (ai, aj) = pair_mut(ctx.acc, i, j);
+    ai.ax -= p_v_x1 * frx_tmpj + p_v_x2 * frz_tmpj;
+    ai.az -= p_v_z1 * frx_tmpj + p_v_z2 * frz_tmpj;
+    aj.ax += p_v_x1 * frx_tmpi + p_v_x2 * frz_tmpi;
+    aj.az += p_v_z1 * frx_tmpi + p_v_z2 * frz_tmpi;
+    {
+        // gradients_calc (conservative)
+        let fni = pj.pvol * frxi;
+        let fzi = pj.pvol * frzi;
+        let fnj = pi.pvol * frxj;
+        let fzj = pi.pvol * frzj;
+        let (gi, gj) = pair_mut(ctx.cgrad, i, j);
+        gi[0] -= drho * fni;
+        gi[1] -= drho * fzi;
+        gi[2] -= drhou * fni;
+        gi[3] -= drhou * fzi;
+        gi[4] -= drhow * fni;
+        gi[5] -= drhow * fzi;
+        gj[0] -= drho * fnj;
+        gj[1] -= drho * fzj;
+        gj[2] -= drhou * fnj;
+        gj[3] -= drhou * fzj;
+        gj[4] -= drhow * fnj;
+        gj[5] -= drhow * fzj;
+        gi[6] -= dtotal_e * fni;
+        gi[7] -= dtotal_e * fzi;
+        gj[6] -= dtotal_e * fnj;
+        gj[7] -= dtotal_e * fzj;
+    }
+    let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
+    let dot2ai = (s.u_a - s.u_0) * frx_tmpi + (s.w_a - s.w_0) * frz_tmpi;
+    let dot2aj = (s.u_a - s.u_0) * frx_tmpj + (s.w_a - s.w_0) * frz_tmpj;
+    ai.ar -= s.rho_a * dot2aj;
+    aj.ar += s.rho_a * dot2ai;
+    let (dux, duz) = (t.dux, t.duz);
+    let dot2i = dux * frxi + duz * frzi;
+    let dot2j = dux * frxj + duz * frzj;
+    ai.avol -= dot2i * pj.pvol;
+    aj.avol -= dot2j * pi.pvol;
+    ai.ate -= s.e_a * dot2aj + s.p_a * (s.u_a * frx_tmpj + s.w_a * frz_tmpj);
+    aj.ate += s.e_a * dot2ai + s.p_a * (s.u_a * frx_tmpi + s.w_a * frz_tmpi);
+    let a = (t.pmj * pre.wab) * t.one_over_rhobar;
+    ai.ux -= dux * a;
+    ai.wx -= duz * a;
+    let b = (t.pmi * pre.wab) * t.one_over_rhobar;
+    aj.ux += dux * b;
+    aj.wx += duz * b;
+    if ctx.vort && i >= c.nb && j >= c.nb {
+        let cc = t.pmj / pi.rho;
+        ai.curl_a += (duz * frxi) * cc;
+        ai.curl_b += (dux * frzi) * cc;
+        let d = t.pmi / pj.rho;
+        aj.curl_a += (duz * frxj) * d;
+        aj.curl_b += (dux * frzj) * d;
+    }
+}
+
+/// The initial conserved variables (getdata, `iRiemannSolver == 1`).
+pub fn init_cons<K: Real>(p: &[Particle<K>]) -> Vec<Cons> {
+    p.iter()
+        .map(|q| {
+            let total_e = q.rho * (q.te + 0.5 * (q.u * q.u + q.w * q.w));
+            Cons {
+                vol_rho: q.pm,
+                vol_rhou: (q.pvol * q.rho) * q.u,
+                vol_rhow: (q.pvol * q.rho) * q.w,
+                total_e,
+                vol_total_e: q.pvol * total_e,
+                ..Default::default()
+            }
+        })
+        .collect()
 }
 
 impl<K: Real> Sim<K> {
-    fn cons(&self) -> &ConsState {
-        self.cons.as_ref().expect("conservative state")
-    }
-
-    /// `ac` (conservative) + `correct` (conservative).
-    fn ac_correct_conservative<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+    /// `ac` (conservative) and `correct` (conservative).
+    fn ac_correct_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         &mut self,
     ) -> anyhow::Result<()> {
         let vort = self.ipoute && self.cfg.ind.i_vort == 1;
-        let (nbfm, nb, ns) = (self.cfg.nbfm, self.cfg.nb, self.cfg.nstart);
-        let cs = self.cons.as_mut().expect("conservative state");
+        let nb = self.cfg.nb;
+        let nbfm = self.cfg.nbfm;
+        let ns = self.cfg.nstart;
         let st = &mut self.st;
-        for i in nbfm..nb {
-            let a = &mut st.acc[i];
+        for a in &mut st.acc[nbfm..nb] {
             a.ax = 0.0;
             a.az = 0.0;
             a.ar = 0.0;
+            a.avol = 0.0;
             a.ate = 0.0;
-            cs.a[i].avol = 0.0;
         }
         for i in ns..st.p.len() {
             let a = &mut st.acc[i];
             a.ax = 0.0;
             a.az = 0.0;
             a.ar = 0.0;
+            a.avol = 0.0;
             a.ate = 0.0;
             a.ux = 0.0;
             a.wx = 0.0;
-            let c = &mut cs.a[i];
-            c.avol = 0.0;
-            c.grad_o = c.grad;
-            c.grad = [0.0; 8];
+            a.grad = [0.0; 8];
+            st.cgrad_o[i] = st.cgrad[i];
+            st.cgrad[i] = [0.0; 8];
             if vort {
                 a.curl_a = 0.0;
                 a.curl_b = 0.0;
             }
         }
+        let rb = &mut self.rigid;
+        rb.x_friction.iter_mut().for_each(|v| *v = 0.0);
+        rb.z_friction.iter_mut().for_each(|v| *v = 0.0);
+        rb.nb_in_friction.iter_mut().for_each(|v| *v = 0);
+        let fb = FbSweep {
+            x_friction: &mut rb.x_friction,
+            z_friction: &mut rb.z_friction,
+            nb_in_friction: &mut rb.nb_in_friction,
+            x_nonfriction: &rb.x_nonfriction,
+            z_nonfriction: &rb.z_nonfriction,
+            friction_coeff: &rb.friction_coeff,
+            body_of: &rb.body_of,
+            one_over_u_parallel_max: rb.one_over_u_parallel_max,
+            vnorm_mass: self.cfg.vnorm_mass,
+        };
         let mut ctx = AcCtx {
             acc: &mut st.acc,
             tau: &st.tau,
@@ -288,70 +232,37 @@ impl<K: Real> Sim<K> {
             visc_dt: self.visc_dt,
             vort,
             pairs: 0,
-            fric: &mut self.rigid.friction,
+            cons: &st.cons,
+            cgrad: &mut st.cgrad,
+            cgrad_o: &st.cgrad_o,
+            riemann_fail: None,
+            fb,
         };
-        let mut op = ConsOp::<Kern, Visc, Bc> {
-            ctx: &mut ctx,
-            v: &cs.v,
-            ca: &mut cs.a,
-            rc: &cs.rc,
-            problem: None,
-            _m: PhantomData,
-        };
-        sweep_with(
-            &self.grid,
-            &st.p,
-            &self.per,
-            self.pc.kc.fourh2,
-            false,
-            Bc::BOUNDARY_PAIRS,
-            &mut op,
-        );
-        let problem = op.problem;
-        let (visc_dt, pairs) = (ctx.visc_dt, ctx.pairs);
-        self.visc_dt = visc_dt;
-        self.pairs += pairs;
-        self.kernel_calls += 1;
-        if let Some((i, j, e)) = problem {
-            self.out.log.out("");
-            self.out
-                .log
-                .out(&list_record(&[Item::S("Problem in Riemann Solver")]));
+        ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &st.p, &self.per, &mut ctx);
+        self.visc_dt = ctx.visc_dt;
+        self.pairs += ctx.pairs;
+        if let Some((i, j)) = ctx.riemann_fail {
             return Err(self.failure(&format!(
-                "Riemann solver: no HLLC region for the pair {} {} (u_L {}, u_R {}, rho_L {}, rho_R {}, p_L {}, p_R {}, p_star {}, S_L {}, S_star {}, S_R {})",
+                "Problem in Riemann Solver: no wave configuration fits the pair ({}, {})",
                 i + 1,
-                j + 1,
-                e.u_l,
-                e.u_r,
-                e.rho_l,
-                e.rho_r,
-                e.p_l,
-                e.p_r,
-                e.p_star,
-                e.s_l,
-                e.s_star,
-                e.s_r
+                j + 1
             )));
         }
         let eps = self.cfg.ind.eps;
         let st = &mut self.st;
         for i in ns..st.p.len() {
-            let r = &mut st.rates[i];
-            r.xcor = eps * st.acc[i].ux;
-            r.zcor = eps * st.acc[i].wx;
+            st.rates[i].xcor = eps * st.acc[i].ux;
+            st.rates[i].zcor = eps * st.acc[i].wx;
         }
-        // correct (conservative): volume-weighted rates, gravity on Volrho
-        let cs = self.cons.as_mut().expect("conservative state");
+        // correct (conservative)
         let (grx, grz) = (self.grx, self.grz);
         for i in nb..st.p.len() {
-            let q = &st.p[i];
-            let a = &mut st.acc[i];
-            let c = &mut cs.a[i];
+            let (q, a, c) = (&st.p[i], &mut st.acc[i], &st.cons[i]);
             let fl = q.iflag as f32;
-            c.avol *= q.pvol;
+            a.avol *= q.pvol;
             a.ar *= q.pvol;
-            a.ax = q.pvol * a.ax + (cs.v[i].vol_rho * grx) * fl;
-            a.az = q.pvol * a.az + (cs.v[i].vol_rho * grz) * fl;
+            a.ax = q.pvol * a.ax + (c.vol_rho * grx) * fl;
+            a.az = q.pvol * a.az + (c.vol_rho * grz) * fl;
             a.ate *= q.pvol;
         }
         for i in nb..st.p.len() {
@@ -359,64 +270,60 @@ impl<K: Real> Sim<K> {
             r.xdot = st.p[i].u + r.xcor;
             r.zdot = st.p[i].w + r.zcor;
         }
+        self.kernel_calls += 1;
         Ok(())
     }
 
-    /// `variable_time_step` (conservative): the force `ax - Volrho*grx`, scaled back by
-    /// `sqrt(Volrho)`.
-    fn vts_conservative(&mut self) -> f32 {
-        let cs = self.cons();
-        let (p, acc) = (&self.st.p, &self.st.acc);
+    /// `variable_time_step` (conservative).
+    fn vts_cons(&mut self) -> f32 {
+        let st = &self.st;
         let (grx, grz) = (self.grx, self.grz);
         let mut fa_max: f32 = -1000.0;
         let mut cs_max: f32 = -1000.0;
-        let mut i_fa: Option<usize> = None;
-        let nstart = if self.cfg.ind.ibc == 1 {
-            self.cfg.nstart
-        } else {
-            self.cfg.nb
-        };
-        for i in nstart..p.len() {
-            let x = acc[i].ax - cs.v[i].vol_rho * grx;
-            let z = acc[i].az - cs.v[i].vol_rho * grz;
+        let mut i_fa: i64 = -1000;
+        for i in self.cfg.nb..st.p.len() {
+            let (a, c) = (&st.acc[i], &st.cons[i]);
+            let x = a.ax - c.vol_rho * grx;
+            let z = a.az - c.vol_rho * grz;
             let fa = (x * x + z * z).sqrt();
             if fa >= fa_max {
-                i_fa = Some(i);
+                i_fa = i as i64;
                 fa_max = fa;
             }
-            if p[i].cs >= cs_max {
-                cs_max = p[i].cs;
+            if st.p[i].cs >= cs_max {
+                cs_max = st.p[i].cs;
             }
         }
         if !self.rigid.file.bodies.is_empty() {
             for i in self.cfg.nbfm..self.cfg.nb {
-                let fa = (acc[i].ax * acc[i].ax + acc[i].az * acc[i].az).sqrt();
+                let a = &st.acc[i];
+                let fa = (a.ax * a.ax + a.az * a.az).sqrt();
                 if fa >= fa_max {
-                    i_fa = Some(i);
+                    i_fa = i as i64;
                     fa_max = fa;
                 }
-                if p[i].cs >= cs_max {
-                    cs_max = p[i].cs;
+                let q = &st.p[i];
+                if q.cs >= cs_max {
+                    cs_max = q.cs;
                 }
-                let vel = (p[i].u * p[i].u + p[i].w * p[i].w).sqrt();
+                let vel = (q.u * q.u + q.w * q.w).sqrt();
                 if vel >= cs_max {
                     cs_max = vel;
                 }
             }
             #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN counts as "not > 0"
             if !(fa_max.abs() > 0.0) {
-                i_fa = None;
+                i_fa = -1;
             }
         }
         let h = self.cfg.ind.h;
-        let dt_1 = match i_fa {
-            Some(i) => {
-                let (ax, az) = (acc[i].ax, acc[i].az);
-                let fs = (ax * ax + az * az).powf(0.25) / cs.v[i].vol_rho.sqrt();
-                h.sqrt() / fs
-            }
-            None => h.sqrt() / (grx * grx + grz * grz).powf(0.25),
+        let fs = if i_fa >= 0 {
+            let a = &st.acc[i_fa as usize];
+            (a.ax * a.ax + a.az * a.az).powf(0.25) / st.cons[i_fa as usize].vol_rho.sqrt()
+        } else {
+            (grx * grx + grz * grz).powf(0.25)
         };
+        let dt_1 = h.sqrt() / fs;
         let dt_2 = if cs_max > 0.0 {
             h / (cs_max + h * self.visc_dt)
         } else {
@@ -429,53 +336,43 @@ impl<K: Real> Sim<K> {
         self.dt_new
     }
 
-    /// The thermal energy and the EoS from the conserved variables (`TotalE = VolTotalE/pVol`,
-    /// `TEp = TotalE/rhop - ½(u²+w²)`).
-    fn energy_eos(&mut self) {
+    /// TEp from the total energy, then the EoS, for particles `range`.
+    fn energy_eos(&mut self, range: std::ops::Range<usize>, dt2: f32, from_old: bool) {
         let eos = self.cfg.eos;
-        let ns = self.cfg.nstart;
-        let cs = self.cons.as_mut().expect("conservative state");
-        for i in ns..self.st.p.len() {
-            let q = &mut self.st.p[i];
-            let v = &mut cs.v[i];
-            v.total_e = v.vol_total_e / q.pvol;
-            q.te = (v.total_e / q.rho) - 0.5 * (q.u * q.u + q.w * q.w);
+        let st = &mut self.st;
+        for i in range {
+            let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+            c.vol_total_e = if from_old {
+                c.vol_total_e_o + dt2 * a.ate
+            } else {
+                c.vol_total_e + dt2 * a.ate
+            };
+            c.total_e = c.vol_total_e / q.pvol;
+            q.te = (c.total_e / q.rho) - 0.5 * (q.u * q.u + q.w * q.w);
             (q.p, q.cs) = eos.eval(q.rho, q.te);
         }
     }
 
     /// One step of `step_symplectic_Conservative_2D.f`.
-    pub(crate) fn step_symplectic_conservative<
-        Kern: Kernel,
-        Visc: Viscosity,
-        Bc: BoundaryTreatment,
-    >(
+    pub(crate) fn step_symplectic_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         &mut self,
     ) -> anyhow::Result<()> {
         let dt = self.dt;
         let dt2 = 0.5 * dt;
         self.dt2 = dt2;
-        let t1000 = (self.time * 1.0) / 1000.0;
-        if t1000 == (t1000 as i32) as f32 {
-            let l = list_record(&[
-                Item::S("In step:   time = "),
-                Item::R4(self.time),
-                Item::S(" itime = "),
-                Item::I(self.itime),
-            ]);
-            self.out.log.both(&l);
-        }
+        self.step_banner();
         self.neighbour_lists()?;
-        self.ac_correct_conservative::<Kern, Visc, Bc>()?;
+        self.ac_correct_cons::<Kern, Visc, Bc>()?;
         let mut ddt_p = 0.0;
         if self.cfg.ind.ivar_dt == 1 {
-            ddt_p = self.vts_conservative();
+            ddt_p = self.vts_cons();
         }
-        let (nb, ns) = (self.cfg.nb, self.cfg.nstart);
+        let nb = self.cfg.nb;
+        let ns = self.cfg.nstart;
+        let np = self.cfg.np;
         {
-            let cs = self.cons.as_mut().expect("conservative state");
             let st = &mut self.st;
-            for i in ns..st.p.len() {
+            for i in ns..np {
                 let q = &st.p[i];
                 st.old[i] = super::particles::Old {
                     x: q.x,
@@ -486,135 +383,133 @@ impl<K: Real> Sim<K> {
                     rho: q.rho,
                     te: q.te,
                 };
-                let v = &cs.v[i];
-                cs.o[i] = ConsOld {
-                    vol: q.pvol,
-                    vol_rho: v.vol_rho,
-                    vol_rhou: v.vol_rhou,
-                    vol_rhow: v.vol_rhow,
-                    vol_total_e: v.vol_total_e,
-                };
+                let c = &mut st.cons[i];
+                c.vol_o = q.pvol;
+                c.vol_rho_o = c.vol_rho;
+                c.vol_rhou_o = c.vol_rhou;
+                c.vol_rhow_o = c.vol_rhow;
+                c.vol_total_e_o = c.vol_total_e;
             }
-            for i in ns..st.p.len() {
-                let q = &mut st.p[i];
-                let (o, v) = (&cs.o[i], &mut cs.v[i]);
-                q.pvol = o.vol + dt2 * cs.a[i].avol;
-                v.vol_rho = o.vol_rho + dt2 * st.acc[i].ar;
-                q.rho = v.vol_rho / q.pvol;
+            for i in ns..np {
+                let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+                q.pvol = c.vol_o + dt2 * a.avol;
+                c.vol_rho = c.vol_rho_o + dt2 * a.ar;
+                q.rho = c.vol_rho / q.pvol;
             }
-            for i in nb..st.p.len() {
-                let (q, old, r, a) = (&mut st.p[i], &st.old[i], &st.rates[i], &st.acc[i]);
-                let (o, v) = (&cs.o[i], &mut cs.v[i]);
-                q.x = old.x + K::from_f32(dt2 * r.xdot);
-                q.z = old.z + K::from_f32(dt2 * r.zdot);
-                v.vol_rhou = o.vol_rhou + dt2 * a.ax;
-                v.vol_rhow = o.vol_rhow + dt2 * a.az;
-                q.u = v.vol_rhou / v.vol_rho;
-                q.w = v.vol_rhow / v.vol_rho;
-            }
-            for i in ns..st.p.len() {
-                cs.v[i].vol_total_e = cs.o[i].vol_total_e + dt2 * st.acc[i].ate;
+            for i in nb..np {
+                let (q, c, a, o, r) = (
+                    &mut st.p[i],
+                    &mut st.cons[i],
+                    &st.acc[i],
+                    &st.old[i],
+                    &st.rates[i],
+                );
+                q.x = o.x + K::from_f32(dt2 * r.xdot);
+                q.z = o.z + K::from_f32(dt2 * r.zdot);
+                c.vol_rhou = c.vol_rhou_o + dt2 * a.ax;
+                c.vol_rhow = c.vol_rhow_o + dt2 * a.az;
+                q.u = c.vol_rhou / c.vol_rho;
+                q.w = c.vol_rhow / c.vol_rho;
             }
         }
-        self.energy_eos();
-        // movingObjects(0): the rigid bodies only
-        self.rigid_motion_conservative(dt2)?;
+        self.energy_eos(ns..np, dt2, true);
+        self.rigid_motion(dt2);
         self.neighbour_lists()?;
-        self.ac_correct_conservative::<Kern, Visc, Bc>()?;
+        self.ac_correct_cons::<Kern, Visc, Bc>()?;
         {
-            let cs = self.cons.as_mut().expect("conservative state");
             let st = &mut self.st;
-            for i in ns..st.p.len() {
-                let q = &mut st.p[i];
-                let (o, v) = (&cs.o[i], &mut cs.v[i]);
-                let e = cs.a[i].avol / q.pvol;
-                q.pvol = (o.vol * (2.0 + e * dt)) / (2.0 - e * dt);
-                let ar = st.acc[i].ar;
-                v.vol_rho = (o.vol_rho * (2.0 * v.vol_rho + ar * dt)) / (2.0 * v.vol_rho - ar * dt);
-                q.rho = v.vol_rho / q.pvol;
+            for i in ns..np {
+                let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+                let e = a.avol / q.pvol;
+                q.pvol = (c.vol_o * (2.0 + e * dt)) / (2.0 - e * dt);
+                c.vol_rho =
+                    (c.vol_rho_o * (2.0 * c.vol_rho + a.ar * dt)) / (2.0 * c.vol_rho - a.ar * dt);
+                q.rho = c.vol_rho / q.pvol;
             }
-            for i in nb..st.p.len() {
-                let (q, old, a) = (&mut st.p[i], &st.old[i], &st.acc[i]);
-                let (o, v) = (&cs.o[i], &mut cs.v[i]);
-                v.vol_rhou = o.vol_rhou + dt * a.ax;
-                v.vol_rhow = o.vol_rhow + dt * a.az;
-                q.u = v.vol_rhou / v.vol_rho;
-                q.w = v.vol_rhow / v.vol_rho;
-                q.x = old.x + K::from_f32(dt2 * (old.u + q.u));
-                q.z = old.z + K::from_f32(dt2 * (old.w + q.w));
-            }
-            for i in ns..st.p.len() {
-                cs.v[i].vol_total_e += dt2 * st.acc[i].ate;
+            for i in nb..np {
+                let (q, c, a, o) = (&mut st.p[i], &mut st.cons[i], &st.acc[i], &st.old[i]);
+                c.vol_rhou = c.vol_rhou_o + dt * a.ax;
+                c.vol_rhow = c.vol_rhow_o + dt * a.az;
+                q.u = c.vol_rhou / c.vol_rho;
+                q.w = c.vol_rhow / c.vol_rho;
+                q.x = o.x + K::from_f32(dt2 * (o.u + q.u));
+                q.z = o.z + K::from_f32(dt2 * (o.w + q.w));
             }
         }
-        self.energy_eos();
+        self.energy_eos(ns..np, dt2, false);
         self.moving_objects_1();
         if self.cfg.ind.ivar_dt == 1 {
-            let ddt_c = self.vts_conservative();
+            let ddt_c = self.vts_cons();
             self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
         }
         Ok(())
     }
-
-    /// `rigid_body_motion_Conservative`: apart from its diagnostics (never reached), the same
-    /// update as `rigid_body_motion`.
-    fn rigid_motion_conservative(&mut self, dt2: f32) -> anyhow::Result<()> {
-        self.rigid_motion(dt2);
-        Ok(())
-    }
 }
 
-/// The Riemann options of INDAT, checked; the conserved variables when `iRiemannSolver = 1`.
-pub fn riemann_setup<K: Real>(
-    cfg: &super::getdata::Config,
-    p: &[Particle<K>],
-    opts: &super::RunOptions,
-) -> anyhow::Result<Option<ConsState>> {
-    use anyhow::bail;
-    let ind = &cfg.ind;
-    match ind.i_riemann_solver {
-        0 => return Ok(None),
-        1 | 2 => {}
-        n => bail!("INDAT line 39: iRiemannSolver must be 0, 1 or 2, found {n}"),
+/// Monaghan's boundary with floating bodies, conservative formulation
+/// (`celij/self_BC_Monaghan_FloatingBodies_RiemannConservative_2D.f` with
+/// `monaghanBC_FloatingBodies_2D.f`): body particles also repel each other and the fixed
+/// boundary, with friction between sliding faces.
+#[derive(Debug, Clone, Copy)]
+pub struct MonaghanFloatingConservative;
+
+impl BoundaryTreatment for MonaghanFloatingConservative {
+    const IBC: i32 = 1;
+    const BOUNDARY_PAIRS: bool = true;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        let (pi, pj) = (&p[i], &p[j]);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let nb = ctx.c.nb;
+        let nbfm = ctx.c.nbfm;
+        let (dux, duz) = (pre.t.dux, pre.t.duz);
+        if i >= nb && j >= nb {
+            riemann_pair::<K, V>(ctx, pi, pj, i, j, drx, drz, rr2, &pre);
+        } else if i >= nb {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+            let vr = ctx.cons[i].vol_rho;
+            ctx.acc[i].ax += fx * pi.rho;
+            ctx.acc[i].az += fz * pi.rho;
+            if j >= nbfm {
+                ctx.acc[j].ax -= fx * vr;
+                ctx.acc[j].az -= fz * vr;
+            }
+        } else if j >= nb {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+            let vr = ctx.cons[j].vol_rho;
+            ctx.acc[j].ax += fx * pj.rho;
+            ctx.acc[j].az += fz * pj.rho;
+            if i >= nbfm {
+                ctx.acc[i].ax -= fx * vr;
+                ctx.acc[i].az -= fz * vr;
+            }
+        } else if i >= nbfm {
+            if j >= nbfm {
+                let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
+                if ctx.fb.x_friction.len() > 1 && bi != bj {
+                    let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+                    ctx.acc[i].ax += fx * pj.pm;
+                    ctx.acc[i].az += fz * pj.pm;
+                    ctx.acc[j].ax -= fx * pj.pm;
+                    ctx.acc[j].az -= fz * pj.pm;
+                }
+            } else {
+                let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+                ctx.acc[i].ax += fx * pj.pm;
+                ctx.acc[i].az += fz * pj.pm;
+            }
+        } else if j >= nbfm {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+            ctx.acc[j].ax += fx * pi.pm;
+            ctx.acc[j].az += fz * pi.pm;
+        }
     }
-    if ind.ibc != 1 {
-        bail!(
-            "INDAT line 5: a Riemann solver needs Monaghan's boundary (IBC = 1), found IBC = {} (SPHysics has no Dalrymple Riemann pair)",
-            ind.ibc
-        );
-    }
-    if ind.i_viscos == 1 {
-        bail!("INDAT line 4: a Riemann solver cannot be combined with artificial viscosity (i_viscos = 1)");
-    }
-    if ind.i_riemann_solver == 2 {
-        bail!("INDAT line 39: the non-conservative Riemann solver (iRiemannSolver = 2) is not ported yet");
-    }
-    if ind.i_viscos == 3 {
-        bail!("INDAT line 4: the SPS model has no conservative formulation (i_viscos = 3 with iRiemannSolver = 1)");
-    }
-    if ind.i_algorithm != 3 {
-        bail!(
-            "INDAT line 2: the conservative formulation is ported with the symplectic step only (i_algorithm = 3), found {}",
-            ind.i_algorithm
-        );
-    }
-    if opts.resume {
-        bail!("--resume: the checkpoint does not hold the conserved variables of the Riemann formulation yet; rerun the case");
-    }
-    let i_gamma = match cfg.eos {
-        super::eos::Eos::Tait { i_gamma, .. } => i_gamma,
-        _ => 0,
-    };
-    let rc = RiemannConsts {
-        tvd: ind.i_tvd == 1,
-        beta_lim: ind.beta_lim,
-        eos: cfg.eos,
-        i_eos: ind.i_eos,
-        gamma: ind.gamma,
-        b: ind.b,
-        rho0: ind.rho0,
-        cs0: cfg.cs0,
-        i_gamma,
-    };
-    Ok(Some(ConsState::new(p, rc)))
 }

@@ -1,281 +1,37 @@
-//! Floating bodies with Monaghan's repulsive boundary (IBC = 1): the pair interaction of
-//! `celij/self_BC_Monaghan_FloatingBodies_2D.f`, the repulsive force with friction between
-//! bodies of `monaghanBC_FloatingBodies_2D.f`, and the friction sums `rigid_body_motion` reads.
+//! Floating bodies with Monaghan's repulsive boundary (IBC = 1) in the plain (non-Riemann)
+//! build: the pair interaction of `celij/self_BC_Monaghan_FloatingBodies_2D.f`, whose `self`
+//! and `celij` differ in two terms, with the repulsive force and friction of
+//! `monaghanBC_FloatingBodies_2D.f` ([`super::boundary::monaghan_bc_fb`]).
 //!
-//! The rigid-body update itself is [`super::moving::RigidBodies::apply`]; the Dalrymple
-//! floating-body pair is [`super::boundary::DalrympleFloating`].
+//! The rigid-body update is [`super::moving::RigidBodies::apply`]; the Dalrymple floating-body
+//! pair is [`super::boundary::DalrympleFloating`], the conservative one
+//! [`super::conservative::MonaghanFloatingConservative`].
 
 use super::ac::AcCtx;
-use super::boundary::{prelude, BoundaryTreatment, Prelude};
+use super::boundary::{monaghan_bc_fb, prelude, BoundaryTreatment, FbSweep, Prelude};
 use super::kernels::Kernel;
+use super::moving::RigidBodies;
 use super::particles::{pair_mut, Acc, Particle};
 use super::real::Real;
 use super::viscosity::Viscosity;
-use legacy_format::sidefiles::FloatingBodiesFile;
 
-/// No body (`i_FB_Pointer_Info = 0`).
-const NO_BODY: u32 = u32::MAX;
-
-/// Friction between bodies (common `/rigidbody/`): the per-body constants, the non-friction
-/// force per contact particle of the last `rigid_body_motion`, and the sums of the current
-/// `ac` sweep (`X_Friction`, `Z_Friction`, `nb_inFriction`).
-#[derive(Debug, Clone, Default)]
-pub struct Friction {
-    /// `i_FB_Pointer_Info`: the 0-based body of each boundary particle, [`NO_BODY`] if none
-    pub body_of: Vec<u32>,
-    /// `friction_coeff`
-    pub coeff: Vec<f32>,
-    /// `X_nonFriction`, `Z_nonFriction`
-    pub x_non: Vec<f32>,
-    pub z_non: Vec<f32>,
-    /// `X_Friction`, `Z_Friction`, `nb_inFriction`
-    pub x_fr: Vec<f32>,
-    pub z_fr: Vec<f32>,
-    pub n_in: Vec<i32>,
-    /// `one_over_u_parallel_max = 1/(cs0*1.0e-4)`
-    pub one_over_u_parallel_max: f32,
-    pub vnorm_mass: f32,
-}
-
-impl Friction {
-    /// getdata's set-up from the bodies' records: pointers, coefficients, zero forces.
-    pub fn new<K>(file: &FloatingBodiesFile<K>, nb: usize, cs0: f32, vnorm_mass: f32) -> Self {
-        let n = file.bodies.len();
-        let mut body_of = vec![NO_BODY; nb];
-        let mut start = file.nbfm.max(0) as usize;
-        for (k, b) in file.bodies.iter().enumerate() {
-            let end = (b.nb_fb.max(0) as usize).min(nb);
-            for v in body_of.iter_mut().take(end).skip(start) {
-                *v = k as u32;
-            }
-            start = end.max(start);
-        }
-        let u_parallel_max = cs0 * 1.0e-4;
-        Friction {
-            body_of,
-            coeff: file.bodies.iter().map(|b| b.friction_coeff).collect(),
-            x_non: vec![0.0; n],
-            z_non: vec![0.0; n],
-            x_fr: vec![0.0; n],
-            z_fr: vec![0.0; n],
-            n_in: vec![0; n],
-            one_over_u_parallel_max: 1.0 / u_parallel_max,
-            vnorm_mass,
-        }
+/// The friction sums of a new sweep (zeroed, as `ac` does) over the bodies' state; empty
+/// without bodies.
+pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
+    rb.x_friction.iter_mut().for_each(|v| *v = 0.0);
+    rb.z_friction.iter_mut().for_each(|v| *v = 0.0);
+    rb.nb_in_friction.iter_mut().for_each(|v| *v = 0);
+    FbSweep {
+        x_friction: &mut rb.x_friction,
+        z_friction: &mut rb.z_friction,
+        nb_in_friction: &mut rb.nb_in_friction,
+        x_nonfriction: &rb.x_nonfriction,
+        z_nonfriction: &rb.z_nonfriction,
+        friction_coeff: &rb.friction_coeff,
+        body_of: &rb.body_of,
+        one_over_u_parallel_max: rb.one_over_u_parallel_max,
+        vnorm_mass,
     }
-
-    /// The zeroing at the start of `ac`.
-    pub fn clear_sums(&mut self) {
-        self.x_fr.iter_mut().for_each(|v| *v = 0.0);
-        self.z_fr.iter_mut().for_each(|v| *v = 0.0);
-        self.n_in.iter_mut().for_each(|v| *v = 0);
-    }
-
-    /// `X_nonFriction`, `Z_nonFriction` of body `k` from the summed force (gravity included,
-    /// not yet divided by the mass).
-    pub fn update_non_friction(
-        &mut self,
-        k: usize,
-        udot: f32,
-        wdot: f32,
-        mass: f32,
-        grx: f32,
-        grz: f32,
-    ) {
-        if k >= self.x_non.len() {
-            return;
-        }
-        if self.n_in[k] > 0 {
-            let n = self.n_in[k] as f32;
-            self.x_non[k] = (udot - self.x_fr[k]) / n;
-            self.z_non[k] = (wdot - self.z_fr[k]) / n;
-        } else {
-            self.x_non[k] = (udot + mass * grx) - self.x_fr[k];
-            self.z_non[k] = (wdot + mass * grz) - self.z_fr[k];
-        }
-    }
-
-    #[inline(always)]
-    fn body(&self, i: usize) -> usize {
-        self.body_of.get(i).copied().unwrap_or(NO_BODY) as usize
-    }
-}
-
-/// `sign(x)` as the friction code writes it: 1, -1 or 0.
-#[inline(always)]
-fn sign3(x: f32) -> f32 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
-
-#[inline(always)]
-fn fmin(a: f32, b: f32) -> f32 {
-    if b < a {
-        b
-    } else {
-        a
-    }
-}
-
-/// `monaghanBC(iip, jjp, ...)` of the floating-body build: the repulsive force of boundary
-/// particle `jjp` on `iip` (a fluid particle, or a body particle against another boundary
-/// particle, then with the friction between the two); `drx = x_iip - x_jjp`,
-/// `dux = u_iip - u_jjp`.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn monaghan_bc_fb<K: Real>(
-    ctx: &mut AcCtx,
-    p: &[Particle<K>],
-    iip: usize,
-    jjp: usize,
-    drx: K,
-    drz: K,
-    duxp: f32,
-    duzp: f32,
-) -> (f32, f32) {
-    let c = ctx.c;
-    let n = ctx.normals;
-    let nb = c.nb;
-    let (xnb, znb) = (n.xnb[jjp], n.znb[jjp]);
-    let pdot3 = (drx * K::from_f32(xnb) + drz * K::from_f32(znb)).to_f32();
-    let drx_proj = (drx - K::from_f32(pdot3 * xnb)).to_f32();
-    let drz_proj = (drz - K::from_f32(pdot3 * znb)).to_f32();
-    let xpp = drx_proj * n.xtb[jjp] + drz_proj * n.ztb[jjp];
-    let deltappt = if xpp > 0.0 {
-        n.delta[jjp][1]
-    } else {
-        n.delta[jjp][0]
-    };
-    let prx = xpp.abs() / deltappt;
-    let mut q = if pdot3 > 0.0 {
-        pdot3 * c.one_over_2h
-    } else if pdot3 < 0.0 {
-        (0.2 * pdot3.abs()) * c.one_over_2h
-    } else {
-        (c.h * 1.0e-3) * c.one_over_2h
-    };
-    let fluid = iip >= nb;
-    // written as the Fortran tests it (a NaN fails every comparison)
-    let acts = q < 1.0 && xpp.abs() < deltappt && (!fluid || pdot3 > 0.0);
-    if !acts {
-        return (0.0, 0.0);
-    }
-    let u_normal = duxp * xnb + duzp * znb;
-    let app = if fluid {
-        let cs = p[iip].cs;
-        if u_normal > 0.0 {
-            (((0.01 * cs) * cs) * c.obc2 - (cs * u_normal) * c.obc) * c.one_over_h
-        } else {
-            (0.01 * ((cs * cs) * c.obc2)) * c.one_over_h
-        }
-    } else {
-        let cs_i = c.cs0;
-        let app = if u_normal > 0.0 {
-            let cs2_diff = 0.5 * (cs_i * cs_i).abs();
-            ((0.01 * cs2_diff) * c.obc2 - (cs_i * u_normal) * c.obc) * c.one_over_h
-        } else {
-            let cs2_diff: f32 = 0.0;
-            let repulsion_factor: f32 = 10.0;
-            ((0.01 * cs2_diff) * c.obc2 - ((repulsion_factor * cs_i) * u_normal) * c.obc)
-                * c.one_over_h
-        };
-        // the test reads jjp's own neighbour pointers (true unless jjp ends its chain)
-        if q < 0.2 && jjp != n.minus[jjp] && jjp != n.plus[jjp] {
-            q = (c.h * 1.0e-3) * c.one_over_2h;
-            q *= q;
-        }
-        app
-    };
-    let eps_min: f32 = 0.02;
-    let mut eps_z = (K::from_f32(1.0) - p[jjp].z / K::from_f32(c.h_swl))
-        .abs()
-        .to_f32();
-    let (ub, wb) = (p[jjp].u, p[jjp].w);
-    let dyn_head = (ub * ub + wb * wb) / ((2.0 * c.grz.abs()) * c.h_swl);
-    if fluid {
-        if eps_z > 1.0 - eps_min {
-            eps_z = 1.0;
-        } else if p[iip].z > K::from_f32(c.h_swl) {
-            eps_z = eps_min + dyn_head;
-        } else {
-            eps_z = (eps_min + eps_z) + dyn_head;
-        }
-    } else {
-        eps_z = 1.0 + dyn_head;
-    }
-    let mut eps_dyn = if u_normal > 0.0 {
-        0.0
-    } else {
-        (40.0 * u_normal.abs()) / c.cs0
-    };
-    if eps_dyn > 1.0 {
-        eps_dyn = 1.0;
-    }
-    let appc = app * (eps_z + eps_dyn);
-    let q_fn = (1.0 - q) / q.sqrt();
-    let fr = &mut *ctx.fric;
-    let vnorm_mass = fr.vnorm_mass;
-    let facp = ((0.5 * (1.0 + ((c.pi * xpp.abs()) / deltappt).cos())) * (appc * q_fn)) * vnorm_mass;
-    let mut fx = xnb * facp;
-    let mut fz = znb * facp;
-    if !fluid {
-        let fmax = (appc * q_fn) * vnorm_mass;
-        let chi_x = 1.0 - prx;
-        let (xtb_r, ztb_r) = (n.xtb[jjp], n.ztb[jjp]);
-        let abs_t_dot_t = (n.xtb[iip] * xtb_r + n.ztb[iip] * ztb_r).abs();
-        let id_i = fr.body(iip);
-        let mut pmu = fr.coeff.get(id_i).copied().unwrap_or(0.0);
-        let facp_f = if abs_t_dot_t < 0.6 {
-            pmu = 0.0;
-            fx = 0.0;
-            fz = 0.0;
-            0.0
-        } else {
-            fmax
-        };
-        let u_parallel = duxp * xtb_r + duzp * ztb_r;
-        let sign_u = sign3(u_parallel);
-        if iip >= c.nbfm && id_i < fr.x_non.len() {
-            let f_static = fr.x_non[id_i] * xtb_r + fr.z_non[id_i] * ztb_r;
-            let f_static_abs = f_static.abs();
-            let f_dynamic = (pmu * facp_f) * p[iip].pm;
-            let ratio = u_parallel.abs() * fr.one_over_u_parallel_max;
-            let f_temp = if ratio < 1.0 {
-                -((sign_u * chi_x) * fmin(f_dynamic, f_static_abs))
-            } else if ratio < 2.0 {
-                let f_sd = f_static_abs + (f_dynamic - f_static_abs) * (ratio - 1.0);
-                -((sign_u * chi_x) * fmin(f_dynamic, f_sd))
-            } else {
-                -((sign_u * chi_x) * f_dynamic)
-            };
-            let f_fb_x = f_temp * xtb_r;
-            let f_fb_z = f_temp * ztb_r;
-            fr.x_fr[id_i] += f_fb_x;
-            fr.z_fr[id_i] += f_fb_z;
-            fx += f_fb_x / p[iip].pm;
-            fz += f_fb_z / p[iip].pm;
-            let contact = chi_x > 0.5 && abs_t_dot_t > 0.6;
-            if contact {
-                fr.n_in[id_i] += 1;
-            }
-            if jjp >= c.nbfm {
-                let id_j = fr.body(jjp);
-                if id_j < fr.x_fr.len() {
-                    fr.x_fr[id_j] -= f_fb_x;
-                    fr.z_fr[id_j] -= f_fb_z;
-                    if contact {
-                        fr.n_in[id_j] += 1;
-                    }
-                }
-            }
-        }
-    }
-    (fx, fz)
 }
 
 /// The fluid–fluid interaction of the Monaghan floating-body build. Its `celij` scatters
@@ -437,8 +193,8 @@ fn boundary_boundary<K: Real>(
     let (pmi, pmj) = (p[i].pm, p[j].pm);
     if i >= nbfm {
         if j >= nbfm {
-            let nfb = ctx.fric.x_non.len();
-            if nfb > 1 && ctx.fric.body(i) != ctx.fric.body(j) {
+            let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
+            if ctx.fb.x_friction.len() > 1 && bi != bj {
                 let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
                 let (ai, aj) = pair_mut(ctx.acc, i, j);
                 ai.ax += fx * pmj;
@@ -492,48 +248,5 @@ impl BoundaryTreatment for MonaghanFloating {
         rr2: f32,
     ) {
         monaghan_floating_pair::<K, Kern, V, true>(ctx, p, i, j, drx, drz, rr2);
-    }
-    /// `celij/self_BC_Monaghan_FloatingBodies_RiemannConservative_2D.f` (identical in these
-    /// branches): the fluid particle gets the repulsive force times its density, the body the
-    /// reaction times the fluid particle's `Volrho` (no wall viscosity), and the
-    /// boundary–boundary pairs as in the plain build.
-    #[inline(always)]
-    fn cons_boundary_pair<K: Real>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        dux: f32,
-        duz: f32,
-        vol_rho_i: f32,
-        vol_rho_j: f32,
-    ) {
-        let nb = ctx.c.nb;
-        let nbfm = ctx.c.nbfm;
-        if i >= nb {
-            let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
-            let a = &mut ctx.acc[i];
-            a.ax += fx * p[i].rho;
-            a.az += fz * p[i].rho;
-            if j >= nbfm {
-                let a = &mut ctx.acc[j];
-                a.ax -= fx * vol_rho_i;
-                a.az -= fz * vol_rho_i;
-            }
-        } else if j >= nb {
-            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
-            let a = &mut ctx.acc[j];
-            a.ax += fx * p[j].rho;
-            a.az += fz * p[j].rho;
-            if i >= nbfm {
-                let a = &mut ctx.acc[i];
-                a.ax -= fx * vol_rho_j;
-                a.az -= fz * vol_rho_j;
-            }
-        } else {
-            boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
-        }
     }
 }

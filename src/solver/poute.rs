@@ -103,7 +103,7 @@ pub struct PouteInfo {
 
 /// `poute(nf)`: the particle file `name`, a DT line, Floating_Bodies.RESTART and the two log
 /// lines. The caller writes the VORT records (their unit depends on `nf`). `col7` replaces the
-/// mass column (`poute_Conservative_2D.f` writes `Volrho` there).
+/// mass column (the conservative formulation writes `Volrho`).
 pub fn poute<K: Real>(
     out: &mut Outputs,
     name: &str,

@@ -24,6 +24,21 @@ pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
         drz: K,
         rr2: f32,
     );
+    /// A pair from `self` (within one cell); [`BoundaryTreatment::pair`] unless the variant's
+    /// `self` and `celij` routines differ.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        Self::pair::<K, Kern, V>(ctx, p, i, j, drx, drz, rr2)
+    }
 }
 
 /// The start of every pair interaction: kernel, averages, `visc_dt`, `p_v` (with the tensile

@@ -73,6 +73,7 @@ impl<K: Real> Sim<K> {
             self.cfg.ind.eps,
             self.visc_dt,
             vort,
+            super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass),
         );
         self.visc_dt = visc_dt;
         self.pairs += pairs;

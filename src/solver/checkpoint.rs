@@ -15,7 +15,7 @@ use legacy_format::runfiles::{CkptReader, CkptWriter};
 
 /// The checkpoint's file name.
 pub const CKPT_NAME: &str = "sphysics.ckpt";
-const VERSION: i32 = 1;
+const VERSION: i32 = 2;
 
 fn w_k<K: Real>(w: &mut CkptWriter, x: K) {
     w.u64(x.to_bits64());
@@ -128,6 +128,16 @@ impl<K: Real> Sim<K> {
         w.str(&self.out.energy_text);
         w.str(&self.out.log.sph);
         w.str(&self.mbh_text);
+        // the multistep schemes' memory (Verlet's counter, Beeman's rates and step sizes)
+        w.i32(self.nstep_verlet);
+        w.f32(self.beeman.ddt_p);
+        w.f32(self.beeman.ddt_c);
+        for a in self.beeman.arrays() {
+            w.u64(a.len() as u64);
+            for v in a {
+                w.f32(*v);
+            }
+        }
         w.buf
     }
 
@@ -283,6 +293,16 @@ impl<K: Real> Sim<K> {
         self.out.energy_text = r.string()?;
         self.out.log.sph = r.string()?;
         self.mbh_text = r.string()?;
+        self.nstep_verlet = r.i32()?;
+        self.beeman.ddt_p = r.f32()?;
+        self.beeman.ddt_c = r.f32()?;
+        for a in self.beeman.arrays_mut() {
+            let n = r.u64()? as usize;
+            a.clear();
+            for _ in 0..n {
+                a.push(r.f32()?);
+            }
+        }
         if !r.at_end() {
             bail!("{CKPT_NAME}: unexpected data after the end of the checkpoint");
         }

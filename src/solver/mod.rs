@@ -9,6 +9,7 @@
 //! integrator and the density filter are matched once per step.
 
 pub mod ac;
+pub mod beeman;
 pub mod boundary;
 pub mod cells;
 pub mod checkpoint;
@@ -27,6 +28,7 @@ pub mod riemann;
 pub mod simulate;
 pub mod step;
 pub mod timestep;
+pub mod verlet;
 pub mod viscosity;
 
 use anyhow::{bail, Context};

@@ -51,6 +51,10 @@ pub struct Sim<K> {
     pub dt_2: f32,
     pub dt_new: f32,
     pub nstep_dbc: i32,
+    /// Verlet's step counter (`nstep_verlet`)
+    pub nstep_verlet: i32,
+    /// Beeman's rates of the previous steps and step sizes (empty for the other schemes)
+    pub beeman: super::beeman::BeemanHistory,
     pub ipoute: bool,
     pub grx: f32,
     pub grz: f32,
@@ -99,12 +103,13 @@ impl<K: Real> Sim<K> {
                 "INDAT line 2: the predictor-corrector with the conservative Riemann solver is not ported yet"
             ),
             1 => Integrator::PredictorCorrector,
-            2 => bail!("INDAT line 2: i_algorithm = 2 (Verlet) is not ported yet"),
+            2 if cfg.ind.i_riemann_solver == 0 => Integrator::Verlet,
             3 if cfg.ind.i_riemann_solver == 1 => Integrator::SymplecticConservative,
             3 => Integrator::Symplectic,
-
-            4 => bail!(
-                "INDAT line 2: i_algorithm = 4 (Beeman) is refused: the Fortran never advances time with it (both step sizes start at 0)"
+            4 if cfg.ind.i_riemann_solver == 0 => Integrator::Beeman,
+            2 | 4 => bail!(
+                "INDAT line 2: i_algorithm = {} with a Riemann solver is not a combination SPHysics offers",
+                cfg.ind.i_algorithm
             ),
             n => bail!("INDAT line 2: i_algorithm must be 1..4, found {n}"),
         };
@@ -211,6 +216,12 @@ impl<K: Real> Sim<K> {
             dt_2: 0.0,
             dt_new: 0.0,
             nstep_dbc: if cfg.ind.ibc == 2 { 0 } else { -1 },
+            nstep_verlet: 0,
+            beeman: if integrator == Integrator::Beeman {
+                super::beeman::BeemanHistory::new(cfg.np, s.dt)
+            } else {
+                Default::default()
+            },
             ipoute: false,
             grx: 0.0,
             grz: 0.0,
@@ -227,6 +238,9 @@ impl<K: Real> Sim<K> {
             sim.st.cons = super::conservative::init_cons(&sim.st.p);
             sim.st.cgrad = vec![[0.0; 8]; n];
             sim.st.cgrad_o = vec![[0.0; 8]; n];
+        }
+        if sim.integrator == Integrator::Verlet {
+            sim.verlet_init();
         }
         sim.grid.ini_divide(0);
         let nbf = sim.cfg.nbf;
@@ -376,6 +390,8 @@ impl<K: Real> Sim<K> {
             let t_before = self.time;
             match self.integrator {
                 Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
+                Integrator::Verlet => self.step_verlet::<Kern, Visc, Bc>()?,
+                Integrator::Beeman => self.step_beeman::<Kern, Visc, Bc>()?,
                 Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
                 Integrator::SymplecticConservative => {
                     self.step_symplectic_cons::<Kern, Visc, Bc>()?

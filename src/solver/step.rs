@@ -18,6 +18,10 @@ use legacy_format::fortran::{list_record, Item};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Integrator {
     PredictorCorrector,
+    /// `i_algorithm = 2`, [`super::verlet`]
+    Verlet,
+    /// `i_algorithm = 4`, [`super::beeman`]
+    Beeman,
     Symplectic,
     /// symplectic, conservative formulation (`iRiemannSolver = 1`)
     SymplecticConservative,

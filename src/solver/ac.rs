@@ -236,6 +236,8 @@ pub struct PairConsts {
     pub grz: f32,
     pub cs0: f32,
     pub pi: f32,
+    /// `i_kernelcorrection`
+    pub kcorr: super::kernel_correction::KernelCorrection,
 }
 
 /// The mutable side of `ac`: accumulators and the running `visc_dt`.
@@ -309,6 +311,10 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     vort: bool,
 ) -> (f32, u64) {
     let nb = c.nb;
+    use super::kernel_correction::{kc_xsph, kgc_matrices, KernelCorrection};
+    if c.kcorr == KernelCorrection::Kgc {
+        kgc_matrices::<K, Kern>(g, p, per, &c.kc, acc, nstart, nb);
+    }
     for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
         q.pr = q.p / (q.rho * q.rho);
         q.one_over_rho = 1.0 / q.rho;
@@ -329,6 +335,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         a.wx = 0.0;
         a.ate = 0.0;
         a.grad = [0.0; 8];
+        a.sum_wab = 0.0;
         if vort {
             a.curl_a = 0.0;
             a.curl_b = 0.0;
@@ -357,6 +364,9 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         r.xcor = eps * a.ux;
         r.zcor = eps * a.wx;
         r.tedot = a.ate;
+    }
+    if c.kcorr == KernelCorrection::Kc {
+        kc_xsph(p, ctx.acc, rates, nb, c.kc.adh, eps);
     }
     (visc_dt, ctx.pairs)
 }

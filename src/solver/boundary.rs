@@ -34,11 +34,14 @@ pub(crate) struct Prelude<K> {
     pub p_v: f32,
 }
 
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn prelude<K: Real, Kern: Kernel>(
     ctx: &mut AcCtx,
     pi: &Particle<K>,
     pj: &Particle<K>,
+    i: usize,
+    j: usize,
     drx: K,
     drz: K,
     rr2: f32,
@@ -47,8 +50,9 @@ pub(crate) fn prelude<K: Real, Kern: Kernel>(
     let dux = pi.u - pj.u;
     let duz = pi.w - pj.w;
     let (wab, frx, frz) = Kern::eval(&c.kc, rr2, drx, drz);
-    // kernel_correction_NC
-    let (frxi, frzi, frxj, frzj) = (frx, frz, frx, frz);
+    let (frxi, frzi, frxj, frzj) = super::kernel_correction::kernel_correction(
+        c.kcorr, ctx.acc, i, j, c.nb, wab, frx, frz, pi.pvol, pj.pvol,
+    );
     let robar = 0.5 * (pi.rho + pj.rho);
     let one_over_rhobar = 2.0 / (pi.rho + pj.rho);
     let cbar = 0.5 * (pi.cs + pj.cs);
@@ -205,7 +209,7 @@ impl BoundaryTreatment for Dalrymple {
         rr2: f32,
     ) {
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         full_pair::<K, V, false>(ctx, pi, pj, i, j, &pre);
     }
 }
@@ -229,7 +233,7 @@ impl BoundaryTreatment for DalrympleFloating {
         rr2: f32,
     ) {
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         full_pair::<K, V, true>(ctx, pi, pj, i, j, &pre);
     }
 }
@@ -404,7 +408,7 @@ impl BoundaryTreatment for Monaghan {
         rr2: f32,
     ) {
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
         let t = &pre.t;
         if i >= nb && j >= nb {

@@ -250,6 +250,8 @@ impl<K: Real> Sim<K> {
             }
             *a = Acc {
                 avol: 0.0,
+                sum_wab: 0.0,
+                kgc_l: [0.0; 4],
                 ax: v[0],
                 az: v[1],
                 ar: v[2],

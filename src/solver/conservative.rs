@@ -31,7 +31,7 @@ impl BoundaryTreatment for MonaghanConservative {
         rr2: f32,
     ) {
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
         let t = &pre.t;
         if i >= nb && j >= nb {
@@ -467,7 +467,7 @@ impl BoundaryTreatment for MonaghanFloatingConservative {
         rr2: f32,
     ) {
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
         let nbfm = ctx.c.nbfm;
         let (dux, duz) = (pre.t.dux, pre.t.duz);

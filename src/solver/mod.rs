@@ -19,6 +19,7 @@ pub mod energy;
 pub mod eos;
 pub mod filter;
 pub mod getdata;
+pub mod kernel_correction;
 pub mod kernels;
 pub mod moving;
 pub mod particles;

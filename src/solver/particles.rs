@@ -68,6 +68,10 @@ pub struct Acc {
     pub curl_b: f32,
     /// rate of the volume (conservative formulation)
     pub avol: f32,
+    /// KC: the Shepard sum of the kernel (`sum_wab`)
+    pub sum_wab: f32,
+    /// KGC: the corrected-gradient matrix `L` (`aL_a11, aL_a12, aL_a21, aL_a22`)
+    pub kgc_l: [f32; 4],
 }
 
 /// The conserved variables of the conservative (Riemann) formulation, and their values at the

@@ -125,8 +125,18 @@ impl<K: Real> Sim<K> {
                 cfg.ind.ndt_filter_perform
             );
         }
-        if cfg.ind.i_kernel_correction != 0 {
-            bail!("INDAT line 38: kernel corrections (KC/KGC) are not ported yet");
+        let Some(kcorr) =
+            super::kernel_correction::KernelCorrection::from_indat(cfg.ind.i_kernel_correction)
+        else {
+            bail!(
+                "INDAT line 38: i_kernelcorrection must be 0, 1 or 2, found {}",
+                cfg.ind.i_kernel_correction
+            );
+        };
+        if kcorr != super::kernel_correction::KernelCorrection::None
+            && cfg.ind.i_riemann_solver != 0
+        {
+            bail!("INDAT line 38: kernel corrections with a Riemann solver are not ported yet");
         }
         match cfg.ind.i_riemann_solver {
             0 | 1 => {}
@@ -155,6 +165,7 @@ impl<K: Real> Sim<K> {
             grz: -9.81,
             cs0: cfg.cs0,
             pi: cfg.pi,
+            kcorr,
             riemann: super::riemann::RiemannConsts {
                 eos: cfg.eos,
                 i_eos: cfg.ind.i_eos,

@@ -81,6 +81,13 @@ fn generate(root: &Path, tag: &str, case: u32, edits: &[Edit]) -> PathBuf {
     std::fs::write(dir.join(&name), &deck).unwrap();
     let parsed = legacy_format::deck::parse_deck(&name, &deck)
         .unwrap_or_else(|e| panic!("{tag}: the derived deck does not parse: {e}"));
+    // the side data the solver reads (Case4's measured paddle motion, Case7's focused wave)
+    for f in ["Benchmark_4_run30.txt", "FocusWavePaddle.dat"] {
+        let src = root.join(format!("Case{case}/short/{f}"));
+        if src.exists() {
+            std::fs::copy(&src, dir.join(f)).unwrap();
+        }
+    }
     let mut log = Vec::new();
     sphysics::gen::generate(&parsed, &dir, &dir, &mut log)
         .unwrap_or_else(|e| panic!("{tag}: the generator failed: {e:#}"));
@@ -279,6 +286,58 @@ fn case1_beeman_advances() {
     }
     assert!(dir.join("EPART").exists());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Run to the end; run again, stop after PART_0002 and `--resume`: every output identical
+/// (the multistep schemes' memory is in the checkpoint).
+fn resume_identical(tag: &str, edits: &[Edit]) {
+    let Some(root) = golden_root() else { return };
+    let a = generate(&root, &format!("{tag}-a"), 1, edits);
+    let b = generate(&root, &format!("{tag}-b"), 1, edits);
+    run(&a, &quiet()).unwrap();
+    let stop = RunOptions {
+        stop_after_part: Some(2),
+        ..quiet()
+    };
+    run(&b, &stop).unwrap();
+    assert!(!b.join("PART_0003").exists());
+    let resume = RunOptions {
+        resume: true,
+        ..quiet()
+    };
+    run(&b, &resume).unwrap();
+    let mut errs = Vec::new();
+    for f in [
+        "PART_0003",
+        "PART_0004",
+        "EPART",
+        "DT",
+        "ENERGY",
+        "RESTART",
+        "Floating_Bodies.RESTART",
+    ] {
+        let x = std::fs::read(a.join(f)).unwrap();
+        let y = std::fs::read(b.join(f)).unwrap_or_default();
+        if x != y {
+            errs.push(format!("{tag}: {f} differs after --resume"));
+        }
+    }
+    assert!(errs.is_empty(), "{}", errs.join("\n"));
+    let _ = std::fs::remove_dir_all(&a);
+    let _ = std::fs::remove_dir_all(&b);
+}
+
+#[test]
+fn verlet_resume_is_bit_identical() {
+    resume_identical(
+        "verlet-resume",
+        &[Set(3, "2"), InsertAfter(3, VERLET_LINE), Set(14, "1")],
+    );
+}
+
+#[test]
+fn beeman_resume_is_bit_identical() {
+    resume_identical("beeman-resume", &[Set(3, "4")]);
 }
 
 /// A run whose time no longer advances (INDAT dt = 0, fixed step) stops with an error naming

@@ -18,7 +18,7 @@ use legacy_format::runfiles::{CkptReader, CkptWriter};
 
 /// The checkpoint's file name.
 pub const CKPT_NAME: &str = "sphysics.ckpt";
-const VERSION: i32 = 2;
+const VERSION: i32 = 3;
 
 fn w_k<K: Real>(w: &mut CkptWriter, x: K) {
     w.u64(x.to_bits64());

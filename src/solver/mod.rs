@@ -9,6 +9,7 @@
 //! integrator and the density filter are matched once per step.
 
 pub mod ac;
+pub mod beeman;
 pub mod boundary;
 pub mod cells;
 pub mod checkpoint;
@@ -19,6 +20,7 @@ pub mod eos;
 pub mod filter;
 pub mod floating;
 pub mod getdata;
+pub mod kernel_correction;
 pub mod kernels;
 pub mod moving;
 pub mod particles;
@@ -28,6 +30,7 @@ pub mod riemann;
 pub mod simulate;
 pub mod step;
 pub mod timestep;
+pub mod verlet;
 pub mod viscosity;
 
 use anyhow::{bail, Context};

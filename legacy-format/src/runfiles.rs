@@ -159,6 +159,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[allow(clippy::excessive_precision)] // the values as the files print them
     fn golden_lines() {
         assert_eq!(dt_header(), " time dt1 dt2 dt_new\n");
         assert_eq!(

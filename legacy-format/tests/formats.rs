@@ -167,6 +167,7 @@ fn spec_table() {
 }
 
 #[test]
+#[allow(clippy::excessive_precision)] // a tie needs every digit
 fn huge_negative_zero_and_three_digit_exponents() {
     assert_eq!(list_record(&[Item::R4(f32::MAX)]), "   3.40282347E+38");
     assert_eq!(

@@ -125,7 +125,7 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
     rr2: f32,
 ) {
     let (pi, pj) = (&p[i], &p[j]);
-    let pre = prelude::<K, Kern>(ctx, pi, pj, drx, drz, rr2);
+    let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
     let nb = ctx.c.nb;
     let nbfm = ctx.c.nbfm;
     let t = pre.t;

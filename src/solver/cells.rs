@@ -166,7 +166,8 @@ pub fn setup_grid<K: Real>(
             *zmin = q.z.to_f32();
         }
     };
-    for q in &p[1..nb] {
+    // as the Fortran: seeded from particle 1, extended over 2..nb (none when nb <= 1)
+    for q in p.get(1..nb).unwrap_or(&[]) {
         ext(q, &mut xmin, &mut xmax, &mut zmin, &mut zmax);
     }
     let mut c = Container {

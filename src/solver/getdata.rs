@@ -536,9 +536,6 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     }
     let eta = 0.1 * h;
     let eta2 = eta * eta;
-    if nb == 0 {
-        bail!("INDAT: nb = 0; the grid is set up from the boundary particles");
-    }
     let periodic_x = ind.i_periodic_obs[0] == 1;
     let paddle_xmin = movers
         .paddle

@@ -7,6 +7,18 @@
 //! [`checkpoint`]. The options that act per pair (kernel, viscosity, boundary treatment) and the
 //! position kind K are chosen once here and monomorphised into [`simulate::Sim::run_loop`]; the
 //! integrator and the density filter are matched once per step.
+//!
+//! Beyond the Fortran (no effect on any output it could write):
+//! - no fixed capacities: a cell holds any number of particles (the Fortran stopped above 120)
+//!   and the grid any number of cells (it stopped above 30000);
+//! - DT, ENERGY and sph.out are kept in memory and rewritten whole, atomically, when they grow
+//!   (see [`poute`]); every other file is written through a temporary name and a rename;
+//! - the closing `time_begin`/`time_end` lines of sph.out hold wall-clock seconds (CPU_TIME
+//!   cannot be reproduced);
+//! - the CSPH velocity gradients are accumulated only when the SPS viscosity reads them;
+//! - a run that goes unstable (a non-finite particle, a step that no longer advances time,
+//!   100 particles lost in one step) stops with an error naming time, step, particle and cause;
+//! - [`checkpoint`]: `sphysics run --resume` continues bit-identically.
 
 pub mod ac;
 pub mod beeman;

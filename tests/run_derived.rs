@@ -226,6 +226,46 @@ derived_test!(
     CASE1_KGC_DOUBLE_DET
 );
 derived_test!(
+    /// repulsive boundary + predictor-corrector + SPS + Shepard + double + quadratic (Case4,
+    /// with its measured paddle motion), with KC and vorticity
+    case4_kc_vort,
+    4,
+    [Set(6, "1"), Set(9, "1")],
+    CASE4_KC_VORT
+);
+derived_test!(
+    /// floating bodies with Dalrymple's boundary, with KGC
+    case8_kgc,
+    8,
+    [Set(6, "2")],
+    CASE8_KGC
+);
+derived_test!(
+    case1_verlet_monaghan,
+    1,
+    [
+        Set(3, "2"),
+        InsertAfter(3, VERLET_LINE),
+        Set(13, "1"),
+        Set(14, "1.0e-5")
+    ],
+    CASE1_VERLET_MONAGHAN
+);
+derived_test!(
+    /// vorticity with the repulsive boundary, laminar viscosity and Shepard's filter
+    case1_vort_monaghan_laminar,
+    1,
+    [
+        Set(9, "1"),
+        Set(13, "1"),
+        Set(14, "1.0e-5"),
+        Set(7, "2"),
+        Set(8, "1.0e-6"),
+        Set(4, "1")
+    ],
+    CASE1_VORT_MONAGHAN_LAMINAR
+);
+derived_test!(
     /// the non-conservative Riemann solver (another branch ports it)
     #[ignore]
     case3_riemann_nc,
@@ -2287,6 +2327,358 @@ const CASE1_KGC_DOUBLE_DET: &[(&str, &str)] = &[
     (
         "matlabin",
         "02dab3105e313b7c2729f85e3cb332590d9a28a25582c33740228c07c8ee68a8",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE4_KC_VORT: &[(&str, &str)] = &[
+    (
+        "Benchmark_4_initialPositions.dat",
+        "f4df213929c8603a6b89b9fc731527666157e9d50d0fc1dadf26fae8bebd9f09",
+    ),
+    (
+        "DT",
+        "619ab2c3cbb0a3d50b50d23cafe74b37e270dc990b0275347f449b6e45833a59",
+    ),
+    (
+        "ENERGY",
+        "6d57d66d16c53513cf75a6749759416c380fcd17cfee4e58976e2be5315e0c1f",
+    ),
+    (
+        "EPART",
+        "ce749c4fb969f3c0fdbc62cf68063885a0c08f50a95573023c8ec8092b22e6b8",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "9a76cd21c1e7a28a87a947fba41bc88f4b43f8fcf92bcf9052a875d21256293c",
+    ),
+    (
+        "INDAT",
+        "02882bc8760dd21f9f8478152d3613dd8c89e532c0edd45abc0bdd3069fe7236",
+    ),
+    (
+        "IPART",
+        "d82db9f5482d99a9c8126e0cf83d360d5d8dbc8d340a46109dbd589c9d54fde7",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "NORMALS.init",
+        "5e3c1e81761b26816dcf821a4228588e90bef1d2defef7aea1af674289d125a3",
+    ),
+    (
+        "PART_0001",
+        "7dcb1adda8f37cb654b85de92b6d15b27a9271f1d7dab8de81d395533f2904d5",
+    ),
+    (
+        "PART_0002",
+        "34997e0218a50b8de9d4b8efc97b6d94478a556d755591d8540960652d2b7081",
+    ),
+    (
+        "PART_0003",
+        "1a367e369c87d6b2059c864d08fb49b0d899a53346c3363e47b7f1dd5aea5c62",
+    ),
+    (
+        "PART_0004",
+        "5a1997232fc0a4dcc4c5402e6c00a69d51e252563210bd5321d566097b8b43a7",
+    ),
+    (
+        "RESTART",
+        "9ad5e496357f71ae3e3f95e87ab493745102e2b8e7fa9c290e1a3edd0b1a8610",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "e9227b69b6c3601b40edfab8eb4ec855ce9be2ee996a39cbf5f3da2ce4f212bb",
+    ),
+    (
+        "VORT_0001",
+        "10e0b7071d36836c73685a122d74748f9a3369cea1f0e08488f0e649bbe37391",
+    ),
+    (
+        "VORT_0002",
+        "be46de250806d149ebd1b5a9f9157983c07af80eed9a82097684e5afd7038b04",
+    ),
+    (
+        "VORT_0003",
+        "2900282e045d0f487508b90708bb558a87c67024a548e396407bd7292e5b62fe",
+    ),
+    (
+        "VORT_0004",
+        "3926d4f034e56aa6427162d46e946c76f00ffac503e45c31bba1b3deacad0037",
+    ),
+    (
+        "fort.34",
+        "3926d4f034e56aa6427162d46e946c76f00ffac503e45c31bba1b3deacad0037",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "1a907e15cb56b52936bfcef05087d92df27b54e8f5c1145c614eab3dfe4ae34e",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE8_KGC: &[(&str, &str)] = &[
+    (
+        "DT",
+        "117111e15d61e96732651ad2d9538c24533f0d6b9e96232e070dbe80b5c15650",
+    ),
+    (
+        "ENERGY",
+        "d40f0b85f2975310d800d279a65348ab35836c44e7c37fb3c49e035972dedd73",
+    ),
+    (
+        "EPART",
+        "9677c21c1a6820d921057b72bee6d571a37035b5989042f235f556e2525860f7",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "0819ee6da048820924624ca218ef2afde9c88feb3d900f6b2db812303bb070da",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "7fff17d250df85caed5b653363035f8d3444d57826c561c111bd84e936a4ef47",
+    ),
+    (
+        "INDAT",
+        "afef0f4e7107c10b94e2cbc287962eb5ef9ead55391dec235d33325e63532f1b",
+    ),
+    (
+        "IPART",
+        "1ea636665b14ae9929022f062456014fc09d337e436bd975f1a4b1b12e321d00",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "PART_0001",
+        "a52c434f4dccfcdc523ccd4ab54f102862a362f6786048d5684e3afc97094dc7",
+    ),
+    (
+        "PART_0002",
+        "c797df7d5b446d1905d8e65259e80f232ffa7d50e41e852ff79cc685ca0bae62",
+    ),
+    (
+        "PART_0003",
+        "de49be62b7ef6522944e94b423dbf680735bfe634c72d3e3888850adfd9e71d2",
+    ),
+    (
+        "PART_0004",
+        "7578035bd6ee4cb12f4f473b20ebbbc605ff677addf9db53175c4989b9877bc7",
+    ),
+    (
+        "RESTART",
+        "1475e74b904921e843cbe56b0eb9d6c3dd82677a69ed9e9fa2438c3dabe59c9d",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "b3e1c7cf397d0ae13b6d7fd34de22696f9a5aaaf54e22eccc16e71d48c266365",
+    ),
+    (
+        "obstacle",
+        "77f27bf18867a752b3a6f8616d9d238e7d8d29d648a4dec16e7a57ee0dbadaed",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE1_VERLET_MONAGHAN: &[(&str, &str)] = &[
+    (
+        "DT",
+        "0df5989918e7058ffef641e288fbc4cfd48ae663629805b616b547020c7dfeee",
+    ),
+    (
+        "ENERGY",
+        "505ead32e6a65e227a1fddb0b46f7a56956a3176a0e8b60d817f38518c66bc8f",
+    ),
+    (
+        "EPART",
+        "14bde7373a565560ec32e720b98b43f4a57b2d8769c98aaef6ac5706cb1bc3fc",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "9ae94183c023039ad6d387267092158bf43fc6a1e7029deb7bedb02937b8c737",
+    ),
+    (
+        "INDAT",
+        "d290944abc976b44f0c6a002b20e4a4b39d11f287d7c55099ca31ece2e9c9a36",
+    ),
+    (
+        "IPART",
+        "5f83ae44542c7b7b55c5add9023129e2eec74574943c93cc14f55072031d6a04",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "NORMALS.init",
+        "8245715122a71c2d32a66acb0cff3cf87043d7fa426798833800eaf1191944f0",
+    ),
+    (
+        "PART_0001",
+        "47b37efd7cecbb4ea43e57415c8ddbf5d76db63a513331e8d9f47b5a6ee33cfe",
+    ),
+    (
+        "PART_0002",
+        "61543359fcbfbffb303673b3116640b4eafba618e3af5d187bad8fbb1a39bf19",
+    ),
+    (
+        "PART_0003",
+        "321d67e975ef9f6a85b1ee3ba736bdcb243c1a0bd27234b10f4768d040691c09",
+    ),
+    (
+        "PART_0004",
+        "bf8385d487317082c9fc14603dfb52012c020042a0fba0e5da63284af7dc23fd",
+    ),
+    (
+        "RESTART",
+        "a70c8cf4d7ab4f3f0b3ce818b0965ddd45fa303d9b007732f15e02dc6f889d05",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "3e3008402202a3dc28a59f392d7a68a11f3b5e2ffdee3fdcede8e7e905a6ff76",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE1_VORT_MONAGHAN_LAMINAR: &[(&str, &str)] = &[
+    (
+        "DT",
+        "8f47b86eb064e05c582cfad57e36e83e7c648a66fec539fcfeed7cbecfa92d29",
+    ),
+    (
+        "ENERGY",
+        "ab0489fa08a502d13fbac4f20423f8848918dd3d5755a4eff698c4cfc0a07929",
+    ),
+    (
+        "EPART",
+        "57fdda1148195be2b8c2d4f8eab36a27f5b2a4249ac0a12f772b9fa8d1cde25b",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "9ae94183c023039ad6d387267092158bf43fc6a1e7029deb7bedb02937b8c737",
+    ),
+    (
+        "INDAT",
+        "8796b105f17d7490362f3f34bb368e750d11da6acef5ab3cc3678df476ce43cb",
+    ),
+    (
+        "IPART",
+        "5f83ae44542c7b7b55c5add9023129e2eec74574943c93cc14f55072031d6a04",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "NORMALS.init",
+        "8245715122a71c2d32a66acb0cff3cf87043d7fa426798833800eaf1191944f0",
+    ),
+    (
+        "PART_0001",
+        "9bd1580b0b2f76998ce1adc5bd50b46f93e1e4521f5355464cf2dab4a52849b1",
+    ),
+    (
+        "PART_0002",
+        "6e9c0c2f7d0f6e7d3241935c9fdbfd74e52d9e190b5f1a5ba597e47bd0b7d121",
+    ),
+    (
+        "PART_0003",
+        "24b853035b0b0103cc5a99a2aa38fb9c3c1e791ddffc03ffbf85b1e82c5f8eb0",
+    ),
+    (
+        "PART_0004",
+        "31f2cb65ff2ee2c81c56d9aabf13d655b4f695be8429a3db190f3598d377a95f",
+    ),
+    (
+        "RESTART",
+        "47da6fb1686752c2964845c6248cc218e2b40b445ba97b0e97368e22518414db",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "VORT_0001",
+        "1c25ca1adfd851322c5e9115c34862263c287da4436034ab58b7b68240b53ddc",
+    ),
+    (
+        "VORT_0002",
+        "e21a566e885d0af1933728dfe2344170aad3bd453692b006131012a5f42f3d65",
+    ),
+    (
+        "VORT_0003",
+        "8f58da82fee9326b7010bcbd4ce57b5dec5225fbcfda56175bc49a17899865b3",
+    ),
+    (
+        "VORT_0004",
+        "803c937ff024fc04391bb7377e385a15dd1cc692e6a67656fca3ee3798c0b100",
+    ),
+    (
+        "fort.34",
+        "803c937ff024fc04391bb7377e385a15dd1cc692e6a67656fca3ee3798c0b100",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "3e3008402202a3dc28a59f392d7a68a11f3b5e2ffdee3fdcede8e7e905a6ff76",
     ),
     (
         "obstacle",

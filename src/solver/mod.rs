@@ -2,11 +2,12 @@
 //! RESTART / Floating_Bodies.RESTART / sph.out out, byte for byte as the Fortran writes them.
 //!
 //! One module per physical piece, with SPHysics' names: [`getdata`], [`particles`], [`cells`],
-//! [`kernels`], [`eos`], [`viscosity`], [`boundary`], [`ac`] (the pair sweep, written once),
-//! [`correct`], [`step`], [`timestep`], [`filter`], [`moving`], [`energy`], [`poute`],
-//! [`checkpoint`]. The options that act per pair (kernel, viscosity, boundary treatment) and the
-//! position kind K are chosen once here and monomorphised into [`simulate::Sim::run_loop`]; the
-//! integrator and the density filter are matched once per step.
+//! [`kernels`], [`kernel_correction`], [`eos`], [`viscosity`], [`boundary`], [`ac`] (the pair
+//! sweep, written once), [`correct`], [`step`] (predictor–corrector, symplectic), [`verlet`],
+//! [`beeman`], [`timestep`], [`filter`], [`moving`], [`energy`], [`poute`], [`checkpoint`].
+//! The options that act per pair (kernel, viscosity, boundary treatment) and the position kind
+//! K are chosen once here and monomorphised into [`simulate::Sim::run_loop`]; the integrator,
+//! the kernel correction and the density filter are matched at run time.
 
 pub mod ac;
 pub mod beeman;

@@ -266,6 +266,41 @@ derived_test!(
     CASE1_VORT_MONAGHAN_LAMINAR
 );
 derived_test!(
+    /// Verlet with floating bodies (their half step dt2 stays 0 under Verlet)
+    case8_verlet,
+    8,
+    [Set(3, "2"), InsertAfter(3, VERLET_LINE), Set(14, "1")],
+    CASE8_VERLET
+);
+derived_test!(
+    case1_gaussian_verlet_double,
+    1,
+    [
+        Set(2, "1"),
+        Set(3, "2"),
+        Set(14, "1"),
+        InsertAfter(3, "17                      ndt_VerletPerform ?"),
+        Set(39, "2")
+    ],
+    CASE1_GAUSSIAN_VERLET_DOUBLE
+);
+derived_test!(
+    /// Verlet with the repulsive boundary, SPS, Shepard, double, flap paddle (about 40 s)
+    #[ignore]
+    case3_verlet,
+    3,
+    [Set(3, "2"), InsertAfter(3, VERLET_LINE)],
+    CASE3_VERLET
+);
+derived_test!(
+    /// KGC with the Gaussian kernel and SPS (about 50 s)
+    #[ignore]
+    case1_kgc_gaussian_sps,
+    1,
+    [Set(6, "2"), Set(2, "1"), Set(7, "3"), Set(8, "1.0e-6")],
+    CASE1_KGC_GAUSSIAN_SPS
+);
+derived_test!(
     /// the non-conservative Riemann solver (another branch ports it)
     #[ignore]
     case3_riemann_nc,
@@ -2683,6 +2718,306 @@ const CASE1_VORT_MONAGHAN_LAMINAR: &[(&str, &str)] = &[
     (
         "obstacle",
         "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE3_VERLET: &[(&str, &str)] = &[
+    (
+        "DT",
+        "3325dcce0684979352cbca81babb1ca271c03efbf73cb0e37f660c0cde591552",
+    ),
+    (
+        "ENERGY",
+        "f8d650ba3c91da2c906e0f848ef5c93bc55c532fd66af97be149170524f70a73",
+    ),
+    (
+        "EPART",
+        "90df3a5cdfa3cfa9124e6929a85f7615ee08b5a04afd991be0436118a86e34d1",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "ca21eafc17f332ca2f42128ae470c1934e3edbaa1555c2242dd6ac510bd8335f",
+    ),
+    (
+        "INDAT",
+        "49d54b34ba81634c4689049a573b689fbda3939ae592263f4172499b32ec126a",
+    ),
+    (
+        "IPART",
+        "ff85f93ac5a67c75766091b7ea0ff0db931a91d14d62740f98bde060f2bec3a3",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "NORMALS.init",
+        "593fc9f67a704ff466bef245c2c637ccc9bba397e49728d96647cf3b2fe00a02",
+    ),
+    (
+        "PART_0001",
+        "561ea34caa85f5cd0115eb08c01e1f166262d486dff18bbd81006eb4e3169d2d",
+    ),
+    (
+        "PART_0002",
+        "80e195e8e55169cb90f627efaa24d93b664cf718eed1ed3c61199f2ea0977820",
+    ),
+    (
+        "PART_0003",
+        "cf6f06e877f7d28c32501ef9b8b29cc76ea7c0d156f46a9044469b0f03d71458",
+    ),
+    (
+        "PART_0004",
+        "1a453c4b7b3bcfe817a44b3345aa6504bdf9abe8558348e13acf212c01518033",
+    ),
+    (
+        "RESTART",
+        "bc1028f68969057c3ce760157063cb275528b771e3d6b35180cf20ad55f6c331",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "4678c04555885c80a1c2c865d4593a66dd142958cd959e133417392dbf6c3c96",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "2fd73868e4f19fda42275936c11e57cd3f46b0be68675ff93edc17050e26c368",
+    ),
+];
+const CASE1_KGC_GAUSSIAN_SPS: &[(&str, &str)] = &[
+    (
+        "DT",
+        "48598767e7626de3d5214075096c4cc6c479645e9df8ff9e1b049e4df3fe6b78",
+    ),
+    (
+        "ENERGY",
+        "a170ff5606e6489613f687488c77b479a790ac62f54edc1db7a8893e397b96d0",
+    ),
+    (
+        "EPART",
+        "122f0d6ccfbe05265fce46c7382755efd1003e191018d597ac1c245ebddb3cf1",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "d19ae22a1c664e005c18893a9ba14b7759861aac3820785cae5d9036780ba0cb",
+    ),
+    (
+        "INDAT",
+        "2dd07f4c6680dc621f5f4b3e6f8d1008a72b073dcd88da206586c2c511da3942",
+    ),
+    (
+        "IPART",
+        "93764caacd68e83bc1a091693bb4752a65b14d27356b7abc36a60eaae33da7f1",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "PART_0001",
+        "bfecc651be875d35e41eea53b441af0adfc180bc59ae9fe234240cd55181a43f",
+    ),
+    (
+        "PART_0002",
+        "77cef4363e2899c174fdd7e941a175ef8838bb8d91592308b54d8ddfa8c6b535",
+    ),
+    (
+        "PART_0003",
+        "159465383546670263789a4e799ce5ceda590723b49ccb1a9662ecc96349ecfd",
+    ),
+    (
+        "PART_0004",
+        "3bdac6ea7d23edcafec8effbba45264aa436c1fd4f144fc03f5a0e05ea2848f6",
+    ),
+    (
+        "RESTART",
+        "7d429a05e3c3f3237a40f39fcd966f764033a42eca62c4a140d4c3715a5a5981",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "02dab3105e313b7c2729f85e3cb332590d9a28a25582c33740228c07c8ee68a8",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE1_GAUSSIAN_VERLET_DOUBLE: &[(&str, &str)] = &[
+    (
+        "DT",
+        "6b5ec96fdae7debc8a4ed3d3e6591e089122cb29082ac802d8c9ed1d45cd6f3f",
+    ),
+    (
+        "ENERGY",
+        "54b747c6de16fa0a0b99a85a4bbbd1550ad75d75e3ea439e5eb0ff4caf468122",
+    ),
+    (
+        "EPART",
+        "8cb26cc16d404d96d903905ff54cfa9d356cb94e2df2933796876ab58b62ad2c",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "d19ae22a1c664e005c18893a9ba14b7759861aac3820785cae5d9036780ba0cb",
+    ),
+    (
+        "INDAT",
+        "778485113835ba98e2c377d9b9bfc2f4a66d8fd70c0963253470cf2b4cda1928",
+    ),
+    (
+        "IPART",
+        "93764caacd68e83bc1a091693bb4752a65b14d27356b7abc36a60eaae33da7f1",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "PART_0001",
+        "97fa56a8b9e4c27fb18b13ad9510ee981f00f8e3071ab93f375f0198cffabdd7",
+    ),
+    (
+        "PART_0002",
+        "c75faa13089013d7a52648a56ed15e7af78716e8ca6c415099128627d818defb",
+    ),
+    (
+        "PART_0003",
+        "85ba966f5e901d02287dccd67bec131fa93f5d7bb70dfb64a8a6512ad9ff5729",
+    ),
+    (
+        "PART_0004",
+        "ba0f8685a35cb6e4b0932b4d206ac70c2c19ea36e19790657a5b7b1effdbae7c",
+    ),
+    (
+        "RESTART",
+        "73572177f422497c2f2ae590858df11b3b27d8f2c4835c3a6d1d28c0eb144d90",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "02dab3105e313b7c2729f85e3cb332590d9a28a25582c33740228c07c8ee68a8",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE8_VERLET: &[(&str, &str)] = &[
+    (
+        "DT",
+        "db2e56e7125bc2e078c9797d3c8f22d4899a8c9069b18489c65a0b3b9661148a",
+    ),
+    (
+        "ENERGY",
+        "93073cb0e3f42ba4b5e2e1bccbeee0f69b8793335ff93d640f0ca872e2476b50",
+    ),
+    (
+        "EPART",
+        "7b4014c8614c04500d87a2553fcbd7250de0e24f7ab99dd4b92150f62a2b4831",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "7fff17d250df85caed5b653363035f8d3444d57826c561c111bd84e936a4ef47",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "7fff17d250df85caed5b653363035f8d3444d57826c561c111bd84e936a4ef47",
+    ),
+    (
+        "INDAT",
+        "affadfd01fa649770b9fad03dd91c508d15430c65a1f706b9ab76ff517915438",
+    ),
+    (
+        "IPART",
+        "1ea636665b14ae9929022f062456014fc09d337e436bd975f1a4b1b12e321d00",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "PART_0001",
+        "8461a3a516a035bb8781c5dd858090d43dd1a1e66e6ae4648f8ddd63860ceac7",
+    ),
+    (
+        "PART_0002",
+        "45be5bf29a54a3923828643b238e5b5e1531ed8674d373822c1d083d1f762191",
+    ),
+    (
+        "PART_0003",
+        "0311acb992f91b7ded24d4ab35dfeef445dff2899f5cec75de80498d7f760a34",
+    ),
+    (
+        "PART_0004",
+        "7fdb291448da59bb62407630aea3d08b3c04cede24bdc7be1830b9bc11154482",
+    ),
+    (
+        "RESTART",
+        "4d6287fff579bdd56c61f2f318cbaf0db9af4b6389d12dc3caf87681e4bd5eb1",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "b3e1c7cf397d0ae13b6d7fd34de22696f9a5aaaf54e22eccc16e71d48c266365",
+    ),
+    (
+        "obstacle",
+        "77f27bf18867a752b3a6f8616d9d238e7d8d29d648a4dec16e7a57ee0dbadaed",
     ),
     (
         "wavemaker",

@@ -33,6 +33,8 @@ impl<K: Real> Sim<K> {
             o.te = q.te;
         }
         self.nstep_verlet = 0;
+        // common dt2 (the floating bodies' half step) is never set by this scheme: it stays 0
+        self.dt2 = 0.0;
     }
 
     /// One Verlet step.

@@ -19,6 +19,7 @@ pub mod correct;
 pub mod energy;
 pub mod eos;
 pub mod filter;
+pub mod floating;
 pub mod getdata;
 pub mod kernel_correction;
 pub mod kernels;
@@ -223,9 +224,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         };
     }
     match ind.ibc {
-        1 if floating => {
-            bail!("IBC = 1 with floating bodies (monaghanBC_FloatingBodies) is not ported yet")
-        }
+        1 if floating => kern!(floating::MonaghanFloating),
         1 => kern!(Monaghan),
         2 if floating => kern!(DalrympleFloating),
         2 => kern!(Dalrymple),

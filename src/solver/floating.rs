@@ -1,0 +1,252 @@
+//! Floating bodies with Monaghan's repulsive boundary (IBC = 1) in the plain (non-Riemann)
+//! build: the pair interaction of `celij/self_BC_Monaghan_FloatingBodies_2D.f`, whose `self`
+//! and `celij` differ in two terms, with the repulsive force and friction of
+//! `monaghanBC_FloatingBodies_2D.f` ([`super::boundary::monaghan_bc_fb`]).
+//!
+//! The rigid-body update is [`super::moving::RigidBodies::apply`]; the Dalrymple floating-body
+//! pair is [`super::boundary::DalrympleFloating`], the conservative one
+//! [`super::conservative::MonaghanFloatingConservative`].
+
+use super::ac::AcCtx;
+use super::boundary::{monaghan_bc_fb, prelude, BoundaryTreatment, FbSweep, Prelude};
+use super::kernels::Kernel;
+use super::moving::RigidBodies;
+use super::particles::{pair_mut, Acc, Particle};
+use super::real::Real;
+use super::viscosity::Viscosity;
+
+/// The friction sums of a new sweep (zeroed, as `ac` does) over the bodies' state; empty
+/// without bodies.
+pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
+    rb.x_friction.iter_mut().for_each(|v| *v = 0.0);
+    rb.z_friction.iter_mut().for_each(|v| *v = 0.0);
+    rb.nb_in_friction.iter_mut().for_each(|v| *v = 0);
+    FbSweep {
+        x_friction: &mut rb.x_friction,
+        z_friction: &mut rb.z_friction,
+        nb_in_friction: &mut rb.nb_in_friction,
+        x_nonfriction: &rb.x_nonfriction,
+        z_nonfriction: &rb.z_nonfriction,
+        friction_coeff: &rb.friction_coeff,
+        body_of: &rb.body_of,
+        one_over_u_parallel_max: rb.one_over_u_parallel_max,
+        vnorm_mass,
+    }
+}
+
+/// The fluid–fluid interaction of the Monaghan floating-body build. Its `celij` scatters
+/// the XSPH term of `j` with `pm(j)`, its `self` the energy of `i` with `term2j`
+/// (`SELF` selects which).
+#[inline(always)]
+fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
+    ctx: &mut AcCtx,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    i: usize,
+    j: usize,
+    pre: &Prelude<K>,
+) {
+    let c = ctx.c;
+    let t = &pre.t;
+    let p_v = pre.p_v;
+    let (pmi, pmj) = (t.pmi, t.pmj);
+    let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
+    let (dux, duz) = (t.dux, t.duz);
+    let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
+    ai.ax -= (pmj * p_v) * frxi;
+    ai.az -= (pmj * p_v) * frzi;
+    aj.ax += (pmi * p_v) * frxj;
+    aj.az += (pmi * p_v) * frzj;
+    if V::SPS {
+        let fni = pj.pvol * frxi;
+        let fzi = pj.pvol * frzi;
+        let fnj = pi.pvol * frxj;
+        let fzj = pi.pvol * frzj;
+        ai.grad[0] -= dux * fni;
+        ai.grad[1] -= dux * fzi;
+        ai.grad[2] -= duz * fni;
+        ai.grad[3] -= duz * fzi;
+        aj.grad[0] -= dux * fnj;
+        aj.grad[1] -= dux * fzj;
+        aj.grad[2] -= duz * fnj;
+        aj.grad[3] -= duz * fzj;
+        let drho = pi.rho - pj.rho;
+        ai.grad[4] -= drho * fni;
+        ai.grad[5] -= drho * fzi;
+        aj.grad[4] -= drho * fnj;
+        aj.grad[5] -= drho * fzj;
+        let dte = pi.te - pj.te;
+        ai.grad[6] -= dte * fni;
+        ai.grad[7] -= dte * fzi;
+        aj.grad[6] -= dte * fnj;
+        aj.grad[7] -= dte * fzj;
+    }
+    let (term2i, term2j) = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
+    ai.ar += pmj * (dux * frxi + duz * frzi);
+    aj.ar += pmi * (dux * frxj + duz * frzj);
+    let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);
+    let term1j = (0.5 * p_v) * (frxj * dux + frzj * duz);
+    ai.ate += pmj * (term1i + if SELF { term2j } else { term2i });
+    aj.ate += pmi * (term1j + term2j);
+    let a = (pmj * pre.wab) * t.one_over_rhobar;
+    ai.ux -= dux * a;
+    ai.wx -= duz * a;
+    let b = (if SELF { pmi } else { pmj } * pre.wab) * t.one_over_rhobar;
+    aj.ux += dux * b;
+    aj.wx += duz * b;
+    if ctx.vort {
+        let cc = pmj / pi.rho;
+        ai.curl_a += (duz * frxi) * cc;
+        ai.curl_b += (dux * frzi) * cc;
+        let d = pmi / pj.rho;
+        aj.curl_a += (duz * frxj) * d;
+        aj.curl_b += (dux * frzj) * d;
+    }
+}
+
+/// `temp = pVol*visc_wall*((drx*frx + drz*frz)/(rr2 + eta2))`, the viscous wall term.
+#[inline(always)]
+fn wall_visc<K: Real>(ctx: &AcCtx, pvol: f32, drx: K, drz: K, frx: f32, frz: f32, rr2: f32) -> f32 {
+    let c = ctx.c;
+    (K::from_f32(pvol * c.visc_wall)
+        * ((drx * K::from_f32(frx) + drz * K::from_f32(frz)) / K::from_f32(rr2 + c.eta2)))
+    .to_f32()
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    rr2: f32,
+) {
+    let (pi, pj) = (&p[i], &p[j]);
+    let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
+    let nb = ctx.c.nb;
+    let nbfm = ctx.c.nbfm;
+    let t = pre.t;
+    let (dux, duz) = (t.dux, t.duz);
+    if i >= nb && j >= nb {
+        fluid_pair::<K, V, SELF>(ctx, pi, pj, i, j, &pre);
+    } else if i >= nb {
+        let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+        let temp = wall_visc(ctx, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
+        {
+            let a = &mut ctx.acc[i];
+            a.ax += fx;
+            a.az += fz;
+            a.ax += temp * dux;
+            a.az += temp * duz;
+        }
+        if j >= nbfm {
+            // the opposite force on the body, times the fluid particle's mass
+            let pv = if SELF { pj.pvol } else { pi.pvol };
+            let temp = wall_visc(ctx, pv, drx, drz, t.frxj, t.frzj, rr2);
+            let a = &mut ctx.acc[j];
+            a.ax -= fx * pi.pm;
+            a.az -= fz * pi.pm;
+            a.ax -= (temp * dux) * pi.pm;
+            a.az -= (temp * duz) * pi.pm;
+        }
+    } else if j >= nb {
+        let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+        let temp = wall_visc(ctx, pj.pvol, drx, drz, t.frxj, t.frzj, rr2);
+        {
+            let a = &mut ctx.acc[j];
+            a.ax += fx;
+            a.az += fz;
+            a.ax -= temp * dux;
+            a.az -= temp * duz;
+        }
+        if i >= nbfm {
+            let temp = wall_visc(ctx, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
+            let a = &mut ctx.acc[i];
+            a.ax -= fx * pj.pm;
+            a.az -= fz * pj.pm;
+            a.ax += (temp * dux) * pj.pm;
+            a.az += (temp * duz) * pj.pm;
+        }
+    } else {
+        boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
+    }
+}
+
+/// Two boundary particles: a body particle is pushed off a fixed one, or off a particle of
+/// another body (only with several bodies); forces times the other particle's mass.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn boundary_boundary<K: Real>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    dux: f32,
+    duz: f32,
+) {
+    let nbfm = ctx.c.nbfm;
+    let (pmi, pmj) = (p[i].pm, p[j].pm);
+    if i >= nbfm {
+        if j >= nbfm {
+            let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
+            if ctx.fb.x_friction.len() > 1 && bi != bj {
+                let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+                let (ai, aj) = pair_mut(ctx.acc, i, j);
+                ai.ax += fx * pmj;
+                ai.az += fz * pmj;
+                aj.ax -= fx * pmj;
+                aj.az -= fz * pmj;
+            }
+        } else {
+            let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+            let a = &mut ctx.acc[i];
+            a.ax += fx * pmj;
+            a.az += fz * pmj;
+        }
+    } else if j >= nbfm {
+        let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+        let a = &mut ctx.acc[j];
+        a.ax += fx * pmi;
+        a.az += fz * pmi;
+    }
+}
+
+/// 1 with floating bodies (`celij/self_BC_Monaghan_FloatingBodies_2D.f` with
+/// `monaghanBC_FloatingBodies_2D.f`): boundary–boundary pairs push bodies off walls and off
+/// each other (with friction); a body particle collects forces, not accelerations.
+#[derive(Debug, Clone, Copy)]
+pub struct MonaghanFloating;
+
+impl BoundaryTreatment for MonaghanFloating {
+    const IBC: i32 = 1;
+    const BOUNDARY_PAIRS: bool = true;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        monaghan_floating_pair::<K, Kern, V, false>(ctx, p, i, j, drx, drz, rr2);
+    }
+    #[inline(always)]
+    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        monaghan_floating_pair::<K, Kern, V, true>(ctx, p, i, j, drx, drz, rr2);
+    }
+}

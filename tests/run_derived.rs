@@ -301,6 +301,13 @@ derived_test!(
     CASE1_KGC_GAUSSIAN_SPS
 );
 derived_test!(
+    /// the Gaussian kernel (tensile correction) with the repulsive boundary, symplectic
+    case1_gaussian_monaghan_symplectic,
+    1,
+    [Set(2, "1"), Set(3, "3"), Set(13, "1"), Set(14, "1.0e-5")],
+    CASE1_GAUSSIAN_MONAGHAN_SYMPLECTIC
+);
+derived_test!(
     /// the non-conservative Riemann solver (another branch ports it)
     #[ignore]
     case3_riemann_nc,
@@ -3018,6 +3025,84 @@ const CASE8_VERLET: &[(&str, &str)] = &[
     (
         "obstacle",
         "77f27bf18867a752b3a6f8616d9d238e7d8d29d648a4dec16e7a57ee0dbadaed",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE1_GAUSSIAN_MONAGHAN_SYMPLECTIC: &[(&str, &str)] = &[
+    (
+        "DT",
+        "307e7169e43ef68579748d5944249ce68f45ae2b383517ccac7bfac7074ec270",
+    ),
+    (
+        "ENERGY",
+        "dc23867844dd6cbf3036ddd2f387e9d158a046f05218d44a23853a0c8df630fa",
+    ),
+    (
+        "EPART",
+        "cb5e0255755db30facaa47739187520154b3806fdea6a23db43e603a77e8d606",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "9ae94183c023039ad6d387267092158bf43fc6a1e7029deb7bedb02937b8c737",
+    ),
+    (
+        "INDAT",
+        "75c69ccb92ce9b8df246d03d641c6afaffa205963a0182800f1cd6a048d4fbbf",
+    ),
+    (
+        "IPART",
+        "5f83ae44542c7b7b55c5add9023129e2eec74574943c93cc14f55072031d6a04",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "NORMALS.init",
+        "8245715122a71c2d32a66acb0cff3cf87043d7fa426798833800eaf1191944f0",
+    ),
+    (
+        "PART_0001",
+        "bc3d7eb0023aa77a5f34fa5e7d720b61dd5b72468159f3d892cf41b750fe6006",
+    ),
+    (
+        "PART_0002",
+        "0e2888190930d09d14757ba6ff5db3d39bb7305b5fcfaec50f4c636933174495",
+    ),
+    (
+        "PART_0003",
+        "e6da116d251ddf6dd6c4bd8388bdb7d843fcbab4d5716d58b860a9fa68a3cb95",
+    ),
+    (
+        "PART_0004",
+        "af577b6631e42926438ba705d241608a909011037a70ae9a21fb867c5ccd7846",
+    ),
+    (
+        "RESTART",
+        "9d13668d10de77f97f559d0388f1eca6dcceec80eca2ae05adce44020a78e418",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "matlabin",
+        "3e3008402202a3dc28a59f392d7a68a11f3b5e2ffdee3fdcede8e7e905a6ff76",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
     ),
     (
         "wavemaker",

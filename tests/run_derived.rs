@@ -308,6 +308,20 @@ derived_test!(
     CASE1_GAUSSIAN_MONAGHAN_SYMPLECTIC
 );
 derived_test!(
+    /// Shepard's filter added to Case2 (a new ndt_FilterPerform line), quadratic, laminar, double
+    case2_quadratic_shepard_laminar_double,
+    2,
+    [
+        Set(2, "2"),
+        Set(4, "1"),
+        InsertAfter(4, "30                      ndt_FilterPerform ?"),
+        Set(6, "2"),
+        Set(7, "1.0e-6"),
+        Set(46, "2")
+    ],
+    CASE2_QUADRATIC_SHEPARD_LAMINAR_DOUBLE
+);
+derived_test!(
     /// the non-conservative Riemann solver (another branch ports it)
     #[ignore]
     case3_riemann_nc,
@@ -3099,6 +3113,80 @@ const CASE1_GAUSSIAN_MONAGHAN_SYMPLECTIC: &[(&str, &str)] = &[
     (
         "matlabin",
         "3e3008402202a3dc28a59f392d7a68a11f3b5e2ffdee3fdcede8e7e905a6ff76",
+    ),
+    (
+        "obstacle",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "wavemaker",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+];
+const CASE2_QUADRATIC_SHEPARD_LAMINAR_DOUBLE: &[(&str, &str)] = &[
+    (
+        "DT",
+        "3e84784167a3bb220b0d7c9b7e979d4f49ad7b9333ac4771b5d1927cc435fdd4",
+    ),
+    (
+        "ENERGY",
+        "b73abd8f47f94cc0bb2f61b1f37e0cac3634bb1c13f4c00231bea9893acaa694",
+    ),
+    (
+        "EPART",
+        "8ce046bf8d00d7ca4b11d92a79aeab9fde2c1dafb76ffe078ce4c4276a9a58ad",
+    ),
+    (
+        "Floating_Bodies.RESTART",
+        "126ede54c242609db79e998d1fc70ac53b84309536c7c694f67f1394908a1777",
+    ),
+    (
+        "Floating_Bodies.txt",
+        "cfd0f69f1af1fa8c3d82f536f375bc636645044d8924eed57c4450730e43397f",
+    ),
+    (
+        "INDAT",
+        "295876c160f10b0b9f27fa697de0341017fc7a2ffabb54712d57ec280fff8a51",
+    ),
+    (
+        "IPART",
+        "fddd07a3bc80415a24750444f2f6b8bc198e3e0951a3f6ed36f3c17c4045ee7a",
+    ),
+    (
+        "MovingBodyHistory.out",
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855",
+    ),
+    (
+        "PART_0001",
+        "4f1a547c2dd5a01f16e5be651fbd5ff93feee280301d69f077230097b59fe5c6",
+    ),
+    (
+        "PART_0002",
+        "fb39d772497734ce67ea5144e6ff33a734f170bd9eb7e671056d9eec4cc936b3",
+    ),
+    (
+        "PART_0003",
+        "e40afd4869db16c8c81f543e8953bc99688e2fcc7786ec58c3728f21b7561dac",
+    ),
+    (
+        "PART_0004",
+        "54ee24fa9ad5351ee89546645aacfbbdbfdcd139c638c48a717f02330d65752d",
+    ),
+    (
+        "RESTART",
+        "8b6c06f5ec3309f3608651139c2391287d33616206af30bbea138cfb5293fc22",
+    ),
+    (
+        "Tsunami_Landslide.txt",
+        "b8a96985aa2b584a1e4cf3f68f5d143373d058b3e49f6e451c54974c844149da",
+    ),
+    (
+        "gate",
+        "0a02538ab2745f6122bea510b88d58eb422577b4ded70ea6a7f8c9adaddd966a",
+    ),
+    (
+        "matlabin",
+        "8cae81643fd8e0f96ea49cc56871510b126ca62a6d45facf894dbe0255d05fd0",
     ),
     (
         "obstacle",

@@ -354,6 +354,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         a.ux = 0.0;
         a.wx = 0.0;
         a.ate = 0.0;
+        a.grad_o = a.grad;
         a.grad = [0.0; 8];
         a.sum_wab = 0.0;
         if vort {

@@ -286,6 +286,8 @@ impl<K: Real> Sim<K> {
                 curl_a: v[6],
                 curl_b: v[7],
                 grad,
+                // overwritten from `grad` by the next sweep before anything reads it
+                grad_o: [0.0; 8],
             };
         }
         for t in &mut self.st.tau {

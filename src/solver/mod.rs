@@ -234,6 +234,15 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
             n => bail!("the conservative Riemann solver with IBC = {n} is not ported yet"),
         };
     }
+    if ind.i_riemann_solver == 2 {
+        return match ind.ibc {
+            1 if floating => bail!(
+                "iRiemannSolver = 2 with floating bodies (celij/self_BC_Monaghan_FloatingBodies_RiemannNonConservative) is not ported yet"
+            ),
+            1 => kern!(riemann::MonaghanRiemannNc),
+            n => bail!("the non-conservative Riemann solver with IBC = {n} is not ported yet"),
+        };
+    }
     match ind.ibc {
         1 if floating => kern!(floating::MonaghanFloating),
         1 => kern!(Monaghan),

@@ -64,6 +64,9 @@ pub struct Acc {
     /// CSPH gradients (`gradients_calc`): du/dx, du/dz, dw/dx, dw/dz, drho/dx, drho/dz,
     /// dTE/dx, dTE/dz
     pub grad: [f32; 8],
+    /// the gradients of the previous sweep (`*_CSPHo`), read by the non-conservative Riemann
+    /// reconstruction
+    pub grad_o: [f32; 8],
     pub curl_a: f32,
     pub curl_b: f32,
     /// rate of the volume (conservative formulation)

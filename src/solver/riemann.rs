@@ -2,9 +2,13 @@
 //! (`approx_RiemannSolver_Conservative_2D.f`) with the beta-minmod limiter of the MUSCL
 //! reconstruction (`limiter_betaMinMod_2D.f`).
 
+use super::ac::AcCtx;
+use super::boundary::{prelude, BoundaryTreatment, Monaghan};
 use super::eos::Eos;
-use super::particles::Particle;
+use super::kernels::Kernel;
+use super::particles::{pair_mut, Particle};
 use super::real::Real;
+use super::viscosity::Viscosity;
 
 /// The constants the solver reads.
 #[derive(Debug, Clone, Copy)]
@@ -106,9 +110,38 @@ pub fn limiter(beta_lim: f32, di: f32, dj: f32, d_ij: f32) -> (f32, f32) {
     }
 }
 
-/// `approx_RiemannSolver`. `grad_o` are the previous ac's conservative gradients
-/// (drho/dx, drho/dz, d(rho u)/dx, d(rho u)/dz, d(rho w)/dx, d(rho w)/dz, dE/dx, dE/dz);
-/// `total_e` the particles' total energies. `None` when no HLLC branch applies (NaN state).
+/// The reconstructed (or first-order) states either side of the interface, before rotation:
+/// velocities, densities and energies (total energies in the conservative formulation, thermal
+/// ones in the non-conservative).
+struct Faces {
+    u_ij: f32,
+    w_ij: f32,
+    u_ji: f32,
+    w_ji: f32,
+    rho_ij: f32,
+    rho_ji: f32,
+    e_ij: f32,
+    e_ji: f32,
+}
+
+/// The MUSCL half-distances `(dx_i, dz_i, dx_j, dz_j)` to the pair's mid-point.
+#[inline(always)]
+fn half_distances<K: Real>(pi: &Particle<K>, pj: &Particle<K>) -> (K, K, K, K) {
+    let half = K::from_f32(0.5);
+    let x_av = half * (pi.x + pj.x);
+    let z_av = half * (pi.z + pj.z);
+    (x_av - pi.x, z_av - pi.z, -(x_av - pj.x), -(z_av - pj.z))
+}
+
+#[inline(always)]
+fn slope<K: Real>(g: &[f32; 8], k: usize, dx: K, dz: K) -> f32 {
+    (K::from_f32(g[k]) * dx + K::from_f32(g[k + 1]) * dz).to_f32()
+}
+
+/// `approx_RiemannSolver` of the conservative formulation. `grad_o` are the previous ac's
+/// conservative gradients (drho/dx, drho/dz, d(rho u)/dx, d(rho u)/dz, d(rho w)/dx,
+/// d(rho w)/dz, dE/dx, dE/dz); `total_e` the particles' total energies. `None` when no HLLC
+/// branch applies (NaN state).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn solve<K: Real>(
@@ -127,64 +160,153 @@ pub fn solve<K: Real>(
     drhow: f32,
     dtotal_e: f32,
 ) -> Option<Star> {
-    let one_over_rad = 1.0 / rr2.sqrt();
-    let sin_theta = (-drz * K::from_f32(one_over_rad)).to_f32();
-    let cos_theta = (-drx * K::from_f32(one_over_rad)).to_f32();
-    let (u_ij, w_ij, u_ji, w_ji, rho_ij, rho_ji, e_ij, e_ji);
-    if !c.tvd {
-        u_ij = pi.u;
-        w_ij = pi.w;
-        u_ji = pj.u;
-        w_ji = pj.w;
-        rho_ij = pi.rho;
-        rho_ji = pj.rho;
-        e_ij = e_i;
-        e_ji = e_j;
+    let f = if !c.tvd {
+        Faces {
+            u_ij: pi.u,
+            w_ij: pi.w,
+            u_ji: pj.u,
+            w_ji: pj.w,
+            rho_ij: pi.rho,
+            rho_ji: pj.rho,
+            e_ij: e_i,
+            e_ji: e_j,
+        }
     } else {
-        let half = K::from_f32(0.5);
-        let x_av = half * (pi.x + pj.x);
-        let z_av = half * (pi.z + pj.z);
-        let dx_i = x_av - pi.x;
-        let dz_i = z_av - pi.z;
-        let dx_j = -(x_av - pj.x);
-        let dz_j = -(z_av - pj.z);
-        let dot = |g: &[f32; 8], k: usize, dx: K, dz: K| {
-            (K::from_f32(g[k]) * dx + K::from_f32(g[k + 1]) * dz).to_f32()
-        };
-        let delrhou_i = dot(grad_oi, 2, dx_i, dz_i);
-        let delrhow_i = dot(grad_oi, 4, dx_i, dz_i);
-        let delrho_i = dot(grad_oi, 0, dx_i, dz_i);
-        let delrhou_j = dot(grad_oj, 2, dx_j, dz_j);
-        let delrhow_j = dot(grad_oj, 4, dx_j, dz_j);
-        let delrho_j = dot(grad_oj, 0, dx_j, dz_j);
-        let dele_i = dot(grad_oi, 6, dx_i, dz_i);
-        let dele_j = dot(grad_oj, 6, dx_j, dz_j);
+        let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
+        let delrhou_i = slope(grad_oi, 2, dx_i, dz_i);
+        let delrhow_i = slope(grad_oi, 4, dx_i, dz_i);
+        let delrho_i = slope(grad_oi, 0, dx_i, dz_i);
+        let delrhou_j = slope(grad_oj, 2, dx_j, dz_j);
+        let delrhow_j = slope(grad_oj, 4, dx_j, dz_j);
+        let delrho_j = slope(grad_oj, 0, dx_j, dz_j);
+        let dele_i = slope(grad_oi, 6, dx_i, dz_i);
+        let dele_j = slope(grad_oj, 6, dx_j, dz_j);
         let (lu_i, lu_j) = limiter(c.beta_lim, delrhou_i, delrhou_j, -drhou);
         let (lw_i, lw_j) = limiter(c.beta_lim, delrhow_i, delrhow_j, -drhow);
         let (le_i, le_j) = limiter(c.beta_lim, dele_i, dele_j, -dtotal_e);
         let (lr_i, lr_j) = limiter(c.beta_lim, delrho_i, delrho_j, -drho);
-        rho_ij = pi.rho + lr_i;
-        rho_ji = pj.rho - lr_j;
-        u_ij = pi.u + lu_i / rho_ij;
-        w_ij = pi.w + lw_i / rho_ij;
-        u_ji = pj.u - lu_j / rho_ji;
-        w_ji = pj.w - lw_j / rho_ji;
-        e_ij = e_i + le_i;
-        e_ji = e_j - le_j;
-    }
+        let rho_ij = pi.rho + lr_i;
+        let rho_ji = pj.rho - lr_j;
+        Faces {
+            rho_ij,
+            rho_ji,
+            u_ij: pi.u + lu_i / rho_ij,
+            w_ij: pi.w + lw_i / rho_ij,
+            u_ji: pj.u - lu_j / rho_ji,
+            w_ji: pj.w - lw_j / rho_ji,
+            e_ij: e_i + le_i,
+            e_ji: e_j - le_j,
+        }
+    };
+    hllc(c, false, &f, drx, drz, rr2)
+}
+
+/// `approx_RiemannSolver` of the non-conservative (Parshikov) formulation
+/// (`approx_RiemannSolver_NonConservative_2D.f`): the reconstruction works on rho, u, w and the
+/// thermal energy TE with the previous sweep's CSPH gradients `grad_o` (the layout of
+/// [`super::particles::Acc::grad`]). `None` when no HLLC branch applies (NaN state).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn solve_nonconservative<K: Real>(
+    c: &RiemannConsts,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    grad_oi: &[f32; 8],
+    grad_oj: &[f32; 8],
+    drx: K,
+    drz: K,
+    rr2: f32,
+) -> Option<Star> {
+    let f = if !c.tvd {
+        Faces {
+            u_ij: pi.u,
+            w_ij: pi.w,
+            u_ji: pj.u,
+            w_ji: pj.w,
+            rho_ij: pi.rho,
+            rho_ji: pj.rho,
+            e_ij: pi.te,
+            e_ji: pj.te,
+        }
+    } else {
+        let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
+        let du_i = slope(grad_oi, 0, dx_i, dz_i);
+        let dw_i = slope(grad_oi, 2, dx_i, dz_i);
+        let drho_i = slope(grad_oi, 4, dx_i, dz_i);
+        let de_i = slope(grad_oi, 6, dx_i, dz_i);
+        let du_j = slope(grad_oj, 0, dx_j, dz_j);
+        let dw_j = slope(grad_oj, 2, dx_j, dz_j);
+        let drho_j = slope(grad_oj, 4, dx_j, dz_j);
+        let de_j = slope(grad_oj, 6, dx_j, dz_j);
+        let b = c.beta_lim;
+        let (lu_i, lu_j) = limiter(b, du_i, du_j, pj.u - pi.u);
+        let (lw_i, lw_j) = limiter(b, dw_i, dw_j, pj.w - pi.w);
+        let (le_i, le_j) = limiter(b, de_i, de_j, pj.te - pi.te);
+        let (lr_i, lr_j) = limiter(b, drho_i, drho_j, pj.rho - pi.rho);
+        Faces {
+            rho_ij: pi.rho + lr_i,
+            rho_ji: pj.rho - lr_j,
+            u_ij: pi.u + lu_i,
+            w_ij: pi.w + lw_i,
+            u_ji: pj.u - lu_j,
+            w_ji: pj.w - lw_j,
+            e_ij: pi.te + le_i,
+            e_ji: pj.te - le_j,
+        }
+    };
+    hllc(c, true, &f, drx, drz, rr2)
+}
+
+/// The HLLC state on the pair's axis from the face states, common to both formulations
+/// (`nonconservative`: the faces carry thermal energies).
+#[inline(always)]
+fn hllc<K: Real>(
+    c: &RiemannConsts,
+    nonconservative: bool,
+    f: &Faces,
+    drx: K,
+    drz: K,
+    rr2: f32,
+) -> Option<Star> {
+    let one_over_rad = 1.0 / rr2.sqrt();
+    let sin_theta = (-drz * K::from_f32(one_over_rad)).to_f32();
+    let cos_theta = (-drx * K::from_f32(one_over_rad)).to_f32();
+    let (u_ij, w_ij, u_ji, w_ji) = (f.u_ij, f.w_ij, f.u_ji, f.w_ji);
+    let (rho_ij, rho_ji) = (f.rho_ij, f.rho_ji);
     let u_l = u_ij * cos_theta + w_ij * sin_theta;
     let w_l = -(u_ij * sin_theta) + w_ij * cos_theta;
     let u_r = u_ji * cos_theta + w_ji * sin_theta;
     let w_r = -(u_ji * sin_theta) + w_ji * cos_theta;
-    let (rho_l, rho_r, e_l, e_r) = (rho_ij, rho_ji, e_ij, e_ji);
+    let (rho_l, rho_r) = (rho_ij, rho_ji);
+    // the total energies, and the thermal ones the EoS is given
+    let (e_l, e_r, te_l, te_r) = if nonconservative {
+        let (te_l, te_r) = (f.e_ij, f.e_ji);
+        (
+            rho_l * (te_l + 0.5 * (u_l * u_l + w_l * w_l)),
+            rho_r * (te_r + 0.5 * (u_r * u_r + w_r * w_r)),
+            te_l,
+            te_r,
+        )
+    } else if c.i_eos == 2 {
+        let (e_l, e_r) = (f.e_ij, f.e_ji);
+        (
+            e_l,
+            e_r,
+            e_l / rho_l - 0.5 * (u_l * u_l + w_l * w_l),
+            e_r / rho_r - 0.5 * (u_r * u_r + w_r * w_r),
+        )
+    } else {
+        // as the Fortran: the EoS is given the total energy
+        (f.e_ij, f.e_ji, f.e_ij, f.e_ji)
+    };
     let u_0 = 0.5 * (u_ij + u_ji);
     let w_0 = 0.5 * (w_ij + w_ji);
     let u_0_r = u_0 * cos_theta + w_0 * sin_theta;
     let (p_l, cs_l, p_r, cs_r, u_star, p_star);
     let mut rho_star: f32 = 0.0;
     if c.i_eos != 2 {
-        (p_l, cs_l) = c.eos.eval(rho_l, e_l);
-        (p_r, cs_r) = c.eos.eval(rho_r, e_r);
+        (p_l, cs_l) = c.eos.eval(rho_l, te_l);
+        (p_r, cs_r) = c.eos.eval(rho_r, te_r);
         if c.i_eos == 1 {
             u_star = 0.5 * (u_l + u_r) + (cs_l - cs_r) / (c.gamma - 1.0);
             let cs_star = 0.5 * (cs_l + cs_r) + (0.25 * (c.gamma - 1.0)) * (u_l - u_r);
@@ -200,8 +322,6 @@ pub fn solve<K: Real>(
             rho_star = (p_star - 0.0) / (c.cs0 * c.cs0) + c.rho0;
         }
     } else {
-        let te_l = e_l / rho_l - 0.5 * (u_l * u_l + w_l * w_l);
-        let te_r = e_r / rho_r - 0.5 * (u_r * u_r + w_r * w_r);
         (p_l, cs_l) = c.eos.eval(rho_l, te_l);
         (p_r, cs_r) = c.eos.eval(rho_r, te_r);
         p_star = (((p_r * rho_l) * cs_l + (p_l * rho_r) * cs_r)
@@ -280,4 +400,187 @@ pub fn solve<K: Real>(
         u_0,
         w_0,
     })
+}
+
+/// `celij/self_BC_Monaghan_RiemannNonConservative_2D.f`: Monaghan's repulsive boundary with the
+/// non-conservative (Parshikov) Riemann solver between fluid particles. The pairs with a
+/// boundary particle are those of [`Monaghan`]; the MUSCL reconstruction reads the CSPH
+/// gradients of the previous sweep (`Acc::grad_o`). `ac`, `correct`, the steps and `poute`
+/// are the plain ones.
+#[derive(Debug, Clone, Copy)]
+pub struct MonaghanRiemannNc;
+
+impl BoundaryTreatment for MonaghanRiemannNc {
+    const IBC: i32 = 1;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        let nb = ctx.c.nb;
+        if i < nb || j < nb {
+            Monaghan::pair::<K, Kern, V>(ctx, p, i, j, drx, drz, rr2);
+            return;
+        }
+        let (pi, pj) = (&p[i], &p[j]);
+        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
+        let c = ctx.c;
+        let t = &pre.t;
+        let (dux, duz) = (t.dux, t.duz);
+        let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
+        let (gi, gj) = (ctx.acc[i].grad_o, ctx.acc[j].grad_o);
+        let Some(star) = solve_nonconservative(&c.riemann, pi, pj, &gi, &gj, drx, drz, rr2) else {
+            // the Fortran stops in the solver; here the NaN it met spreads into the pair's
+            // particles, and the step's stability check stops the run
+            if ctx.riemann_fail.is_none() {
+                ctx.riemann_fail = Some((i, j));
+            }
+            let (ai, aj) = pair_mut(ctx.acc, i, j);
+            ai.ax = f32::NAN;
+            aj.ax = f32::NAN;
+            return;
+        };
+        let (u_a, w_a, p_a) = (star.u_a, star.w_a, star.p_a);
+        let frx_tmpj = (pj.pvol * 2.0) * frxi;
+        let frz_tmpj = (pj.pvol * 2.0) * frzi;
+        let frx_tmpi = (pi.pvol * 2.0) * frxj;
+        let frz_tmpi = (pi.pvol * 2.0) * frzj;
+        let (ai, aj) = pair_mut(ctx.acc, i, j);
+        ai.ax -= (p_a * frx_tmpj) * pi.one_over_rho;
+        ai.az -= (p_a * frz_tmpj) * pi.one_over_rho;
+        aj.ax += (p_a * frx_tmpi) * pj.one_over_rho;
+        aj.az += (p_a * frz_tmpi) * pj.one_over_rho;
+        // gradients_calc (basic)
+        let fni = pj.pvol * frxi;
+        let fzi = pj.pvol * frzi;
+        let fnj = pi.pvol * frxj;
+        let fzj = pi.pvol * frzj;
+        let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
+        for (k, dk) in d.iter().enumerate() {
+            ai.grad[2 * k] -= dk * fni;
+            ai.grad[2 * k + 1] -= dk * fzi;
+            aj.grad[2 * k] -= dk * fnj;
+            aj.grad[2 * k + 1] -= dk * fzj;
+        }
+        let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
+        let dot2ai = (u_a - pj.u) * frx_tmpi + (w_a - pj.w) * frz_tmpi;
+        let dot2aj = (u_a - pi.u) * frx_tmpj + (w_a - pi.w) * frz_tmpj;
+        ai.ar -= pi.rho * dot2aj;
+        aj.ar += pj.rho * dot2ai;
+        ai.ate -= (p_a * dot2aj) * pi.one_over_rho;
+        aj.ate += (p_a * dot2ai) * pj.one_over_rho;
+        let a = (pj.pm * pre.wab) * t.one_over_rhobar;
+        ai.ux -= dux * a;
+        ai.wx -= duz * a;
+        let b = (pi.pm * pre.wab) * t.one_over_rhobar;
+        aj.ux += dux * b;
+        aj.wx += duz * b;
+        if ctx.vort {
+            let cc = pj.pm / pi.rho;
+            ai.curl_a += (duz * frxi) * cc;
+            ai.curl_b += (dux * frzi) * cc;
+            let d = pi.pm / pj.rho;
+            aj.curl_a += (duz * frxj) * d;
+            aj.curl_b += (dux * frzj) * d;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Case7's water: B = 630642.9, gamma 7, rho0 1000.
+    fn water(tvd: bool) -> RiemannConsts {
+        let (b, rho0, gamma) = (630642.9f32, 1000.0f32, 7.0f32);
+        let cs0 = ((gamma * b) / rho0).sqrt();
+        RiemannConsts {
+            tvd,
+            beta_lim: 1.3,
+            eos: Eos::Tait {
+                b,
+                rho0,
+                i_gamma: 7,
+                cs0,
+            },
+            i_eos: 1,
+            gamma,
+            b,
+            rho0,
+            cs0,
+            i_gamma: 7,
+        }
+    }
+
+    const G0: [f32; 8] = [0.0; 8];
+
+    fn particle(x: f64, u: f32, rho: f32) -> Particle<f64> {
+        Particle {
+            x,
+            z: 0.5,
+            u,
+            rho,
+            ..Default::default()
+        }
+    }
+
+    /// Two particles 0.01 apart on x, `i` left, approaching (`v > 0`) or receding.
+    fn head_on(c: &RiemannConsts, v: f32, swap: bool) -> Star {
+        let (a, b) = (particle(0.0, v, 1000.0), particle(0.01, -v, 1000.0));
+        let (pi, pj) = if swap { (b, a) } else { (a, b) };
+        let drx = pi.x - pj.x;
+        let rr2 = (drx * drx) as f32;
+        solve_nonconservative(c, &pi, &pj, &G0, &G0, drx, 0.0, rr2).unwrap()
+    }
+
+    #[test]
+    fn nonconservative_pair_at_rest() {
+        for tvd in [false, true] {
+            let s = head_on(&water(tvd), 0.0, false);
+            assert_eq!((s.u_a, s.w_a, s.rho_a, s.p_a), (0.0, 0.0, 1000.0, 0.0));
+        }
+    }
+
+    /// A head-on pair: the interface state is the left star state of the HLLC fan with
+    /// `S_L = u_L - cs0` (the Tait shock factor is 1 when the star density exceeds the
+    /// side's), so `rho_a = rho_L (S_L - u_L)/(S_L - S*)` with `S* = 0` and `p_a` the Tait
+    /// pressure of it; the pair's mirror image gives the same state.
+    #[test]
+    fn nonconservative_pressure_head_on() {
+        let c = water(false);
+        for v in [0.5f32, -0.5, 0.05] {
+            let s = head_on(&c, v, false);
+            let cs0 = c.cs0 as f64;
+            let s_l = v as f64 - cs0;
+            let rho_a = 1000.0 * ((s_l - v as f64) / s_l);
+            let p_a = c.b as f64 * ((rho_a / 1000.0).powi(7) - 1.0);
+            assert!(((s.rho_a as f64) - rho_a).abs() < 1.0e-3, "{v}: {s:?}");
+            assert!(
+                ((s.p_a as f64) - p_a).abs() < 1.0e-3 * p_a.abs() + 1.0,
+                "{v}: {s:?} {p_a}"
+            );
+            assert_eq!(s.u_a, 0.0);
+            assert_eq!(s.p_a > 0.0, v > 0.0, "compression pushes apart");
+            let m = head_on(&c, v, true);
+            assert_eq!((m.rho_a, m.p_a), (s.rho_a, s.p_a));
+        }
+    }
+
+    #[test]
+    fn limiter_cases() {
+        // smooth, same sign: the smaller slope
+        assert_eq!(limiter(1.3, 1.0, 2.0, 10.0), (1.3, 1.3));
+        // opposite signs: zero
+        assert_eq!(limiter(1.3, -1.0, 2.0, 10.0).0, 0.0);
+        // the limited slope exceeds the jump: half the jump to the steeper side
+        assert_eq!(limiter(1.3, 2.0, 3.0, 1.0), (0.0, 0.5));
+        assert_eq!(limiter(1.3, 3.0, 2.0, 1.0), (0.5, 0.0));
+        // negative slopes
+        assert_eq!(limiter(1.3, -1.0, -2.0, -10.0), (-1.3, -1.3));
+    }
 }

@@ -140,7 +140,11 @@ impl<K: Real> Sim<K> {
         }
         match cfg.ind.i_riemann_solver {
             0 | 1 => {}
-            2 => bail!("INDAT line 39: the non-conservative Riemann solver is not ported yet"),
+            2 if cfg.ind.ibc != 1 => bail!(
+                "INDAT line 5: the non-conservative Riemann solver with IBC = {} is not a combination SPHysics offers",
+                cfg.ind.ibc
+            ),
+            2 => {}
             n => bail!("INDAT line 39: iRiemannSolver must be 0, 1 or 2, found {n}"),
         }
         let per = Periodic {

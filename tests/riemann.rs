@@ -117,3 +117,60 @@ fn nonconservative_case7_derived() {
     assert!(errs.is_empty(), "{}", errs.join("\n"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// What the Fortran (its own SPHYSICS.mak build, gfortran 12 -O3) wrote for the golden Case7
+/// short deck with the predictor–corrector step (line 3: `1` instead of `3`), that is
+/// `step_predictor_corrector_Conservative_2D.f`.
+const FORTRAN_PC7: &[(&str, u64)] = &[
+    ("PART_0001", 0xb306427bac27ff65),
+    ("PART_0002", 0x4550d70b3d88b706),
+    ("PART_0003", 0x69767f7a3f52f990),
+    ("PART_0004", 0x1120352ed01c5cf0),
+    ("EPART", 0x0f0c7717f7db8e2d),
+    ("DT", 0x98154633c3406d00),
+    ("ENERGY", 0x63f0b0966bb7a278),
+    ("RESTART", 0x113dd3b245fa91d6),
+    ("Floating_Bodies.RESTART", 0x5701325d4a0242d5),
+    ("MovingBodyHistory.out", 0xcbf29ce484222325),
+];
+
+#[test]
+fn conservative_predictor_corrector_case7_derived() {
+    let Some(root) = golden_root() else { return };
+    let g = root.join("Case7").join("short");
+    let dir = std::env::temp_dir().join(format!("sphysics-riemann-pc7-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let deck = std::fs::read_to_string(g.join("Case7.txt")).unwrap();
+    let mut lines: Vec<String> = deck.lines().map(str::to_string).collect();
+    assert!(
+        lines[2].contains("Time-stepping algorithm") && lines[2].starts_with('3'),
+        "line 3 of the Case7 deck: {:?}",
+        lines[2]
+    );
+    lines[2].replace_range(0..1, "1");
+    std::fs::write(dir.join("Case7pc.txt"), lines.join("\n") + "\n").unwrap();
+    std::fs::copy(
+        g.join("FocusWavePaddle.dat"),
+        dir.join("FocusWavePaddle.dat"),
+    )
+    .unwrap();
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_sphysics"))
+        .arg("case")
+        .arg(dir.join("Case7pc.txt"))
+        .stdout(std::process::Stdio::null())
+        .status()
+        .unwrap();
+    assert!(st.success(), "sphysics case Case7pc.txt: {st}");
+    let mut errs = Vec::new();
+    for (name, want) in FORTRAN_PC7 {
+        let got = fnv1a64(&std::fs::read(dir.join(name)).unwrap());
+        if got != *want {
+            errs.push(format!(
+                "{name}: fingerprint {got:016x}, the Fortran's {want:016x}"
+            ));
+        }
+    }
+    assert!(errs.is_empty(), "{}", errs.join("\n"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -353,12 +353,14 @@ impl<K: Real> Sim<K> {
         }
     }
 
-    /// One step of `step_symplectic_Conservative_2D.f`.
-    pub(crate) fn step_symplectic_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+    /// The first half of both conservative steps (`step_symplectic_Conservative_2D.f`,
+    /// `step_predictor_corrector_Conservative_2D.f`): lists, ac, correct, the predictor's dt,
+    /// the saved state, the half-step update of the conserved variables, the rigid bodies, and
+    /// lists, ac, correct again. Returns `ddt_p`.
+    fn first_half_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         &mut self,
-    ) -> anyhow::Result<()> {
-        let dt = self.dt;
-        let dt2 = 0.5 * dt;
+        dt2: f32,
+    ) -> anyhow::Result<f32> {
         self.dt2 = dt2;
         self.step_banner();
         self.neighbour_lists()?;
@@ -413,9 +415,23 @@ impl<K: Real> Sim<K> {
             }
         }
         self.energy_eos(ns..np, dt2, true);
+        // movingObjects(0): only the rigid bodies
         self.rigid_motion(dt2);
         self.neighbour_lists()?;
         self.ac_correct_cons::<Kern, Visc, Bc>()?;
+        Ok(ddt_p)
+    }
+
+    /// One step of `step_symplectic_Conservative_2D.f`.
+    pub(crate) fn step_symplectic_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+    ) -> anyhow::Result<()> {
+        let dt = self.dt;
+        let dt2 = 0.5 * dt;
+        let ddt_p = self.first_half_cons::<Kern, Visc, Bc>(dt2)?;
+        let nb = self.cfg.nb;
+        let ns = self.cfg.nstart;
+        let np = self.cfg.np;
         {
             let st = &mut self.st;
             for i in ns..np {
@@ -442,6 +458,69 @@ impl<K: Real> Sim<K> {
             let ddt_c = self.vts_cons();
             self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
         }
+        Ok(())
+    }
+
+    /// One step of `step_predictor_corrector_Conservative_2D.f`: after the common first half,
+    /// the corrector's dt, the half-step update repeated with the new rates, then the
+    /// extrapolation `2 * half - old` of the conserved variables and the positions.
+    pub(crate) fn step_pc_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+    ) -> anyhow::Result<()> {
+        let dt2 = 0.5 * self.dt;
+        let ddt_p = self.first_half_cons::<Kern, Visc, Bc>(dt2)?;
+        if self.cfg.ind.ivar_dt == 1 {
+            let ddt_c = self.vts_cons();
+            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
+        }
+        let nb = self.cfg.nb;
+        let ns = self.cfg.nstart;
+        let np = self.cfg.np;
+        let eos = self.cfg.eos;
+        let st = &mut self.st;
+        for i in ns..np {
+            let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+            q.pvol = c.vol_o + dt2 * a.avol;
+            c.vol_rho = c.vol_rho_o + dt2 * a.ar;
+            c.vol_total_e = c.vol_total_e_o + dt2 * a.ate;
+        }
+        for i in nb..np {
+            let (q, c, a, o, r) = (
+                &mut st.p[i],
+                &mut st.cons[i],
+                &st.acc[i],
+                &st.old[i],
+                &st.rates[i],
+            );
+            q.x = o.x + K::from_f32(dt2 * r.xdot);
+            q.z = o.z + K::from_f32(dt2 * r.zdot);
+            c.vol_rhou = c.vol_rhou_o + dt2 * a.ax;
+            c.vol_rhow = c.vol_rhow_o + dt2 * a.az;
+        }
+        for i in ns..np {
+            let (q, c) = (&mut st.p[i], &mut st.cons[i]);
+            q.pvol = 2.0 * q.pvol - c.vol_o;
+            c.vol_rho = 2.0 * c.vol_rho - c.vol_rho_o;
+            q.rho = c.vol_rho / q.pvol;
+        }
+        let two = K::from_f32(2.0);
+        for i in nb..np {
+            let (q, c, o) = (&mut st.p[i], &mut st.cons[i], &st.old[i]);
+            q.x = two * q.x - o.x;
+            q.z = two * q.z - o.z;
+            c.vol_rhou = 2.0 * c.vol_rhou - c.vol_rhou_o;
+            c.vol_rhow = 2.0 * c.vol_rhow - c.vol_rhow_o;
+            q.u = c.vol_rhou / c.vol_rho;
+            q.w = c.vol_rhow / c.vol_rho;
+        }
+        for i in ns..np {
+            let (q, c) = (&mut st.p[i], &mut st.cons[i]);
+            c.vol_total_e = 2.0 * c.vol_total_e - c.vol_total_e_o;
+            c.total_e = c.vol_total_e / q.pvol;
+            q.te = c.total_e / q.rho - 0.5 * (q.u * q.u + q.w * q.w);
+            (q.p, q.cs) = eos.eval(q.rho, q.te);
+        }
+        self.moving_objects_1();
         Ok(())
     }
 }

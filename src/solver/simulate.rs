@@ -99,9 +99,7 @@ impl<K: Real> Sim<K> {
         let ld = getdata::<K>(dir, &mut log)?;
         let cfg = ld.cfg;
         let integrator = match cfg.ind.i_algorithm {
-            1 if cfg.ind.i_riemann_solver == 1 => bail!(
-                "INDAT line 2: the predictor-corrector with the conservative Riemann solver is not ported yet"
-            ),
+            1 if cfg.ind.i_riemann_solver == 1 => Integrator::PredictorCorrectorConservative,
             1 => Integrator::PredictorCorrector,
             2 if cfg.ind.i_riemann_solver == 0 => Integrator::Verlet,
             3 if cfg.ind.i_riemann_solver == 1 => Integrator::SymplecticConservative,
@@ -409,6 +407,9 @@ impl<K: Real> Sim<K> {
                 Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
                 Integrator::SymplecticConservative => {
                     self.step_symplectic_cons::<Kern, Visc, Bc>()?
+                }
+                Integrator::PredictorCorrectorConservative => {
+                    self.step_pc_cons::<Kern, Visc, Bc>()?
                 }
             }
             self.itime += 1;

@@ -25,6 +25,8 @@ pub enum Integrator {
     Symplectic,
     /// symplectic, conservative formulation (`iRiemannSolver = 1`)
     SymplecticConservative,
+    /// predictor–corrector, conservative formulation (`iRiemannSolver = 1`)
+    PredictorCorrectorConservative,
 }
 
 impl<K: Real> Sim<K> {

@@ -99,9 +99,7 @@ impl<K: Real> Sim<K> {
         let ld = getdata::<K>(dir, &mut log)?;
         let cfg = ld.cfg;
         let integrator = match cfg.ind.i_algorithm {
-            1 if cfg.ind.i_riemann_solver == 1 => bail!(
-                "INDAT line 2: the predictor-corrector with the conservative Riemann solver is not ported yet"
-            ),
+            1 if cfg.ind.i_riemann_solver == 1 => Integrator::PredictorCorrectorConservative,
             1 => Integrator::PredictorCorrector,
             2 if cfg.ind.i_riemann_solver == 0 => Integrator::Verlet,
             3 if cfg.ind.i_riemann_solver == 1 => Integrator::SymplecticConservative,
@@ -140,7 +138,11 @@ impl<K: Real> Sim<K> {
         }
         match cfg.ind.i_riemann_solver {
             0 | 1 => {}
-            2 => bail!("INDAT line 39: the non-conservative Riemann solver is not ported yet"),
+            2 if cfg.ind.ibc != 1 => bail!(
+                "INDAT line 5: the non-conservative Riemann solver with IBC = {} is not a combination SPHysics offers",
+                cfg.ind.ibc
+            ),
+            2 => {}
             n => bail!("INDAT line 39: iRiemannSolver must be 0, 1 or 2, found {n}"),
         }
         let per = Periodic {
@@ -405,6 +407,9 @@ impl<K: Real> Sim<K> {
                 Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
                 Integrator::SymplecticConservative => {
                     self.step_symplectic_cons::<Kern, Visc, Bc>()?
+                }
+                Integrator::PredictorCorrectorConservative => {
+                    self.step_pc_cons::<Kern, Visc, Bc>()?
                 }
             }
             self.itime += 1;

@@ -322,8 +322,7 @@ derived_test!(
     CASE2_QUADRATIC_SHEPARD_LAMINAR_DOUBLE
 );
 derived_test!(
-    /// the non-conservative Riemann solver (another branch ports it)
-    #[ignore]
+    /// the non-conservative Riemann solver
     case3_riemann_nc,
     3,
     [

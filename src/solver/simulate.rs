@@ -391,6 +391,12 @@ impl<K: Real> Sim<K> {
         self.grx = 0.0;
         self.grz = -self.g;
         let mut steps: u64 = 0;
+        // stderr only: the progress line never touches an output file or stdout's log
+        let mut progress = if opts.quiet {
+            crate::progress::Progress::silent()
+        } else {
+            crate::progress::Progress::new(self.time as f64, ind.tmax as f64)
+        };
         while self.time < ind.tmax {
             if let Some(m) = opts.max_steps {
                 if steps >= m {
@@ -415,6 +421,7 @@ impl<K: Real> Sim<K> {
             self.itime += 1;
             self.time += self.dt;
             steps += 1;
+            progress.update(self.itime as u64, self.time as f64);
             self.check_stability(t_before)?;
             if self.ipoute {
                 self.ngrab += 1;
@@ -476,6 +483,7 @@ impl<K: Real> Sim<K> {
                 }
             }
         }
+        progress.finish(self.itime as u64, self.time as f64);
         if opts.max_steps.is_none() || self.time >= ind.tmax {
             self.do_poute("EPART")?;
             if ind.i_vort == 1 {

@@ -22,6 +22,8 @@ const INPUTS: &[&str] = &[
     "Floating_Bodies.txt",
     "Tsunami_Landslide.txt",
     "NORMALS.init",
+    "Benchmark_4_run30.txt",
+    "FocusWavePaddle.dat",
 ];
 
 fn prepare(src: &Path, tag: &str, case: &str) -> PathBuf {

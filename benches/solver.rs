@@ -1,5 +1,7 @@
 //! Solver throughput on a golden case (default Case1 short: 5123 particles, 0.1 s of physical
-//! time, 473 predictor–corrector steps). Prints particle-steps/s and neighbour interactions/s.
+//! time, 473 predictor–corrector steps). Prints particle-steps/s and neighbour interactions/s,
+//! on one thread (the sequential sweep) and on every core of rayon's pool (`RAYON_NUM_THREADS`),
+//! and the ratio of the two; the files of both runs are the same bytes.
 //!
 //! Environment:
 //! - `SPHYSICS_GOLDEN`: the golden folder (default `../shared/golden`);
@@ -55,28 +57,48 @@ fn main() {
     let steps = std::env::var("SPHYSICS_BENCH_STEPS")
         .ok()
         .and_then(|s| s.parse().ok());
-    let dir = prepare(&src, "rust", &case);
     let opts = RunOptions {
         quiet: true,
         checkpoint: false,
         max_steps: steps,
         ..Default::default()
     };
-    let t = Instant::now();
-    let st = run_with_stats(&dir, &opts).expect("the solver run failed");
-    let secs = t.elapsed().as_secs_f64();
-    let ps = st.steps as f64 * st.np as f64;
-    println!(
-        "{case}: {} steps of {} particles in {:.3} s: {:.3e} particle-steps/s, {:.3e} neighbour interactions/s ({} interactions in {} ac sweeps)",
-        st.steps,
-        st.np,
-        secs,
-        ps / secs,
-        st.pairs as f64 / secs,
-        st.pairs,
-        st.kernel_calls
-    );
-    let _ = std::fs::remove_dir_all(&dir);
+    // the same run on one thread (the sequential sweep) and on every core
+    let mut secs_by_threads = Vec::new();
+    let all = rayon::current_num_threads();
+    for threads in [1, all] {
+        if threads == 1 && all == 1 && !secs_by_threads.is_empty() {
+            break;
+        }
+        let dir = prepare(&src, &format!("rust{threads}"), &case);
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let t = Instant::now();
+        let st = pool
+            .install(|| run_with_stats(&dir, &opts))
+            .expect("the solver run failed");
+        let secs = t.elapsed().as_secs_f64();
+        let ps = st.steps as f64 * st.np as f64;
+        println!(
+            "{case} on {threads} thread(s): {} steps of {} particles in {:.3} s: {:.3e} particle-steps/s, {:.3e} neighbour interactions/s ({} interactions in {} ac sweeps)",
+            st.steps,
+            st.np,
+            secs,
+            ps / secs,
+            st.pairs as f64 / secs,
+            st.pairs,
+            st.kernel_calls
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+        secs_by_threads.push((threads, secs));
+    }
+    let (_, seq) = secs_by_threads[0];
+    let (all, secs) = *secs_by_threads.last().unwrap();
+    if secs_by_threads.len() > 1 {
+        println!("1-thread time / {all}-thread time = {:.2}", seq / secs);
+    }
     if let Some(bin) = std::env::var_os("SPHYSICS_FORTRAN_BIN") {
         let fdir = prepare(&src, "fortran", &case);
         let t = Instant::now();
@@ -87,11 +109,12 @@ fn main() {
             .expect("cannot start SPHYSICS_FORTRAN_BIN");
         let fsecs = t.elapsed().as_secs_f64();
         println!(
-            "Fortran {}: {:.3} s ({}); Fortran time / Rust time = {:.2}{}",
+            "Fortran {}: {:.3} s ({}); Fortran time / Rust time = {:.2} on {all} thread(s), {:.2} on 1{}",
             Path::new(&bin).display(),
             fsecs,
             out,
             fsecs / secs,
+            fsecs / seq,
             if steps.is_some() {
                 " (not comparable: the Rust run was cut at SPHYSICS_BENCH_STEPS)"
             } else {

@@ -90,9 +90,14 @@ fn same_file(ours: &Path, theirs: &Path) -> Result<(), String> {
 }
 
 fn short_case(case: &str) {
+    short_case_in(case, case)
+}
+
+/// [`short_case`] in the scratch folder `tag`.
+fn short_case_in(case: &str, tag: &str) {
     let Some(root) = golden_root() else { return };
     let g = root.join(case).join("short");
-    let dir = scratch(case);
+    let dir = scratch(tag);
     copy_inputs(&g, &dir, &format!("{case}.txt"));
     run(&dir, &quiet()).unwrap();
     let mut errs = Vec::new();
@@ -105,6 +110,34 @@ fn short_case(case: &str) {
     }
     assert!(errs.is_empty(), "{}", errs.join("\n"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// [`short_case`] on a pool of `threads` threads: the parallel sweep cuts the cells into that
+/// many column bands (one thread: the sequential sweep), and the files stay the Fortran's.
+fn short_case_on(case: &str, threads: usize) {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(|| short_case_in(case, &format!("{case}-{threads}-threads")));
+}
+
+#[test]
+fn case1_short_sequential() {
+    short_case_on("Case1", 1);
+}
+
+/// Floating bodies with friction (deferred, ordered sums) and the conservative Riemann
+/// solver, over three bands.
+#[test]
+fn case6_short_three_bands() {
+    short_case_on("Case6", 3);
+}
+
+/// X-periodic seams between the first and the last band.
+#[test]
+fn case8_short_three_bands() {
+    short_case_on("Case8", 3);
 }
 
 #[test]
@@ -415,6 +448,21 @@ fn golden_deck(case: &str) -> Option<String> {
 /// monaghanBC_FloatingBodies with friction against the wall and between the bodies.
 #[test]
 fn case8_monaghan_friction() {
+    monaghan_friction("Case8_mfric");
+}
+
+/// The friction sums are added in the sequential order after a sweep over three bands (and
+/// the test fails when they are not).
+#[test]
+fn case8_monaghan_friction_three_bands() {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .unwrap()
+        .install(|| monaghan_friction("Case8_mfric3"));
+}
+
+fn monaghan_friction(tag: &str) {
     let Some(g) = golden_deck("Case8") else {
         return;
     };
@@ -432,7 +480,7 @@ fn case8_monaghan_friction() {
         &[],
     );
     derived_case(
-        "Case8_mfric",
+        tag,
         "Case8",
         deck,
         &[

@@ -4,7 +4,7 @@
 //! A [`PairOp`] receives each pair that passes the neighbour test, in the Fortran's visiting
 //! order, and scatters into both particles.
 
-use super::boundary::{BoundaryTreatment, Normals};
+use super::boundary::{BoundaryTreatment, FbSweep, FrictionTerm, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::{Acc, Cons, Particle, Rates};
@@ -26,6 +26,10 @@ pub struct Periodic {
 /// One operation on a pair `(i, j)`, `i` in the home cell; `drx = x_i - x_j` (after the
 /// periodic correction), `rr2` rounded to f32.
 pub trait PairOp<K: Real> {
+    /// The next cell pair (`celij`/`self` call) is number `at` of the sweep; `primary`: this
+    /// thread owns its home cell (always so in a sequential sweep).
+    #[inline(always)]
+    fn at(&mut self, _at: u32, _primary: bool) {}
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32);
     /// A pair found within one cell (`self_*`); the same as [`PairOp::pair`] unless a variant's
     /// `self` routine differs from its `celij` (the Monaghan floating-body pair).
@@ -65,6 +69,10 @@ struct Sweep<'a, K, O> {
     per: &'a Periodic,
     fourh2: f32,
     op: &'a mut O,
+    /// a parallel sweep: the band of every cell column, and this thread's band
+    own: Option<(&'a [u8], u8)>,
+    /// the number of the current cell pair in the sequential order
+    seq: u32,
 }
 
 impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
@@ -88,6 +96,17 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
     fn celij(&mut self, j1: usize, j2: usize, k1: usize, ini2: usize, lx2: usize) {
         let g = self.g;
         let p = self.p;
+        self.seq += 1;
+        match self.own {
+            None => self.op.at(self.seq, true),
+            Some((band, me)) => {
+                let home = band[j1 % g.ncx] == me;
+                if !home && band[j2 % g.ncx] != me {
+                    return;
+                }
+                self.op.at(self.seq, home);
+            }
+        }
         for k2 in ini2..2 {
             let l2 = &g.lists[k2][j2];
             if l2.is_empty() {
@@ -111,6 +130,16 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
     fn self_cell(&mut self, j1: usize, k1: usize, ini2: usize) {
         let g = self.g;
         let p = self.p;
+        self.seq += 1;
+        match self.own {
+            None => self.op.at(self.seq, true),
+            Some((band, me)) => {
+                if band[j1 % g.ncx] != me {
+                    return;
+                }
+                self.op.at(self.seq, true);
+            }
+        }
         for k2 in ini2..2 {
             if k1 > k2 {
                 continue;
@@ -222,6 +251,8 @@ pub fn sweep_with<K: Real, O: PairOp<K>>(
         per,
         fourh2,
         op,
+        own: None,
+        seq: 0,
     }
     .run(fluid_only, boundary_pairs);
 }
@@ -274,9 +305,61 @@ pub struct AcCtx<'a> {
     pub riemann_fail: Option<(usize, usize)>,
     /// floating bodies with Monaghan's boundary: the friction sums (empty otherwise)
     pub fb: super::boundary::FbSweep<'a>,
+    /// the sweep position of the current cell pair, and whether this thread owns its home
+    /// cell (see [`ac_sweep`])
+    pub at: u32,
+    pub primary: bool,
+    /// the sweep position of `riemann_fail`
+    pub fail_at: u32,
+}
+
+impl AcCtx<'_> {
+    /// Records the first pair the Riemann solver could not resolve.
+    #[inline]
+    pub fn riemann_failed(&mut self, i: usize, j: usize) {
+        if self.primary && self.riemann_fail.is_none() {
+            self.riemann_fail = Some((i, j));
+            self.fail_at = self.at;
+        }
+    }
+}
+
+/// Fewer particles than this are swept on one thread.
+const PARALLEL_MIN_PARTICLES: usize = 1000;
+
+/// The column bands of a parallel sweep: band of every cell column, balanced by particle
+/// count; `None` when the sweep should stay on one thread.
+fn column_bands(g: &Grid, np: usize) -> Option<(Vec<u8>, usize)> {
+    let t = rayon::current_num_threads().min(g.ncx / 4).min(64);
+    if t < 2 || np < PARALLEL_MIN_PARTICLES {
+        return None;
+    }
+    let mut w = vec![0usize; g.ncx];
+    for lists in &g.lists {
+        for (j, l) in lists[..g.nct.min(lists.len())].iter().enumerate() {
+            w[j % g.ncx] += l.len();
+        }
+    }
+    let total = w.iter().sum::<usize>().max(1);
+    let mut band = vec![0u8; g.ncx];
+    let mut cum = 0;
+    for (b, n) in band.iter_mut().zip(&w) {
+        *b = ((cum * t) / total).min(t - 1) as u8;
+        cum += n;
+    }
+    Some((band, t))
 }
 
 /// Sweeps all pairs with the interaction of `Bc` into `ctx`.
+///
+/// On several threads the cell columns are cut into bands, one per thread. Every thread walks
+/// the whole sequential order but only the cell pairs that touch its band, computes each such
+/// pair in full on private copies of the accumulators, and keeps the results of the particles
+/// in its band. A particle therefore receives the same terms in the same order as in the
+/// sequential sweep, and its sums are bit-identical whatever the thread count. Pairs across a
+/// band edge are computed by both threads. What is summed over many particles (the floating
+/// bodies' friction) is logged with its sweep position and added in that order afterwards;
+/// `visc_dt` is a maximum.
 pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     g: &Grid,
     p: &[Particle<K>],
@@ -284,11 +367,202 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     ctx: &mut AcCtx,
 ) {
     let fourh2 = ctx.c.kc.fourh2;
-    let mut op = AcOp::<Kern, Visc, Bc> {
-        ctx,
-        _m: PhantomData,
+    let Some((band, t)) = column_bands(g, p.len()) else {
+        let mut op = AcOp::<Kern, Visc, Bc> {
+            ctx,
+            _m: PhantomData,
+        };
+        sweep_with(g, p, per, fourh2, false, Bc::BOUNDARY_PAIRS, &mut op);
+        return;
     };
-    sweep_with(g, p, per, fourh2, false, Bc::BOUNDARY_PAIRS, &mut op);
+    let band = &band[..];
+    let run = |ctx: &mut AcCtx, me: u8| {
+        let mut op = AcOp::<Kern, Visc, Bc> {
+            ctx,
+            _m: PhantomData,
+        };
+        Sweep {
+            g,
+            p,
+            per,
+            fourh2,
+            op: &mut op,
+            own: Some((band, me)),
+            seq: 0,
+        }
+        .run(false, Bc::BOUNDARY_PAIRS);
+    };
+    let deferred = !ctx.fb.x_friction.is_empty();
+    let mut others: Vec<Private> = (1..t).map(|_| Private::of(ctx)).collect();
+    if deferred {
+        ctx.fb.log = Some(Vec::new());
+    }
+    let shared = Shared::of(ctx);
+    {
+        let (run, shared) = (&run, &shared);
+        let ctx = &mut *ctx;
+        rayon::scope(|s| {
+            for (k, o) in others.iter_mut().enumerate() {
+                s.spawn(move |_| {
+                    let mut tc = shared.ctx(o, deferred);
+                    run(&mut tc, (k + 1) as u8);
+                    o.out = Some(ThreadOut {
+                        visc_dt: tc.visc_dt,
+                        pairs: tc.pairs,
+                        fail: tc.riemann_fail,
+                        fail_at: tc.fail_at,
+                        log: tc.fb.log.take().unwrap_or_default(),
+                    });
+                });
+            }
+            // thread 0's band, in place (the copies were taken before)
+            run(ctx, 0);
+        });
+    }
+    ctx.primary = true;
+    let mut terms = ctx.fb.log.take().unwrap_or_default();
+    for (k, o) in others.iter_mut().enumerate() {
+        let me = (k + 1) as u8;
+        let ThreadOut {
+            visc_dt,
+            pairs,
+            fail,
+            fail_at,
+            log,
+        } = o.out.take().expect("a sweep thread ended");
+        for lists in &g.lists {
+            for (j, l) in lists[..g.nct.min(lists.len())].iter().enumerate() {
+                if band[j % g.ncx] != me {
+                    continue;
+                }
+                for &i in l {
+                    let i = i as usize;
+                    ctx.acc[i] = o.acc[i];
+                    if !o.cgrad.is_empty() {
+                        ctx.cgrad[i] = o.cgrad[i];
+                    }
+                }
+            }
+        }
+        if visc_dt > ctx.visc_dt {
+            ctx.visc_dt = visc_dt;
+        }
+        ctx.pairs += pairs;
+        if let Some(f) = fail {
+            if ctx.riemann_fail.is_none() || fail_at < ctx.fail_at {
+                ctx.riemann_fail = Some(f);
+                ctx.fail_at = fail_at;
+            }
+        }
+        terms.extend(log);
+    }
+    if deferred {
+        ctx.fb.apply_logs(terms);
+    }
+}
+
+/// A parallel sweep's private copies of what its threads write.
+struct Private {
+    acc: Vec<Acc>,
+    cgrad: Vec<[f32; 8]>,
+    xf: Vec<f32>,
+    zf: Vec<f32>,
+    nf: Vec<i32>,
+    out: Option<ThreadOut>,
+}
+
+impl Private {
+    fn of(ctx: &AcCtx) -> Self {
+        Private {
+            acc: ctx.acc.to_vec(),
+            cgrad: ctx.cgrad.to_vec(),
+            xf: ctx.fb.x_friction.to_vec(),
+            zf: ctx.fb.z_friction.to_vec(),
+            nf: ctx.fb.nb_in_friction.to_vec(),
+            out: None,
+        }
+    }
+}
+
+/// What a band's thread hands back besides its accumulators.
+struct ThreadOut {
+    visc_dt: f32,
+    pairs: u64,
+    fail: Option<(usize, usize)>,
+    fail_at: u32,
+    log: Vec<FrictionTerm>,
+}
+
+/// The read-only side of an [`AcCtx`], shared by the threads of a parallel sweep.
+struct Shared<'a> {
+    tau: &'a [[f32; 3]],
+    c: &'a PairConsts,
+    normals: &'a Normals,
+    vort: bool,
+    cons: &'a [Cons],
+    cgrad_o: &'a [[f32; 8]],
+    visc_dt: f32,
+    x_nonfriction: &'a [f32],
+    z_nonfriction: &'a [f32],
+    friction_coeff: &'a [f32],
+    body_of: &'a [u32],
+    one_over_u_parallel_max: f32,
+    vnorm_mass: f32,
+}
+
+impl<'a> Shared<'a> {
+    fn of(x: &AcCtx<'a>) -> Self {
+        Shared {
+            tau: x.tau,
+            c: x.c,
+            normals: x.normals,
+            vort: x.vort,
+            cons: x.cons,
+            cgrad_o: x.cgrad_o,
+            visc_dt: x.visc_dt,
+            x_nonfriction: x.fb.x_nonfriction,
+            z_nonfriction: x.fb.z_nonfriction,
+            friction_coeff: x.fb.friction_coeff,
+            body_of: x.fb.body_of,
+            one_over_u_parallel_max: x.fb.one_over_u_parallel_max,
+            vnorm_mass: x.fb.vnorm_mass,
+        }
+    }
+
+    /// A thread's context over its private copies.
+    fn ctx<'b>(&self, o: &'b mut Private, deferred: bool) -> AcCtx<'b>
+    where
+        'a: 'b,
+    {
+        AcCtx {
+            acc: &mut o.acc,
+            tau: self.tau,
+            c: self.c,
+            normals: self.normals,
+            visc_dt: self.visc_dt,
+            vort: self.vort,
+            pairs: 0,
+            cons: self.cons,
+            cgrad: &mut o.cgrad,
+            cgrad_o: self.cgrad_o,
+            riemann_fail: None,
+            fb: FbSweep {
+                x_friction: &mut o.xf,
+                z_friction: &mut o.zf,
+                nb_in_friction: &mut o.nf,
+                x_nonfriction: self.x_nonfriction,
+                z_nonfriction: self.z_nonfriction,
+                friction_coeff: self.friction_coeff,
+                body_of: self.body_of,
+                one_over_u_parallel_max: self.one_over_u_parallel_max,
+                vnorm_mass: self.vnorm_mass,
+                log: deferred.then(Vec::new),
+            },
+            at: 0,
+            primary: true,
+            fail_at: 0,
+        }
+    }
 }
 
 struct AcOp<'a, 'b, Kern, Visc, Bc> {
@@ -300,13 +574,18 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
     for AcOp<'_, '_, Kern, Visc, Bc>
 {
     #[inline(always)]
+    fn at(&mut self, at: u32, primary: bool) {
+        self.ctx.at = at;
+        self.ctx.primary = primary;
+    }
+    #[inline(always)]
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
-        self.ctx.pairs += 1;
+        self.ctx.pairs += self.ctx.primary as u64;
         Bc::pair::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
     }
     #[inline(always)]
     fn pair_self(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
-        self.ctx.pairs += 1;
+        self.ctx.pairs += self.ctx.primary as u64;
         Bc::pair_self::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
     }
 }
@@ -375,6 +654,9 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         cgrad_o: &[],
         riemann_fail: None,
         fb,
+        at: 0,
+        primary: true,
+        fail_at: 0,
     };
     ac_sweep::<K, Kern, Visc, Bc>(g, p, per, &mut ctx);
     let visc_dt = ctx.visc_dt;

@@ -469,9 +469,59 @@ pub struct FbSweep<'a> {
     pub body_of: &'a [u32],
     pub one_over_u_parallel_max: f32,
     pub vnorm_mass: f32,
+    /// a parallel sweep defers the friction sums (their order matters): each term is logged
+    /// with its place in the sweep and added in that order afterwards (`None`: added at once)
+    pub log: Option<Vec<FrictionTerm>>,
+}
+
+/// One friction term of a deferred sweep: at sweep position `at`, body `body` (0-based) gets
+/// `fx, fz` added and `dn` more particles in friction.
+#[derive(Debug, Clone, Copy)]
+pub struct FrictionTerm {
+    pub at: u32,
+    pub body: u32,
+    pub fx: f32,
+    pub fz: f32,
+    pub dn: i32,
 }
 
 impl FbSweep<'_> {
+    /// `x_friction(body) += fx` (and z, and the count), now or deferred; a deferred term is
+    /// only logged by the thread that owns the pair's home cell (`primary`).
+    #[inline(always)]
+    fn add_friction(&mut self, at: u32, primary: bool, body: usize, fx: f32, fz: f32, dn: i32) {
+        match &mut self.log {
+            None => {
+                self.x_friction[body] += fx;
+                self.z_friction[body] += fz;
+                self.nb_in_friction[body] += dn;
+            }
+            Some(log) => {
+                if primary {
+                    log.push(FrictionTerm {
+                        at,
+                        body: body as u32,
+                        fx,
+                        fz,
+                        dn,
+                    });
+                }
+            }
+        }
+    }
+
+    /// Adds the logged terms of several threads in sweep order; every position was logged by
+    /// one thread only, so a stable sort by position restores the sequential order.
+    pub fn apply_logs(&mut self, mut terms: Vec<FrictionTerm>) {
+        terms.sort_by_key(|t| t.at);
+        for t in terms {
+            let b = t.body as usize;
+            self.x_friction[b] += t.fx;
+            self.z_friction[b] += t.fz;
+            self.nb_in_friction[b] += t.dn;
+        }
+    }
+
     /// No bodies.
     pub fn empty() -> Self {
         FbSweep {
@@ -484,6 +534,7 @@ impl FbSweep<'_> {
             body_of: &[],
             one_over_u_parallel_max: 0.0,
             vnorm_mass: 0.0,
+            log: None,
         }
     }
 }
@@ -579,6 +630,7 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
     if eps_dyn > 1.0 {
         eps_dyn = 1.0;
     }
+    let (at, primary) = (ctx.at, ctx.primary);
     let fb = &mut ctx.fb;
     let appc = app * (eps_z + eps_dyn);
     let q_fn = (1.0 - q) / q.sqrt();
@@ -634,22 +686,15 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
             };
             let fx = f_temp * xtb_r;
             let fz = f_temp * ztb_r;
-            fb.x_friction[id_i - 1] += fx;
-            fb.z_friction[id_i - 1] += fz;
+            let sliding = chi_x > 0.5 && abs_t_dot_t > 0.6;
+            // x - y is x + (-y) exactly, so the body of jjp may take -fx as a term
+            fb.add_friction(at, primary, id_i - 1, fx, fz, sliding as i32);
             fxbp += fx / p[iip].pm;
             fzbp += fz / p[iip].pm;
-            let sliding = chi_x > 0.5 && abs_t_dot_t > 0.6;
-            if sliding {
-                fb.nb_in_friction[id_i - 1] += 1;
-            }
             if jjp >= c.nbfm {
                 let id_j = fb.body_of[jjp] as usize;
                 if id_j > 0 {
-                    fb.x_friction[id_j - 1] -= fx;
-                    fb.z_friction[id_j - 1] -= fz;
-                    if sliding {
-                        fb.nb_in_friction[id_j - 1] += 1;
-                    }
+                    fb.add_friction(at, primary, id_j - 1, -fx, -fz, sliding as i32);
                 }
             }
         }

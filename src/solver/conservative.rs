@@ -87,9 +87,7 @@ pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
         drhow,
         dtotal_e,
     ) else {
-        if ctx.riemann_fail.is_none() {
-            ctx.riemann_fail = Some((i, j));
-        }
+        ctx.riemann_failed(i, j);
         return;
     };
     let p_v_x1 = ((s.rho_a * s.u_a) * (s.u_a - s.u_0)) + s.p_a;
@@ -223,6 +221,7 @@ impl<K: Real> Sim<K> {
             body_of: &rb.body_of,
             one_over_u_parallel_max: rb.one_over_u_parallel_max,
             vnorm_mass: self.cfg.vnorm_mass,
+            log: None,
         };
         let mut ctx = AcCtx {
             acc: &mut st.acc,
@@ -237,6 +236,9 @@ impl<K: Real> Sim<K> {
             cgrad_o: &st.cgrad_o,
             riemann_fail: None,
             fb,
+            at: 0,
+            primary: true,
+            fail_at: 0,
         };
         ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &st.p, &self.per, &mut ctx);
         self.visc_dt = ctx.visc_dt;

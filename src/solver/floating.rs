@@ -31,6 +31,7 @@ pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
         body_of: &rb.body_of,
         one_over_u_parallel_max: rb.one_over_u_parallel_max,
         vnorm_mass,
+        log: None,
     }
 }
 

@@ -437,9 +437,7 @@ impl BoundaryTreatment for MonaghanRiemannNc {
         let Some(star) = solve_nonconservative(&c.riemann, pi, pj, &gi, &gj, drx, drz, rr2) else {
             // the Fortran stops in the solver; here the NaN it met spreads into the pair's
             // particles, and the step's stability check stops the run
-            if ctx.riemann_fail.is_none() {
-                ctx.riemann_fail = Some((i, j));
-            }
+            ctx.riemann_failed(i, j);
             let (ai, aj) = pair_mut(ctx.acc, i, j);
             ai.ax = f32::NAN;
             aj.ax = f32::NAN;

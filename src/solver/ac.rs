@@ -327,17 +327,41 @@ impl AcCtx<'_> {
 /// Fewer particles than this are swept on one thread.
 const PARALLEL_MIN_PARTICLES: usize = 1000;
 
-/// The column bands of a parallel sweep: band of every cell column, balanced by particle
-/// count; `None` when the sweep should stay on one thread.
+/// The column bands of a parallel sweep: band of every cell column, balanced by the number of
+/// candidate pairs; `None` when the sweep should stay on one thread.
 fn column_bands(g: &Grid, np: usize) -> Option<(Vec<u8>, usize)> {
     let t = rayon::current_num_threads().min(g.ncx / 4).min(64);
     if t < 2 || np < PARALLEL_MIN_PARTICLES {
         return None;
     }
-    let mut w = vec![0usize; g.ncx];
-    for lists in &g.lists {
-        for (j, l) in lists[..g.nct.min(lists.len())].iter().enumerate() {
-            w[j % g.ncx] += l.len();
+    // the work of a home cell: its candidate pairs, with itself and the four neighbours
+    // it sweeps (E, N, NW, NE)
+    let (ncx, ncz) = (g.ncx, g.nct / g.ncx);
+    let n = |j: usize| -> usize {
+        g.lists
+            .iter()
+            .map(|l| l.get(j).map_or(0, |c| c.len()))
+            .sum()
+    };
+    let cnt: Vec<usize> = (0..ncx * ncz).map(n).collect();
+    let mut w = vec![0usize; ncx];
+    for lz in 0..ncz {
+        for (lx, wx) in w.iter_mut().enumerate() {
+            let j = lx + lz * ncx;
+            let mut m = cnt[j] / 2;
+            if lx + 1 < ncx {
+                m += cnt[j + 1];
+            }
+            if lz + 1 < ncz {
+                m += cnt[j + ncx];
+                if lx > 0 {
+                    m += cnt[j + ncx - 1];
+                }
+                if lx + 1 < ncx {
+                    m += cnt[j + ncx + 1];
+                }
+            }
+            *wx += cnt[j] * m;
         }
     }
     let total = w.iter().sum::<usize>().max(1);

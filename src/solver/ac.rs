@@ -234,6 +234,93 @@ pub fn sweep<K: Real, O: PairOp<K>>(
     sweep_with(g, p, per, fourh2, fluid_only, false, op)
 }
 
+/// A pair operation whose only writes are sums into one per-particle array (of `S`).
+pub trait ArrayOp<K: Real>: Sync {
+    type S: Copy + Send + Sync;
+    #[allow(clippy::too_many_arguments)]
+    fn pair(
+        &self,
+        data: &mut [Self::S],
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    );
+}
+
+/// An [`ArrayOp`] over its array, as a [`PairOp`].
+struct OnArray<'a, O: ArrayOp<K>, K: Real> {
+    op: &'a O,
+    data: &'a mut [O::S],
+}
+
+impl<K: Real, O: ArrayOp<K>> PairOp<K> for OnArray<'_, O, K> {
+    #[inline(always)]
+    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+        self.op.pair(self.data, p, i, j, drx, drz, rr2)
+    }
+}
+
+/// [`sweep`] with an [`ArrayOp`] into `data`, on every thread as [`ac_sweep`] does: each
+/// band's thread works on its own copy of `data` and keeps its own particles' entries, so the
+/// sums are bit-identical to the sequential sweep's.
+pub fn sweep_into<K: Real, O: ArrayOp<K>>(
+    g: &Grid,
+    p: &[Particle<K>],
+    per: &Periodic,
+    fourh2: f32,
+    fluid_only: bool,
+    data: &mut [O::S],
+    op: &O,
+) {
+    let Some((band, t)) = column_bands(g, p.len()) else {
+        sweep(g, p, per, fourh2, fluid_only, &mut OnArray { op, data });
+        return;
+    };
+    let band = &band[..];
+    let run = |data: &mut [O::S], me: u8| {
+        Sweep {
+            g,
+            p,
+            per,
+            fourh2,
+            op: &mut OnArray { op, data },
+            own: Some((band, me)),
+            seq: 0,
+        }
+        .run(fluid_only, false);
+    };
+    let mut others: Vec<Vec<O::S>> = (1..t).map(|_| data.to_vec()).collect();
+    {
+        let run = &run;
+        let data = &mut *data;
+        rayon::scope(|s| {
+            for (k, o) in others.iter_mut().enumerate() {
+                s.spawn(move |_| run(o, (k + 1) as u8));
+            }
+            run(data, 0);
+        });
+    }
+    for (k, o) in others.iter().enumerate() {
+        for i in owned(g, band, (k + 1) as u8) {
+            data[i] = o[i];
+        }
+    }
+}
+
+/// The particles in the cells of band `me`.
+fn owned<'a>(g: &'a Grid, band: &'a [u8], me: u8) -> impl Iterator<Item = usize> + 'a {
+    g.lists.iter().flat_map(move |lists| {
+        lists[..g.nct.min(lists.len())]
+            .iter()
+            .enumerate()
+            .filter(move |(j, _)| band[j % g.ncx] == me)
+            .flat_map(|(_, l)| l.iter().map(|&i| i as usize))
+    })
+}
+
 /// [`sweep`], optionally with boundary–boundary pairs (boundary-home cells start their
 /// neighbour kinds at the boundary, as in the floating-body celij/self).
 pub fn sweep_with<K: Real, O: PairOp<K>>(
@@ -454,18 +541,10 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
             fail_at,
             log,
         } = o.out.take().expect("a sweep thread ended");
-        for lists in &g.lists {
-            for (j, l) in lists[..g.nct.min(lists.len())].iter().enumerate() {
-                if band[j % g.ncx] != me {
-                    continue;
-                }
-                for &i in l {
-                    let i = i as usize;
-                    ctx.acc[i] = o.acc[i];
-                    if !o.cgrad.is_empty() {
-                        ctx.cgrad[i] = o.cgrad[i];
-                    }
-                }
+        for i in owned(g, band, me) {
+            ctx.acc[i] = o.acc[i];
+            if !o.cgrad.is_empty() {
+                ctx.cgrad[i] = o.cgrad[i];
             }
         }
         if visc_dt > ctx.visc_dt {

@@ -4,7 +4,7 @@
 
 #![allow(clippy::needless_range_loop)] // the Fortran's index loops over several arrays
 
-use super::ac::{sweep, PairOp, Periodic};
+use super::ac::{sweep_into, ArrayOp, Periodic};
 use super::cells::Grid;
 use super::eos::Eos;
 use super::kernels::{Kernel, KernelConsts};
@@ -22,28 +22,38 @@ pub enum Filter {
 /// Scratch arrays of the filters (kept between calls to avoid reallocation).
 #[derive(Debug, Clone, Default)]
 pub struct FilterWork {
-    sum_wab: Vec<f32>,
+    /// Shepard: `[Σ V W, Σ m W]`
+    shepard: Vec<[f32; 2]>,
     rhop_sum: Vec<f32>,
     /// A_MLS 11, 12, 13, 22, 23, 33
     a: Vec<[f32; 6]>,
     beta: Vec<[f32; 3]>,
 }
 
+/// Shepard's sums per particle: `[Σ V W, Σ m W]`.
 struct ShepardOp<'a, Kern> {
     kc: &'a KernelConsts,
-    sum_wab: &'a mut [f32],
-    rhop_sum: &'a mut [f32],
     _k: std::marker::PhantomData<Kern>,
 }
 
-impl<K: Real, Kern: Kernel> PairOp<K> for ShepardOp<'_, Kern> {
+impl<K: Real, Kern: Kernel> ArrayOp<K> for ShepardOp<'_, Kern> {
+    type S = [f32; 2];
     #[inline(always)]
-    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+    fn pair(
+        &self,
+        s: &mut [[f32; 2]],
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
         let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
-        self.sum_wab[i] += wab * p[j].pvol;
-        self.rhop_sum[i] += p[j].pm * wab;
-        self.sum_wab[j] += wab * p[i].pvol;
-        self.rhop_sum[j] += p[i].pm * wab;
+        s[i][0] += wab * p[j].pvol;
+        s[i][1] += p[j].pm * wab;
+        s[j][0] += wab * p[i].pvol;
+        s[j][1] += p[i].pm * wab;
     }
 }
 
@@ -58,21 +68,17 @@ pub fn shepard<K: Real, Kern: Kernel>(
     w: &mut FilterWork,
 ) {
     let np = p.len();
-    w.sum_wab.clear();
-    w.sum_wab.resize(np, 0.0);
-    w.rhop_sum.clear();
-    w.rhop_sum.resize(np, 0.0);
-    let mut op = ShepardOp::<Kern> {
+    w.shepard.clear();
+    w.shepard.resize(np, [0.0; 2]);
+    let op = ShepardOp::<Kern> {
         kc,
-        sum_wab: &mut w.sum_wab,
-        rhop_sum: &mut w.rhop_sum,
         _k: std::marker::PhantomData,
     };
-    sweep(g, p, per, kc.fourh2, true, &mut op);
+    sweep_into(g, p, per, kc.fourh2, true, &mut w.shepard, &op);
     for i in nb..np {
         let q = &mut p[i];
-        let s = w.sum_wab[i] + (kc.adh * q.pm) / q.rho;
-        let r = w.rhop_sum[i] + kc.adh * q.pm;
+        let s = w.shepard[i][0] + (kc.adh * q.pm) / q.rho;
+        let r = w.shepard[i][1] + kc.adh * q.pm;
         q.rho = r / s;
         q.pvol = q.pm / q.rho;
         let (pp, cs) = eos.eval(q.rho, q.te);
@@ -83,13 +89,22 @@ pub fn shepard<K: Real, Kern: Kernel>(
 
 struct MlsOp1<'a, Kern> {
     kc: &'a KernelConsts,
-    a: &'a mut [[f32; 6]],
     _k: std::marker::PhantomData<Kern>,
 }
 
-impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp1<'_, Kern> {
+impl<K: Real, Kern: Kernel> ArrayOp<K> for MlsOp1<'_, Kern> {
+    type S = [f32; 6];
     #[inline(always)]
-    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+    fn pair(
+        &self,
+        a: &mut [[f32; 6]],
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
         let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
         let vj = p[j].pvol;
         let vi = p[i].pvol;
@@ -98,7 +113,7 @@ impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp1<'_, Kern> {
         let sub = |a: f32, t: K| (K::from_f32(a) - t).to_f32();
         {
             let kv = K::from_f32(vj);
-            let ai = &mut self.a[i];
+            let ai = &mut a[i];
             ai[0] += wab * vj;
             ai[1] = add(ai[1], (drx * w) * kv);
             ai[2] = add(ai[2], (drz * w) * kv);
@@ -108,7 +123,7 @@ impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp1<'_, Kern> {
         }
         {
             let kv = K::from_f32(vi);
-            let aj = &mut self.a[j];
+            let aj = &mut a[j];
             aj[0] += wab * vi;
             aj[1] = sub(aj[1], (drx * w) * kv);
             aj[2] = sub(aj[2], (drz * w) * kv);
@@ -122,13 +137,22 @@ impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp1<'_, Kern> {
 struct MlsOp2<'a, Kern> {
     kc: &'a KernelConsts,
     beta: &'a [[f32; 3]],
-    rs: &'a mut [f32],
     _k: std::marker::PhantomData<Kern>,
 }
 
-impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp2<'_, Kern> {
+impl<K: Real, Kern: Kernel> ArrayOp<K> for MlsOp2<'_, Kern> {
+    type S = f32;
     #[inline(always)]
-    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+    fn pair(
+        &self,
+        rs: &mut [f32],
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
         let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
         let w = K::from_f32(wab);
         let bi = self.beta[i];
@@ -137,8 +161,8 @@ impl<K: Real, Kern: Kernel> PairOp<K> for MlsOp2<'_, Kern> {
             .to_f32();
         let wj = ((K::from_f32(bj[0]) - K::from_f32(bj[1]) * drx - K::from_f32(bj[2]) * drz) * w)
             .to_f32();
-        self.rs[i] += p[j].pm * wi;
-        self.rs[j] += p[i].pm * wj;
+        rs[i] += p[j].pm * wi;
+        rs[j] += p[i].pm * wj;
     }
 }
 
@@ -259,12 +283,11 @@ pub fn mls<K: Real, Kern: Kernel>(
     for q in &mut p[nb..] {
         q.pvol = q.pm / q.rho;
     }
-    let mut op = MlsOp1::<Kern> {
+    let op = MlsOp1::<Kern> {
         kc,
-        a: &mut w.a,
         _k: std::marker::PhantomData,
     };
-    sweep(g, p, per, kc.fourh2, true, &mut op);
+    sweep_into(g, p, per, kc.fourh2, true, &mut w.a, &op);
     for i in nb..np {
         let q = &p[i];
         let e = &mut w.a[i];
@@ -284,13 +307,12 @@ pub fn mls<K: Real, Kern: Kernel>(
             }
         }
     }
-    let mut op = MlsOp2::<Kern> {
+    let op = MlsOp2::<Kern> {
         kc,
         beta: &w.beta,
-        rs: &mut w.rhop_sum,
         _k: std::marker::PhantomData,
     };
-    sweep(g, p, per, kc.fourh2, true, &mut op);
+    sweep_into(g, p, per, kc.fourh2, true, &mut w.rhop_sum, &op);
     for i in nb..np {
         let q = &mut p[i];
         let r = w.rhop_sum[i] + (w.beta[i][0] * kc.adh) * q.pm;

@@ -13,7 +13,7 @@
 //! One routine per piece, selected at run time by [`KernelCorrection`] in the pair constants;
 //! the per-particle sums live in [`Acc`] (`sum_wab`, `kgc_l`).
 
-use super::ac::{sweep, PairOp, Periodic};
+use super::ac::{sweep_into, ArrayOp, Periodic};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::{pair_mut, Acc, Particle, Rates};
@@ -106,15 +106,24 @@ pub(crate) fn kc_xsph<K: Real>(
 /// `pre_celij`/`pre_self` of KGC: accumulates `M` as `[a11, a12, a21, a22]`.
 struct PreKgc<'a, Kern> {
     kc: &'a KernelConsts,
-    m: &'a mut [[f32; 4]],
     _k: std::marker::PhantomData<Kern>,
 }
 
-impl<K: Real, Kern: Kernel> PairOp<K> for PreKgc<'_, Kern> {
+impl<K: Real, Kern: Kernel> ArrayOp<K> for PreKgc<'_, Kern> {
+    type S = [f32; 4];
     #[inline(always)]
-    fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
+    fn pair(
+        &self,
+        m: &mut [[f32; 4]],
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
         let (_, frx, frz) = Kern::eval(self.kc, rr2, drx, drz);
-        let (mi, mj) = pair_mut(self.m, i, j);
+        let (mi, mj) = pair_mut(m, i, j);
         let sub = |m: &mut [f32; 4], v: f32| {
             let frxh = K::from_f32(v * frx);
             let frzh = K::from_f32(v * frz);
@@ -141,12 +150,11 @@ pub(crate) fn kgc_matrices<K: Real, Kern: Kernel>(
     nb: usize,
 ) {
     let mut mm = vec![[0.0f32; 4]; p.len()];
-    let mut op = PreKgc::<Kern> {
+    let op = PreKgc::<Kern> {
         kc,
-        m: &mut mm,
         _k: std::marker::PhantomData,
     };
-    sweep(g, p, per, kc.fourh2, false, &mut op);
+    sweep_into(g, p, per, kc.fourh2, false, &mut mm, &op);
     for i in nstart..p.len() {
         let m = &mut mm[i];
         let mut l = [1.0, 0.0, 0.0, 1.0];

@@ -12,6 +12,7 @@ use super::real::Real;
 use super::riemann::RiemannConsts;
 use super::viscosity::Viscosity;
 use std::marker::PhantomData;
+use std::time::Instant;
 
 /// What the x-periodicity correction needs (`periodicityCorrection_2D.f`).
 #[derive(Debug, Clone, Copy, Default)]
@@ -414,15 +415,17 @@ impl AcCtx<'_> {
 /// Fewer particles than this are swept on one thread.
 const PARALLEL_MIN_PARTICLES: usize = 1000;
 
-/// The column bands of a parallel sweep: band of every cell column, balanced by the number of
-/// candidate pairs; `None` when the sweep should stay on one thread.
-fn column_bands(g: &Grid, np: usize) -> Option<(Vec<u8>, usize)> {
-    let t = rayon::current_num_threads().min(g.ncx / 4).min(64);
-    if t < 2 || np < PARALLEL_MIN_PARTICLES {
-        return None;
+/// How many bands a parallel sweep of this grid takes (below 2: a sequential sweep).
+fn band_count(g: &Grid, np: usize) -> usize {
+    if np < PARALLEL_MIN_PARTICLES {
+        return 1;
     }
-    // the work of a home cell: its candidate pairs, with itself and the four neighbours
-    // it sweeps (E, N, NW, NE)
+    rayon::current_num_threads().min(g.ncx / 4).min(64)
+}
+
+/// The work of each cell column: the candidate pairs of its home cells, with themselves and
+/// the four neighbours each sweeps (E, N, NW, NE).
+fn column_weights(g: &Grid) -> Vec<f64> {
     let (ncx, ncz) = (g.ncx, g.nct / g.ncx);
     let n = |j: usize| -> usize {
         g.lists
@@ -431,7 +434,7 @@ fn column_bands(g: &Grid, np: usize) -> Option<(Vec<u8>, usize)> {
             .sum()
     };
     let cnt: Vec<usize> = (0..ncx * ncz).map(n).collect();
-    let mut w = vec![0usize; ncx];
+    let mut w = vec![0.0f64; ncx];
     for lz in 0..ncz {
         for (lx, wx) in w.iter_mut().enumerate() {
             let j = lx + lz * ncx;
@@ -448,17 +451,97 @@ fn column_bands(g: &Grid, np: usize) -> Option<(Vec<u8>, usize)> {
                     m += cnt[j + ncx + 1];
                 }
             }
-            *wx += cnt[j] * m;
+            *wx += (cnt[j] * m) as f64;
         }
     }
-    let total = w.iter().sum::<usize>().max(1);
-    let mut band = vec![0u8; g.ncx];
-    let mut cum = 0;
-    for (b, n) in band.iter_mut().zip(&w) {
-        *b = ((cum * t) / total).min(t - 1) as u8;
-        cum += n;
+    w
+}
+
+/// Cuts the columns into `t` contiguous bands of equal weight: the band of every column.
+fn bands_of(w: &[f64], t: usize) -> Option<Vec<u8>> {
+    let total = w.iter().sum::<f64>();
+    if t < 2 || total <= 0.0 {
+        return None;
     }
-    Some((band, t))
+    let mut cum = 0.0;
+    Some(
+        w.iter()
+            .map(|n| {
+                let b = ((cum * t as f64 / total) as usize).min(t - 1) as u8;
+                cum += n;
+                b
+            })
+            .collect(),
+    )
+}
+
+/// The column bands of a parallel sweep, balanced by the number of candidate pairs;
+/// `None` when the sweep should stay on one thread.
+fn column_bands(g: &Grid, np: usize) -> Option<(Vec<u8>, usize)> {
+    let t = band_count(g, np);
+    if t < 2 {
+        return None;
+    }
+    bands_of(&column_weights(g), t).map(|b| (b, t))
+}
+
+/// What the last parallel sweeps measured: a cost factor per cell column, by which the
+/// candidate-pair weights are scaled so that the bands take equal times. It only moves the
+/// band edges; the sums do not depend on them.
+#[derive(Debug, Default)]
+pub struct SweepBalance(std::sync::Mutex<Vec<f64>>);
+
+impl Clone for SweepBalance {
+    fn clone(&self) -> Self {
+        SweepBalance(std::sync::Mutex::new(
+            self.0.lock().map(|v| v.clone()).unwrap_or_default(),
+        ))
+    }
+}
+
+impl SweepBalance {
+    /// The bands of the next sweep and their weights: candidate pairs times the factors.
+    fn bands(&self, g: &Grid, np: usize) -> Option<(Vec<u8>, usize, Vec<f64>)> {
+        let t = band_count(g, np);
+        if t < 2 {
+            return None;
+        }
+        let mut w = column_weights(g);
+        if let Ok(f) = self.0.lock() {
+            if f.len() == w.len() {
+                w.iter_mut().zip(f.iter()).for_each(|(a, b)| *a *= b);
+            }
+        }
+        bands_of(&w, t).map(|b| (b, t, w))
+    }
+
+    /// Band `b` took `secs[b]` for the weights `w`: each column's factor moves by the square
+    /// root of its band's time per unit of weight against the mean (damped, so that the edges
+    /// settle instead of swinging).
+    fn update(&self, band: &[u8], w: &[f64], secs: &[f64]) {
+        let Ok(mut f) = self.0.lock() else { return };
+        if f.len() != w.len() {
+            *f = vec![1.0; w.len()];
+        }
+        let mut est = vec![0.0f64; secs.len()];
+        for (&b, &x) in band.iter().zip(w) {
+            est[b as usize] += x;
+        }
+        let (ts, es) = (secs.iter().sum::<f64>(), est.iter().sum::<f64>());
+        if ts <= 0.0 || es <= 0.0 {
+            return;
+        }
+        for (fx, &b) in f.iter_mut().zip(band) {
+            let (tb, eb) = (secs[b as usize], est[b as usize]);
+            if tb > 0.0 && eb > 0.0 {
+                *fx *= ((tb / eb) / (ts / es)).sqrt().clamp(0.5, 2.0);
+            }
+        }
+        let mean = f.iter().sum::<f64>() / f.len() as f64;
+        if mean > 0.0 {
+            f.iter_mut().for_each(|x| *x /= mean);
+        }
+    }
 }
 
 /// Sweeps all pairs with the interaction of `Bc` into `ctx`.
@@ -478,7 +561,7 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     ctx: &mut AcCtx,
 ) {
     let fourh2 = ctx.c.kc.fourh2;
-    let Some((band, t)) = column_bands(g, p.len()) else {
+    let Some((band, t, weights)) = g.balance.bands(g, p.len()) else {
         let mut op = AcOp::<Kern, Visc, Bc> {
             ctx,
             _m: PhantomData,
@@ -509,6 +592,7 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         ctx.fb.log = Some(Vec::new());
     }
     let shared = Shared::of(ctx);
+    let mut secs0 = 0.0;
     {
         let (run, shared) = (&run, &shared);
         let ctx = &mut *ctx;
@@ -516,8 +600,11 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
             for (k, o) in others.iter_mut().enumerate() {
                 s.spawn(move |_| {
                     let mut tc = shared.ctx(o, deferred);
+                    let t0 = Instant::now();
                     run(&mut tc, (k + 1) as u8);
+                    let secs = t0.elapsed().as_secs_f64();
                     o.out = Some(ThreadOut {
+                        secs,
                         visc_dt: tc.visc_dt,
                         pairs: tc.pairs,
                         fail: tc.riemann_fail,
@@ -527,20 +614,25 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
                 });
             }
             // thread 0's band, in place (the copies were taken before)
+            let t0 = Instant::now();
             run(ctx, 0);
+            secs0 = t0.elapsed().as_secs_f64();
         });
     }
     ctx.primary = true;
     let mut terms = ctx.fb.log.take().unwrap_or_default();
+    let mut secs = vec![secs0];
     for (k, o) in others.iter_mut().enumerate() {
         let me = (k + 1) as u8;
         let ThreadOut {
+            secs: band_secs,
             visc_dt,
             pairs,
             fail,
             fail_at,
             log,
         } = o.out.take().expect("a sweep thread ended");
+        secs.push(band_secs);
         for i in owned(g, band, me) {
             ctx.acc[i] = o.acc[i];
             if !o.cgrad.is_empty() {
@@ -562,6 +654,7 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     if deferred {
         ctx.fb.apply_logs(terms);
     }
+    g.balance.update(band, &weights, &secs);
 }
 
 /// A parallel sweep's private copies of what its threads write.
@@ -589,6 +682,8 @@ impl Private {
 
 /// What a band's thread hands back besides its accumulators.
 struct ThreadOut {
+    /// how long the band's sweep took
+    secs: f64,
     visc_dt: f32,
     pairs: u64,
     fail: Option<(usize, usize)>,

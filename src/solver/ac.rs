@@ -871,3 +871,51 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     }
     (visc_dt, ctx.pairs)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bands_split_the_weight_evenly() {
+        assert_eq!(bands_of(&[1.0, 1.0, 1.0, 1.0], 2), Some(vec![0, 0, 1, 1]));
+        assert_eq!(bands_of(&[3.0, 1.0, 1.0, 1.0], 2), Some(vec![0, 1, 1, 1]));
+        assert_eq!(
+            bands_of(&[0.0, 5.0, 0.0, 5.0, 0.0], 2),
+            Some(vec![0, 0, 1, 1, 1])
+        );
+        assert_eq!(bands_of(&[1.0; 6], 3), Some(vec![0, 0, 1, 1, 2, 2]));
+        assert_eq!(bands_of(&[0.0; 4], 2), None);
+        assert_eq!(bands_of(&[1.0; 4], 1), None);
+    }
+
+    #[test]
+    fn a_slow_band_gives_up_columns() {
+        let b = SweepBalance::default();
+        let w = vec![1.0; 8];
+        // the left half costs three times as much per estimated pair as the right
+        let cost = [3.0, 3.0, 3.0, 3.0, 1.0, 1.0, 1.0, 1.0];
+        let mut band = bands_of(&w, 2).unwrap();
+        for _ in 0..6 {
+            let f = b.0.lock().unwrap().clone();
+            let wf: Vec<f64> = if f.is_empty() {
+                w.clone()
+            } else {
+                w.iter().zip(&f).map(|(a, b)| a * b).collect()
+            };
+            band = bands_of(&wf, 2).unwrap();
+            let mut secs = [0.0; 2];
+            for (&x, c) in band.iter().zip(cost) {
+                secs[x as usize] += c;
+            }
+            b.update(&band, &wf, &secs);
+        }
+        // the best cut: 9 against 7
+        assert_eq!(band, vec![0, 0, 0, 1, 1, 1, 1, 1]);
+        let band = bands_of(&w, 2).unwrap();
+        // balanced times leave the factors alone
+        let b = SweepBalance::default();
+        b.update(&band, &w, &[1.0, 1.0]);
+        assert!(b.0.lock().unwrap().iter().all(|&x| (x - 1.0).abs() < 1e-12));
+    }
+}

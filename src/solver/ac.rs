@@ -276,7 +276,7 @@ pub fn sweep_into<K: Real, O: ArrayOp<K>>(
     data: &mut [O::S],
     op: &O,
 ) {
-    let Some((band, t)) = column_bands(g, p.len()) else {
+    let Some((band, t, _)) = column_bands(g, p.len(), None) else {
         sweep(g, p, per, fourh2, fluid_only, &mut OnArray { op, data });
         return;
     };
@@ -475,14 +475,23 @@ fn bands_of(w: &[f64], t: usize) -> Option<Vec<u8>> {
     )
 }
 
-/// The column bands of a parallel sweep, balanced by the number of candidate pairs;
-/// `None` when the sweep should stay on one thread.
-fn column_bands(g: &Grid, np: usize) -> Option<(Vec<u8>, usize)> {
+/// The column bands of a parallel sweep (and their count), cut by the candidate pairs per
+/// column times `factors` where given, and those weights; `None` when the sweep should stay on
+/// one thread.
+fn column_bands(
+    g: &Grid,
+    np: usize,
+    factors: Option<&[f64]>,
+) -> Option<(Vec<u8>, usize, Vec<f64>)> {
     let t = band_count(g, np);
     if t < 2 {
         return None;
     }
-    bands_of(&column_weights(g), t).map(|b| (b, t))
+    let mut w = column_weights(g);
+    if let Some(f) = factors.filter(|f| f.len() == w.len()) {
+        w.iter_mut().zip(f).for_each(|(a, b)| *a *= b);
+    }
+    bands_of(&w, t).map(|b| (b, t, w))
 }
 
 /// What the last parallel sweeps measured: a cost factor per cell column, by which the
@@ -502,17 +511,8 @@ impl Clone for SweepBalance {
 impl SweepBalance {
     /// The bands of the next sweep and their weights: candidate pairs times the factors.
     fn bands(&self, g: &Grid, np: usize) -> Option<(Vec<u8>, usize, Vec<f64>)> {
-        let t = band_count(g, np);
-        if t < 2 {
-            return None;
-        }
-        let mut w = column_weights(g);
-        if let Ok(f) = self.0.lock() {
-            if f.len() == w.len() {
-                w.iter_mut().zip(f.iter()).for_each(|(a, b)| *a *= b);
-            }
-        }
-        bands_of(&w, t).map(|b| (b, t, w))
+        let f = self.0.lock().ok();
+        column_bands(g, np, f.as_deref().map(|v| &v[..]))
     }
 
     /// Band `b` took `secs[b]` for the weights `w`: each column's factor moves by the square

@@ -5,6 +5,7 @@
 //!
 //! Every legacy byte is written through the `legacy-format` crate.
 
+pub mod chart;
 pub mod gen;
 pub mod progress;
 pub mod solver;

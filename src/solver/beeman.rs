@@ -9,12 +9,10 @@
 //! is 0 and time never advances. Here both start from INDAT's `dt`, as getdata meant, and
 //! are kept from step to step. A Beeman run therefore has no Fortran reference to match.
 
-use super::boundary::BoundaryTreatment;
-use super::kernels::Kernel;
+use super::engine::Forces;
 use super::particles::Old;
 use super::real::Real;
 use super::simulate::Sim;
-use super::viscosity::Viscosity;
 
 /// The Beeman scheme's memory: the rates of the previous steps and the two step sizes.
 #[derive(Debug, Clone, Default)]
@@ -73,9 +71,7 @@ impl BeemanHistory {
 
 impl<K: Real> Sim<K> {
     /// One Beeman step.
-    pub(crate) fn step_beeman<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-    ) -> anyhow::Result<()> {
+    pub(crate) fn step_beeman<F: Forces<K>>(&mut self, f: &mut F) -> anyhow::Result<()> {
         let bh = &self.beeman;
         let dt = if bh.ddt_c < bh.ddt_p {
             bh.ddt_c
@@ -87,7 +83,7 @@ impl<K: Real> Sim<K> {
         self.dt2 = dt2;
         let dt_sq = dt * dt;
         self.step_banner();
-        self.neighbour_lists()?;
+        f.neighbour_lists(self)?;
         let (nb, ns, np) = (self.cfg.nb, self.cfg.nstart, self.cfg.np);
         {
             let (st, bh) = (&mut self.st, &mut self.beeman);
@@ -107,7 +103,7 @@ impl<K: Real> Sim<K> {
                 };
             }
         }
-        self.ac_correct::<Kern, Visc, Bc>();
+        f.evaluate(self)?;
         if self.cfg.ind.ivar_dt == 1 {
             self.beeman.ddt_p = self.vts();
         }
@@ -158,8 +154,8 @@ impl<K: Real> Sim<K> {
             }
         }
         // corrector
-        self.neighbour_lists()?;
-        self.ac_correct::<Kern, Visc, Bc>();
+        f.neighbour_lists(self)?;
+        f.evaluate(self)?;
         if self.cfg.ind.ivar_dt == 1 {
             self.beeman.ddt_c = self.vts();
         }

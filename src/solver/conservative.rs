@@ -5,8 +5,9 @@
 //! The state is carried as volume-weighted conserved variables ([`Cons`]); PART files then
 //! hold `Volrho` in column 7.
 
-use super::ac::{ac_sweep, AcCtx};
-use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment, FbSweep};
+use super::ac::AcCtx;
+use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment};
+use super::engine::Forces;
 use super::kernels::Kernel;
 use super::particles::{pair_mut, Cons, Particle};
 use super::real::Real;
@@ -174,108 +175,6 @@ pub fn init_cons<K: Real>(p: &[Particle<K>]) -> Vec<Cons> {
 }
 
 impl<K: Real> Sim<K> {
-    /// `ac` (conservative) and `correct` (conservative).
-    fn ac_correct_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-    ) -> anyhow::Result<()> {
-        let vort = self.ipoute && self.cfg.ind.i_vort == 1;
-        let nb = self.cfg.nb;
-        let nbfm = self.cfg.nbfm;
-        let ns = self.cfg.nstart;
-        let st = &mut self.st;
-        for a in &mut st.acc[nbfm..nb] {
-            a.ax = 0.0;
-            a.az = 0.0;
-            a.ar = 0.0;
-            a.avol = 0.0;
-            a.ate = 0.0;
-        }
-        for i in ns..st.p.len() {
-            let a = &mut st.acc[i];
-            a.ax = 0.0;
-            a.az = 0.0;
-            a.ar = 0.0;
-            a.avol = 0.0;
-            a.ate = 0.0;
-            a.ux = 0.0;
-            a.wx = 0.0;
-            a.grad = [0.0; 8];
-            st.cgrad_o[i] = st.cgrad[i];
-            st.cgrad[i] = [0.0; 8];
-            if vort {
-                a.curl_a = 0.0;
-                a.curl_b = 0.0;
-            }
-        }
-        let rb = &mut self.rigid;
-        rb.x_friction.iter_mut().for_each(|v| *v = 0.0);
-        rb.z_friction.iter_mut().for_each(|v| *v = 0.0);
-        rb.nb_in_friction.iter_mut().for_each(|v| *v = 0);
-        let fb = FbSweep {
-            x_friction: &mut rb.x_friction,
-            z_friction: &mut rb.z_friction,
-            nb_in_friction: &mut rb.nb_in_friction,
-            x_nonfriction: &rb.x_nonfriction,
-            z_nonfriction: &rb.z_nonfriction,
-            friction_coeff: &rb.friction_coeff,
-            body_of: &rb.body_of,
-            one_over_u_parallel_max: rb.one_over_u_parallel_max,
-            vnorm_mass: self.cfg.vnorm_mass,
-            log: None,
-        };
-        let mut ctx = AcCtx {
-            acc: &mut st.acc,
-            tau: &st.tau,
-            c: &self.pc,
-            normals: &self.normals,
-            visc_dt: self.visc_dt,
-            vort,
-            pairs: 0,
-            cons: &st.cons,
-            cgrad: &mut st.cgrad,
-            cgrad_o: &st.cgrad_o,
-            riemann_fail: None,
-            fb,
-            at: 0,
-            primary: true,
-            fail_at: 0,
-        };
-        ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &st.p, &self.per, &mut ctx);
-        self.visc_dt = ctx.visc_dt;
-        self.pairs += ctx.pairs;
-        if let Some((i, j)) = ctx.riemann_fail {
-            return Err(self.failure(&format!(
-                "Problem in Riemann Solver: no wave configuration fits the pair ({}, {})",
-                i + 1,
-                j + 1
-            )));
-        }
-        let eps = self.cfg.ind.eps;
-        let st = &mut self.st;
-        for i in ns..st.p.len() {
-            st.rates[i].xcor = eps * st.acc[i].ux;
-            st.rates[i].zcor = eps * st.acc[i].wx;
-        }
-        // correct (conservative)
-        let (grx, grz) = (self.grx, self.grz);
-        for i in nb..st.p.len() {
-            let (q, a, c) = (&st.p[i], &mut st.acc[i], &st.cons[i]);
-            let fl = q.iflag as f32;
-            a.avol *= q.pvol;
-            a.ar *= q.pvol;
-            a.ax = q.pvol * a.ax + (c.vol_rho * grx) * fl;
-            a.az = q.pvol * a.az + (c.vol_rho * grz) * fl;
-            a.ate *= q.pvol;
-        }
-        for i in nb..st.p.len() {
-            let r = &mut st.rates[i];
-            r.xdot = st.p[i].u + r.xcor;
-            r.zdot = st.p[i].w + r.zcor;
-        }
-        self.kernel_calls += 1;
-        Ok(())
-    }
-
     /// `variable_time_step` (conservative).
     fn vts_cons(&mut self) -> f32 {
         let st = &self.st;
@@ -359,14 +258,11 @@ impl<K: Real> Sim<K> {
     /// `step_predictor_corrector_Conservative_2D.f`): lists, ac, correct, the predictor's dt,
     /// the saved state, the half-step update of the conserved variables, the rigid bodies, and
     /// lists, ac, correct again. Returns `ddt_p`.
-    fn first_half_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-        dt2: f32,
-    ) -> anyhow::Result<f32> {
+    fn first_half_cons<F: Forces<K>>(&mut self, f: &mut F, dt2: f32) -> anyhow::Result<f32> {
         self.dt2 = dt2;
         self.step_banner();
-        self.neighbour_lists()?;
-        self.ac_correct_cons::<Kern, Visc, Bc>()?;
+        f.neighbour_lists(self)?;
+        f.evaluate_conservative(self)?;
         let mut ddt_p = 0.0;
         if self.cfg.ind.ivar_dt == 1 {
             ddt_p = self.vts_cons();
@@ -419,18 +315,16 @@ impl<K: Real> Sim<K> {
         self.energy_eos(ns..np, dt2, true);
         // movingObjects(0): only the rigid bodies
         self.rigid_motion(dt2);
-        self.neighbour_lists()?;
-        self.ac_correct_cons::<Kern, Visc, Bc>()?;
+        f.neighbour_lists(self)?;
+        f.evaluate_conservative(self)?;
         Ok(ddt_p)
     }
 
     /// One step of `step_symplectic_Conservative_2D.f`.
-    pub(crate) fn step_symplectic_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-    ) -> anyhow::Result<()> {
+    pub(crate) fn step_symplectic_cons<F: Forces<K>>(&mut self, f: &mut F) -> anyhow::Result<()> {
         let dt = self.dt;
         let dt2 = 0.5 * dt;
-        let ddt_p = self.first_half_cons::<Kern, Visc, Bc>(dt2)?;
+        let ddt_p = self.first_half_cons(f, dt2)?;
         let nb = self.cfg.nb;
         let ns = self.cfg.nstart;
         let np = self.cfg.np;
@@ -466,11 +360,9 @@ impl<K: Real> Sim<K> {
     /// One step of `step_predictor_corrector_Conservative_2D.f`: after the common first half,
     /// the corrector's dt, the half-step update repeated with the new rates, then the
     /// extrapolation `2 * half - old` of the conserved variables and the positions.
-    pub(crate) fn step_pc_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-    ) -> anyhow::Result<()> {
+    pub(crate) fn step_pc_cons<F: Forces<K>>(&mut self, f: &mut F) -> anyhow::Result<()> {
         let dt2 = 0.5 * self.dt;
-        let ddt_p = self.first_half_cons::<Kern, Visc, Bc>(dt2)?;
+        let ddt_p = self.first_half_cons(f, dt2)?;
         if self.cfg.ind.ivar_dt == 1 {
             let ddt_c = self.vts_cons();
             self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };

@@ -29,6 +29,7 @@ pub mod checkpoint;
 pub mod conservative;
 pub mod correct;
 pub mod energy;
+pub mod engine;
 pub mod eos;
 pub mod filter;
 pub mod floating;
@@ -203,7 +204,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
     let ind = &sim.cfg.ind;
     macro_rules! go {
         ($kern:ty, $visc:ty, $bc:ty) => {
-            sim.run_loop::<$kern, $visc, $bc>(opts)
+            sim.run_loop(&mut engine::Parity::<$kern, $visc, $bc>::default(), opts)
         };
     }
     macro_rules! visc {

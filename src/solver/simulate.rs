@@ -2,17 +2,15 @@
 //! (SPEC §3.3), generic over the position kind and the per-pair options.
 
 use super::ac::{PairConsts, Periodic};
-use super::boundary::BoundaryTreatment;
 use super::cells::{Container, Grid};
 use super::energy::energy;
+use super::engine::Forces;
 use super::filter::{Filter, FilterWork};
 use super::getdata::{getdata, Config};
-use super::kernels::Kernel;
 use super::particles::State;
 use super::poute::{poute, vort_text, Log, Outputs, PouteInfo};
 use super::real::Real;
 use super::step::Integrator;
-use super::viscosity::Viscosity;
 use super::{RunOptions, RunStats};
 use anyhow::{anyhow, bail};
 use legacy_format::fortran::{char_n, i_w_zero, list_record, Item};
@@ -344,47 +342,10 @@ impl<K: Real> Sim<K> {
         Ok(())
     }
 
-    /// The density filter after a step.
-    fn density_filter<Kern: Kernel>(&mut self) -> anyhow::Result<()> {
-        let eos = self.cfg.eos;
-        let nb = self.cfg.nb;
-        match self.filter {
-            Filter::None => {}
-            Filter::Shepard => super::filter::shepard::<K, Kern>(
-                &self.grid,
-                &mut self.st.p,
-                &self.per,
-                &self.cfg.kc,
-                &eos,
-                nb,
-                &mut self.fwork,
-            ),
-            Filter::Mls => {
-                if let Err(i) = super::filter::mls::<K, Kern>(
-                    &self.grid,
-                    &mut self.st.p,
-                    &self.per,
-                    &self.cfg.kc,
-                    &eos,
-                    nb,
-                    &mut self.fwork,
-                ) {
-                    self.out
-                        .log
-                        .sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));
-                    return Err(self.failure(&format!(
-                        "MLS filter: particle {} has A_MLS_11 = 0 (no neighbours and zero mass)",
-                        i + 1
-                    )));
-                }
-            }
-        }
-        Ok(())
-    }
-
     /// The time loop and the final EPART.
-    pub fn run_loop<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+    pub fn run_loop<F: Forces<K>>(
         &mut self,
+        f: &mut F,
         opts: &RunOptions,
     ) -> anyhow::Result<RunStats> {
         let ind = self.cfg.ind.clone();
@@ -407,16 +368,12 @@ impl<K: Real> Sim<K> {
             self.ipoute = (self.time - ind.trec_ini) - ind.out * self.ngrab as f32 >= ind.out;
             let t_before = self.time;
             match self.integrator {
-                Integrator::PredictorCorrector => self.step_pc::<Kern, Visc, Bc>()?,
-                Integrator::Verlet => self.step_verlet::<Kern, Visc, Bc>()?,
-                Integrator::Beeman => self.step_beeman::<Kern, Visc, Bc>()?,
-                Integrator::Symplectic => self.step_symplectic::<Kern, Visc, Bc>()?,
-                Integrator::SymplecticConservative => {
-                    self.step_symplectic_cons::<Kern, Visc, Bc>()?
-                }
-                Integrator::PredictorCorrectorConservative => {
-                    self.step_pc_cons::<Kern, Visc, Bc>()?
-                }
+                Integrator::PredictorCorrector => self.step_pc(f)?,
+                Integrator::Verlet => self.step_verlet(f)?,
+                Integrator::Beeman => self.step_beeman(f)?,
+                Integrator::Symplectic => self.step_symplectic(f)?,
+                Integrator::SymplecticConservative => self.step_symplectic_cons(f)?,
+                Integrator::PredictorCorrectorConservative => self.step_pc_cons(f)?,
             }
             self.itime += 1;
             self.time += self.dt;
@@ -448,7 +405,7 @@ impl<K: Real> Sim<K> {
                 self.grab_p += self.dt;
             }
             if self.filter != Filter::None && self.itime % ind.ndt_filter_perform == 0 {
-                self.density_filter::<Kern>()?;
+                f.density_filter(self)?;
             }
             if self.grab_e > ind.out || self.time == ind.trec_ini {
                 let e = self.energy_record();

@@ -1,17 +1,13 @@
 //! Time integrators. `step_predictor_corrector_2D.f` now (SPEC §5.2); symplectic, Verlet and
 //! Beeman plug in beside it through [`Integrator`], matched once per step.
 
-use super::ac::ac_main;
 use super::boundary::update_normals;
-use super::boundary::BoundaryTreatment;
 use super::cells::check_limits;
-use super::correct::{correct, correct_sps};
-use super::kernels::Kernel;
+use super::engine::Forces;
 use super::moving::moving_gate;
 use super::real::Real;
 use super::simulate::Sim;
 use super::timestep::{variable_time_step, VtsParams};
-use super::viscosity::Viscosity;
 use legacy_format::fortran::{list_record, Item};
 
 /// `i_algorithm`.
@@ -30,8 +26,10 @@ pub enum Integrator {
 }
 
 impl<K: Real> Sim<K> {
-    /// check_limits, ini_divide(2), divide the fluid, re-divide the moving boundary particles.
-    pub(crate) fn neighbour_lists(&mut self) -> anyhow::Result<()> {
+    /// `check_limits`: flags the particles that left the container (and moves them out of
+    /// the way), counts them, and stops the run when too many are lost in one step. Every
+    /// engine runs it before rebuilding its neighbours.
+    pub fn check_limits_step(&mut self) -> anyhow::Result<()> {
         let nb = self.cfg.nb;
         let nbf = self.cfg.nbf;
         let lost = check_limits(
@@ -47,6 +45,14 @@ impl<K: Real> Sim<K> {
         )
         .map_err(|e| self.failure(&e.0))?;
         self.lost_total += lost;
+        Ok(())
+    }
+
+    /// `ini_divide(2)`, divide the fluid, re-divide the moving boundary particles: the cell
+    /// lists of the parity engine.
+    pub(crate) fn divide_grid(&mut self) -> anyhow::Result<()> {
+        let nb = self.cfg.nb;
+        let nbf = self.cfg.nbf;
         self.grid.ini_divide(1);
         let np = self.cfg.np;
         let itime = self.itime;
@@ -60,45 +66,6 @@ impl<K: Real> Sim<K> {
                 .map_err(|e| self.failure(&e.0))?;
         }
         Ok(())
-    }
-
-    /// `ac` + `correct`; returns nothing, updates `visc_dt`.
-    pub(crate) fn ac_correct<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(&mut self) {
-        let vort = self.ipoute && self.cfg.ind.i_vort == 1;
-        let (visc_dt, pairs) = ac_main::<K, Kern, Visc, Bc>(
-            &self.grid,
-            &mut self.st.p,
-            &mut self.st.acc,
-            &mut self.st.rates,
-            &self.st.tau,
-            &self.pc,
-            &self.normals,
-            &self.per,
-            self.cfg.nbfm,
-            self.cfg.nstart,
-            self.cfg.ind.eps,
-            self.visc_dt,
-            vort,
-            super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass),
-        );
-        self.visc_dt = visc_dt;
-        self.pairs += pairs;
-        let nb = self.cfg.nb;
-        if Visc::SPS {
-            correct_sps(
-                &self.st.p,
-                &mut self.st.rates,
-                &self.st.acc,
-                &mut self.st.tau,
-                nb,
-                self.grx,
-                self.grz,
-                &self.cfg.sps,
-            );
-        } else {
-            correct(&self.st.p, &mut self.st.rates, nb, self.grx, self.grz);
-        }
-        self.kernel_calls += 1;
     }
 
     pub(crate) fn vts(&mut self) -> f32 {
@@ -124,11 +91,9 @@ impl<K: Real> Sim<K> {
     }
 
     /// One predictor–corrector step.
-    pub(crate) fn step_pc<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-    ) -> anyhow::Result<()> {
+    pub(crate) fn step_pc<F: Forces<K>>(&mut self, f: &mut F) -> anyhow::Result<()> {
         let dt2 = 0.5 * self.dt;
-        let (ddt_p, idbc) = self.first_half::<Kern, Visc, Bc>(dt2)?;
+        let (ddt_p, idbc) = self.first_half(f, dt2)?;
         let nb = self.cfg.nb;
         let eos = self.cfg.eos;
         let rho0 = self.cfg.ind.rho0;
@@ -262,14 +227,11 @@ impl<K: Real> Sim<K> {
     /// The first half of a step, common to the predictor–corrector and the symplectic scheme:
     /// lists, ac, correct, the predictor's dt, the saved state, the half-step update, and
     /// then the lists, ac and correct again at the half step. Returns `(ddt_p, iDBC)`.
-    fn first_half<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-        dt2: f32,
-    ) -> anyhow::Result<(f32, bool)> {
+    fn first_half<F: Forces<K>>(&mut self, f: &mut F, dt2: f32) -> anyhow::Result<(f32, bool)> {
         self.dt2 = dt2;
         self.step_banner();
-        self.neighbour_lists()?;
-        self.ac_correct::<Kern, Visc, Bc>();
+        f.neighbour_lists(self)?;
+        f.evaluate(self)?;
         let mut ddt_p = 0.0;
         if self.cfg.ind.ivar_dt == 1 {
             ddt_p = self.vts();
@@ -321,18 +283,16 @@ impl<K: Real> Sim<K> {
         self.half_update(dt2);
         // movingObjects(0): only the rigid bodies
         self.rigid_motion(dt2);
-        self.neighbour_lists()?;
-        self.ac_correct::<Kern, Visc, Bc>();
+        f.neighbour_lists(self)?;
+        f.evaluate(self)?;
         Ok((ddt_p, idbc))
     }
 
     /// One symplectic step (`step_symplectic_2D.f`).
-    pub(crate) fn step_symplectic<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-    ) -> anyhow::Result<()> {
+    pub(crate) fn step_symplectic<F: Forces<K>>(&mut self, f: &mut F) -> anyhow::Result<()> {
         let dt = self.dt;
         let dt2 = 0.5 * dt;
-        let (ddt_p, idbc) = self.first_half::<Kern, Visc, Bc>(dt2)?;
+        let (ddt_p, idbc) = self.first_half(f, dt2)?;
         let nb = self.cfg.nb;
         let eos = self.cfg.eos;
         let rho0 = self.cfg.ind.rho0;

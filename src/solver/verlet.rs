@@ -11,12 +11,10 @@
 //! step before, so they live only inside the step here; the counter `nstep_verlet` is
 //! [`Sim::nstep_verlet`].
 
-use super::boundary::BoundaryTreatment;
-use super::kernels::Kernel;
+use super::engine::Forces;
 use super::particles::Old;
 use super::real::Real;
 use super::simulate::Sim;
-use super::viscosity::Viscosity;
 use legacy_format::fortran::{list_record, Item};
 
 impl<K: Real> Sim<K> {
@@ -38,17 +36,15 @@ impl<K: Real> Sim<K> {
     }
 
     /// One Verlet step.
-    pub(crate) fn step_verlet<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
-        &mut self,
-    ) -> anyhow::Result<()> {
+    pub(crate) fn step_verlet<F: Forces<K>>(&mut self, f: &mut F) -> anyhow::Result<()> {
         // this scheme's banner goes to the screen only, without itime
         let t1000 = (self.time * 1.0) / 1000.0;
         if t1000 == (t1000 as i32) as f32 {
             let l = list_record(&[Item::S("In step:   time = "), Item::R4(self.time)]);
             self.out.log.out(&l);
         }
-        self.neighbour_lists()?;
-        self.ac_correct::<Kern, Visc, Bc>();
+        f.neighbour_lists(self)?;
+        f.evaluate(self)?;
         if self.cfg.ind.ivar_dt == 1 {
             self.dt = self.vts();
         }

@@ -1,0 +1,273 @@
+//! The force-evaluation seam between the time steppers and the pair evaluation.
+//!
+//! Every time stepper ([`super::step`]: predictor–corrector and symplectic, [`super::verlet`],
+//! [`super::beeman`], [`super::conservative`]) works on the particle state of [`Sim`]
+//! (`sim.st`, array of structs, 0-based, boundary particles first) and asks a [`Forces`]
+//! engine for everything that needs neighbours: the neighbour structure after the particles
+//! moved, the rates of change (SPHysics' `ac` followed by `correct`), and the density filter.
+//! The steppers, the outputs (`poute`, DT, ENERGY), the checkpoint and the CLI know nothing
+//! else of the engine, so a second engine only replaces the particle layout and the pair
+//! evaluation behind this trait.
+//!
+//! [`Parity`] is the engine that reproduces the Fortran byte for byte at any thread count: the
+//! cell grid of `sim.grid`, the pair sweep in the Fortran's order ([`super::ac`]), scattering
+//! into both particles of each pair.
+
+use super::ac::{ac_main, ac_sweep, AcCtx};
+use super::boundary::{BoundaryTreatment, FbSweep};
+use super::correct::{correct, correct_sps};
+use super::filter::Filter;
+use super::kernels::Kernel;
+use super::real::Real;
+use super::simulate::Sim;
+use super::viscosity::Viscosity;
+use legacy_format::fortran::{list_record, Item};
+use std::marker::PhantomData;
+
+/// A force evaluation: what the time steppers need of the neighbours.
+///
+/// The contract, for an engine that is to give the same physics as the Fortran:
+/// - [`Forces::neighbour_lists`] is called after every position update and before the next
+///   [`Forces::evaluate`]; it must run [`Sim::check_limits_step`] first (which flags the
+///   particles that left the container and counts them), then rebuild its own neighbour
+///   structure from `sim.st.p`.
+/// - [`Forces::evaluate`] (the `ac` + `correct` of the plain and Dalrymple formulations) fills,
+///   for the particles from `sim.cfg.nstart` on, `sim.st.rates` (`udot`, `wdot`, `rdot`,
+///   `tedot`, `xcor`, `zcor`; `xdot`, `zdot` for the fluid) and `sim.st.acc` (the raw
+///   accelerations read by the time-step control, the vorticity sums when
+///   `sim.ipoute && i_vort == 1`, the SPS stresses in `sim.st.tau`), raises `sim.visc_dt` to
+///   the largest viscous rate, and adds to `sim.pairs` and `sim.kernel_calls`.
+/// - [`Forces::evaluate_conservative`] does the same for the conservative Riemann formulation
+///   (`ac_Conservative` + `correct_Conservative`): `sim.st.acc` (`ax`, `az`, `ar`, `avol`,
+///   `ate`, times the volume), `sim.st.cgrad`, `xcor`/`zcor`/`xdot`/`zdot` of the rates; an
+///   engine without it returns an error.
+/// - [`Forces::density_filter`] applies `sim.filter` (Shepard or MLS) to the densities and
+///   pressures of the fluid.
+///
+/// The floating bodies' friction sums live in `sim.rigid`, the wall normals in `sim.normals`,
+/// the pair constants in `sim.pc`; an engine reads them there.
+pub trait Forces<K: Real> {
+    /// Flags the lost particles and rebuilds the neighbour structure.
+    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()>;
+    /// `ac` + `correct` (plain, Dalrymple and non-conservative Riemann formulations).
+    fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()>;
+    /// `ac` + `correct` of the conservative Riemann formulation.
+    fn evaluate_conservative(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()>;
+    /// The density filter (`sim.filter`), after a step.
+    fn density_filter(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()>;
+}
+
+/// The parity engine: the Fortran's cell grid and pair order, monomorphised for one kernel,
+/// one viscosity and one boundary treatment.
+pub struct Parity<Kern, Visc, Bc>(PhantomData<(Kern, Visc, Bc)>);
+
+impl<Kern, Visc, Bc> Default for Parity<Kern, Visc, Bc> {
+    fn default() -> Self {
+        Parity(PhantomData)
+    }
+}
+
+impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> Forces<K>
+    for Parity<Kern, Visc, Bc>
+{
+    #[inline]
+    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.check_limits_step()?;
+        sim.divide_grid()
+    }
+    #[inline]
+    fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.ac_correct::<Kern, Visc, Bc>();
+        Ok(())
+    }
+    #[inline]
+    fn evaluate_conservative(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.ac_correct_cons::<Kern, Visc, Bc>()
+    }
+    #[inline]
+    fn density_filter(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.density_filter::<Kern>()
+    }
+}
+
+/// The parity engine's work, on the run's own grid.
+impl<K: Real> Sim<K> {
+    /// `ac` + `correct`; returns nothing, updates `visc_dt`.
+    fn ac_correct<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(&mut self) {
+        let vort = self.ipoute && self.cfg.ind.i_vort == 1;
+        let (visc_dt, pairs) = ac_main::<K, Kern, Visc, Bc>(
+            &self.grid,
+            &mut self.st.p,
+            &mut self.st.acc,
+            &mut self.st.rates,
+            &self.st.tau,
+            &self.pc,
+            &self.normals,
+            &self.per,
+            self.cfg.nbfm,
+            self.cfg.nstart,
+            self.cfg.ind.eps,
+            self.visc_dt,
+            vort,
+            super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass),
+        );
+        self.visc_dt = visc_dt;
+        self.pairs += pairs;
+        let nb = self.cfg.nb;
+        if Visc::SPS {
+            correct_sps(
+                &self.st.p,
+                &mut self.st.rates,
+                &self.st.acc,
+                &mut self.st.tau,
+                nb,
+                self.grx,
+                self.grz,
+                &self.cfg.sps,
+            );
+        } else {
+            correct(&self.st.p, &mut self.st.rates, nb, self.grx, self.grz);
+        }
+        self.kernel_calls += 1;
+    }
+
+    /// `ac` (conservative) and `correct` (conservative).
+    fn ac_correct_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
+        &mut self,
+    ) -> anyhow::Result<()> {
+        let vort = self.ipoute && self.cfg.ind.i_vort == 1;
+        let nb = self.cfg.nb;
+        let nbfm = self.cfg.nbfm;
+        let ns = self.cfg.nstart;
+        let st = &mut self.st;
+        for a in &mut st.acc[nbfm..nb] {
+            a.ax = 0.0;
+            a.az = 0.0;
+            a.ar = 0.0;
+            a.avol = 0.0;
+            a.ate = 0.0;
+        }
+        for i in ns..st.p.len() {
+            let a = &mut st.acc[i];
+            a.ax = 0.0;
+            a.az = 0.0;
+            a.ar = 0.0;
+            a.avol = 0.0;
+            a.ate = 0.0;
+            a.ux = 0.0;
+            a.wx = 0.0;
+            a.grad = [0.0; 8];
+            st.cgrad_o[i] = st.cgrad[i];
+            st.cgrad[i] = [0.0; 8];
+            if vort {
+                a.curl_a = 0.0;
+                a.curl_b = 0.0;
+            }
+        }
+        let rb = &mut self.rigid;
+        rb.x_friction.iter_mut().for_each(|v| *v = 0.0);
+        rb.z_friction.iter_mut().for_each(|v| *v = 0.0);
+        rb.nb_in_friction.iter_mut().for_each(|v| *v = 0);
+        let fb = FbSweep {
+            x_friction: &mut rb.x_friction,
+            z_friction: &mut rb.z_friction,
+            nb_in_friction: &mut rb.nb_in_friction,
+            x_nonfriction: &rb.x_nonfriction,
+            z_nonfriction: &rb.z_nonfriction,
+            friction_coeff: &rb.friction_coeff,
+            body_of: &rb.body_of,
+            one_over_u_parallel_max: rb.one_over_u_parallel_max,
+            vnorm_mass: self.cfg.vnorm_mass,
+            log: None,
+        };
+        let mut ctx = AcCtx {
+            acc: &mut st.acc,
+            tau: &st.tau,
+            c: &self.pc,
+            normals: &self.normals,
+            visc_dt: self.visc_dt,
+            vort,
+            pairs: 0,
+            cons: &st.cons,
+            cgrad: &mut st.cgrad,
+            cgrad_o: &st.cgrad_o,
+            riemann_fail: None,
+            fb,
+            at: 0,
+            primary: true,
+            fail_at: 0,
+        };
+        ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &st.p, &self.per, &mut ctx);
+        self.visc_dt = ctx.visc_dt;
+        self.pairs += ctx.pairs;
+        if let Some((i, j)) = ctx.riemann_fail {
+            return Err(self.failure(&format!(
+                "Problem in Riemann Solver: no wave configuration fits the pair ({}, {})",
+                i + 1,
+                j + 1
+            )));
+        }
+        let eps = self.cfg.ind.eps;
+        let st = &mut self.st;
+        for i in ns..st.p.len() {
+            st.rates[i].xcor = eps * st.acc[i].ux;
+            st.rates[i].zcor = eps * st.acc[i].wx;
+        }
+        // correct (conservative)
+        let (grx, grz) = (self.grx, self.grz);
+        for i in nb..st.p.len() {
+            let (q, a, c) = (&st.p[i], &mut st.acc[i], &st.cons[i]);
+            let fl = q.iflag as f32;
+            a.avol *= q.pvol;
+            a.ar *= q.pvol;
+            a.ax = q.pvol * a.ax + (c.vol_rho * grx) * fl;
+            a.az = q.pvol * a.az + (c.vol_rho * grz) * fl;
+            a.ate *= q.pvol;
+        }
+        for i in nb..st.p.len() {
+            let r = &mut st.rates[i];
+            r.xdot = st.p[i].u + r.xcor;
+            r.zdot = st.p[i].w + r.zcor;
+        }
+        self.kernel_calls += 1;
+        Ok(())
+    }
+
+    /// The density filter after a step.
+    fn density_filter<Kern: Kernel>(&mut self) -> anyhow::Result<()> {
+        let eos = self.cfg.eos;
+        let nb = self.cfg.nb;
+        match self.filter {
+            Filter::None => {}
+            Filter::Shepard => super::filter::shepard::<K, Kern>(
+                &self.grid,
+                &mut self.st.p,
+                &self.per,
+                &self.cfg.kc,
+                &eos,
+                nb,
+                &mut self.fwork,
+            ),
+            Filter::Mls => {
+                if let Err(i) = super::filter::mls::<K, Kern>(
+                    &self.grid,
+                    &mut self.st.p,
+                    &self.per,
+                    &self.cfg.kc,
+                    &eos,
+                    nb,
+                    &mut self.fwork,
+                ) {
+                    self.out
+                        .log
+                        .sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));
+                    return Err(self.failure(&format!(
+                        "MLS filter: particle {} has A_MLS_11 = 0 (no neighbours and zero mass)",
+                        i + 1
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -19,7 +19,9 @@ use std::time::Instant;
 pub struct Periodic {
     /// `i_periodicOBs(1) == 1`: the seam cells are swept too
     pub on: bool,
-    pub four_h: f32,
+    /// a pair further apart in x than this (twice the kernel's reach; the Fortran's `four_h`
+    /// with its 2h kernels) lies across the seam
+    pub seam: f32,
     pub xmin_d: f64,
     pub xmax_d: f64,
 }
@@ -51,12 +53,12 @@ fn periodicity_correction<K: Real>(
     drx: K,
 ) -> K {
     if lx2 > ncx {
-        if drx > K::from_f32(per.four_h) {
+        if drx > K::from_f32(per.seam) {
             let d1 = per.xmax_d - xi.to_f64();
             let d2 = xj.to_f64() - per.xmin_d;
             return K::from_f32(-((d1 + d2) as f32));
         }
-    } else if lx2 < 3 && drx < K::from_f32(-per.four_h) {
+    } else if lx2 < 3 && drx < K::from_f32(-per.seam) {
         let d1 = xi.to_f64() - per.xmin_d;
         let d2 = per.xmax_d - xj.to_f64();
         return K::from_f32((d1 + d2) as f32);
@@ -68,7 +70,7 @@ struct Sweep<'a, K, O> {
     g: &'a Grid,
     p: &'a [Particle<K>],
     per: &'a Periodic,
-    fourh2: f32,
+    reach2: f32,
     op: &'a mut O,
     /// a parallel sweep: the band of every cell column, and this thread's band
     own: Option<(&'a [u8], u8)>,
@@ -80,7 +82,7 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
     #[inline(always)]
     fn test(&mut self, i: usize, j: usize, drx: K, drz: K) {
         let rr2 = (drx * drx + drz * drz).to_f32();
-        if rr2 < self.fourh2 && rr2 > 1.0e-18 {
+        if rr2 < self.reach2 && rr2 > 1.0e-18 {
             self.op.pair(self.p, i, j, drx, drz, rr2);
         }
     }
@@ -88,7 +90,7 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
     #[inline(always)]
     fn test_self(&mut self, i: usize, j: usize, drx: K, drz: K) {
         let rr2 = (drx * drx + drz * drz).to_f32();
-        if rr2 < self.fourh2 && rr2 > 1.0e-18 {
+        if rr2 < self.reach2 && rr2 > 1.0e-18 {
             self.op.pair_self(self.p, i, j, drx, drz, rr2);
         }
     }
@@ -228,11 +230,11 @@ pub fn sweep<K: Real, O: PairOp<K>>(
     g: &Grid,
     p: &[Particle<K>],
     per: &Periodic,
-    fourh2: f32,
+    reach2: f32,
     fluid_only: bool,
     op: &mut O,
 ) {
-    sweep_with(g, p, per, fourh2, fluid_only, false, op)
+    sweep_with(g, p, per, reach2, fluid_only, false, op)
 }
 
 /// A pair operation whose only writes are sums into one per-particle array (of `S`).
@@ -271,13 +273,13 @@ pub fn sweep_into<K: Real, O: ArrayOp<K>>(
     g: &Grid,
     p: &[Particle<K>],
     per: &Periodic,
-    fourh2: f32,
+    reach2: f32,
     fluid_only: bool,
     data: &mut [O::S],
     op: &O,
 ) {
     let Some((band, t, _)) = column_bands(g, p.len(), None) else {
-        sweep(g, p, per, fourh2, fluid_only, &mut OnArray { op, data });
+        sweep(g, p, per, reach2, fluid_only, &mut OnArray { op, data });
         return;
     };
     let band = &band[..];
@@ -286,7 +288,7 @@ pub fn sweep_into<K: Real, O: ArrayOp<K>>(
             g,
             p,
             per,
-            fourh2,
+            reach2,
             op: &mut OnArray { op, data },
             own: Some((band, me)),
             seq: 0,
@@ -328,7 +330,7 @@ pub fn sweep_with<K: Real, O: PairOp<K>>(
     g: &Grid,
     p: &[Particle<K>],
     per: &Periodic,
-    fourh2: f32,
+    reach2: f32,
     fluid_only: bool,
     boundary_pairs: bool,
     op: &mut O,
@@ -337,7 +339,7 @@ pub fn sweep_with<K: Real, O: PairOp<K>>(
         g,
         p,
         per,
-        fourh2,
+        reach2,
         op,
         own: None,
         seq: 0,
@@ -560,13 +562,13 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     per: &Periodic,
     ctx: &mut AcCtx,
 ) {
-    let fourh2 = ctx.c.kc.fourh2;
+    let reach2 = ctx.c.kc.reach2;
     let Some((band, t, weights)) = g.balance.bands(g, p.len()) else {
         let mut op = AcOp::<Kern, Visc, Bc> {
             ctx,
             _m: PhantomData,
         };
-        sweep_with(g, p, per, fourh2, false, Bc::BOUNDARY_PAIRS, &mut op);
+        sweep_with(g, p, per, reach2, false, Bc::BOUNDARY_PAIRS, &mut op);
         return;
     };
     let band = &band[..];
@@ -579,7 +581,7 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
             g,
             p,
             per,
-            fourh2,
+            reach2,
             op: &mut op,
             own: Some((band, me)),
             seq: 0,

@@ -298,12 +298,12 @@ pub fn update_normals<K: Real>(
         let dzn_back = zp_i - zprev;
         if per.on && i >= nbfm {
             let wrap = |mut d: f32, xi: f32, xj: f32| {
-                if d > per.four_h {
+                if d > per.seam {
                     let d1 = (per.xmax_d - xi as f64) as f32;
                     let d2 = (xj as f64 - per.xmin_d) as f32;
                     d = -(d1 + d2);
                 }
-                if -d > per.four_h {
+                if -d > per.seam {
                     let d1 = (xi as f64 - per.xmin_d) as f32;
                     let d2 = (per.xmax_d - xj as f64) as f32;
                     d = d1 + d2;

@@ -35,8 +35,10 @@ pub struct Grid {
     pub nct_ini: usize,
     pub zcontrol: f32,
     pub zmax_ini: f32,
-    pub one_over_2h: f32,
-    pub two_h: f32,
+    /// `1/cell` (the Fortran's `one_over_2h`)
+    pub one_over_cell: f32,
+    /// the side of a cell: the kernel's reach, `support * h` (2h for the Fortran's kernels)
+    pub cell: f32,
     pub periodic_x: bool,
     /// `lists[kind][cell]`
     pub lists: [Vec<Vec<u32>>; 2],
@@ -84,8 +86,8 @@ impl Grid {
             }
             let dx = (q.x - xmin).to_f32();
             let dz = (q.z - zmin).to_f32();
-            let mut icell = (dx * self.one_over_2h) as i32 + 1;
-            let kcell = (dz * self.one_over_2h) as i32 + 1;
+            let mut icell = (dx * self.one_over_cell) as i32 + 1;
+            let kcell = (dz * self.one_over_cell) as i32 + 1;
             if self.periodic_x && icell > self.ncx as i32 {
                 icell = self.ncx as i32;
             }
@@ -144,6 +146,7 @@ pub fn setup_grid<K: Real>(
     p: &[Particle<K>],
     nb: usize,
     h: f32,
+    support: f32,
     periodic_x: bool,
     vnorm_mass: f32,
     dx0: f32,
@@ -210,17 +213,18 @@ pub fn setup_grid<K: Real>(
     let zmax_ini = zmax;
     c.xtrash = 2.0 * xmax;
     c.ztrash = 0.0;
-    let one_over_2h = 1.0 / (2.0 * h);
-    let mut ncx = ((xmax - xmin) * one_over_2h) as i32 + 1;
-    let ncz = ((zmax - zmin) * one_over_2h) as i32 + 1;
-    let zcontrol = zmin + ((ncz * 2) as f32) * h;
+    let cell = support * h;
+    let one_over_cell = 1.0 / cell;
+    let mut ncx = ((xmax - xmin) * one_over_cell) as i32 + 1;
+    let ncz = ((zmax - zmin) * one_over_cell) as i32 + 1;
+    let zcontrol = zmin + (ncz as f32 * support) * h;
     log.sph(&list_record(&[
         Item::S("zcontrol "),
         Item::R4(zcontrol),
         Item::R4(zmax_ini),
     ]));
     if periodic_x {
-        let ncx_min = ((c.xmax - xmin) * one_over_2h) as i32;
+        let ncx_min = ((c.xmax - xmin) * one_over_cell) as i32;
         if ncx > ncx_min {
             ncx = ncx_min;
         }
@@ -275,8 +279,8 @@ pub fn setup_grid<K: Real>(
         nct_ini: nct as usize,
         zcontrol,
         zmax_ini,
-        one_over_2h,
-        two_h: 2.0 * h,
+        one_over_cell,
+        cell,
         periodic_x,
         ..Default::default()
     };
@@ -354,9 +358,9 @@ pub fn check_limits<K: Real>(
     }
     let differ = zmax - g.zcontrol;
     if differ > 0.0 {
-        let nn = (differ * g.one_over_2h) as i32 + 1;
-        g.zmax = g.zcontrol + g.two_h * nn as f32;
-        let ncz = ((g.zmax - g.zmin) * g.one_over_2h) as i32 + 1;
+        let nn = (differ * g.one_over_cell) as i32 + 1;
+        g.zmax = g.zcontrol + g.cell * nn as f32;
+        let ncz = ((g.zmax - g.zmin) * g.one_over_cell) as i32 + 1;
         if ncz < 1 {
             return Err(GridError(format!(
                 "check_limits: ncz = {ncz} < 1 at itime {itime}"

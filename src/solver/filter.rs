@@ -74,7 +74,7 @@ pub fn shepard<K: Real, Kern: Kernel>(
         kc,
         _k: std::marker::PhantomData,
     };
-    sweep_into(g, p, per, kc.fourh2, true, &mut w.shepard, &op);
+    sweep_into(g, p, per, kc.reach2, true, &mut w.shepard, &op);
     for i in nb..np {
         let q = &mut p[i];
         let s = w.shepard[i][0] + (kc.adh * q.pm) / q.rho;
@@ -287,7 +287,7 @@ pub fn mls<K: Real, Kern: Kernel>(
         kc,
         _k: std::marker::PhantomData,
     };
-    sweep_into(g, p, per, kc.fourh2, true, &mut w.a, &op);
+    sweep_into(g, p, per, kc.reach2, true, &mut w.a, &op);
     for i in nb..np {
         let q = &p[i];
         let e = &mut w.a[i];
@@ -312,7 +312,7 @@ pub fn mls<K: Real, Kern: Kernel>(
         beta: &w.beta,
         _k: std::marker::PhantomData,
     };
-    sweep_into(g, p, per, kc.fourh2, true, &mut w.rhop_sum, &op);
+    sweep_into(g, p, per, kc.reach2, true, &mut w.rhop_sum, &op);
     for i in nb..np {
         let q = &mut p[i];
         let r = w.rhop_sum[i] + (w.beta[i][0] * kc.adh) * q.pm;

@@ -330,7 +330,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
                     .map(|(k, r)| idx(r.plus, k, "i+1"))
                     .collect::<anyhow::Result<_>>()?,
             };
-            // getdata calls updateNormals before the containers and four_h are set: the
+            // getdata calls updateNormals before the containers and the seam distance are set: the
             // periodic wrap then sees zeros (reproduced).
             let per0 = Periodic {
                 on: ind.i_periodic_obs[0] == 1,
@@ -546,6 +546,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         &particles,
         nb,
         h,
+        kc.support,
         periodic_x,
         vnorm_mass,
         dx0,

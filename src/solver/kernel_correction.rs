@@ -154,7 +154,7 @@ pub(crate) fn kgc_matrices<K: Real, Kern: Kernel>(
         kc,
         _k: std::marker::PhantomData,
     };
-    sweep_into(g, p, per, kc.fourh2, false, &mut mm, &op);
+    sweep_into(g, p, per, kc.reach2, false, &mut mm, &op);
     for i in nstart..p.len() {
         let m = &mut mm[i];
         let mut l = [1.0, 0.0, 0.0, 1.0];

@@ -10,7 +10,11 @@ use super::real::Real;
 pub struct KernelConsts {
     pub h: f32,
     pub h2: f32,
-    pub fourh2: f32,
+    /// the kernel's reach in units of h ([`Kernel::SUPPORT`])
+    pub support: f32,
+    /// the squared reach, `(support*h)²` (the Fortran's `fourh2` for its 2h kernels): pairs
+    /// closer than this interact
+    pub reach2: f32,
     pub a1: f32,
     pub a2: f32,
     pub aa: f32,
@@ -34,18 +38,24 @@ pub trait Kernel: Copy + Send + Sync + 'static {
     const ID: i32;
     /// `index_tensile`: 1 if the tensile correction is applied with this kernel
     const TENSILE: bool;
+    /// The support radius in units of h: the kernel and its gradient vanish beyond
+    /// `SUPPORT * h`. It sets the cut-off of the pair sweeps and the size of the neighbour
+    /// cells (2 for the Fortran's kernels).
+    const SUPPORT: f32;
     /// The constants, and the lines getdata writes to sph.out for them.
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>);
-    /// `(Wab, frx, frz)` for a pair at squared distance `rr2` (< 4h², > 1e-18).
+    /// `(Wab, frx, frz)` for a pair at squared distance `rr2` (< `reach2`, > 1e-18).
     fn eval<K: Real>(c: &KernelConsts, rr2: f32, drx: K, drz: K) -> (f32, f32, f32);
 }
 
-fn base(h: f32) -> KernelConsts {
+/// The constants every kernel shares: h, h² and the reach.
+fn base(h: f32, support: f32) -> KernelConsts {
     let h2 = h * h;
     KernelConsts {
         h,
         h2,
-        fourh2: 4.0 * h2,
+        support,
+        reach2: (support * support) * h2,
         ..Default::default()
     }
 }
@@ -66,8 +76,9 @@ pub struct Gaussian;
 impl Kernel for Gaussian {
     const ID: i32 = 1;
     const TENSILE: bool = true;
+    const SUPPORT: f32 = 2.0;
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h);
+        let mut c = base(h, Self::SUPPORT);
         let gauss: f32 = 1.0;
         let gauss2 = gauss * gauss;
         c.a1 = 1.0 / pi;
@@ -103,8 +114,9 @@ pub struct Quadratic;
 impl Kernel for Quadratic {
     const ID: i32 = 2;
     const TENSILE: bool = false;
+    const SUPPORT: f32 = 2.0;
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h);
+        let mut c = base(h, Self::SUPPORT);
         c.a1 = 10.0 / (pi * 7.0);
         c.a2 = c.a1 / c.h2;
         c.aa = c.a1 / (c.h2 * h);
@@ -134,8 +146,9 @@ pub struct Cubic;
 impl Kernel for Cubic {
     const ID: i32 = 3;
     const TENSILE: bool = true;
+    const SUPPORT: f32 = 2.0;
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h);
+        let mut c = base(h, Self::SUPPORT);
         c.a1 = 10.0 / (pi * 7.0);
         c.a2 = c.a1 / c.h2;
         c.aa = c.a1 / (c.h2 * h);
@@ -183,8 +196,9 @@ pub struct Wendland;
 impl Kernel for Wendland {
     const ID: i32 = 5;
     const TENSILE: bool = false;
+    const SUPPORT: f32 = 2.0;
     fn consts(h: f32, _pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h);
+        let mut c = base(h, Self::SUPPORT);
         c.awen = 0.557 / c.h2;
         c.bwen = -2.7852 / (c.h2 * h);
         c.adh = c.awen;

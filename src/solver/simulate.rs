@@ -145,7 +145,7 @@ impl<K: Real> Sim<K> {
         }
         let per = Periodic {
             on: cfg.periodic_x,
-            four_h: 4.0 * cfg.ind.h,
+            seam: (2.0 * cfg.kc.support) * cfg.ind.h,
             xmin_d: ld.container.xmin_d,
             xmax_d: ld.container.xmax_d,
         };

@@ -1,53 +1,20 @@
 //! The `sphysics` command line: help texts, exit status, one-line errors naming file:line, no
 //! output on a bad deck, stdin input, the folders `gen`, `run` and `case` work in.
-//!
-//! The success paths need the generator (and, for `case`, the solver). While either still
-//! answers "not written yet", those tests check what can be checked and say what they skipped.
 
-use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::path::Path;
+use std::process::Output;
 
-const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+mod common;
+use common::{golden, names, sphysics, sphysics_input, TempDir, GENERATED};
 
 /// A fresh scratch folder for one test.
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn scratch(name: &str) -> TempDir {
+    TempDir::new(&format!("cli-{name}"))
 }
 
 fn tiny_deck() -> String {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
-/// Runs `sphysics args` in `cwd` with `stdin` as its input.
-fn sphysics(cwd: &Path, args: &[&str], stdin: Option<&str>) -> Output {
-    let mut c = Command::new(BIN);
-    c.args(args)
-        .current_dir(cwd)
-        .env("SPHYSICS_NO_PROGRESS", "1")
-        .stdin(if stdin.is_some() {
-            Stdio::piped()
-        } else {
-            Stdio::null()
-        })
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let mut child = c.spawn().expect("start sphysics");
-    if let Some(text) = stdin {
-        child
-            .stdin
-            .take()
-            .unwrap()
-            .write_all(text.as_bytes())
-            .unwrap();
-    }
-    child.wait_with_output().unwrap()
 }
 
 fn stderr(o: &Output) -> String {
@@ -72,41 +39,13 @@ fn assert_fails(o: &Output, code: i32, words: &[&str]) -> String {
     lines[0].to_string()
 }
 
-/// The names in a folder, sorted ([] when it does not exist).
-fn names(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = match std::fs::read_dir(dir) {
-        Ok(r) => r
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect(),
-        Err(_) => Vec::new(),
-    };
-    v.sort();
-    v
+/// What `gen` writes for the tiny deck: the generator's files and precision_kind.2D.
+fn gen_files() -> impl Iterator<Item = &'static str> {
+    GENERATED.into_iter().chain(["precision_kind.2D"])
 }
-
-/// True (and says so) when a stage is still a stub.
-fn not_written_yet(o: &Output, what: &str) -> bool {
-    if !o.status.success() && stderr(o).contains("not written yet") {
-        eprintln!("{what}: {}, skipped", stderr(o).trim());
-        return true;
-    }
-    false
-}
-
-const GEN_FILES: [&str; 9] = [
-    "INDAT",
-    "IPART",
-    "matlabin",
-    "obstacle",
-    "gate",
-    "wavemaker",
-    "Tsunami_Landslide.txt",
-    "Floating_Bodies.txt",
-    "precision_kind.2D",
-];
 
 fn assert_generated(dir: &Path) {
-    for f in GEN_FILES {
+    for f in gen_files() {
         assert!(dir.join(f).is_file(), "{} missing", dir.join(f).display());
     }
 }
@@ -114,7 +53,7 @@ fn assert_generated(dir: &Path) {
 // ---- help --------------------------------------------------------------------------------
 
 fn help(args: &[&str]) -> String {
-    let o = sphysics(Path::new("."), args, None);
+    let o = sphysics(Path::new("."), args);
     assert!(o.status.success(), "{args:?}: {}", stderr(&o));
     stdout(&o)
 }
@@ -237,13 +176,13 @@ fn run_and_case_help_name_their_files() {
 #[test]
 fn bad_command_lines_exit_2_with_one_line() {
     let d = scratch("usage");
-    let o = sphysics(&d, &["gen", "--bogus"], None);
+    let o = sphysics(&d, &["gen", "--bogus"]);
     assert_fails(&o, 2, &["--bogus", "usage: sphysics gen"]);
-    let o = sphysics(&d, &["case"], None);
+    let o = sphysics(&d, &["case"]);
     assert_fails(&o, 2, &["DECK"]);
-    let o = sphysics(&d, &["frobnicate"], None);
+    let o = sphysics(&d, &["frobnicate"]);
     assert_fails(&o, 2, &["frobnicate"]);
-    let o = sphysics(&d, &[], None);
+    let o = sphysics(&d, [] as [&str; 0]);
     assert_fails(&o, 2, &["no command"]);
     assert!(stdout(&o).contains("Usage"));
     assert!(names(&d).is_empty());
@@ -252,9 +191,9 @@ fn bad_command_lines_exit_2_with_one_line() {
 #[test]
 fn run_names_the_missing_file() {
     let d = scratch("run_missing");
-    let o = sphysics(&d, &["run"], None);
+    let o = sphysics(&d, &["run"]);
     assert_fails(&o, 1, &["INDAT", "not found"]);
-    let o = sphysics(&d, &["run", "nowhere"], None);
+    let o = sphysics(&d, &["run", "nowhere"]);
     assert_fails(&o, 1, &["nowhere", "no such folder"]);
     assert!(names(&d).is_empty());
 }
@@ -262,9 +201,9 @@ fn run_names_the_missing_file() {
 #[test]
 fn case_and_gen_name_a_missing_deck() {
     let d = scratch("deck_missing");
-    let o = sphysics(&d, &["case", "Case9.txt"], None);
+    let o = sphysics(&d, &["case", "Case9.txt"]);
     assert_fails(&o, 1, &["Case9.txt", "deck not found"]);
-    let o = sphysics(&d, &["gen", "sub/Case9.txt", "--dir", "out"], None);
+    let o = sphysics(&d, &["gen", "sub/Case9.txt", "--dir", "out"]);
     assert_fails(&o, 1, &["sub/Case9.txt", "deck not found"]);
     assert!(names(&d).is_empty());
 }
@@ -309,15 +248,15 @@ fn gen_on_a_bad_deck_writes_nothing() {
         let d = scratch(&format!("bad_gen_{name}"));
         std::fs::write(d.join("bad.txt"), &text).unwrap();
         // from a file, into a folder that does not exist yet
-        let o = sphysics(&d, &["gen", "bad.txt", "--dir", "out"], None);
+        let o = sphysics(&d, &["gen", "bad.txt", "--dir", "out"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:"), word]);
         assert!(!d.join("out").exists(), "{name}: gen created its folder");
         // into the current folder
-        let o = sphysics(&d, &["gen", "bad.txt"], None);
+        let o = sphysics(&d, &["gen", "bad.txt"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
         assert_eq!(names(&d), ["bad.txt"], "{name}: gen wrote files");
         // from stdin
-        let o = sphysics(&d, &["gen", "--dir", "."], Some(&text));
+        let o = sphysics_input(&d, &["gen", "--dir", "."], &text);
         assert_fails(&o, 1, &[&format!("<stdin>:{line}:"), word]);
         assert_eq!(names(&d), ["bad.txt"], "{name}: gen < deck wrote files");
         assert!(o.stdout.is_empty(), "{name}: a log for a bad deck");
@@ -329,9 +268,9 @@ fn case_on_a_bad_deck_writes_nothing() {
     for (name, text, line, _) in bad_decks() {
         let d = scratch(&format!("bad_case_{name}"));
         std::fs::write(d.join("bad.txt"), &text).unwrap();
-        let o = sphysics(&d, &["case", "bad.txt"], None);
+        let o = sphysics(&d, &["case", "bad.txt"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
-        let o = sphysics(&d, &["case", "bad.txt", "--dir", "run"], None);
+        let o = sphysics(&d, &["case", "bad.txt", "--dir", "run"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
         assert_eq!(names(&d), ["bad.txt"], "{name}: case wrote files");
     }
@@ -342,11 +281,7 @@ fn case_on_a_bad_deck_writes_nothing() {
 #[test]
 fn gen_reads_stdin_and_creates_its_folder() {
     let d = scratch("gen_stdin");
-    let o = sphysics(&d, &["gen", "--dir", "a/b"], Some(&tiny_deck()));
-    if not_written_yet(&o, "gen < deck") {
-        assert!(!d.join("a").exists(), "a failed gen left its folder behind");
-        return;
-    }
+    let o = sphysics_input(&d, &["gen", "--dir", "a/b"], &tiny_deck());
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(o.stderr.is_empty(), "stderr: {}", stderr(&o));
     assert!(!o.stdout.is_empty(), "no generator log on stdout");
@@ -358,17 +293,13 @@ fn gen_reads_stdin_and_creates_its_folder() {
 fn gen_with_a_deck_writes_into_the_current_folder() {
     let d = scratch("gen_cwd");
     std::fs::write(d.join("tiny.txt"), tiny_deck()).unwrap();
-    let o = sphysics(&d, &["gen", "tiny.txt"], None);
-    if not_written_yet(&o, "gen DECK") {
-        assert_eq!(names(&d), ["tiny.txt"]);
-        return;
-    }
+    let o = sphysics(&d, &["gen", "tiny.txt"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_generated(&d);
     // the same bytes as through stdin
-    let o2 = sphysics(&d, &["gen", "--dir", "again"], Some(&tiny_deck()));
+    let o2 = sphysics_input(&d, &["gen", "--dir", "again"], &tiny_deck());
     assert!(o2.status.success(), "{}", stderr(&o2));
-    for f in GEN_FILES {
+    for f in gen_files() {
         assert_eq!(
             std::fs::read(d.join(f)).unwrap(),
             std::fs::read(d.join("again").join(f)).unwrap(),
@@ -385,22 +316,12 @@ fn case_generates_and_runs_in_the_decks_folder() {
     std::fs::write(d.join("decks/tiny.txt"), tiny_deck()).unwrap();
 
     // --dir: the deck's folder stays as it was
-    let o = sphysics(&d, &["case", "decks/tiny.txt", "--dir", "run"], None);
+    let o = sphysics(&d, &["case", "decks/tiny.txt", "--dir", "run"]);
     assert_eq!(
         names(&d.join("decks")),
         ["tiny.txt"],
         "case --dir wrote next to the deck"
     );
-    if not_written_yet(&o, "case --dir") {
-        if stderr(&o).contains("solver") {
-            assert_generated(&d.join("run"));
-            assert!(
-                d.join("run/tiny.out").is_file(),
-                "no generator log tiny.out"
-            );
-        }
-        return;
-    }
     assert!(o.status.success(), "{}", stderr(&o));
     let run = d.join("run");
     assert_generated(&run);
@@ -410,7 +331,7 @@ fn case_generates_and_runs_in_the_decks_folder() {
     assert!(run.join("EPART").is_file() && run.join("DT").is_file());
 
     // in the deck's folder, as the batch file did
-    let o = sphysics(&d.join("decks"), &["case", "tiny.txt"], None);
+    let o = sphysics(&d.join("decks"), &["case", "tiny.txt"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let decks = d.join("decks");
     assert_generated(&decks);
@@ -424,41 +345,18 @@ fn case_generates_and_runs_in_the_decks_folder() {
     }
 
     // run again on the generated folder
-    let o = sphysics(&d, &["run", "run"], None);
+    let o = sphysics(&d, &["run", "run"]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
 // ---- data files named by the deck (golden Case7: a type-3 paddle) -------------------------
 
-/// The golden folder, or None (test skipped) when it is absent and SPHYSICS_GOLDEN is unset.
-fn golden() -> Option<PathBuf> {
-    match std::env::var_os("SPHYSICS_GOLDEN") {
-        Some(p) => {
-            let p = PathBuf::from(p);
-            assert!(
-                p.is_dir(),
-                "SPHYSICS_GOLDEN={} is not a folder",
-                p.display()
-            );
-            Some(p)
-        }
-        None => {
-            let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/golden");
-            if p.is_dir() {
-                Some(p)
-            } else {
-                eprintln!("golden files not found at {}, skipped", p.display());
-                None
-            }
-        }
-    }
-}
-
 const PADDLE_FILE: &str = "FocusWavePaddle.dat";
 
 #[test]
+#[cfg_attr(skip_golden, ignore = "SPHYSICS_SKIP_GOLDEN=1")]
 fn gen_finds_the_paddle_file_next_to_the_deck() {
-    let Some(g) = golden() else { return };
+    let g = golden();
     let src = g.join("Case7/short");
     let d = scratch("paddle_found");
     std::fs::create_dir(d.join("decks")).unwrap();
@@ -466,10 +364,7 @@ fn gen_finds_the_paddle_file_next_to_the_deck() {
         std::fs::copy(src.join(f), d.join("decks").join(f)).unwrap();
     }
     // run from elsewhere: the motion file is looked up in the deck's folder
-    let o = sphysics(&d, &["gen", "decks/Case7.txt", "--dir", "out"], None);
-    if not_written_yet(&o, "gen Case7") {
-        return;
-    }
+    let o = sphysics(&d, &["gen", "decks/Case7.txt", "--dir", "out"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_generated(&d.join("out"));
     for f in ["INDAT", "IPART", "wavemaker", "NORMALS.init"] {
@@ -483,8 +378,9 @@ fn gen_finds_the_paddle_file_next_to_the_deck() {
 }
 
 #[test]
+#[cfg_attr(skip_golden, ignore = "SPHYSICS_SKIP_GOLDEN=1")]
 fn gen_without_the_paddle_file_writes_nothing() {
-    let Some(g) = golden() else { return };
+    let g = golden();
     let d = scratch("paddle_missing");
     std::fs::copy(g.join("Case7/short/Case7.txt"), d.join("Case7.txt")).unwrap();
     for args in [
@@ -492,12 +388,8 @@ fn gen_without_the_paddle_file_writes_nothing() {
         &["case", "Case7.txt", "--dir", "out"][..],
         &["case", "Case7.txt"][..],
     ] {
-        let o = sphysics(&d, args, None);
-        if not_written_yet(&o, "gen Case7 without its paddle file") {
-            assert_fails(&o, 1, &[]);
-        } else {
-            assert_fails(&o, 1, &[PADDLE_FILE]);
-        }
+        let o = sphysics(&d, args);
+        assert_fails(&o, 1, &[PADDLE_FILE]);
         assert_eq!(names(&d), ["Case7.txt"], "{args:?} wrote files");
     }
 }

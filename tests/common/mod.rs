@@ -1,103 +1,338 @@
-//! Helpers shared by the integration tests: the golden folder and SHA-256.
+//! Helpers shared by the integration tests: where the reference files are, fresh folders, the
+//! `sphysics` binary, SHA-256 (the `sha2` crate) and the hash tables of `tests/data/`.
+//!
+//! The reference files are the Fortran's outputs (`$SPHYSICS_GOLDEN`, else `../shared/golden`)
+//! and, beside them, the distribution's MATLAB routines (`sphysics-matlab/`). A test that needs
+//! them fails when they are missing, saying why; `SPHYSICS_SKIP_GOLDEN=1` compiles such tests as
+//! ignored instead (see `build.rs`: each carries `#[cfg_attr(skip_golden, ignore = ...)]`).
 
 #![allow(dead_code)]
 
+use sha2::{Digest, Sha256};
+use std::ffi::OsStr;
+use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
 
-/// The golden folder: `$SPHYSICS_GOLDEN` (which must then exist), else
-/// `<CARGO_MANIFEST_DIR>/../shared/golden`; `None` (and a note) when that is absent.
-pub fn golden_root() -> Option<PathBuf> {
-    match std::env::var_os("SPHYSICS_GOLDEN") {
-        Some(p) => {
-            let p = PathBuf::from(p);
-            assert!(
-                p.is_dir(),
-                "SPHYSICS_GOLDEN={} is not a folder",
-                p.display()
-            );
-            Some(p)
-        }
-        None => {
-            let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/golden");
-            if p.is_dir() {
-                Some(p)
-            } else {
-                eprintln!("golden files not found at {}, skipped", p.display());
-                None
-            }
+/// The files the generator writes for every deck (the solver reads them).
+pub const GENERATED: [&str; 8] = [
+    "INDAT",
+    "IPART",
+    "matlabin",
+    "gate",
+    "obstacle",
+    "wavemaker",
+    "Floating_Bodies.txt",
+    "Tsunami_Landslide.txt",
+];
+
+/// The run outputs of a golden short folder (4 PART files).
+pub const SHORT_OUTPUTS: [&str; 10] = [
+    "PART_0001",
+    "PART_0002",
+    "PART_0003",
+    "PART_0004",
+    "DT",
+    "ENERGY",
+    "EPART",
+    "RESTART",
+    "Floating_Bodies.RESTART",
+    "MovingBodyHistory.out",
+];
+
+/// The folder of the reference outputs: `$SPHYSICS_GOLDEN`, else `<crate>/../shared/golden`.
+/// Panics, naming the folder and the opt-out, when it is missing.
+pub fn golden() -> PathBuf {
+    let (dir, from) = match std::env::var_os("SPHYSICS_GOLDEN") {
+        Some(p) => (PathBuf::from(p), "SPHYSICS_GOLDEN="),
+        None => (
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/golden"),
+            "the default ",
+        ),
+    };
+    assert!(
+        dir.is_dir(),
+        "golden files not found: {from}{} is not a folder. Point SPHYSICS_GOLDEN at the \
+         Fortran's reference outputs (shared/golden), or build the tests with \
+         SPHYSICS_SKIP_GOLDEN=1 to report the tests that need them as ignored",
+        dir.display()
+    );
+    dir
+}
+
+/// `golden()/CaseN/short`, the demo deck's short run.
+pub fn golden_short(case: &str) -> PathBuf {
+    golden().join(case).join("short")
+}
+
+/// The SPHysics 2D distribution's MATLAB routines (`Post-Processing/matlabRoutines`, unchanged),
+/// beside the golden folder: `golden()/../sphysics-matlab`. Panics when it is missing.
+pub fn matlab_routines() -> PathBuf {
+    let dir = golden().join("../sphysics-matlab");
+    let dir = dir.canonicalize().unwrap_or(dir);
+    assert!(
+        dir.join("SPHYSICS2D_Plot.m").is_file(),
+        "the original MATLAB routines are not in {} (beside the golden folder): copy the \
+         distribution's Post-Processing/matlabRoutines there, or build the tests with \
+         SPHYSICS_SKIP_GOLDEN=1",
+        dir.display()
+    );
+    dir
+}
+
+/// A fresh folder under the system temp dir, removed on drop unless the test failed or
+/// `SPHYSICS_KEEP_TMP` is set (then its path is printed).
+pub struct TempDir(PathBuf);
+
+impl TempDir {
+    pub fn new(tag: &str) -> TempDir {
+        let p = std::env::temp_dir().join(format!("sphysics-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&p);
+        std::fs::create_dir_all(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+        TempDir(p)
+    }
+}
+
+impl std::ops::Deref for TempDir {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl AsRef<Path> for TempDir {
+    fn as_ref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        if std::thread::panicking() || std::env::var_os("SPHYSICS_KEEP_TMP").is_some() {
+            eprintln!("kept {}", self.0.display());
+        } else {
+            let _ = std::fs::remove_dir_all(&self.0);
         }
     }
 }
 
-/// SHA-256 (FIPS 180-4) of `data`, lower-case hex.
+/// Copies the named files of `from` that exist into `to` (made writable: the shared folder may
+/// be read-only).
+pub fn copy_present<S: AsRef<str>>(from: &Path, to: &Path, names: &[S]) {
+    for n in names {
+        let src = from.join(n.as_ref());
+        if src.is_file() {
+            let dst = to.join(n.as_ref());
+            std::fs::copy(&src, &dst).unwrap_or_else(|e| panic!("{}: {e}", src.display()));
+            let mut perm = std::fs::metadata(&dst).unwrap().permissions();
+            #[allow(clippy::permissions_set_readonly_false)]
+            perm.set_readonly(false);
+            std::fs::set_permissions(&dst, perm).unwrap();
+        }
+    }
+}
+
+/// The command `sphysics ARGS` in `cwd`, stdin empty, no progress lines.
+pub fn sphysics_command<I, S>(cwd: &Path, args: I) -> Command
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    let mut c = Command::new(env!("CARGO_BIN_EXE_sphysics"));
+    c.args(args)
+        .current_dir(cwd)
+        .env("SPHYSICS_NO_PROGRESS", "1")
+        .stdin(Stdio::null());
+    c
+}
+
+/// `sphysics ARGS` in `cwd` (stdin empty, no progress lines), its output collected.
+pub fn sphysics<I, S>(cwd: &Path, args: I) -> Output
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    sphysics_command(cwd, args)
+        .output()
+        .expect("cannot start sphysics")
+}
+
+/// `sphysics ARGS` in `cwd` with `input` on its stdin, its output collected.
+pub fn sphysics_input<S: AsRef<OsStr>>(cwd: &Path, args: &[S], input: &str) -> Output {
+    let mut child = sphysics_command(cwd, args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("cannot start sphysics");
+    let mut stdin = child.stdin.take().unwrap();
+    let input = input.to_string();
+    // fed from a thread: sphysics may stop reading (a bad deck) or fill its stdout first
+    let feeder = std::thread::spawn(move || {
+        let _ = stdin.write_all(input.as_bytes());
+    });
+    let out = child.wait_with_output().unwrap();
+    feeder.join().unwrap();
+    out
+}
+
+/// [`sphysics`], asserting success (the message holds the command and its stderr).
+pub fn sphysics_ok<I, S>(cwd: &Path, args: I) -> Output
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    let args: Vec<S> = args.into_iter().collect();
+    let o = sphysics(cwd, &args);
+    let shown: Vec<String> = args
+        .iter()
+        .map(|a| a.as_ref().to_string_lossy().into_owned())
+        .collect();
+    assert!(
+        o.status.success(),
+        "sphysics {} ({}): {}\n{}",
+        shown.join(" "),
+        cwd.display(),
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    o
+}
+
+/// SHA-256 of `data`, lower-case hex.
 pub fn sha256_hex(data: &[u8]) -> String {
-    const K: [u32; 64] = [
-        0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4,
-        0xab1c5ed5, 0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe,
-        0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f,
-        0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7,
-        0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc,
-        0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85, 0xa2bfe8a1, 0xa81a664b,
-        0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116,
-        0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-        0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7,
-        0xc67178f2,
-    ];
-    let mut h: [u32; 8] = [
-        0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab,
-        0x5be0cd19,
-    ];
-    let mut msg = data.to_vec();
-    let bits = (data.len() as u64).wrapping_mul(8);
-    msg.push(0x80);
-    while msg.len() % 64 != 56 {
-        msg.push(0);
+    Sha256::digest(data)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+/// FNV-1a 64 of `data` (the fingerprints some older tables were recorded with).
+pub fn fnv1a64(data: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for &b in data {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x100000001b3);
     }
-    msg.extend_from_slice(&bits.to_be_bytes());
-    for block in msg.chunks(64) {
-        let mut w = [0u32; 64];
-        for t in 0..16 {
-            w[t] = u32::from_be_bytes([
-                block[4 * t],
-                block[4 * t + 1],
-                block[4 * t + 2],
-                block[4 * t + 3],
-            ]);
-        }
-        for t in 16..64 {
-            let s0 = w[t - 15].rotate_right(7) ^ w[t - 15].rotate_right(18) ^ (w[t - 15] >> 3);
-            let s1 = w[t - 2].rotate_right(17) ^ w[t - 2].rotate_right(19) ^ (w[t - 2] >> 10);
-            w[t] = w[t - 16]
-                .wrapping_add(s0)
-                .wrapping_add(w[t - 7])
-                .wrapping_add(s1);
-        }
-        let mut v = h;
-        for t in 0..64 {
-            let s1 = v[4].rotate_right(6) ^ v[4].rotate_right(11) ^ v[4].rotate_right(25);
-            let ch = (v[4] & v[5]) ^ (!v[4] & v[6]);
-            let t1 = v[7]
-                .wrapping_add(s1)
-                .wrapping_add(ch)
-                .wrapping_add(K[t])
-                .wrapping_add(w[t]);
-            let s0 = v[0].rotate_right(2) ^ v[0].rotate_right(13) ^ v[0].rotate_right(22);
-            let maj = (v[0] & v[1]) ^ (v[0] & v[2]) ^ (v[1] & v[2]);
-            let t2 = s0.wrapping_add(maj);
-            v = [
-                t1.wrapping_add(t2),
-                v[0],
-                v[1],
-                v[2],
-                v[3].wrapping_add(t1),
-                v[4],
-                v[5],
-                v[6],
-            ];
-        }
-        for k in 0..8 {
-            h[k] = h[k].wrapping_add(v[k]);
+    h
+}
+
+/// The path of a data file beside the tests, `tests/data/<rel>`.
+pub fn data_file(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(rel)
+}
+
+/// A hash table of `tests/data/` in `sha256sum` format (`<hex>  <name>` a line, nothing else):
+/// its (name, hex) pairs, in file order. Panics on a missing file, an empty one or a bad line.
+pub fn hash_table(rel: &str) -> Vec<(String, String)> {
+    let p = data_file(rel);
+    let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    let rows: Vec<(String, String)> = text
+        .lines()
+        .enumerate()
+        .map(|(k, l)| {
+            let (hex, name) = l.split_once("  ").unwrap_or_else(|| {
+                panic!(
+                    "{}:{}: `<hex>  <name>` expected, found {l:?}",
+                    p.display(),
+                    k + 1
+                )
+            });
+            assert!(
+                !name.is_empty() && !hex.is_empty() && hex.bytes().all(|b| b.is_ascii_hexdigit()),
+                "{}:{}: `<hex>  <name>` expected, found {l:?}",
+                p.display(),
+                k + 1
+            );
+            (name.to_string(), hex.to_string())
+        })
+        .collect();
+    assert!(!rows.is_empty(), "{}: no hashes", p.display());
+    rows
+}
+
+/// Compares the SHA-256 of each file of `table` (name, hex) in `dir`; the failures, one a line
+/// prefixed by `tag` (a missing file is one).
+pub fn sha256_mismatches(tag: &str, dir: &Path, table: &[(String, String)]) -> Vec<String> {
+    let mut errs = Vec::new();
+    for (name, want) in table {
+        match std::fs::read(dir.join(name)) {
+            Ok(data) => {
+                let got = sha256_hex(&data);
+                if got != *want {
+                    errs.push(format!("{tag}: {name}: sha256 {got}, expected {want}"));
+                }
+            }
+            Err(e) => errs.push(format!("{tag}: {name}: {e} (expected sha256 {want})")),
         }
     }
-    h.iter().map(|x| format!("{x:08x}")).collect()
+    errs
+}
+
+/// Byte comparison of two files; on a mismatch, the first differing line of each.
+pub fn same_file(ours: &Path, theirs: &Path) -> Result<(), String> {
+    let a = std::fs::read(ours).map_err(|e| format!("{}: {e}", ours.display()))?;
+    let b = std::fs::read(theirs).map_err(|e| format!("{}: {e}", theirs.display()))?;
+    if a == b {
+        return Ok(());
+    }
+    let (ta, tb) = (String::from_utf8_lossy(&a), String::from_utf8_lossy(&b));
+    let (la, lb): (Vec<&str>, Vec<&str>) = (ta.split('\n').collect(), tb.split('\n').collect());
+    for k in 0..la.len().max(lb.len()) {
+        let (x, y) = (la.get(k), lb.get(k));
+        if x != y {
+            return Err(format!(
+                "{} differs from {} at line {} ({} vs {} lines):\n  ours:      {:?}\n  reference: {:?}",
+                ours.display(),
+                theirs.display(),
+                k + 1,
+                la.len(),
+                lb.len(),
+                x.copied().unwrap_or("<end of file>"),
+                y.copied().unwrap_or("<end of file>")
+            ));
+        }
+    }
+    Err(format!(
+        "{} differs from {} (bytes)",
+        ours.display(),
+        theirs.display()
+    ))
+}
+
+/// The text of sph.out without its closing CPU-time lines, which cannot agree between runs.
+pub fn sph_out_without_times(text: &[u8]) -> String {
+    String::from_utf8_lossy(text)
+        .lines()
+        .filter(|l| {
+            !(l.starts_with(" time_begin")
+                || l.starts_with(" time_end")
+                || l.starts_with(" Time of operation"))
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The names in a folder, sorted ([] when it does not exist).
+pub fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = match std::fs::read_dir(dir) {
+        Ok(r) => r
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect(),
+        Err(_) => Vec::new(),
+    };
+    v.sort();
+    v
+}
+
+/// Panics with every failure, one a line, when there is any.
+pub fn assert_none(what: &str, errs: &[String]) {
+    assert!(
+        errs.is_empty(),
+        "{what}: {} failure(s)\n{}",
+        errs.len(),
+        errs.join("\n")
+    );
 }

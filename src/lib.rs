@@ -9,5 +9,6 @@ pub mod chart;
 pub mod gen;
 pub mod progress;
 pub mod solver;
+pub mod study;
 
 pub use legacy_format;

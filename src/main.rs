@@ -49,6 +49,32 @@ enum Cmd {
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
     },
+    #[command(about = cli::study::ABOUT, long_about = cli::study::LONG, after_long_help = cli::study::AFTER)]
+    Study {
+        /// The study plan (TOML; see --help for its format)
+        plan: PathBuf,
+        /// Folder of the study [default: the plan's name without .toml]
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Error bound for summary.txt's cheapest run
+        #[arg(long, value_name = "ERROR")]
+        target: Option<f64>,
+        /// Cut a run after this many wall seconds (recorded as cut_max_wall)
+        #[arg(long, value_name = "SECONDS")]
+        max_wall: Option<f64>,
+        /// Runs at once [default: the number of cores]
+        #[arg(long, value_name = "N")]
+        jobs: Option<usize>,
+        /// Print one command line per run (`... --only K`) instead of running
+        #[arg(long)]
+        emit_jobs: bool,
+        /// Run only run K (1-based), keep its record for --collect
+        #[arg(long, value_name = "K")]
+        only: Option<usize>,
+        /// Gather the run folders into results.csv, the charts and summary.txt
+        #[arg(long)]
+        collect: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -70,6 +96,25 @@ fn main() -> ExitCode {
         Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
         Some(Cmd::Run { dir, resume }) => cli::run(dir.as_deref(), resume),
         Some(Cmd::Case { deck, dir }) => cli::case(&deck, dir.as_deref()),
+        Some(Cmd::Study {
+            plan,
+            out,
+            target,
+            max_wall,
+            jobs,
+            emit_jobs,
+            only,
+            collect,
+        }) => cli::study::study(
+            &plan,
+            out.as_deref(),
+            target,
+            max_wall,
+            jobs,
+            emit_jobs,
+            only,
+            collect,
+        ),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -119,7 +119,8 @@ impl Progress {
     }
 }
 
-fn format_secs(s: f64) -> String {
+/// `5s`, `2m05s`, `2h02m`.
+pub fn format_secs(s: f64) -> String {
     let s = s.round() as u64;
     if s >= 3600 {
         format!("{}h{:02}m", s / 3600, (s % 3600) / 60)

@@ -2,6 +2,7 @@
 //! stderr, exit status 1 (2 for a bad command line).
 
 pub mod help;
+pub mod study;
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{Case, Geometry, PaddleType};
@@ -197,7 +198,9 @@ pub fn run(dir: Option<&Path>, resume: bool) -> anyhow::Result<()> {
         resume,
         ..Default::default()
     };
-    sphysics::solver::run(dir, &opts)
+    let r = sphysics::solver::run_with_stats(dir, &opts);
+    sphysics::study::status::write_if_asked(&r);
+    r.map(|_| ())
 }
 
 fn check_run_dir(dir: &Path) -> anyhow::Result<()> {

@@ -358,8 +358,16 @@ pub fn check_limits<K: Real>(
         g.zmax = g.zcontrol + g.two_h * nn as f32;
         let ncz = ((g.zmax - g.zmin) * g.one_over_2h) as i32 + 1;
         if ncz < 1 {
+            // the highest particle is so far up (or non-finite) that the cell count overflows
+            let top = (nb..np)
+                .find(|&i| !p[i].z.to_f32().is_finite())
+                .or_else(|| (nb..np).max_by(|&a, &b| p[a].z.to_f32().total_cmp(&p[b].z.to_f32())));
+            let (who, x, z) = top
+                .map(|i| (i + 1, p[i].x.to_f32(), p[i].z.to_f32()))
+                .unwrap_or((0, f32::NAN, zmax));
+            let what = if z.is_finite() { "a runaway" } else { "a non-finite" };
             return Err(GridError(format!(
-                "check_limits: ncz = {ncz} < 1 at itime {itime}"
+                "particle {who} has {what} position (x {x:?}, z {z:?}): check_limits cannot grow the cell grid to it (ncz = {ncz} at itime {itime}); the run went unstable"
             )));
         }
         g.ncz = ncz as usize;

@@ -93,6 +93,8 @@ pub struct RunStats {
     pub kernel_calls: u64,
     /// neighbour interactions evaluated by `ac` (each pair once per sweep)
     pub pairs: u64,
+    /// simulated time reached (s)
+    pub time: f64,
 }
 
 /// The position kind: `--precision`-like option, `precision_kind.2D`, or the single deck.

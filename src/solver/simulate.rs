@@ -517,6 +517,7 @@ impl<K: Real> Sim<K> {
             np: self.cfg.np,
             kernel_calls: self.kernel_calls,
             pairs: self.pairs,
+            time: self.time as f64,
         }
     }
 }

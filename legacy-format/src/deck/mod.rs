@@ -7,7 +7,7 @@
 
 pub mod parse;
 
-pub use parse::{parse_deck, parse_deck_file};
+pub use parse::{parse_deck, parse_deck_answers, parse_deck_file, Answer};
 
 /// Prompt 1: `i_restartRun`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -12,10 +12,27 @@ use crate::listread::{parse_int, ListReader};
 
 /// Parses a deck's text. `file` names it in errors.
 pub fn parse_deck(file: &str, text: &str) -> Result<Case> {
-    Deck {
+    parse_deck_answers(file, text).map(|(case, _)| case)
+}
+
+/// One answer of a deck as the prompt tree read it: the prompt's name (as in the error
+/// messages), the deck line that answered it and how many values the prompt takes from it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Answer {
+    pub label: &'static str,
+    pub line: usize,
+    pub values: usize,
+}
+
+/// Parses a deck's text and lists the answers it read, in deck order (`sphysics study` finds
+/// the line of a named answer this way).
+pub fn parse_deck_answers(file: &str, text: &str) -> Result<(Case, Vec<Answer>)> {
+    let mut d = Deck {
         r: ListReader::new(file, text),
-    }
-    .case()
+        answers: Vec::new(),
+    };
+    let case = d.case()?;
+    Ok((case, d.answers))
 }
 
 /// Reads and parses a deck file.
@@ -101,6 +118,8 @@ impl Rec<'_> {
 
 struct Deck<'a> {
     r: ListReader<'a>,
+    /// every record read so far
+    answers: Vec<Answer>,
 }
 
 impl<'a> Deck<'a> {
@@ -108,6 +127,11 @@ impl<'a> Deck<'a> {
     fn rec(&mut self, label: &'static str, tys: &[Ty]) -> Result<Rec<'a>> {
         let expects = format!("{label:?} expects {}", describe(tys));
         let (line, toks) = self.r.record(&expects)?;
+        self.answers.push(Answer {
+            label,
+            line,
+            values: tys.len(),
+        });
         if toks.len() < tys.len() {
             let text = self.r.line_text(line);
             let text: Vec<&str> = text.split_whitespace().collect();
@@ -189,7 +213,7 @@ impl<'a> Deck<'a> {
         }
     }
 
-    fn case(mut self) -> Result<Case> {
+    fn case(&mut self) -> Result<Case> {
         let restart = match self.option(
             "Restart option",
             &[

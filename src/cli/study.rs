@@ -1,0 +1,132 @@
+//! `sphysics study PLAN [--out DIR] ...`: the command line of [`sphysics::study`].
+
+use std::path::{Path, PathBuf};
+
+pub const ABOUT: &str = "Run a study: one deck with answers varied, then results.csv, charts and a summary";
+
+pub const LONG: &str = "\
+Run a study: every combination of the answers a plan varies, each generated and run in its own
+folder DIR/run_K/ (K from 1, the last [vary] key changing fastest) as a separate `sphysics case`
+process, so that a run that crashes or runs away is a result, not the end of the study. Then:
+
+  DIR/results.csv        one row per run: run, the varied values, engine, particles, steps,
+                         time_reached_s, tmax_s, wall_s, cpu_s, particle_steps,
+                         interactions_per_s, peak_mem_mb, threads, outcome (completed or failed),
+                         failure, fail_time_s, fail_step, fail_particle, cause, flag, and with a
+                         [score] table one error column per scored time and `error` (their mean)
+  DIR/accuracy_cost.png  error against wall seconds and against particle-steps (log axes), one
+      and .svg           labelled marker per scored run, the Pareto front drawn
+  DIR/stability.png      the first two varied answers as a grid: completed runs, and failed ones
+      and .svg           coloured by the fraction of tmax they reached, with the failure class
+  DIR/summary.txt        the cheapest run whose error meets --target, with its settings; the
+                         most accurate and the cheapest runs; every failure and flag
+
+Runs share the machine's cores: as many runs at once as cores (single-threaded each) when there
+are more runs than cores, fewer runs on more threads otherwise (--jobs sets how many at once). An
+interrupted study resumes where it stopped: a run with a record (run_K/study_run.toml) for the same
+values is not redone; an unfinished run folder is cleared and run again. On a cluster,
+`--emit-jobs` prints one command per run (`sphysics study PLAN --out DIR --only K`) for GNU
+parallel, a shell or a Slurm job array, and `--collect` then gathers the folders.
+
+The study prints one line per finished run on stdout and its progress line (runs done / total,
+failed, running, ETA) on stderr; each run's own output is in run_K/sphysics.log and
+run_K/stderr.log.";
+
+pub const AFTER: &str = "\
+THE PLAN (TOML)
+  deck = \"cruchaga_dx0.01.txt\"      # the base deck, relative to the plan file
+  engine = \"parity\"                 # optional: parity (default) or fast (`--engine` of the run)
+  [vary]                            # deck answers by name, values as written on the deck line
+  kernel = [3, 6]
+  \"dx, dz\" = [\"0.01,0.01\", \"0.0025,0.0025\"]
+  \"CFL number\" = [0.2, 0.4]
+  engine = [\"parity\", \"fast\"]       # engine may be varied too
+  [score]                           # optional: what to score against, and when
+  front = \"martin_moyce.csv\"        # a front CSV (T,Z or time,front), or surface = \"FILE\" (a
+                                    # surface CSV), or front/surface = \"finest\" (the completed
+                                    # run with the most particles)
+  times = [0.1, 0.2, 0.3]           # s
+  [limits]                          # optional, defaults shown
+  max_wall = 3600                   # s of wall time per run (no limit by default; --max-wall)
+  dt_fraction = 0.01                # dt below this fraction of its first value: dt_collapsed
+  density_band = [0.5, 1.5]         # density outside this band x rho0 (1000): density_band
+  max_lost = 0.01                   # more than this fraction of the fluid left the tank:
+                                    # left_domain
+  crawl = 4                         # more than this many times the steps per simulated second
+                                    # of the baseline run: flagged crawling
+  baseline = 1                      # the baseline run; default: the first run with the same
+                                    # particle count
+
+NAMING AN ANSWER
+A [vary] key names one line of the base deck. Names are compared ignoring case, blanks and
+punctuation, and may be:
+  - the answer's name in `sphysics gen --help`: kernel, \"dx, dz\", \"vlx, vlz\", \"CFL number\",
+    coefficient, \"tmax, out\", \"dt, ivar_dt\", h_SWL, coef, alpha, viscosity, boundary,
+    \"XXmin, XXmax\", \"ZZmin, ZZmax\", ...;
+  - the prompt's name in deck error messages: \"Spacing dx,dz\", \"Fill region x range\",
+    \"Artificial viscosity alpha\", \"Smoothing length coefficient\", ...;
+  - the end of such a name (\"alpha\", \"h_SWL\"), when only one prompt ends that way;
+  - \"line N\": deck line N, whatever it answers.
+An answer asked several times (repeated blocks: water rectangles, obstacles, walls, paddles)
+takes its occurrence in deck order in brackets, from 1: the second water rectangle is
+  \"Fill region x range[2]\" = [\"0.6,0.8\", \"0.5,0.8\"]
+  \"XXmin, XXmax[2]\"   (the same, when no obstacle or solitary wave has an x range)
+A name that fits several different prompts, or a repeated one without [N], is an error that
+lists the candidates with their deck lines. A value must hold as many values as the line takes
+(\"0.01,0.01\" for dx, dz); the rest of the deck line (its comment) is kept. Varying an answer
+that opens or closes other prompts (a filter switched on, another rectangle) is not supported:
+vary the lines that exist in the base deck. Every combination's deck is parsed before any run
+starts; a bad value is reported with the plan's line and the deck's line.
+
+FAILURES
+A failed run is a row, not the end of the study: failure is non_finite (a position, velocity or
+density became NaN or infinite, with the particle), dt_collapsed, left_domain (how many, the
+first particle and where), density_band, cut_max_wall (cut by --max-wall), refused (the binary
+has no such engine) or error; with fail_time_s, fail_step and fail_particle where known. Every
+PART file a failed run wrote stays in its folder. A completed run that needed more than `crawl`
+times the steps of its baseline is flagged `crawling`.
+
+Examples:
+  sphysics study inputs/kernels_spacings.toml --out study_kernels --target 0.05
+  sphysics study inputs/stability_dambreak.toml --out study_stability --max-wall 1800
+  sphysics study plan.toml --out s --emit-jobs | parallel     # then:
+  sphysics study plan.toml --out s --collect";
+
+/// `sphysics study`.
+#[allow(clippy::too_many_arguments)]
+pub fn study(
+    plan: &Path,
+    out: Option<&Path>,
+    target: Option<f64>,
+    max_wall: Option<f64>,
+    jobs: Option<usize>,
+    emit_jobs: bool,
+    only: Option<usize>,
+    collect: bool,
+) -> anyhow::Result<()> {
+    let out = out.map(Path::to_path_buf).unwrap_or_else(|| {
+        PathBuf::from(
+            plan.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "study".into()),
+        )
+    });
+    if [emit_jobs, only.is_some(), collect]
+        .iter()
+        .filter(|b| **b)
+        .count()
+        > 1
+    {
+        anyhow::bail!("--emit-jobs, --only and --collect exclude each other: give one");
+    }
+    let opts = sphysics::study::StudyOptions {
+        out,
+        target,
+        max_wall,
+        jobs,
+        emit_jobs,
+        only,
+        collect,
+    };
+    sphysics::study::study(plan, &opts)
+}

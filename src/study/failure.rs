@@ -1,0 +1,247 @@
+//! How a run failed: the solver's one-line stop message read back into a typed failure, and
+//! the checks the study makes on a run's own files afterwards (time step, density, particles
+//! that left the tank). Each failure carries the simulated time, step and particle where known.
+
+use super::plan::Limits;
+use std::path::Path;
+
+/// The class of a failure, as written in `results.csv` (`failure` column).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// a position, velocity or density became NaN or infinite
+    NonFinite,
+    /// the time step fell below `dt_fraction` of its first value, or stopped advancing time
+    DtCollapsed,
+    /// particles left the tank (more than `max_lost` of the fluid particles)
+    LeftDomain,
+    /// a density left the band `density_band` × rho0
+    DensityBand,
+    /// cut by the wall-time limit
+    CutMaxWall,
+    /// the binary refused the run's options (an engine it does not have)
+    Refused,
+    /// any other error (generator, MLS filter, I/O)
+    Error,
+}
+
+impl Kind {
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::NonFinite => "non_finite",
+            Kind::DtCollapsed => "dt_collapsed",
+            Kind::LeftDomain => "left_domain",
+            Kind::DensityBand => "density_band",
+            Kind::CutMaxWall => "cut_max_wall",
+            Kind::Refused => "refused",
+            Kind::Error => "error",
+        }
+    }
+
+    pub fn from_name(s: &str) -> Option<Kind> {
+        [
+            Kind::NonFinite,
+            Kind::DtCollapsed,
+            Kind::LeftDomain,
+            Kind::DensityBand,
+            Kind::CutMaxWall,
+            Kind::Refused,
+            Kind::Error,
+        ]
+        .into_iter()
+        .find(|k| k.name() == s)
+    }
+}
+
+/// A classified failure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    pub kind: Kind,
+    pub time: Option<f64>,
+    pub step: Option<u64>,
+    /// 1-based, as in the solver's messages
+    pub particle: Option<u64>,
+    pub cause: String,
+}
+
+/// The number after `word` in `s` (`"itime 322690"` → 322690).
+fn number_after(s: &str, word: &str) -> Option<f64> {
+    let at = s.find(word)? + word.len();
+    let t: String = s[at..]
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+'))
+        .collect();
+    t.trim_end_matches(['.', '-', '+', 'e', 'E']).parse().ok()
+}
+
+/// Reads a failed run's message (`sphysics: run stopped at time T (itime N): cause`).
+pub fn classify(message: &str) -> Failure {
+    let msg = message.trim();
+    let msg = msg.strip_prefix("sphysics:").unwrap_or(msg).trim();
+    let (time, step, cause) = match msg.strip_prefix("run stopped at time ") {
+        Some(rest) => {
+            let time = number_after(rest, "");
+            let step = number_after(rest, "(itime").map(|n| n as u64);
+            let cause = rest.split_once("): ").map(|(_, c)| c).unwrap_or(rest);
+            (time, step, cause.to_string())
+        }
+        None => (None, None, msg.to_string()),
+    };
+    let particle = number_after(&cause, "particle ").map(|n| n as u64);
+    let lower = cause.to_ascii_lowercase();
+    let kind = if lower.contains("non-finite") || lower.contains("runaway position") {
+        Kind::NonFinite
+    } else if lower.starts_with("divide:") {
+        if lower.contains("nan") || lower.contains("inf") {
+            Kind::NonFinite
+        } else {
+            Kind::LeftDomain
+        }
+    } else if lower.contains("no longer advances time") {
+        Kind::DtCollapsed
+    } else if lower.contains("left the container") {
+        Kind::LeftDomain
+    } else if lower.contains("unexpected argument") && lower.contains("engine") {
+        Kind::Refused
+    } else {
+        Kind::Error
+    };
+    Failure {
+        kind,
+        time,
+        step,
+        particle,
+        cause,
+    }
+}
+
+/// The first DT line whose new time step is below `fraction` of `dt0`.
+pub fn dt_collapse(dir: &Path, dt0: f64, fraction: f64) -> Option<Failure> {
+    let text = std::fs::read_to_string(dir.join("DT")).ok()?;
+    for l in text.lines().skip(1) {
+        let v: Vec<f64> = l
+            .split_whitespace()
+            .filter_map(|t| t.parse().ok())
+            .collect();
+        if v.len() == 4 && v[3] < fraction * dt0 {
+            return Some(Failure {
+                kind: Kind::DtCollapsed,
+                time: Some(v[0]),
+                step: None,
+                particle: None,
+                cause: format!(
+                    "the time step fell to {:e} s, below {fraction} of its first value {dt0:e} s",
+                    v[3]
+                ),
+            });
+        }
+    }
+    None
+}
+
+/// Particles that left the tank, from the solver's log (`Particle out of limits: ...`).
+pub fn lost_particles(dir: &Path, fluid: u64, max_lost: f64) -> Option<Failure> {
+    let text = std::fs::read_to_string(dir.join("sph.out")).ok()?;
+    let mut count = 0u64;
+    let mut first: Option<(u64, String)> = None;
+    let mut first_time = None;
+    for l in text.lines() {
+        if let Some(rest) = l.trim().strip_prefix("Particle out of limits:") {
+            count += 1;
+            if first.is_none() {
+                let n = number_after(rest, "").map(|n| n as u64).unwrap_or(0);
+                let x = number_after(rest, "X position:");
+                let z = number_after(rest, "Z-position:");
+                let at = match (x, z) {
+                    (Some(x), Some(z)) => format!(" at x {x} m, z {z} m"),
+                    _ => String::new(),
+                };
+                first = Some((n, at));
+            }
+        } else if first.is_some() && first_time.is_none() && l.trim().starts_with("Number") {
+            first_time = number_after(l, "time");
+        }
+    }
+    let (n, at) = first?;
+    if (count as f64) <= max_lost * fluid as f64 {
+        return None;
+    }
+    Some(Failure {
+        kind: Kind::LeftDomain,
+        time: first_time,
+        step: None,
+        particle: Some(n),
+        cause: format!(
+            "{count} particles left the tank (more than {max_lost} of the {fluid} fluid particles); the first, particle {n}, left{at}"
+        ),
+    })
+}
+
+/// The first PART file (in order) with a density outside the band; `out`, `trec_ini` give the
+/// times of the PART files.
+pub fn density_out_of_band(
+    dir: &Path,
+    np: usize,
+    limits: &Limits,
+    out: f64,
+    trec_ini: f64,
+) -> Option<Failure> {
+    const RHO0: f64 = 1000.0;
+    let (lo, hi) = (
+        limits.density_band[0] * RHO0,
+        limits.density_band[1] * RHO0,
+    );
+    for n in 1.. {
+        let name = format!("PART_{n:04}");
+        let Ok(text) = std::fs::read_to_string(dir.join(&name)) else {
+            break;
+        };
+        let Ok(recs) = legacy_format::part::parse::<f64>(&name, &text, np) else {
+            break;
+        };
+        if let Some((i, r)) = recs
+            .iter()
+            .enumerate()
+            .find(|(_, r)| !((r.rho as f64) >= lo && (r.rho as f64) <= hi))
+        {
+            return Some(Failure {
+                kind: Kind::DensityBand,
+                time: Some(trec_ini + n as f64 * out),
+                step: None,
+                particle: Some(i as u64 + 1),
+                cause: format!(
+                    "particle {} has density {} kg/m3 in {name}, outside {lo}..{hi}",
+                    i + 1,
+                    r.rho
+                ),
+            });
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solver_messages_are_classified() {
+        let f = classify("sphysics: run stopped at time 1.2e-1 (itime 322690): particle 12 has a non-finite position (x 0.1, z inf): check_limits cannot grow the cell grid to it (ncz = -2147483647 at itime 322690); the run went unstable");
+        assert_eq!(f.kind, Kind::NonFinite);
+        assert_eq!(f.time, Some(0.12));
+        assert_eq!(f.step, Some(322690));
+        assert_eq!(f.particle, Some(12));
+        let f = classify("run stopped at time 3e-2 (itime 40): particle 7 became non-finite (x NaN, z 0.1, u 0, w 0, rho NaN): the run went unstable");
+        assert_eq!((f.kind, f.particle), (Kind::NonFinite, Some(7)));
+        let f = classify("run stopped at time 1e0 (itime 4): the time step dt = 0e0 no longer advances time (1e0 -> 1e0)");
+        assert_eq!(f.kind, Kind::DtCollapsed);
+        let f = classify("run stopped at time 1e0 (itime 4): 120 particles left the container in one step (100 or more stop the run)");
+        assert_eq!(f.kind, Kind::LeftDomain);
+        let f = classify("sphysics: unexpected argument '--engine' found; usage: sphysics case");
+        assert_eq!(f.kind, Kind::Refused);
+        assert_eq!(classify("x.txt:3: bad").kind, Kind::Error);
+        for k in [Kind::NonFinite, Kind::CutMaxWall, Kind::Error] {
+            assert_eq!(Kind::from_name(k.name()), Some(k));
+        }
+    }
+}

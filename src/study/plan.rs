@@ -1,0 +1,547 @@
+//! A study plan: the TOML file `sphysics study PLAN` reads. It names a base deck, the deck
+//! answers to vary (by the prompt's name), what to score against, and the limits that turn an
+//! unhealthy run into a classified failure. Every combination's deck is derived and parsed by the
+//! deck grammar before any file is written, so a bad value is reported as `file:line:` at once.
+
+use anyhow::{bail, Context};
+use legacy_format::deck::{parse_deck_answers, Answer, Case};
+use legacy_format::listread::split_values;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// The engines a run can use (`--engine` of `sphysics case`).
+pub const ENGINES: [&str; 2] = ["parity", "fast"];
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlanFile {
+    deck: String,
+    #[serde(default)]
+    engine: Option<String>,
+    #[serde(default)]
+    vary: toml::Table,
+    #[serde(default)]
+    score: Option<ScoreFile>,
+    #[serde(default)]
+    limits: Limits,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScoreFile {
+    front: Option<String>,
+    surface: Option<String>,
+    #[serde(default)]
+    times: Vec<f64>,
+}
+
+/// What turns a run into a failure or a flag (the `[limits]` table), with its defaults.
+#[derive(Deserialize, Debug, Clone, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Limits {
+    /// wall seconds a run may take before it is cut (`--max-wall` overrides)
+    pub max_wall: Option<f64>,
+    /// the time step has collapsed when it falls below this fraction of its first value
+    pub dt_fraction: f64,
+    /// density band, as fractions of the reference density rho0 (1000 kg/m3)
+    pub density_band: [f64; 2],
+    /// a completed run crawls when it takes more than this many times the steps per simulated
+    /// second of the baseline run with the same particle count
+    pub crawl: f64,
+    /// the baseline run (1-based); default: the first run with the same particle count
+    pub baseline: Option<usize>,
+    /// a run fails when more than this fraction of its fluid particles leave the tank
+    pub max_lost: f64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_wall: None,
+            dt_fraction: 0.01,
+            density_band: [0.5, 1.5],
+            crawl: 4.0,
+            baseline: None,
+            max_lost: 0.01,
+        }
+    }
+}
+
+/// What the runs are scored against.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Reference {
+    /// a `front`-style CSV (T,Z or time,front)
+    Front(PathBuf),
+    /// a `surface` CSV
+    Surface(PathBuf),
+    /// the completed run with the most particles among those with the same other settings
+    Finest,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Score {
+    pub reference: Reference,
+    pub times: Vec<f64>,
+}
+
+/// Where a varied key goes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Target {
+    /// a deck answer: its prompt, line and number of values
+    Answer(Answer),
+    /// the `--engine` of the run
+    Engine,
+}
+
+/// One `[vary]` key with its values, as text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Varied {
+    pub key: String,
+    pub target: Target,
+    pub values: Vec<String>,
+}
+
+/// One run of the plan: its number (1-based), values (one per varied key), engine and deck.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    pub index: usize,
+    pub values: Vec<String>,
+    pub engine: String,
+    pub deck_text: String,
+    pub case: Case,
+}
+
+/// A checked plan.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub path: PathBuf,
+    pub deck_path: PathBuf,
+    pub deck_name: String,
+    pub vary: Vec<Varied>,
+    pub score: Option<Score>,
+    pub limits: Limits,
+    pub runs: Vec<RunSpec>,
+}
+
+/// Deck answers by the names `sphysics gen --help` gives them, where they differ from the
+/// prompt's own name (the parser's labels, which also work).
+const ALIASES: &[(&str, &[&str])] = &[
+    ("restart", &["Restart option"]),
+    ("time integration", &["Time-stepping algorithm"]),
+    ("viscosity", &["Viscosity treatment"]),
+    (
+        "its value",
+        &["Artificial viscosity alpha", "Kinematic viscosity nu"],
+    ),
+    ("vorticity", &["Vorticity output"]),
+    ("coef", &["Sound speed coefficient"]),
+    ("coefficient", &["Smoothing length coefficient"]),
+    ("TE0", &["Initial thermal energy TE0"]),
+    ("boundary", &["Boundary type"]),
+    ("wall viscosity", &["Wall viscosity"]),
+    ("ndt_DBCPerform", &["Dynamic boundary interval ndt_DBCPerform"]),
+    ("tmax, out", &["End time tmax, output interval out"]),
+    (
+        "dtrec_det, t_sta_det, t_end_det",
+        &["Detailed recording step, start, end"],
+    ),
+    ("dt, ivar_dt", &["Time step dt, variable dt"]),
+    ("floor slope", &["Floor slope beta (deg)"]),
+    ("beach slope", &["Beach slope beta (deg)"]),
+    ("periodic x, y, z", &["Periodicity x,y,z"]),
+    (
+        "XXmin, XXmax",
+        &["Fill region x range", "Obstacle x range", "Solitary wave x range"],
+    ),
+    (
+        "ZZmin, ZZmax",
+        &[
+            "Fill region z range",
+            "Obstacle z range",
+            "Paddle z range",
+            "Gate z range",
+        ],
+    ),
+    ("iTVD, beta_lim", &["TVD switch, limiter beta_lim"]),
+];
+
+/// Lower case, letters, digits and `_` only: `"dx, dz"` and `"Spacing dx,dz"` compare as
+/// `dxdz` and `spacingdxdz`.
+fn norm(s: &str) -> String {
+    s.chars()
+        .filter(|c| c.is_alphanumeric() || *c == '_')
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
+/// Splits `NAME[N]` into the name and N (1-based); `NAME` alone gives `None`.
+fn split_index(key: &str) -> anyhow::Result<(&str, Option<usize>)> {
+    let k = key.trim();
+    if let Some(open) = k.rfind('[') {
+        if let Some(inner) = k[open + 1..].strip_suffix(']') {
+            let n: usize = inner
+                .trim()
+                .parse()
+                .ok()
+                .filter(|n| *n >= 1)
+                .with_context(|| {
+                    format!("an occurrence number of 1 or more in [..], found {inner:?}")
+                })?;
+            return Ok((k[..open].trim(), Some(n)));
+        }
+    }
+    Ok((k, None))
+}
+
+/// Finds the deck answer a `[vary]` key names (see the help for the rules).
+pub fn resolve(key: &str, answers: &[Answer]) -> anyhow::Result<Answer> {
+    let (name, nth) = split_index(key)?;
+    let lower = name.to_ascii_lowercase();
+    if let Some(n) = lower.strip_prefix("line ") {
+        let line: usize = n
+            .trim()
+            .parse()
+            .with_context(|| format!("a deck line number after \"line\", found {n:?}"))?;
+        return answers
+            .iter()
+            .find(|a| a.line == line)
+            .cloned()
+            .with_context(|| format!("deck line {line} answers no prompt of this deck"));
+    }
+    let n = norm(name);
+    if n.is_empty() {
+        bail!("an answer's name, found {key:?}");
+    }
+    let alias: Vec<String> = ALIASES
+        .iter()
+        .filter(|(a, _)| norm(a) == n)
+        .flat_map(|(_, labels)| labels.iter().map(|l| norm(l)))
+        .collect();
+    let exact: Vec<&Answer> = answers
+        .iter()
+        .filter(|a| norm(a.label) == n || alias.contains(&norm(a.label)))
+        .collect();
+    let found = if exact.is_empty() {
+        answers
+            .iter()
+            .filter(|a| norm(a.label).ends_with(&n))
+            .collect()
+    } else {
+        exact
+    };
+    if found.is_empty() {
+        bail!(
+            "{key:?} names no answer of this deck (names as in `sphysics gen --help` or the deck's error messages, e.g. \"kernel\", \"dx, dz\", \"CFL number\", or \"line N\")"
+        );
+    }
+    let mut labels: Vec<&str> = found.iter().map(|a| a.label).collect();
+    labels.dedup();
+    labels.sort_unstable();
+    labels.dedup();
+    if labels.len() > 1 {
+        let list: Vec<String> = found
+            .iter()
+            .map(|a| format!("{:?} (deck line {})", a.label, a.line))
+            .collect();
+        bail!("{key:?} is ambiguous: it names {}; give one of these names", list.join(", "));
+    }
+    match nth {
+        Some(k) => found.get(k - 1).map(|a| (*a).clone()).with_context(|| {
+            format!(
+                "{key:?}: the deck answers {:?} {} time(s), not {k}",
+                labels[0],
+                found.len()
+            )
+        }),
+        None if found.len() == 1 => Ok(found[0].clone()),
+        None => {
+            let lines: Vec<String> = found.iter().map(|a| a.line.to_string()).collect();
+            bail!(
+                "{key:?}: the deck answers {:?} {} times (lines {}); say which with \"{name}[N]\", N from 1",
+                labels[0],
+                found.len(),
+                lines.join(", ")
+            )
+        }
+    }
+}
+
+/// A TOML value as the text it stands for on a deck line.
+fn value_text(v: &toml::Value) -> Option<String> {
+    match v {
+        toml::Value::Integer(i) => Some(i.to_string()),
+        toml::Value::Float(f) => Some(format!("{f:?}")),
+        toml::Value::String(s) => Some(s.clone()),
+        _ => None,
+    }
+}
+
+/// The line of `plan_text` where `key` is written (1-based; 1 when it cannot be told).
+fn key_line(plan_text: &str, key: &str, after: &str) -> usize {
+    let start = plan_text
+        .lines()
+        .position(|l| l.trim_start().starts_with(after))
+        .unwrap_or(0);
+    plan_text
+        .lines()
+        .enumerate()
+        .skip(start)
+        .find(|(_, l)| {
+            let l = l.trim_start();
+            l.starts_with(key) || l.starts_with(&format!("\"{key}\"")) || l.starts_with(&format!("'{key}'"))
+        })
+        .map(|(i, _)| i + 1)
+        .unwrap_or(1)
+}
+
+/// Replaces the values of answer `a` on its line of `text` with `value`, keeping the comment.
+pub fn replace_answer(text: &str, a: &Answer, value: &str) -> String {
+    let mut out = String::with_capacity(text.len() + value.len());
+    for (i, line) in text.split_inclusive('\n').enumerate() {
+        if i + 1 != a.line {
+            out.push_str(line);
+            continue;
+        }
+        let body = line.trim_end_matches(['\n', '\r']);
+        let (toks, _) = split_values(body);
+        let rest = match toks.get(a.values.saturating_sub(1)) {
+            Some(t) => {
+                let end = t.as_ptr() as usize - body.as_ptr() as usize + t.len();
+                &body[end..]
+            }
+            None => "",
+        };
+        // keep a separator between the new values and the comment
+        let sep = if rest.starts_with([' ', '\t']) || rest.is_empty() {
+            ""
+        } else {
+            " "
+        };
+        out.push_str(value);
+        out.push_str(sep);
+        out.push_str(rest);
+        out.push_str(&line[body.len()..]);
+    }
+    out
+}
+
+impl Plan {
+    /// Reads and checks a plan: the base deck, every key and every combination's deck.
+    pub fn load(path: &Path) -> anyhow::Result<Plan> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("{name}: cannot read the study plan"))?;
+        let pf: PlanFile = toml::from_str(&text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
+                .unwrap_or(1);
+            anyhow::anyhow!("{name}:{line}: {}", e.message())
+        })?;
+        let dir = path
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let deck_path = dir.join(&pf.deck);
+        let at = |key: &str, table: &str| format!("{name}:{}", key_line(&text, key, table));
+        let deck_bytes = std::fs::read(&deck_path).with_context(|| {
+            format!(
+                "{}: cannot read the base deck {}",
+                at("deck", ""),
+                deck_path.display()
+            )
+        })?;
+        let deck_text = String::from_utf8_lossy(&deck_bytes).into_owned();
+        let deck_label = deck_path.display().to_string();
+        let (_, answers) = parse_deck_answers(&deck_label, &deck_text)?;
+        let engine = pf.engine.unwrap_or_else(|| "parity".to_string());
+        let check_engine = |e: &str, loc: String| -> anyhow::Result<()> {
+            if ENGINES.contains(&e) {
+                Ok(())
+            } else {
+                bail!("{loc}: engine expects \"parity\" or \"fast\", found {e:?}")
+            }
+        };
+        check_engine(&engine, at("engine", ""))?;
+        let mut vary = Vec::new();
+        for (key, v) in &pf.vary {
+            let loc = at(key, "[vary]");
+            let items = match v {
+                toml::Value::Array(a) if !a.is_empty() => a,
+                _ => bail!("{loc}: [vary] {key:?} expects a non-empty list of values, found {v}"),
+            };
+            let mut values = Vec::new();
+            for it in items {
+                match value_text(it) {
+                    Some(s) => values.push(s),
+                    None => bail!(
+                        "{loc}: [vary] {key:?} expects numbers or strings as on the deck line, found {it}"
+                    ),
+                }
+            }
+            let target = if key == "engine" {
+                for e in &values {
+                    check_engine(e, loc.clone())?;
+                }
+                Target::Engine
+            } else {
+                let a = resolve(key, &answers).with_context(|| format!("{loc}: [vary]"))?;
+                for s in &values {
+                    let n = split_values(s).0.len();
+                    if n < a.values {
+                        bail!(
+                            "{loc}: [vary] {key:?} answers {:?} (deck line {}), which takes {} value(s), found {s:?}",
+                            a.label,
+                            a.line,
+                            a.values
+                        );
+                    }
+                }
+                Target::Answer(a)
+            };
+            vary.push(Varied {
+                key: key.clone(),
+                target,
+                values,
+            });
+        }
+        let score = match pf.score {
+            None => None,
+            Some(s) => {
+                let loc = at("[score]", "");
+                let reference = match (s.front, s.surface) {
+                    (Some(f), None) if f == "finest" => Reference::Finest,
+                    (Some(f), None) => Reference::Front(dir.join(f)),
+                    (None, Some(f)) if f == "finest" => Reference::Finest,
+                    (None, Some(f)) => Reference::Surface(dir.join(f)),
+                    _ => bail!("{loc}: [score] expects one of front = \"FILE\" or surface = \"FILE\" (or \"finest\")"),
+                };
+                if s.times.is_empty() {
+                    bail!("{loc}: [score] expects times = [t1, t2, ...] (s), found none");
+                }
+                Some(Score {
+                    reference,
+                    times: s.times,
+                })
+            }
+        };
+        let deck_name = deck_path
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "deck.txt".to_string());
+        let mut plan = Plan {
+            path: path.to_path_buf(),
+            deck_path,
+            deck_name,
+            vary,
+            score,
+            limits: pf.limits,
+            runs: Vec::new(),
+        };
+        plan.runs = plan.combinations(&deck_text, &engine, &name)?;
+        if let Some(b) = plan.limits.baseline {
+            if b < 1 || b > plan.runs.len() {
+                bail!(
+                    "{}: [limits] baseline expects a run number from 1 to {}, found {b}",
+                    at("baseline", "[limits]"),
+                    plan.runs.len()
+                );
+            }
+        }
+        Ok(plan)
+    }
+
+    /// Every combination of the varied values (the last key varies fastest), each deck parsed.
+    fn combinations(
+        &self,
+        deck_text: &str,
+        engine: &str,
+        plan_name: &str,
+    ) -> anyhow::Result<Vec<RunSpec>> {
+        let total: usize = self.vary.iter().map(|v| v.values.len()).product();
+        let mut runs = Vec::with_capacity(total);
+        for k in 0..total {
+            let mut rest = k;
+            let mut pick = vec![0; self.vary.len()];
+            for (j, v) in self.vary.iter().enumerate().rev() {
+                pick[j] = rest % v.values.len();
+                rest /= v.values.len();
+            }
+            let mut text = deck_text.to_string();
+            let mut eng = engine.to_string();
+            let mut values = Vec::new();
+            for (v, &i) in self.vary.iter().zip(&pick) {
+                let val = &v.values[i];
+                values.push(val.clone());
+                match &v.target {
+                    Target::Engine => eng = val.clone(),
+                    Target::Answer(a) => text = replace_answer(&text, a, val),
+                }
+            }
+            let label = format!("run {} of {plan_name} ({})", k + 1, self.describe(&values));
+            let (case, _) = parse_deck_answers(&label, &text)?;
+            runs.push(RunSpec {
+                index: k + 1,
+                values,
+                engine: eng,
+                deck_text: text,
+                case,
+            });
+        }
+        Ok(runs)
+    }
+
+    /// `kernel=3, CFL number=0.2`.
+    pub fn describe(&self, values: &[String]) -> String {
+        self.vary
+            .iter()
+            .zip(values)
+            .map(|(v, x)| format!("{}={}", v.key, x))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn answers() -> Vec<Answer> {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/inputs/dambreak_tiny.txt"
+        ))
+        .unwrap();
+        parse_deck_answers("tiny", &text).unwrap().1
+    }
+
+    #[test]
+    fn names_resolve_to_deck_lines() {
+        let a = answers();
+        assert_eq!(resolve("kernel", &a).unwrap().line, 2);
+        assert_eq!(resolve("dx, dz", &a).unwrap().line, 17);
+        assert_eq!(resolve("Spacing dx,dz", &a).unwrap().values, 2);
+        assert_eq!(resolve("CFL number", &a).unwrap().line, 34);
+        assert_eq!(resolve("coefficient", &a).unwrap().line, 35);
+        assert_eq!(resolve("alpha", &a).unwrap().line, 7);
+        assert_eq!(resolve("line 35", &a).unwrap().label, "CFL number");
+        assert_eq!(resolve("XXmin, XXmax[1]", &a).unwrap().line, 27);
+        assert!(resolve("XXmin, XXmax[2]", &a).is_err());
+        assert!(resolve("no such answer", &a).is_err());
+    }
+
+    #[test]
+    fn replacing_keeps_the_comment() {
+        let a = answers();
+        let text = "0.01,0.01           particle spacing\n";
+        let sp = Answer {
+            line: 1,
+            ..resolve("dx, dz", &a).unwrap()
+        };
+        assert_eq!(
+            replace_answer(text, &sp, "0.005,0.005"),
+            "0.005,0.005           particle spacing\n"
+        );
+        assert_eq!(replace_answer("0.2\n", &Answer { values: 1, ..sp }, "2.5"), "2.5\n");
+    }
+}

@@ -1,0 +1,188 @@
+//! `sphysics study` on a small plan (the tiny dam break, seconds): the CSV rows, valid PNG and
+//! SVG charts, a deliberately unstable combination recorded as failed with its cause while the
+//! others complete, resume without redoing finished runs, and `--emit-jobs`/`--only`/`--collect`
+//! giving the same table as a local run (the columns that do not depend on timing).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("study")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A plan on the tiny dam break: a fixed time step of 2 ms (forty times what the Courant
+/// condition allows) goes unstable within the 0.02 s simulated; 50 us adaptive completes.
+const PLAN: &str = r#"
+deck = "dambreak_tiny.txt"
+[vary]
+"dt, ivar_dt" = ["5.0e-5,1", "2.0e-3,0"]
+"CFL number" = [0.2, 0.3]
+[score]
+surface = "finest"
+times = [0.01, 0.02]
+"#;
+
+fn setup(name: &str) -> PathBuf {
+    let d = scratch(name);
+    let deck = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
+    std::fs::copy(&deck, d.join("dambreak_tiny.txt")).unwrap();
+    std::fs::write(d.join("plan.toml"), PLAN).unwrap();
+    d
+}
+
+fn sphysics(cwd: &Path, args: &[&str]) -> Output {
+    let o = Command::new(BIN)
+        .args(args)
+        .current_dir(cwd)
+        .env("SPHYSICS_NO_PROGRESS", "1")
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "sphysics {args:?} failed: {}\n{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    o
+}
+
+/// The CSV as header + rows.
+fn read_csv(p: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(p).unwrap();
+    let mut r = csv::Reader::from_reader(text.as_bytes());
+    let head: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
+    let rows = r
+        .records()
+        .map(|x| x.unwrap().iter().map(String::from).collect())
+        .collect();
+    (head, rows)
+}
+
+fn col(head: &[String], name: &str) -> usize {
+    head.iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {head:?}"))
+}
+
+/// The columns that depend on the machine's timing (and on how the cores were shared).
+const TIMING: [&str; 5] = ["wall_s", "cpu_s", "interactions_per_s", "peak_mem_mb", "threads"];
+
+fn without_timing(head: &[String], rows: &[Vec<String>]) -> Vec<Vec<String>> {
+    let keep: Vec<usize> = (0..head.len())
+        .filter(|&i| !TIMING.contains(&head[i].as_str()))
+        .collect();
+    rows.iter()
+        .map(|r| keep.iter().map(|&i| r[i].clone()).collect())
+        .collect()
+}
+
+fn check_images(dir: &Path) {
+    for stem in ["accuracy_cost", "stability"] {
+        let png = dir.join(format!("{stem}.png"));
+        let img = image::open(&png).unwrap_or_else(|e| panic!("{}: {e}", png.display()));
+        assert!(img.width() >= 600 && img.height() >= 300, "{}", png.display());
+        let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{stem}.svg");
+        assert!(svg.contains("<text"), "{stem}.svg has no text");
+    }
+}
+
+#[test]
+fn a_small_study_runs_fails_well_resumes_and_collects() {
+    let d = setup("local");
+    let o = sphysics(&d, &["study", "plan.toml", "--out", "out", "--target", "1"]);
+    let out = d.join("out");
+    let (head, rows) = read_csv(&out.join("results.csv"));
+    assert_eq!(rows.len(), 4, "{rows:?}");
+    let (outcome, failure, cause, varied) = (
+        col(&head, "outcome"),
+        col(&head, "failure"),
+        col(&head, "cause"),
+        col(&head, "dt, ivar_dt"),
+    );
+    for r in &rows {
+        assert!(r[col(&head, "particles")] == "368", "{r:?}");
+        if r[varied] == "2.0e-3,0" {
+            assert_eq!(r[outcome], "failed", "{r:?}");
+            assert!(!r[failure].is_empty() && !r[cause].is_empty(), "{r:?}");
+            assert!(!r[col(&head, "fail_time_s")].is_empty(), "{r:?}");
+        } else {
+            assert_eq!(r[outcome], "completed", "{r:?}");
+            assert!(r[col(&head, "steps")].parse::<u64>().unwrap() > 10, "{r:?}");
+            assert!(r[col(&head, "time_reached_s")].parse::<f64>().unwrap() >= 0.02);
+        }
+    }
+    // the finest run is its own reference: error 0; the other completed run is scored
+    let err = col(&head, "error");
+    assert!(rows.iter().any(|r| !r[err].is_empty()), "{rows:?}");
+    check_images(&out);
+    let summary = std::fs::read_to_string(out.join("summary.txt")).unwrap();
+    assert!(summary.contains("failed"), "{summary}");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("run 3/4"), "{stdout}");
+
+    // resume: a run without its record is redone, the others are kept as they were
+    let kept = std::fs::read(out.join("run_1/study_run.toml")).unwrap();
+    std::fs::remove_file(out.join("run_2/study_run.toml")).unwrap();
+    let o = sphysics(&d, &["study", "plan.toml", "--out", "out"]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("3 run(s) finished earlier, kept"), "{stdout}");
+    assert!(stdout.contains("run 2/4") && !stdout.contains("run 1/4"), "{stdout}");
+    assert_eq!(std::fs::read(out.join("run_1/study_run.toml")).unwrap(), kept);
+    let (_, again) = read_csv(&out.join("results.csv"));
+    assert_eq!(without_timing(&head, &again), without_timing(&head, &rows));
+
+    // the same plan through --emit-jobs, each line run by a shell, then --collect
+    let o = sphysics(&d, &["study", "plan.toml", "--out", "jobs", "--emit-jobs"]);
+    let lines = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(lines.lines().count(), 4, "{lines}");
+    for l in lines.lines() {
+        assert!(l.ends_with(&format!("--only {}", l.rsplit(' ').next().unwrap())));
+        let s = Command::new("sh")
+            .arg("-c")
+            .arg(l)
+            .current_dir(&d)
+            .env("SPHYSICS_NO_PROGRESS", "1")
+            .output()
+            .unwrap();
+        assert!(s.status.success(), "{l}: {}", String::from_utf8_lossy(&s.stderr));
+    }
+    sphysics(&d, &["study", "plan.toml", "--out", "jobs", "--collect"]);
+    let (h2, collected) = read_csv(&d.join("jobs/results.csv"));
+    assert_eq!(h2, head);
+    assert_eq!(without_timing(&h2, &collected), without_timing(&head, &rows));
+}
+
+#[test]
+fn a_bad_plan_is_one_line_with_its_file_and_line() {
+    let d = setup("bad");
+    std::fs::write(
+        d.join("plan.toml"),
+        "deck = \"dambreak_tiny.txt\"\n[vary]\n\"dx, dz\" = [\"0.01\"]\n",
+    )
+    .unwrap();
+    let o = Command::new(BIN)
+        .args(["study", "plan.toml", "--out", "out"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.starts_with("sphysics: plan.toml:3:"), "{e}");
+    assert!(e.contains("Spacing dx,dz"), "{e}");
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert!(!d.join("out").exists(), "a bad plan wrote its folder");
+    let o = Command::new(BIN)
+        .args(["study", "plan.toml"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+}

@@ -2,26 +2,28 @@
 //!
 //! Runs the Octave scripts of `matlab-compat/tests/` headless (a real `octave`, with
 //! `matlab-compat` on the path) on a folder of output:
-//! * the golden Case1 short output of the Fortran (must pass now);
-//! * the output of `sphysics case inputs/dambreak_tiny.txt` (reports clearly and skips while
-//!   the generator or the solver is not written yet).
+//! * the golden Case1 short output of the Fortran;
+//! * the output of `sphysics case inputs/dambreak_tiny.txt`.
 //!
 //! On each folder: `test_readers` (load of matlabin, textread of DT with its header line, load of
 //! the PART files, all equal to the files' text), `test_shims` (moviein, getframe, colorbar
 //! 'horiz', print), `test_plot_frames` (one PNG per frame), `test_shell` (the opt-in `!` escape).
-//! Then, only if the SPHysics 2D distribution is mirrored here (env `SPHYSICS2D_MIRROR`, a git
-//! directory, else `/work/.mirror/slitvinov+sphysics2d/repo/.git`), its ORIGINAL MATLAB routines
-//! are extracted into the temporary folder at test time (never into the project) and run
-//! unchanged, each followed by a `check_orig_*.m` script.
+//! Then the distribution's ORIGINAL MATLAB routines (its `Post-Processing/matlabRoutines`,
+//! unchanged, in `sphysics-matlab/` beside the golden folder: `../shared/sphysics-matlab`) run
+//! on copies of the folder, each followed by a `check_orig_*.m` script.
 //!
-//! Without octave: a skip message, but a failure ("octave not installed") when env `CI` is set.
+//! Without octave, or without the golden folder or the routines, the tests fail; built with
+//! `SPHYSICS_SKIP_OCTAVE=1` (or `SPHYSICS_SKIP_GOLDEN=1`) they are reported as ignored.
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-const DEFAULT_MIRROR: &str = "/work/.mirror/slitvinov+sphysics2d/repo/.git";
+mod common;
+use common::{copy_present, golden_short, matlab_routines, names, TempDir};
+
+/// The original routines the checks run (all must be in `sphysics-matlab/`).
 const ROUTINES: [&str; 7] = [
     "SPHYSICS2D_Plot.m",
     "NoMovingObjects2D.m",
@@ -41,33 +43,8 @@ fn compat_dir() -> PathBuf {
     manifest_dir().join("matlab-compat")
 }
 
-/// The golden folder (env SPHYSICS_GOLDEN, else ../shared/golden); None (skip) if absent,
-/// a failure if SPHYSICS_GOLDEN names a missing folder.
-fn golden_dir() -> Option<PathBuf> {
-    match std::env::var_os("SPHYSICS_GOLDEN") {
-        Some(g) => {
-            let g = PathBuf::from(g);
-            assert!(
-                g.is_dir(),
-                "SPHYSICS_GOLDEN={} is not a folder",
-                g.display()
-            );
-            Some(g)
-        }
-        None => {
-            let g = manifest_dir().join("../shared/golden");
-            if g.is_dir() {
-                Some(g)
-            } else {
-                eprintln!("golden files not found at {}, skipped", g.display());
-                None
-            }
-        }
-    }
-}
-
-/// `octave` if it runs; else None after a skip message, or a panic when CI is set.
-fn octave() -> Option<&'static str> {
+/// `octave`; a panic naming the opt-out when it does not run.
+fn octave() -> &'static str {
     let ok = Command::new("octave")
         .args(["--no-gui", "--norc", "--quiet", "--version"])
         .stdin(Stdio::null())
@@ -76,58 +53,18 @@ fn octave() -> Option<&'static str> {
         .status()
         .map(|s| s.success())
         .unwrap_or(false);
-    if ok {
-        return Some("octave");
-    }
-    if std::env::var_os("CI").is_some() {
-        panic!("octave not installed (CI is set): apt-get install -y octave");
-    }
-    eprintln!("octave not installed: the Octave post-processing tests are skipped");
-    None
-}
-
-/// A fresh folder under the system temp dir, removed on drop unless SPHYSICS_KEEP_TMP is set.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> TempDir {
-        let nanos = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map(|d| d.subsec_nanos())
-            .unwrap_or(0);
-        let p = std::env::temp_dir().join(format!(
-            "sphysics-octave-{tag}-{}-{nanos}",
-            std::process::id()
-        ));
-        std::fs::create_dir_all(&p).unwrap();
-        TempDir(p)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        if std::env::var_os("SPHYSICS_KEEP_TMP").is_some() {
-            eprintln!("kept {}", self.0.display());
-        } else {
-            let _ = std::fs::remove_dir_all(&self.0);
-        }
-    }
+    assert!(
+        ok,
+        "octave does not run: apt-get install -y octave (what .ci/run does), or build the tests \
+         with SPHYSICS_SKIP_OCTAVE=1 to report the Octave tests as ignored"
+    );
+    "octave"
 }
 
 /// Copies the files (not sub-folders) of `src` into `dst`, made writable.
 fn copy_files(src: &Path, dst: &Path) {
     std::fs::create_dir_all(dst).unwrap();
-    for e in std::fs::read_dir(src).unwrap_or_else(|e| panic!("{}: {e}", src.display())) {
-        let e = e.unwrap();
-        if e.file_type().unwrap().is_file() {
-            let to = dst.join(e.file_name());
-            std::fs::copy(e.path(), &to).unwrap();
-            let mut perm = std::fs::metadata(&to).unwrap().permissions();
-            #[allow(clippy::permissions_set_readonly_false)]
-            perm.set_readonly(false);
-            std::fs::set_permissions(&to, perm).unwrap();
-        }
-    }
+    copy_present(src, dst, &names(src));
 }
 
 /// An Octave single-quoted string literal.
@@ -254,51 +191,22 @@ fn project_scripts(bin: &str, dir: &Path) -> Vec<String> {
     .collect()
 }
 
-/// Extracts the original SPHysics 2D MATLAB routines from the mirror into `dst` (test time
-/// only); None, with a message, if the mirror or git is not there.
-fn extract_originals(dst: &Path) -> Option<PathBuf> {
-    let mirror = std::env::var_os("SPHYSICS2D_MIRROR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(DEFAULT_MIRROR));
-    if !mirror.is_dir() {
-        eprintln!(
-            "SPHysics 2D mirror not found at {} (set SPHYSICS2D_MIRROR): the original MATLAB \
-             routines are not run, skipped",
-            mirror.display()
-        );
-        return None;
-    }
-    let dir = dst.join("originals");
-    std::fs::create_dir_all(&dir).unwrap();
+/// The original routines' folder, checked to hold every routine the checks run.
+fn originals() -> PathBuf {
+    let dir = matlab_routines();
     for f in ROUTINES {
-        let out = Command::new("git")
-            .arg(format!("--git-dir={}", mirror.display()))
-            .args(["show", &format!("HEAD:Post-Processing/matlabRoutines/{f}")])
-            .output();
-        match out {
-            Ok(o) if o.status.success() => std::fs::write(dir.join(f), o.stdout).unwrap(),
-            Ok(o) => {
-                eprintln!(
-                    "cannot read {f} from the mirror {}: {}; the original routines are skipped",
-                    mirror.display(),
-                    String::from_utf8_lossy(&o.stderr).trim()
-                );
-                return None;
-            }
-            Err(e) => {
-                eprintln!("cannot run git ({e}); the original routines are skipped");
-                return None;
-            }
-        }
+        assert!(
+            dir.join(f).is_file(),
+            "{} is missing",
+            dir.join(f).display()
+        );
     }
-    Some(dir)
+    dir
 }
 
 /// Runs the original routines unchanged on copies of `case_dir`; returns the failures.
 fn original_routines(bin: &str, case_dir: &Path, work: &Path) -> Vec<String> {
-    let Some(orig) = extract_originals(work) else {
-        return Vec::new();
-    };
+    let orig = originals();
     let shell = compat_dir().join("shell");
     let fresh = |tag: &str| {
         let d = work.join(tag);
@@ -379,36 +287,39 @@ fn report(failures: Vec<String>) {
 }
 
 #[test]
+#[cfg_attr(
+    any(skip_golden, skip_octave),
+    ignore = "SPHYSICS_SKIP_GOLDEN/OCTAVE=1"
+)]
 fn golden_case1_short_project_scripts() {
-    let Some(bin) = octave() else { return };
-    let Some(golden) = golden_dir() else { return };
-    let tmp = TempDir::new("golden");
-    let dir = tmp.0.join("Case1");
-    copy_files(&golden.join("Case1/short"), &dir);
+    let bin = octave();
+    let tmp = TempDir::new("octave-golden");
+    let dir = tmp.join("Case1");
+    copy_files(&golden_short("Case1"), &dir);
     report(project_scripts(bin, &dir));
 }
 
 #[test]
+#[cfg_attr(
+    any(skip_golden, skip_octave),
+    ignore = "SPHYSICS_SKIP_GOLDEN/OCTAVE=1"
+)]
 fn golden_case1_short_original_routines_unchanged() {
-    let Some(bin) = octave() else { return };
-    let Some(golden) = golden_dir() else { return };
-    let tmp = TempDir::new("golden-orig");
-    report(original_routines(bin, &golden.join("Case1/short"), &tmp.0));
+    let bin = octave();
+    let tmp = TempDir::new("octave-golden-orig");
+    report(original_routines(bin, &golden_short("Case1"), &tmp));
 }
 
 #[test]
+#[cfg_attr(
+    any(skip_golden, skip_octave),
+    ignore = "SPHYSICS_SKIP_GOLDEN/OCTAVE=1"
+)]
 fn sphysics_case_dambreak_tiny_then_octave() {
-    let Some(bin) = octave() else { return };
+    let bin = octave();
     let deck = manifest_dir().join("inputs/dambreak_tiny.txt");
-    if !deck.is_file() {
-        eprintln!(
-            "NOT RUN YET: {} does not exist; `sphysics case` on it cannot be post-processed, skipped",
-            deck.display()
-        );
-        return;
-    }
-    let tmp = TempDir::new("case");
-    let dir = tmp.0.join("dambreak_tiny");
+    let tmp = TempDir::new("octave-case");
+    let dir = tmp.join("dambreak_tiny");
     std::fs::create_dir_all(&dir).unwrap();
     let local = dir.join("dambreak_tiny.txt");
     std::fs::copy(&deck, &local).unwrap();
@@ -420,23 +331,13 @@ fn sphysics_case_dambreak_tiny_then_octave() {
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
-    if !out.status.success() {
-        if stderr.contains("not written yet") {
-            eprintln!(
-                "NOT RUN YET: `sphysics case {}` failed: {}; the Octave checks of our own output \
-                 are skipped until the generator and the solver land",
-                deck.display(),
-                stderr.trim()
-            );
-            return;
-        }
-        panic!(
-            "`sphysics case {}` failed ({}):\n{}",
-            deck.display(),
-            out.status,
-            stderr
-        );
-    }
+    assert!(
+        out.status.success(),
+        "`sphysics case {}` failed ({}):\n{}",
+        deck.display(),
+        out.status,
+        stderr
+    );
     for f in ["matlabin", "IPART", "DT", "PART_0001", "EPART"] {
         assert!(
             dir.join(f).is_file(),
@@ -445,6 +346,6 @@ fn sphysics_case_dambreak_tiny_then_octave() {
         );
     }
     let mut failures = project_scripts(bin, &dir);
-    failures.extend(original_routines(bin, &dir, &tmp.0));
+    failures.extend(original_routines(bin, &dir, &tmp));
     report(failures);
 }

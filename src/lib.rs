@@ -3,8 +3,11 @@
 //! - [`gen`]: what SPHYSICSgen_2D did: a deck in, INDAT / IPART / matlabin and the side files out.
 //! - [`solver`]: what SPHYSICS_2D did: the generator's files in, PART_nnnn / DT / ENERGY / ... out.
 //!
+//! - [`analysis`]: a run's output turned into free-surface profiles, fronts and their errors.
+//!
 //! Every legacy byte is written through the `legacy-format` crate.
 
+pub mod analysis;
 pub mod chart;
 pub mod gen;
 pub mod progress;

@@ -49,6 +49,12 @@ enum Cmd {
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
     },
+    #[command(about = cli::analysis::SURFACE_ABOUT, long_about = cli::analysis::SURFACE_LONG)]
+    Surface(cli::analysis::SurfaceArgs),
+    #[command(about = cli::analysis::FRONT_ABOUT, long_about = cli::analysis::FRONT_LONG)]
+    Front(cli::analysis::FrontArgs),
+    #[command(about = cli::analysis::COMPARE_ABOUT, long_about = cli::analysis::COMPARE_LONG)]
+    Compare(cli::analysis::CompareArgs),
 }
 
 fn main() -> ExitCode {
@@ -70,6 +76,9 @@ fn main() -> ExitCode {
         Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
         Some(Cmd::Run { dir, resume }) => cli::run(dir.as_deref(), resume),
         Some(Cmd::Case { deck, dir }) => cli::case(&deck, dir.as_deref()),
+        Some(Cmd::Surface(a)) => cli::analysis::surface(&a),
+        Some(Cmd::Front(a)) => cli::analysis::front(&a),
+        Some(Cmd::Compare(a)) => cli::analysis::compare(&a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

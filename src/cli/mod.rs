@@ -1,6 +1,7 @@
 //! What the subcommands do, and how failures are reported: one line `sphysics: <reason>` on
 //! stderr, exit status 1 (2 for a bad command line).
 
+pub mod analysis;
 pub mod help;
 
 use anyhow::{bail, Context};

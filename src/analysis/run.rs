@@ -1,0 +1,149 @@
+//! A finished (or running) case folder: INDAT, IPART and the PART_nnnn files.
+//!
+//! The output instants follow the solver's schedule: PART_k stands for the instant
+//! `trec_ini + k·out` (the solver writes it one step after the first step that starts at or
+//! after that time, so the state is at most two time steps later; the exact times are in DT).
+//! IPART is the state at time 0.
+
+use anyhow::{bail, Context, Result};
+use legacy_format::indat::Indat;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// A case folder and its INDAT.
+#[derive(Debug, Clone)]
+pub struct RunDir {
+    pub dir: PathBuf,
+    pub indat: Indat,
+}
+
+/// One particle file and the instant it stands for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// 0 for IPART, k for PART_k
+    pub index: usize,
+    /// output instant (s)
+    pub time: f64,
+    pub path: PathBuf,
+}
+
+/// Particle positions at one instant, split into wall (the first `nb` records) and fluid.
+#[derive(Debug, Clone, Default)]
+pub struct Snapshot {
+    pub time: f64,
+    pub boundary: Vec<[f64; 2]>,
+    pub fluid: Vec<[f64; 2]>,
+}
+
+/// The decimal value an f32 was written from (0.01f32 becomes 0.01, not 0.00999999977).
+pub fn decimal(v: f32) -> f64 {
+    format!("{v}").parse().unwrap_or(v as f64)
+}
+
+impl RunDir {
+    /// Reads `DIR/INDAT`.
+    pub fn open(dir: &Path) -> Result<RunDir> {
+        if !dir.is_dir() {
+            bail!("{}: no such folder", dir.display());
+        }
+        let p = dir.join("INDAT");
+        let text = std::fs::read_to_string(&p)
+            .with_context(|| format!("{}: cannot read (is this a case folder?)", p.display()))?;
+        let indat = Indat::parse(&p.display().to_string(), &text)?;
+        if indat.np <= 0 || indat.nb < 0 || indat.nb > indat.np {
+            bail!(
+                "{}: np and nb expect 0 <= nb <= np and np > 0, found np = {}, nb = {}",
+                p.display(),
+                indat.np,
+                indat.nb
+            );
+        }
+        if !(indat.dx > 0.0) || !(indat.dz > 0.0) {
+            bail!(
+                "{}: dx and dz expect positive spacings, found dx = {}, dz = {}",
+                p.display(),
+                indat.dx,
+                indat.dz
+            );
+        }
+        Ok(RunDir {
+            dir: dir.to_path_buf(),
+            indat,
+        })
+    }
+
+    /// Particle spacing in x (m).
+    pub fn dx(&self) -> f64 {
+        self.indat.dx
+    }
+
+    /// Particle spacing in z (m).
+    pub fn dz(&self) -> f64 {
+        self.indat.dz
+    }
+
+    /// The output interval `out` (s).
+    pub fn out(&self) -> f64 {
+        decimal(self.indat.out)
+    }
+
+    /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist.
+    pub fn frames(&self) -> Vec<Frame> {
+        let mut v = Vec::new();
+        let ipart = self.dir.join("IPART");
+        if ipart.is_file() {
+            v.push(Frame {
+                index: 0,
+                time: 0.0,
+                path: ipart,
+            });
+        }
+        let (t0, out) = (decimal(self.indat.trec_ini), self.out());
+        for k in 1..=9999 {
+            let p = self.dir.join(format!("PART_{k:04}"));
+            if !p.is_file() {
+                break;
+            }
+            v.push(Frame {
+                index: k,
+                time: t0 + k as f64 * out,
+                path: p,
+            });
+        }
+        v
+    }
+
+    /// Reads one particle file.
+    pub fn read(&self, f: &Frame) -> Result<Snapshot> {
+        let name = f.path.display().to_string();
+        let text = std::fs::read_to_string(&f.path)
+            .with_context(|| format!("{name}: cannot read"))?;
+        let np = self.indat.np as usize;
+        let nb = self.indat.nb as usize;
+        let recs = legacy_format::part::parse::<f64>(&name, &text, np)?;
+        let pos = |r: &legacy_format::part::PartRecord<f64>| [r.x, r.z];
+        Ok(Snapshot {
+            time: f.time,
+            boundary: recs[..nb].iter().map(pos).collect(),
+            fluid: recs[nb..].iter().map(pos).collect(),
+        })
+    }
+
+    /// `f` applied to every frame (in parallel), in time order; the first error stops it.
+    pub fn map_frames<T: Send>(
+        &self,
+        f: impl Fn(&Snapshot) -> Result<T> + Sync + Send,
+    ) -> Result<Vec<T>> {
+        let frames = self.frames();
+        if frames.is_empty() {
+            bail!(
+                "{}: no IPART or PART_0001: expected a generated case folder, found none",
+                self.dir.display()
+            );
+        }
+        frames
+            .par_iter()
+            .map(|fr| self.read(fr).and_then(|s| f(&s)))
+            .collect()
+    }
+}

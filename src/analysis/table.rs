@@ -1,0 +1,192 @@
+//! The CSV files of the analysis tools: a header line of column names, then rows of numbers.
+//! Lines starting with `#` are comments (the validation tables open with their source; the
+//! `compare` output ends with its summary).
+
+use anyhow::{bail, Context, Result};
+use legacy_format::FormatError;
+use std::io::Write;
+use std::path::Path;
+
+/// A numeric table read from a CSV file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// the file name, for messages
+    pub file: String,
+    /// the header's column names, trimmed
+    pub columns: Vec<String>,
+    /// the line of the header
+    pub header_line: usize,
+    pub rows: Vec<Row>,
+}
+
+/// One row of numbers and the line it was read from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    pub line: usize,
+    pub values: Vec<f64>,
+}
+
+impl Table {
+    /// Reads a CSV file.
+    pub fn read(path: &Path) -> Result<Table> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).with_context(|| format!("{name}: cannot read"))?;
+        Ok(Table::parse(&name, &text)?)
+    }
+
+    /// Parses CSV text: the first non-comment line is the header, every other one holds as
+    /// many numbers as there are columns.
+    pub fn parse(file: &str, text: &str) -> std::result::Result<Table, FormatError> {
+        let mut rd = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .trim(csv::Trim::All)
+            .has_headers(false)
+            .flexible(true)
+            .from_reader(text.as_bytes());
+        let mut table: Option<Table> = None;
+        for rec in rd.records() {
+            let rec = rec.map_err(|e| {
+                let line = e.position().map_or(0, |p| p.line() as usize);
+                FormatError::new(file, line, "a CSV record", e.to_string())
+            })?;
+            let line = rec.position().map_or(0, |p| p.line() as usize);
+            match &mut table {
+                None => {
+                    let columns: Vec<String> = rec.iter().map(str::to_string).collect();
+                    if columns.iter().any(|c| c.is_empty() || c.parse::<f64>().is_ok()) {
+                        return Err(FormatError::new(
+                            file,
+                            line,
+                            "a header line of column names",
+                            format!("{:?}", rec.iter().collect::<Vec<_>>().join(",")),
+                        ));
+                    }
+                    table = Some(Table {
+                        file: file.to_string(),
+                        columns,
+                        header_line: line,
+                        rows: Vec::new(),
+                    })
+                }
+                Some(t) => {
+                    if rec.len() != t.columns.len() {
+                        return Err(FormatError::new(
+                            file,
+                            line,
+                            format!("{} values ({})", t.columns.len(), t.columns.join(",")),
+                            format!("{} values", rec.len()),
+                        ));
+                    }
+                    let mut values = Vec::with_capacity(rec.len());
+                    for (k, v) in rec.iter().enumerate() {
+                        match v.parse::<f64>() {
+                            Ok(x) if x.is_finite() => values.push(x),
+                            _ => {
+                                return Err(FormatError::new(
+                                    file,
+                                    line,
+                                    format!("a finite number in column {}", t.columns[k]),
+                                    format!("{v:?}"),
+                                ))
+                            }
+                        }
+                    }
+                    t.rows.push(Row { line, values });
+                }
+            }
+        }
+        table.ok_or_else(|| {
+            FormatError::new(file, 0, "a header line of column names", "no data lines")
+        })
+    }
+
+    /// The index of the first column named like one of `names` (case-insensitive).
+    pub fn column(&self, names: &[&str]) -> Option<usize> {
+        names.iter().find_map(|n| {
+            self.columns
+                .iter()
+                .position(|c| c.eq_ignore_ascii_case(n))
+        })
+    }
+
+    /// Like [`Table::column`], an error naming the file and its header when missing.
+    pub fn need(&self, names: &[&str], what: &str) -> std::result::Result<usize, FormatError> {
+        self.column(names).ok_or_else(|| {
+            FormatError::new(
+                &self.file,
+                self.header_line,
+                format!("a column {} ({what})", names.join(" or ")),
+                format!("header {:?}", self.columns.join(",")),
+            )
+        })
+    }
+}
+
+/// A number as the CSV files write it: nine significant digits, shortest form.
+pub fn num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return if v.is_finite() { "0".into() } else { format!("{v}") };
+    }
+    let r: f64 = format!("{v:.8e}").parse().unwrap_or(v);
+    format!("{r}")
+}
+
+/// One CSV line of numbers.
+pub fn line(values: &[f64]) -> String {
+    let mut s = values.iter().map(|&v| num(v)).collect::<Vec<_>>().join(",");
+    s.push('\n');
+    s
+}
+
+/// Writes `text` to `out` (via a temporary file and a rename) or, without `out`, to stdout.
+pub fn emit(out: Option<&Path>, text: &str) -> Result<()> {
+    match out {
+        Some(p) => legacy_format::atomic::write_atomic(p, text.as_bytes())
+            .with_context(|| format!("{}: cannot write", p.display())),
+        None => {
+            let mut so = std::io::stdout().lock();
+            match so.write_all(text.as_bytes()).and_then(|_| so.flush()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    bail!("<stdout>: cannot write: {e}")
+                }
+                _ => Ok(()),
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_comments_header_and_rows() {
+        let t = Table::parse("t.csv", "# source\n# more\nT,Z\n0.41,1.11\n 0.84 , 1.22\n").unwrap();
+        assert_eq!(t.columns, ["T", "Z"]);
+        assert_eq!(t.header_line, 3);
+        assert_eq!(t.rows[1].values, [0.84, 1.22]);
+        assert_eq!(t.rows[1].line, 5);
+        assert_eq!(t.column(&["time", "t"]), Some(0));
+    }
+
+    #[test]
+    fn errors_name_file_line_expected_found() {
+        let e = Table::parse("r.csv", "time,x,h\n0,0.1,0.2\n0,0.1,abc\n").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "r.csv:3: a finite number in column h, found \"abc\""
+        );
+        let e = Table::parse("r.csv", "time,x,h\n0,0.1\n").unwrap_err();
+        assert_eq!(e.to_string(), "r.csv:2: 3 values (time,x,h), found 2 values");
+        let e = Table::parse("r.csv", "1,2\n").unwrap_err();
+        assert!(e.to_string().starts_with("r.csv:1: a header line"), "{e}");
+    }
+
+    #[test]
+    fn numbers_are_short() {
+        assert_eq!(num(0.1 + 0.2), "0.3");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(-1.5e-7), "-0.00000015");
+        assert_eq!(num(123456.789), "123456.789");
+    }
+}

@@ -1,0 +1,194 @@
+//! `sphysics surface`, `front` and `compare` on small runs: still water (the surface stays at
+//! its depth), the initial column (a step), a front against the Martin & Moyce table, and
+//! one-line errors naming file and line.
+
+use sphysics::analysis::{compare, front, surface, table::Table};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("analysis")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn sphysics(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .env("SPHYSICS_NO_PROGRESS", "1")
+        .output()
+        .expect("start sphysics")
+}
+
+fn ok(o: Output) -> String {
+    assert!(
+        o.status.success(),
+        "sphysics failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).unwrap()
+}
+
+/// The tiny dam-break deck with some answers replaced (by their note's first words).
+fn tiny_with(changes: &[(&str, &str)]) -> String {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
+    let text = std::fs::read_to_string(p).unwrap();
+    text.lines()
+        .map(|l| {
+            for (note, answer) in changes {
+                if l.contains(note) {
+                    return format!("{answer:<20}{note}");
+                }
+            }
+            l.to_string()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n"
+}
+
+/// Generates and runs `deck` in a scratch folder.
+fn case(name: &str, deck: &str) -> PathBuf {
+    let d = scratch(name);
+    std::fs::write(d.join("deck.txt"), deck).unwrap();
+    let deck = d.join("deck.txt");
+    ok(sphysics(&["case", deck.to_str().unwrap()]));
+    d
+}
+
+#[test]
+fn still_water_stays_at_its_depth_in_every_interior_bin() {
+    // the 0.3 m tank filled wall to wall to z = 0.1 m, 0.1 s
+    let dir = case(
+        "still",
+        &tiny_with(&[
+            ("deepest water", "0.1"),
+            ("water column, x", "0.01,0.29"),
+            ("water column, z", "0.01,0.1"),
+            ("simulated time", "0.1,0.02"),
+        ]),
+    );
+    let p = surface::profiles(&dir, &surface::SurfaceOptions::default()).unwrap();
+    assert_eq!(p.len(), 6, "IPART and 5 PART files");
+    let dx = 0.01;
+    for prof in &p {
+        let mut interior = 0;
+        for (x, h) in prof.x.iter().zip(&prof.h) {
+            if *x > 0.005 && *x < 0.295 {
+                interior += 1;
+                assert!(
+                    (h - 0.1).abs() <= dx / 2.0,
+                    "t = {}, x = {x}: h = {h}",
+                    prof.time
+                );
+            } else {
+                assert_eq!(*h, 0.0, "t = {}, x = {x}: no water at or beyond the walls", prof.time);
+            }
+        }
+        assert_eq!(interior, 29, "bins centred on 0.01, 0.02, ..., 0.29");
+    }
+    // the CLI writes the same numbers
+    let csv = ok(sphysics(&["surface", dir.to_str().unwrap()]));
+    let t = Table::parse("surface", &csv).unwrap();
+    assert_eq!(t.columns, ["time", "x", "h"]);
+    assert_eq!(surface::from_table(&t).unwrap().len(), 6);
+    // a run compared with itself has no error
+    let f = dir.join("s.csv");
+    std::fs::write(&f, &csv).unwrap();
+    let out = ok(sphysics(&["compare", f.to_str().unwrap(), f.to_str().unwrap()]));
+    let c = Table::parse("compare", &out).unwrap();
+    assert_eq!(c.columns, ["time", "n", "rmse", "error_norm"]);
+    assert_eq!(c.rows.len(), 6);
+    assert!(c.rows.iter().all(|r| r.values[1] >= 31.0 && r.values[2] == 0.0));
+}
+
+#[test]
+fn the_initial_column_is_a_step_and_the_front_moves_out() {
+    let dir = case("column", &tiny_with(&[("simulated time", "0.1,0.01")]));
+    let p = surface::profiles(&dir, &surface::SurfaceOptions::default()).unwrap();
+    let ipart = &p[0];
+    assert_eq!(ipart.time, 0.0);
+    for (x, h) in ipart.x.iter().zip(&ipart.h) {
+        let want = if *x > 0.005 && *x < 0.155 { 0.15 } else { 0.0 };
+        assert!((h - want).abs() < 1e-6, "x = {x}: h = {h}, expected {want}");
+    }
+    // the front: 0.15 m at t = 0, then moving right; the height at the wall falls
+    let f = front::fronts(&dir, &front::FrontOptions::default()).unwrap();
+    assert_eq!(f.len(), 11);
+    assert!((f[0].front - 0.15).abs() < 1e-6 && (f[0].height - 0.15).abs() < 1e-6);
+    assert!(f[10].front > 0.2 && f[10].height < 0.14, "{:?}", f[10]);
+    assert!(f.windows(2).all(|w| w[1].front >= w[0].front - 1e-3));
+    // non-dimensional with a = 0.15 m (the column width from the wall at x = 0)
+    let csv = ok(sphysics(&["front", dir.to_str().unwrap(), "--scale", "0.15"]));
+    let t = Table::parse("front", &csv).unwrap();
+    assert_eq!(t.columns, ["T", "Z", "H"]);
+    assert!((t.rows[0].values[1] - 1.0).abs() < 1e-6);
+    let t10 = 0.1 * (2.0 * 9.81 / 0.15f64).sqrt();
+    assert!((t.rows[10].values[0] - t10).abs() < 1e-8);
+
+    // against Martin & Moyce (1952): the rows inside T <= 1.14 are compared
+    let Some(mm) = validation("martin_moyce_1952_front_n2_2.csv") else {
+        return;
+    };
+    let f = dir.join("front.csv");
+    std::fs::write(&f, &csv).unwrap();
+    let out = ok(sphysics(&["compare", f.to_str().unwrap(), mm.to_str().unwrap()]));
+    let c = Table::parse("compare", &out).unwrap();
+    assert_eq!(c.columns, ["time", "result", "reference", "rel_error"]);
+    let reference = front::from_table(&Table::read(&mm).unwrap()).unwrap();
+    let inside: Vec<_> = reference.rows.iter().filter(|r| r.time <= t10).collect();
+    assert_eq!(c.rows.len(), inside.len());
+    for (row, r) in c.rows.iter().zip(inside) {
+        assert_eq!((row.values[0], row.values[2]), (r.time, r.front));
+        let rel = (row.values[1] - r.front) / r.front;
+        assert!((row.values[3] - rel).abs() < 1e-8);
+        // a 15-column run is coarse: only a sanity bound here (the benchmark measures accuracy)
+        assert!(rel.abs() < 0.3, "T = {}: {rel}", r.time);
+    }
+    assert!(out.contains("# without time shift: rms relative error = "));
+    // the same through the library
+    let res = front::from_table(&Table::parse("f", &csv).unwrap()).unwrap();
+    let lib = compare::compare_fronts(&res, &reference, &Default::default()).unwrap();
+    assert_eq!(lib.rows.len(), c.rows.len());
+}
+
+/// A validation table, or `None` (and a note) when the folder is absent.
+fn validation(name: &str) -> Option<PathBuf> {
+    let root = std::env::var_os("SPHYSICS_VALIDATION")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/validation"));
+    let p = root.join(name);
+    if p.is_file() {
+        Some(p)
+    } else {
+        eprintln!("{}: not found, comparison skipped", p.display());
+        None
+    }
+}
+
+#[test]
+fn errors_are_one_line_with_file_and_line() {
+    let d = scratch("errors");
+    let (a, b) = (d.join("a.csv"), d.join("b.csv"));
+    std::fs::write(&a, "time,x,h\n0,0,0.1\n0,0.01,x\n").unwrap();
+    std::fs::write(&b, "time,x,h\n0,0,0.1\n").unwrap();
+    let o = sphysics(&["compare", a.to_str().unwrap(), b.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(
+        e.trim_end(),
+        format!(
+            "sphysics: {}:3: a finite number in column h, found \"x\"",
+            a.display()
+        )
+    );
+    let o = sphysics(&["surface", d.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("INDAT") && e.lines().count() == 1, "{e}");
+}

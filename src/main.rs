@@ -75,6 +75,12 @@ enum Cmd {
         #[arg(long)]
         collect: bool,
     },
+    #[command(about = cli::analysis::SURFACE_ABOUT, long_about = cli::analysis::SURFACE_LONG)]
+    Surface(cli::analysis::SurfaceArgs),
+    #[command(about = cli::analysis::FRONT_ABOUT, long_about = cli::analysis::FRONT_LONG)]
+    Front(cli::analysis::FrontArgs),
+    #[command(about = cli::analysis::COMPARE_ABOUT, long_about = cli::analysis::COMPARE_LONG)]
+    Compare(cli::analysis::CompareArgs),
 }
 
 fn main() -> ExitCode {
@@ -115,6 +121,9 @@ fn main() -> ExitCode {
             only,
             collect,
         ),
+        Some(Cmd::Surface(a)) => cli::analysis::surface(&a),
+        Some(Cmd::Front(a)) => cli::analysis::front(&a),
+        Some(Cmd::Compare(a)) => cli::analysis::compare(&a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -69,6 +69,19 @@ pub struct RunOptions {
     pub checkpoint: bool,
     /// no progress lines on stdout
     pub quiet: bool,
+    /// called after each PART_nnnn (with its VORT_nnnn) and EPART is on disk (`--vtu`)
+    pub on_output: Option<OutputHook>,
+}
+
+/// A callback told the name and simulation time of each particle file once it is written.
+/// It reads what the run wrote and writes elsewhere; an error it returns stops the run.
+#[derive(Clone)]
+pub struct OutputHook(pub std::sync::Arc<dyn Fn(&str, f32) -> anyhow::Result<()> + Send + Sync>);
+
+impl std::fmt::Debug for OutputHook {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("OutputHook")
+    }
 }
 
 impl Default for RunOptions {
@@ -80,6 +93,7 @@ impl Default for RunOptions {
             max_steps: None,
             checkpoint: true,
             quiet: false,
+            on_output: None,
         }
     }
 }

@@ -443,6 +443,9 @@ impl<K: Real> Sim<K> {
                 };
                 self.out.write("RESTART", r.to_text().as_bytes())?;
                 self.out.flush_sph()?;
+                if let Some(hook) = &opts.on_output {
+                    (hook.0)(&name, self.time)?;
+                }
                 self.grab_p = 0.0;
             } else {
                 self.grab_p += self.dt;
@@ -490,6 +493,9 @@ impl<K: Real> Sim<K> {
                 // unit 33+1 is not open: gfortran writes fort.34
                 let t = vort_text(&self.vort_values());
                 self.out.write("fort.34", t.as_bytes())?;
+            }
+            if let Some(hook) = &opts.on_output {
+                (hook.0)("EPART", self.time)?;
             }
             self.out.log.both(&list_record(&[Item::S("End ")]));
             // CPU_TIME cannot be reproduced: the wall-clock seconds of this run stand in

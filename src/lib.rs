@@ -2,10 +2,12 @@
 //!
 //! - [`gen`]: what SPHYSICSgen_2D did: a deck in, INDAT / IPART / matlabin and the side files out.
 //! - [`solver`]: what SPHYSICS_2D did: the generator's files in, PART_nnnn / DT / ENERGY / ... out.
+//! - [`export`]: ParaView files and pictures of a run (what the MATLAB post-processing showed).
 //!
 //! Every legacy byte is written through the `legacy-format` crate.
 
 pub mod chart;
+pub mod export;
 pub mod gen;
 pub mod progress;
 pub mod solver;

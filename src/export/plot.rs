@@ -1,0 +1,648 @@
+//! Pictures of a run (`sphysics plot`), what `SPHYSICS2D_Plot.m` and its helpers
+//! (`NoMovingObjects2D.m`, `MovingObjects2D.m`) showed, as PNG files made without MATLAB:
+//!
+//! - a frame: the particles of one particle file, the fluid coloured by a field with a colour
+//!   bar, the boundary particles drawn apart in fixed colours, axes in metres at equal aspect,
+//!   the file and its time in the title;
+//! - the series: ENERGY (kinetic, potential and total energy of the fluid, and their change
+//!   since the first record) and DT (the time step the run chose and its two bounds).
+//!
+//! Every chart goes through [`crate::chart`] (embedded font) and is written under a temporary
+//! name, then renamed into place.
+
+use super::run_folder::{
+    dt_rows, Frame, RunFolder, KIND_FIXED, KIND_FLOATING, KIND_FLUID, KIND_MOVING,
+};
+use crate::chart::{self, FONT};
+use anyhow::{anyhow, bail, Context};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::colors::colormaps::{DerivedColorMap, ViridisRGB};
+use std::path::{Path, PathBuf};
+
+/// The field that colours the fluid particles of a frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    Pressure,
+    Speed,
+    Density,
+    Vorticity,
+}
+
+impl Field {
+    /// The name used on the command line and in file names.
+    pub fn key(self) -> &'static str {
+        match self {
+            Field::Pressure => "pressure",
+            Field::Speed => "speed",
+            Field::Density => "density",
+            Field::Vorticity => "vorticity",
+        }
+    }
+
+    /// The colour bar's label, with the unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Field::Pressure => "pressure (Pa)",
+            Field::Speed => "speed |u| (m/s)",
+            Field::Density => "density (kg/m³)",
+            Field::Vorticity => "vorticity (1/s)",
+        }
+    }
+}
+
+/// Picture size in pixels.
+pub type Size = (u32, u32);
+
+/// Errors of plotters, as text.
+fn plot_err<E: std::fmt::Display>(e: E) -> anyhow::Error {
+    anyhow!("drawing the chart: {e}")
+}
+
+/// Renders `draw` into a PNG of `size` at `out`, through a temporary name and a rename.
+fn write_png(
+    out: &Path,
+    size: Size,
+    draw: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    chart::init();
+    if let Some(d) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).with_context(|| format!("{}: cannot create", d.display()))?;
+    }
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    // the temporary name keeps the .png ending: the encoder picks the format from it
+    let tmp = out.with_file_name(format!(".{}.tmp{}.png", name, std::process::id()));
+    let r = (|| {
+        let root = BitMapBackend::new(&tmp, size).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_err)?;
+        draw(&root)?;
+        root.present().map_err(plot_err)
+    })();
+    match r.and_then(|_| {
+        std::fs::rename(&tmp, out).with_context(|| format!("{}: cannot write", out.display()))
+    }) {
+        Ok(()) => Ok(()),
+        Err(e) => {
+            let _ = std::fs::remove_file(&tmp);
+            Err(e)
+        }
+    }
+}
+
+/// The smallest and largest finite value (None when there is none).
+fn finite_range(v: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    v.filter(|x| x.is_finite()).fold(None, |r, x| match r {
+        None => Some((x, x)),
+        Some((a, b)) => Some((a.min(x), b.max(x))),
+    })
+}
+
+/// A range that is never empty: a single value becomes a small interval around it.
+fn widen(r: (f64, f64)) -> (f64, f64) {
+    if r.1 > r.0 {
+        r
+    } else {
+        let d = if r.0 == 0.0 { 1.0 } else { r.0.abs() * 0.01 };
+        (r.0 - d, r.1 + d)
+    }
+}
+
+/// Tick labels with as many decimals as the tick step needs.
+fn tick_label(v: f64, span: f64) -> String {
+    let step = span / 8.0;
+    if span.abs() >= 1.0e5 || (span > 0.0 && span < 1.0e-3) {
+        return format!("{v:.2e}");
+    }
+    let decimals = if step >= 1.0 {
+        0
+    } else {
+        (-step.log10()).ceil().max(0.0) as usize + 1
+    };
+    let s = format!("{v:.decimals$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// Colours of the boundary particles (drawn apart from the coloured fluid).
+const FIXED_COLOUR: RGBColor = RGBColor(110, 110, 110);
+const MOVING_COLOUR: RGBColor = RGBColor(190, 90, 20);
+const FLOATING_COLOUR: RGBColor = RGBColor(200, 30, 30);
+
+/// The field's values per particle (fluid and boundary alike).
+fn field_values(run: &RunFolder, frame: &Frame, field: Field) -> anyhow::Result<Vec<f64>> {
+    let p = run.particles(&frame.name)?;
+    Ok(match field {
+        Field::Pressure => p.p.iter().map(|&v| v as f64).collect(),
+        Field::Density => p.rho.iter().map(|&v| v as f64).collect(),
+        Field::Speed => p
+            .u
+            .iter()
+            .zip(&p.w)
+            .map(|(&u, &w)| ((u as f64).powi(2) + (w as f64).powi(2)).sqrt())
+            .collect(),
+        Field::Vorticity => match run.vorticity(&frame.name)? {
+            Some(v) => v.iter().map(|&x| x as f64).collect(),
+            None => bail!(
+                "{}: no vorticity for it (the run writes VORT_nnnn files with i_vort = 1 in INDAT{})",
+                run.path(&frame.name).display(),
+                if frame.name == "IPART" {
+                    "; IPART has none"
+                } else {
+                    ""
+                }
+            ),
+        },
+    })
+}
+
+/// The PNG of one frame: particles coloured by `field`, boundaries apart, colour bar.
+pub fn frame_png(
+    run: &RunFolder,
+    frame: &Frame,
+    field: Field,
+    size: Size,
+    out: &Path,
+) -> anyhow::Result<()> {
+    let parts = run.particles(&frame.name)?;
+    let values = field_values(run, frame, field)?;
+    let fluid = |i: usize| run.kinds[i] == KIND_FLUID;
+    let Some(xr) = finite_range(parts.x.iter().copied()) else {
+        bail!("{}: no finite position", run.path(&frame.name).display());
+    };
+    let zr = finite_range(parts.z.iter().copied()).unwrap_or(xr);
+    let range = finite_range((0..run.np).filter(|&i| fluid(i)).map(|i| values[i]));
+    let (vmin, vmax) = match (field, range) {
+        (_, None) => (0.0, 1.0),
+        // vorticity turns both ways: a range symmetric about 0
+        (Field::Vorticity, Some((a, b))) => {
+            let m = a.abs().max(b.abs());
+            widen((-m, m))
+        }
+        (_, Some(r)) => widen(r),
+    };
+    let diverging = DerivedColorMap::new(&[
+        RGBColor(59, 76, 192),
+        RGBColor(221, 221, 221),
+        RGBColor(180, 4, 38),
+    ]);
+    let colour = |v: f64| -> RGBColor {
+        if !v.is_finite() {
+            return RGBColor(0, 0, 0);
+        }
+        let v = v.clamp(vmin, vmax);
+        match field {
+            Field::Vorticity => diverging.get_color_normalized(v, vmin, vmax),
+            _ => ViridisRGB::get_color_normalized(v, vmin, vmax),
+        }
+    };
+    let title = format!(
+        "{}   t = {} s   fluid coloured by {}",
+        frame.name,
+        time_text(frame.time),
+        field.key()
+    );
+    let dx = run.indat.dx.abs().max(run.indat.dz.abs());
+    write_png(out, size, |root| {
+        let body = root
+            .titled(&title, (FONT, 26).into_font().style(FontStyle::Bold))
+            .map_err(plot_err)?;
+        let (w, _) = body.dim_in_pixel();
+        let (main, bar) = body.split_horizontally(w.saturating_sub(170));
+        let pad = 0.02 * (xr.1 - xr.0).max(zr.1 - zr.0) + dx;
+        let (xr, zr) = ((xr.0 - pad, xr.1 + pad), (zr.0 - pad, zr.1 + pad));
+        let build = |xr: (f64, f64), zr: (f64, f64)| {
+            ChartBuilder::on(&main)
+                .margin(15)
+                .x_label_area_size(55)
+                .y_label_area_size(80)
+                .build_cartesian_2d(xr.0..xr.1, zr.0..zr.1)
+                .map_err(plot_err)
+        };
+        // equal aspect: one metre is as many pixels across as up
+        let (pw, ph) = build(xr, zr)?.plotting_area().dim_in_pixel();
+        let scale = ((xr.1 - xr.0) / pw.max(1) as f64).max((zr.1 - zr.0) / ph.max(1) as f64);
+        let grow = |r: (f64, f64), px: u32| {
+            let c = 0.5 * (r.0 + r.1);
+            let half = 0.5 * scale * px as f64;
+            (c - half, c + half)
+        };
+        let (xr, zr) = (grow(xr, pw), grow(zr, ph));
+        let mut chart = build(xr, zr)?;
+        let (xspan, zspan) = (xr.1 - xr.0, zr.1 - zr.0);
+        let xfmt = move |v: &f64| tick_label(*v, xspan);
+        let zfmt = move |v: &f64| tick_label(*v, zspan);
+        chart
+            .configure_mesh()
+            .x_desc("x (m)")
+            .y_desc("z (m)")
+            .x_label_formatter(&xfmt)
+            .y_label_formatter(&zfmt)
+            .label_style((FONT, 17))
+            .axis_desc_style((FONT, 20))
+            .light_line_style(RGBColor(240, 240, 240))
+            .bold_line_style(RGBColor(215, 215, 215))
+            .draw()
+            .map_err(plot_err)?;
+        let radius = ((0.5 * dx / scale).round() as i32).clamp(1, 10);
+        let at = |i: usize| (parts.x[i], parts.z[i]);
+        let mid = colour(0.5 * (vmin + vmax));
+        chart
+            .draw_series(
+                (0..run.np)
+                    .filter(|&i| fluid(i))
+                    .map(|i| Circle::new(at(i), radius, colour(values[i]).filled())),
+            )
+            .map_err(plot_err)?
+            .label(format!("fluid ({})", field.key()))
+            .legend(move |(x, y)| Circle::new((x + 10, y), 6, mid.filled()));
+        for (kind, c, label) in [
+            (KIND_FIXED, FIXED_COLOUR, "fixed boundary"),
+            (KIND_MOVING, MOVING_COLOUR, "moving boundary"),
+            (KIND_FLOATING, FLOATING_COLOUR, "floating body"),
+        ] {
+            if !run.kinds.contains(&kind) {
+                continue;
+            }
+            chart
+                .draw_series(
+                    (0..run.np)
+                        .filter(|&i| run.kinds[i] == kind)
+                        .map(|i| Circle::new(at(i), radius, c.filled())),
+                )
+                .map_err(plot_err)?
+                .label(label)
+                .legend(move |(x, y)| Circle::new((x + 10, y), 6, c.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.9))
+            .border_style(BLACK)
+            .label_font((FONT, 17))
+            .draw()
+            .map_err(plot_err)?;
+        colour_bar(&bar, field, (vmin, vmax), &colour)
+    })
+}
+
+/// The colour bar at the right of a frame, over the same height as the plot.
+fn colour_bar(
+    area: &DrawingArea<BitMapBackend, Shift>,
+    field: Field,
+    (vmin, vmax): (f64, f64),
+    colour: &dyn Fn(f64) -> RGBColor,
+) -> anyhow::Result<()> {
+    let mut bar = ChartBuilder::on(area)
+        .margin_top(15)
+        .margin_bottom(15 + 55)
+        .margin_left(10)
+        .margin_right(5)
+        .set_label_area_size(LabelAreaPosition::Right, 105)
+        .build_cartesian_2d(0.0..1.0, vmin..vmax)
+        .map_err(plot_err)?;
+    let span = vmax - vmin;
+    let fmt = move |v: &f64| tick_label(*v, span);
+    bar.configure_mesh()
+        .disable_x_mesh()
+        .disable_y_mesh()
+        .disable_x_axis()
+        .y_desc(field.label())
+        .y_label_formatter(&fmt)
+        .y_labels(8)
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 19))
+        .draw()
+        .map_err(plot_err)?;
+    const STEPS: usize = 256;
+    bar.draw_series((0..STEPS).map(|k| {
+        let a = vmin + span * k as f64 / STEPS as f64;
+        let b = vmin + span * (k + 1) as f64 / STEPS as f64;
+        Rectangle::new([(0.0, a), (1.0, b)], colour(0.5 * (a + b)).filled())
+    }))
+    .map_err(plot_err)?;
+    bar.draw_series(std::iter::once(Rectangle::new(
+        [(0.0, vmin), (1.0, vmax)],
+        BLACK.stroke_width(1),
+    )))
+    .map_err(plot_err)?;
+    Ok(())
+}
+
+/// A time for a title: enough digits to tell successive outputs apart.
+fn time_text(t: f32) -> String {
+    if t == 0.0 {
+        "0".to_string()
+    } else if t.abs() >= 1.0e-3 {
+        format!("{:.4}", t)
+    } else {
+        format!("{:.3e}", t)
+    }
+}
+
+/// One line of a series chart.
+struct Line {
+    label: String,
+    colour: RGBColor,
+    points: Vec<(f64, f64)>,
+}
+
+/// A line chart of `lines` against time in `area`.
+fn line_chart(
+    area: &DrawingArea<BitMapBackend, Shift>,
+    caption: &str,
+    y_desc: &str,
+    lines: &[Line],
+    log_y: bool,
+) -> anyhow::Result<()> {
+    let pts = || lines.iter().flat_map(|l| l.points.iter());
+    let tr = widen(finite_range(pts().map(|p| p.0)).unwrap_or((0.0, 1.0)));
+    let yr = finite_range(pts().map(|p| p.1).filter(|&y| !log_y || y > 0.0)).unwrap_or((0.1, 1.0));
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .caption(caption, (FONT, 22))
+        .margin(15)
+        .x_label_area_size(55)
+        .y_label_area_size(105);
+    let series_style = |l: &Line| l.colour.stroke_width(2);
+    let tspan = tr.1 - tr.0;
+    let tfmt = move |v: &f64| tick_label(*v, tspan);
+    if log_y {
+        let (a, b) = if yr.1 > yr.0 { yr } else { (yr.0 / 2.0, yr.1 * 2.0) };
+        let yr = (a / 1.5, b * 1.5);
+        let mut c = builder
+            .build_cartesian_2d(tr.0..tr.1, (yr.0..yr.1).log_scale())
+            .map_err(plot_err)?;
+        let yfmt = |v: &f64| format!("{v:.0e}");
+        c.configure_mesh()
+            .x_desc("time (s)")
+            .y_desc(y_desc)
+            .x_label_formatter(&tfmt)
+            .y_label_formatter(&yfmt)
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 19))
+            .light_line_style(RGBColor(238, 238, 238))
+            .draw()
+            .map_err(plot_err)?;
+        for l in lines {
+            let pts: Vec<(f64, f64)> = l.points.iter().copied().filter(|p| p.1 > 0.0).collect();
+            let colour = l.colour;
+            c.draw_series(LineSeries::new(pts.clone(), series_style(l)))
+                .map_err(plot_err)?
+                .label(&l.label)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
+                });
+            if pts.len() <= 60 {
+                c.draw_series(pts.iter().map(|&p| Circle::new(p, 3, colour.filled())))
+                    .map_err(plot_err)?;
+            }
+        }
+        legend(&mut c)?;
+    } else {
+        let yr = widen(yr);
+        let pad = 0.05 * (yr.1 - yr.0);
+        let yr = (yr.0 - pad, yr.1 + pad);
+        let mut c = builder
+            .build_cartesian_2d(tr.0..tr.1, yr.0..yr.1)
+            .map_err(plot_err)?;
+        let yspan = yr.1 - yr.0;
+        let yfmt = move |v: &f64| tick_label(*v, yspan);
+        c.configure_mesh()
+            .x_desc("time (s)")
+            .y_desc(y_desc)
+            .x_label_formatter(&tfmt)
+            .y_label_formatter(&yfmt)
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 19))
+            .light_line_style(RGBColor(238, 238, 238))
+            .draw()
+            .map_err(plot_err)?;
+        for l in lines {
+            let colour = l.colour;
+            c.draw_series(LineSeries::new(l.points.clone(), series_style(l)))
+                .map_err(plot_err)?
+                .label(&l.label)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
+                });
+            if l.points.len() <= 60 {
+                c.draw_series(l.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))
+                    .map_err(plot_err)?;
+            }
+        }
+        legend(&mut c)?;
+    }
+    Ok(())
+}
+
+fn legend<'a, X, Y>(
+    c: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
+) -> anyhow::Result<()>
+where
+    X: plotters::coord::ranged1d::Ranged,
+    Y: plotters::coord::ranged1d::Ranged,
+{
+    c.configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font((FONT, 16))
+        .draw()
+        .map_err(plot_err)
+}
+
+/// The ENERGY records (`time, Ek, Ep, TE` of the fluid, then of the boundary).
+fn energy_rows(path: &Path) -> anyhow::Result<Vec<[f64; 7]>> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    let mut rows = Vec::new();
+    for (n, l) in text.lines().enumerate() {
+        if l.trim().is_empty() {
+            continue;
+        }
+        let mut r = [0.0f64; 7];
+        for (k, v) in r.iter_mut().enumerate() {
+            let f = l.get(16 * k..(16 * k + 16).min(l.len())).unwrap_or("");
+            *v = legacy_format::listread::parse_real_f64_text(f.trim())
+                .and_then(|t| t.parse::<f64>().ok())
+                .ok_or_else(|| {
+                    anyhow!(
+                        "{}:{}: 7 reals (7E16.8), field {} is {:?}",
+                        path.display(),
+                        n + 1,
+                        k + 1,
+                        f
+                    )
+                })?;
+        }
+        rows.push(r);
+    }
+    if rows.is_empty() {
+        bail!("{}: no ENERGY record", path.display());
+    }
+    Ok(rows)
+}
+
+/// ENERGY as a PNG: above, the kinetic, potential and total energy of the fluid; below, their
+/// change since the first record.
+pub fn energy_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
+    let rows = energy_rows(&dir.join("ENERGY"))?;
+    let thermal = rows.iter().any(|r| r[3] != 0.0);
+    let total_label = if thermal {
+        "total (kinetic + potential + thermal)"
+    } else {
+        "total (kinetic + potential)"
+    };
+    let series = |f: &dyn Fn(&[f64; 7]) -> f64| -> Vec<(f64, f64)> {
+        rows.iter().map(|r| (r[0], f(r))).collect()
+    };
+    let total = |r: &[f64; 7]| r[1] + r[2] + r[3];
+    let first = rows[0];
+    let mut absolute = vec![
+        Line {
+            label: "kinetic".into(),
+            colour: RGBColor(200, 40, 40),
+            points: series(&|r| r[1]),
+        },
+        Line {
+            label: "potential (z = 0 datum)".into(),
+            colour: RGBColor(30, 90, 200),
+            points: series(&|r| r[2]),
+        },
+        Line {
+            label: total_label.into(),
+            colour: BLACK,
+            points: series(&total),
+        },
+    ];
+    let mut change = vec![
+        Line {
+            label: "kinetic".into(),
+            colour: RGBColor(200, 40, 40),
+            points: series(&|r| r[1] - first[1]),
+        },
+        Line {
+            label: "potential".into(),
+            colour: RGBColor(30, 90, 200),
+            points: series(&|r| r[2] - first[2]),
+        },
+        Line {
+            label: "total".into(),
+            colour: BLACK,
+            points: series(&|r| total(r) - total(&first)),
+        },
+    ];
+    if thermal {
+        let th = Line {
+            label: "thermal".into(),
+            colour: RGBColor(230, 140, 0),
+            points: series(&|r| r[3]),
+        };
+        absolute.insert(2, th);
+        change.insert(
+            2,
+            Line {
+                label: "thermal".into(),
+                colour: RGBColor(230, 140, 0),
+                points: series(&|r| r[3] - first[3]),
+            },
+        );
+    }
+    write_png(out, size, |root| {
+        let body = root
+            .titled(
+                "ENERGY: the fluid particles, per metre of width",
+                (FONT, 26).into_font().style(FontStyle::Bold),
+            )
+            .map_err(plot_err)?;
+        let panels = body.split_evenly((2, 1));
+        line_chart(&panels[0], "energy", "energy (J/m)", &absolute, false)?;
+        line_chart(
+            &panels[1],
+            "change since the first record",
+            "energy change (J/m)",
+            &change,
+            false,
+        )
+    })
+}
+
+/// DT as a PNG: the time step the run chose and the two bounds it came from, log scale.
+pub fn dt_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
+    let p = dir.join("DT");
+    let text =
+        std::fs::read_to_string(&p).with_context(|| format!("{}: cannot read", p.display()))?;
+    let rows = dt_rows(&text);
+    if rows.is_empty() {
+        bail!(
+            "{}: no line `time dt_1 dt_2 dt_new` (the run writes one per output)",
+            p.display()
+        );
+    }
+    let series =
+        |k: usize| -> Vec<(f64, f64)> { rows.iter().map(|r| (r[0] as f64, r[k] as f64)).collect() };
+    let lines = [
+        Line {
+            label: "dt_new: the next step (CFL number × the smaller bound)".into(),
+            colour: BLACK,
+            points: series(3),
+        },
+        Line {
+            label: "dt_1: force bound, sqrt(h / |a|)".into(),
+            colour: RGBColor(200, 40, 40),
+            points: series(1),
+        },
+        Line {
+            label: "dt_2: sound-speed and viscous bound".into(),
+            colour: RGBColor(30, 90, 200),
+            points: series(2),
+        },
+    ];
+    if !lines.iter().any(|l| l.points.iter().any(|p| p.1 > 0.0)) {
+        bail!("{}: no positive time step to plot", p.display());
+    }
+    write_png(out, size, |root| {
+        let body = root
+            .titled(
+                "DT: the variable time step, at each output",
+                (FONT, 26).into_font().style(FontStyle::Bold),
+            )
+            .map_err(plot_err)?;
+        line_chart(&body, "", "time step (s)", &lines, true)
+    })
+}
+
+/// The file name of a frame's picture.
+pub fn frame_file_name(frame: &Frame, field: Field) -> String {
+    format!("{}_{}.png", frame.name, field.key())
+}
+
+/// The default folder of the pictures: `plots/` in the run's folder.
+pub fn default_folder(dir: &Path) -> PathBuf {
+    dir.join("plots")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks() {
+        assert_eq!(tick_label(0.25, 1.0), "0.25");
+        assert_eq!(tick_label(1200.0, 3000.0), "1200");
+        assert_eq!(tick_label(-0.0, 1.0), "0.00");
+        assert_eq!(tick_label(2.0e-4, 1.0e-4), "2.00e-4");
+    }
+
+    #[test]
+    fn ranges() {
+        assert_eq!(finite_range([1.0, f64::NAN, -2.0].into_iter()), Some((-2.0, 1.0)));
+        assert_eq!(widen((0.0, 0.0)), (-1.0, 1.0));
+    }
+}

@@ -40,6 +40,9 @@ enum Cmd {
         /// Continue an interrupted run from its checkpoint sphysics.ckpt, bit for bit
         #[arg(long)]
         resume: bool,
+        /// Also write the ParaView files (DIR/vtu/*.vtu, PART.pvd) as the run goes
+        #[arg(long)]
+        vtu: bool,
     },
     #[command(about = help::CASE_ABOUT, long_about = help::CASE_LONG)]
     Case {
@@ -48,7 +51,14 @@ enum Cmd {
         /// Generate and run in DIR (created if needed) instead of the deck's folder
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
+        /// Also write the ParaView files (DIR/vtu/*.vtu, PART.pvd) as the run goes
+        #[arg(long)]
+        vtu: bool,
     },
+    /// ParaView files of a run: DIR/vtu/*.vtu (one per IPART, PART_nnnn, EPART) and PART.pvd
+    Vtu(cli::export::VtuArgs),
+    /// PNG pictures of a run: a frame coloured by a field, the ENERGY and DT series
+    Plot(cli::export::PlotArgs),
 }
 
 fn main() -> ExitCode {
@@ -68,8 +78,10 @@ fn main() -> ExitCode {
             );
         }
         Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
-        Some(Cmd::Run { dir, resume }) => cli::run(dir.as_deref(), resume),
-        Some(Cmd::Case { deck, dir }) => cli::case(&deck, dir.as_deref()),
+        Some(Cmd::Run { dir, resume, vtu }) => cli::run(dir.as_deref(), resume, vtu),
+        Some(Cmd::Case { deck, dir, vtu }) => cli::case(&deck, dir.as_deref(), vtu),
+        Some(Cmd::Vtu(a)) => cli::export::vtu(&a),
+        Some(Cmd::Plot(a)) => cli::export::plot(&a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -12,6 +12,8 @@ The old workflow, command by command:
                                                (or: sphysics gen < CaseN.txt > CaseN.out)
   SPHYSICS_2D   (in the case folder)       ->  sphysics run            (or: sphysics run DIR)
   CaseN_unix_gfortran.bat                  ->  sphysics case CaseN.txt
+  PART2VTU_2D.m, PVDinput.m (ParaView)     ->  sphysics vtu DIR   (or run/case --vtu)
+  SPHYSICS2D_Plot.m                        ->  sphysics plot DIR --frame N   (--series: ENERGY, DT)
 
 Nothing is compiled per case: the kernel, viscosity, boundary, filter, integrator and position
 precision of the deck are picked when the run starts. The compiler answer of the deck is read and
@@ -141,7 +143,8 @@ Reads:  INDAT, IPART (a restart reads RESTART and the PART_nnnn it names instead
 Writes: PART_nnnn every `out` seconds, EPART at the end, DT, ENERGY, RESTART,
         Floating_Bodies.RESTART, sph.out (the log), DETPART_nnnn (detailed recording),
         VORT_nnnn (vorticity 1), MovingBodyHistory.out, and sphysics.ckpt, a full-precision
-        checkpoint for --resume.
+        checkpoint for --resume. With --vtu, also DIR/vtu/IPART.vtu, one .vtu per PART_nnnn and
+        EPART as each is written, and DIR/vtu/PART.pvd (the same files as `sphysics vtu DIR`).
 The solver's log goes to stdout and the progress line to stderr.";
 
 pub const RUN_AFTER: &str = "\

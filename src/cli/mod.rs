@@ -1,6 +1,7 @@
 //! What the subcommands do, and how failures are reported: one line `sphysics: <reason>` on
 //! stderr, exit status 1 (2 for a bad command line).
 
+pub mod export;
 pub mod help;
 
 use anyhow::{bail, Context};
@@ -188,13 +189,19 @@ pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
     r
 }
 
-/// `sphysics run [DIR] [--resume]`.
-pub fn run(dir: Option<&Path>, resume: bool) -> anyhow::Result<()> {
+/// `sphysics run [DIR] [--resume] [--vtu]`.
+pub fn run(dir: Option<&Path>, resume: bool, vtu: bool) -> anyhow::Result<()> {
     let dir = dir.unwrap_or(Path::new("."));
     check_run_dir(dir)?;
+    let on_output = if vtu {
+        Some(export::vtu_hook(dir, resume)?)
+    } else {
+        None
+    };
     #[allow(clippy::needless_update)] // the solver's options may gain fields
     let opts = sphysics::solver::RunOptions {
         resume,
+        on_output,
         ..Default::default()
     };
     sphysics::solver::run(dir, &opts)
@@ -267,8 +274,8 @@ fn same_folder(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// `sphysics case DECK [--dir DIR]`: gen, then run, in the deck's folder (or DIR).
-pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
+/// `sphysics case DECK [--dir DIR] [--vtu]`: gen, then run, in the deck's folder (or DIR).
+pub fn case(deck_path: &Path, dir: Option<&Path>, vtu: bool) -> anyhow::Result<()> {
     let deck = read_deck(deck_path)?;
     let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
     let run_dir = dir
@@ -313,7 +320,7 @@ pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
             log_path.display()
         );
     }
-    run(Some(&run_dir), false)
+    run(Some(&run_dir), false, vtu)
 }
 
 #[cfg(test)]

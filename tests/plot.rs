@@ -1,0 +1,195 @@
+//! `sphysics plot`: the pictures are valid PNG files (signature, every chunk's CRC, IHDR first,
+//! IDAT, IEND last) of the size asked for, written into DIR/plots (or --out), and bad requests
+//! are one line with a non-zero exit status.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::sync::OnceLock;
+
+const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+
+fn sphysics(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .env("SPHYSICS_NO_PROGRESS", "1")
+        .stdin(Stdio::null())
+        .output()
+        .expect("start sphysics")
+}
+
+fn ok(o: &Output, what: &str) -> String {
+    assert!(
+        o.status.success(),
+        "{what} failed ({}): {}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// The tiny dam break with vorticity, run once for every test of this file.
+fn run_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("plot");
+        let _ = std::fs::remove_dir_all(&root);
+        std::fs::create_dir_all(&root).unwrap();
+        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
+        let text = std::fs::read_to_string(&src).unwrap();
+        let deck: String = text
+            .lines()
+            .map(|l| {
+                if l.contains("write vorticity files") {
+                    format!("1{}\n", &l[1..])
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect();
+        let p = root.join("dambreak_vort.txt");
+        std::fs::write(&p, deck).unwrap();
+        let run = root.join("run");
+        ok(
+            &sphysics(&["case", p.to_str().unwrap(), "--dir", run.to_str().unwrap()]),
+            "sphysics case",
+        );
+        run
+    })
+}
+
+fn crc32(data: &[u8]) -> u32 {
+    let mut c = 0xffff_ffffu32;
+    for &b in data {
+        c ^= b as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 { 0xedb8_8320 ^ (c >> 1) } else { c >> 1 };
+        }
+    }
+    !c
+}
+
+/// Checks the PNG structure of `path`; returns (width, height).
+fn png_size(path: &Path) -> (u32, u32) {
+    let b = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert_eq!(&b[..8], b"\x89PNG\r\n\x1a\n", "{}: PNG signature", path.display());
+    let mut at = 8;
+    let mut kinds = Vec::new();
+    let mut size = (0, 0);
+    while at + 12 <= b.len() {
+        let len = u32::from_be_bytes(b[at..at + 4].try_into().unwrap()) as usize;
+        let kind = &b[at + 4..at + 8];
+        assert!(at + 12 + len <= b.len(), "{}: truncated chunk", path.display());
+        let data = &b[at + 8..at + 8 + len];
+        let crc = u32::from_be_bytes(b[at + 8 + len..at + 12 + len].try_into().unwrap());
+        assert_eq!(crc, crc32(&b[at + 4..at + 8 + len]), "{}: CRC", path.display());
+        if kind == b"IHDR" {
+            size = (
+                u32::from_be_bytes(data[0..4].try_into().unwrap()),
+                u32::from_be_bytes(data[4..8].try_into().unwrap()),
+            );
+        }
+        kinds.push(String::from_utf8_lossy(kind).into_owned());
+        at += 12 + len;
+    }
+    assert_eq!(at, b.len(), "{}: bytes after the last chunk", path.display());
+    assert_eq!(kinds.first().map(String::as_str), Some("IHDR"));
+    assert_eq!(kinds.last().map(String::as_str), Some("IEND"));
+    assert!(kinds.iter().any(|k| k == "IDAT"), "{}: no IDAT", path.display());
+    size
+}
+
+#[test]
+fn one_frame_at_the_size_asked() {
+    let run = run_dir();
+    let out = ok(
+        &sphysics(&[
+            "plot",
+            run.to_str().unwrap(),
+            "--frame",
+            "2",
+            "--field",
+            "pressure",
+            "--size",
+            "900x500",
+        ]),
+        "plot --frame 2",
+    );
+    let png = run.join("plots/PART_0002_pressure.png");
+    assert!(out.contains("PART_0002_pressure.png"), "{out}");
+    assert_eq!(png_size(&png), (900, 500));
+}
+
+#[test]
+fn every_frame_coloured_by_vorticity_and_speed() {
+    let run = run_dir();
+    let dest = run.parent().unwrap().join("pictures");
+    let o = sphysics(&[
+        "plot",
+        run.to_str().unwrap(),
+        "--all",
+        "--field",
+        "vorticity",
+        "--out",
+        dest.to_str().unwrap(),
+    ]);
+    ok(&o, "plot --all --field vorticity");
+    // IPART has no vorticity: left out with a warning
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.starts_with("sphysics: warning:") && err.contains("IPART"), "{err}");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dest).unwrap() {
+        let p = e.unwrap().path();
+        assert_eq!(png_size(&p), (1280, 720), "{}", p.display());
+        n += 1;
+    }
+    // PART_0001..PART_0004 and EPART
+    assert_eq!(n, 5);
+    ok(
+        &sphysics(&["plot", run.to_str().unwrap(), "--frame", "0", "--field", "speed"]),
+        "plot --frame 0 --field speed",
+    );
+    assert_eq!(png_size(&run.join("plots/IPART_speed.png")), (1280, 720));
+}
+
+#[test]
+fn the_series() {
+    let run = run_dir();
+    ok(
+        &sphysics(&["plot", run.to_str().unwrap(), "--series", "--size", "1000x800"]),
+        "plot --series",
+    );
+    for f in ["ENERGY.png", "DT.png"] {
+        assert_eq!(png_size(&run.join("plots").join(f)), (1000, 800), "{f}");
+    }
+}
+
+#[test]
+fn bad_requests_are_one_line() {
+    let run = run_dir();
+    let d = run.to_str().unwrap();
+    for (args, code, says) in [
+        (vec!["plot", d, "--frame", "99"], 1, "PART_0099: not found"),
+        (vec!["plot", d], 2, "--frame"),
+        (vec!["plot", d, "--series", "--size", "10x10"], 2, "pixels"),
+        (vec!["plot", d, "--frame", "1", "--field", "colour"], 2, "colour"),
+    ] {
+        let o = sphysics(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    // a run without vorticity files
+    let root = run.parent().unwrap().join("novort");
+    let _ = std::fs::remove_dir_all(&root);
+    let deck = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
+    ok(
+        &sphysics(&["case", deck.to_str().unwrap(), "--dir", root.to_str().unwrap()]),
+        "sphysics case",
+    );
+    let o = sphysics(&["plot", root.to_str().unwrap(), "--frame", "1", "--field", "vorticity"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("i_vort = 1"), "{err}");
+    assert!(!root.join("plots/PART_0001_vorticity.png").exists());
+}

@@ -1,0 +1,205 @@
+//! The ParaView files, read back by a real VTK reader (meshio, from PyPI) through
+//! `tests/vtu_check.py`: every `.vtu` has np points and vertex cells, every field equals the
+//! particle file's values (and VORT's), `kind` follows INDAT and Floating_Bodies.txt, and the
+//! `.pvd` times equal the run's output times (DT).
+//!
+//! - a small dam break with vorticity, run with `case --vtu` (files written as the run goes);
+//!   `sphysics vtu` on a copy of the same run writes the same bytes;
+//! - the Fortran's golden Case6 (floating bodies, a paddle), converted by `sphysics vtu`.
+//!
+//! Without python3 and meshio: a skip message, a failure when env `CI` is set (`.ci/run`
+//! installs meshio). `SPHYSICS_PYTHON` names another interpreter.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("vtu")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn sphysics(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .env("SPHYSICS_NO_PROGRESS", "1")
+        .stdin(Stdio::null())
+        .output()
+        .expect("start sphysics")
+}
+
+fn ok(o: &Output, what: &str) {
+    assert!(
+        o.status.success(),
+        "{what} failed ({}): {}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+/// The Python with meshio, or None after a skip message (a panic when CI is set).
+fn python() -> Option<String> {
+    let py = std::env::var("SPHYSICS_PYTHON").unwrap_or_else(|_| "python3".to_string());
+    let found = Command::new(&py)
+        .args(["-c", "import meshio, numpy"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
+    if found {
+        return Some(py);
+    }
+    if std::env::var_os("CI").is_some() {
+        panic!("{py} with meshio not found (CI is set): python3 -m pip install meshio");
+    }
+    eprintln!("{py} with meshio not found: the VTK read-back tests are skipped (pip install meshio)");
+    None
+}
+
+/// Runs the meshio check on a run folder.
+fn check(py: &str, run: &Path) {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/vtu_check.py");
+    let o = Command::new(py)
+        .arg(&script)
+        .arg(run)
+        .stdin(Stdio::null())
+        .output()
+        .expect("start python");
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{}: {out}{}",
+        run.display(),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    eprintln!("{}", out.trim());
+}
+
+/// The tiny dam-break deck with the vorticity answer switched on.
+fn vorticity_deck(dir: &Path) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
+    let text = std::fs::read_to_string(&src).unwrap();
+    let mut n = 0;
+    let edited: String = text
+        .lines()
+        .map(|l| {
+            if l.contains("write vorticity files") {
+                n += 1;
+                format!("1{}\n", &l[1..])
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    assert_eq!(n, 1, "the vorticity answer of {}", src.display());
+    let p = dir.join("dambreak_vort.txt");
+    std::fs::write(&p, edited).unwrap();
+    p
+}
+
+fn copy_files(src: &Path, dst: &Path) {
+    std::fs::create_dir_all(dst).unwrap();
+    for e in std::fs::read_dir(src).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_file() {
+            let to = dst.join(e.file_name());
+            std::fs::copy(e.path(), &to).unwrap();
+            let mut perm = std::fs::metadata(&to).unwrap().permissions();
+            #[allow(clippy::permissions_set_readonly_false)]
+            perm.set_readonly(false);
+            std::fs::set_permissions(&to, perm).unwrap();
+        }
+    }
+}
+
+fn sorted_names(d: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn run_vtu_is_read_back_by_meshio_and_equals_sphysics_vtu() {
+    let root = scratch("tiny");
+    let deck = vorticity_deck(&root);
+    let a = root.join("a");
+    ok(
+        &sphysics(&[
+            "case",
+            deck.to_str().unwrap(),
+            "--dir",
+            a.to_str().unwrap(),
+            "--vtu",
+        ]),
+        "sphysics case --vtu",
+    );
+    assert!(a.join("VORT_0001").is_file(), "the deck writes VORT files");
+    let names = sorted_names(&a.join("vtu"));
+    assert!(
+        names.contains(&"IPART.vtu".to_string())
+            && names.contains(&"PART_0001.vtu".to_string())
+            && names.contains(&"EPART.vtu".to_string())
+            && names.contains(&"PART.pvd".to_string()),
+        "vtu/ holds {names:?}"
+    );
+    assert!(
+        !names.iter().any(|n| n.starts_with('.')),
+        "a temporary file was left: {names:?}"
+    );
+
+    // the same run converted afterwards gives the same bytes
+    let b = root.join("b");
+    copy_files(&a, &b);
+    ok(&sphysics(&["vtu", b.to_str().unwrap()]), "sphysics vtu");
+    assert_eq!(names, sorted_names(&b.join("vtu")));
+    for n in &names {
+        let x = std::fs::read(a.join("vtu").join(n)).unwrap();
+        let y = std::fs::read(b.join("vtu").join(n)).unwrap();
+        assert!(x == y, "vtu/{n}: run --vtu and sphysics vtu differ");
+    }
+
+    if let Some(py) = python() {
+        check(&py, &a);
+    }
+}
+
+#[test]
+fn golden_case6_floating_bodies_read_back_by_meshio() {
+    let Some(golden) = common::golden_root() else {
+        return;
+    };
+    let d = scratch("case6");
+    copy_files(&golden.join("Case6/short"), &d);
+    let o = sphysics(&["vtu", d.to_str().unwrap()]);
+    ok(&o, "sphysics vtu");
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        said.contains("6 files (IPART, PART_0001..PART_0004, EPART)"),
+        "stdout: {said}"
+    );
+    if let Some(py) = python() {
+        check(&py, &d);
+    }
+}
+
+#[test]
+fn a_folder_that_is_no_run_is_one_line_and_exit_1() {
+    let d = scratch("empty");
+    let o = sphysics(&["vtu", d.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with("sphysics: ") && err.contains("INDAT"), "{err}");
+    assert!(!d.join("vtu").exists(), "nothing is written");
+}

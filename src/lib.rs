@@ -2,6 +2,7 @@
 //!
 //! - [`gen`]: what SPHYSICSgen_2D did: a deck in, INDAT / IPART / matlabin and the side files out.
 //! - [`solver`]: what SPHYSICS_2D did: the generator's files in, PART_nnnn / DT / ENERGY / ... out.
+//! - [`export`]: ParaView files and pictures of a run (what the MATLAB post-processing showed).
 //!
 //! - [`analysis`]: a run's output turned into free-surface profiles, fronts and their errors.
 //!
@@ -9,6 +10,7 @@
 
 pub mod analysis;
 pub mod chart;
+pub mod export;
 pub mod gen;
 pub mod progress;
 pub mod solver;

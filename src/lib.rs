@@ -6,8 +6,10 @@
 //! Every legacy byte is written through the `legacy-format` crate.
 
 pub mod chart;
+pub mod estimate;
 pub mod gen;
 pub mod progress;
 pub mod solver;
+pub mod validate;
 
 pub use legacy_format;

@@ -32,6 +32,9 @@ enum Cmd {
         /// Folder to write into, created if needed [default: the current folder]
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
+        /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
+        #[arg(long, value_name = "N")]
+        max_particles: Option<u64>,
     },
     #[command(about = help::RUN_ABOUT, long_about = help::RUN_LONG, after_long_help = help::RUN_AFTER)]
     Run {
@@ -48,6 +51,9 @@ enum Cmd {
         /// Generate and run in DIR (created if needed) instead of the deck's folder
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
+        /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
+        #[arg(long, value_name = "N")]
+        max_particles: Option<u64>,
     },
 }
 
@@ -67,9 +73,17 @@ fn main() -> ExitCode {
                 2,
             );
         }
-        Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
+        Some(Cmd::Gen {
+            deck,
+            dir,
+            max_particles,
+        }) => cli::gen(deck.as_deref(), dir.as_deref(), max_particles),
         Some(Cmd::Run { dir, resume }) => cli::run(dir.as_deref(), resume),
-        Some(Cmd::Case { deck, dir }) => cli::case(&deck, dir.as_deref()),
+        Some(Cmd::Case {
+            deck,
+            dir,
+            max_particles,
+        }) => cli::case(&deck, dir.as_deref(), max_particles),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -169,7 +169,7 @@ impl<'a> ListReader<'a> {
     /// One READ of `n` values. Fewer values on the line continue onto the next line(s), as
     /// Fortran does; a `/` ends the list early (the missing values are absent from the result).
     pub fn read(&mut self, n: usize, what: &str) -> Result<Vec<Token<'a>>> {
-        let mut out = Vec::with_capacity(n);
+        let mut out = Vec::with_capacity(n.min(64));
         let start = self.pos + 1;
         while out.len() < n {
             let Some(line) = self.lines.get(self.pos) else {

@@ -56,7 +56,8 @@ fn field<T: FortranReal>(file: &str, lineno: usize, line: &str, k: usize) -> Res
 /// Reads `np` records (formatted `7E16.8` input: each 16-column field converts to the nearest
 /// value of its kind).
 pub fn parse<K: FortranReal>(file: &str, text: &str, np: usize) -> Result<Vec<PartRecord<K>>> {
-    let mut out = Vec::with_capacity(np);
+    // a count that the text cannot hold must not allocate: at most one record a line
+    let mut out = Vec::with_capacity(np.min(text.len() / 2 + 1));
     let mut lines = text.lines();
     for n in 0..np {
         let line = lines.next().ok_or_else(|| {

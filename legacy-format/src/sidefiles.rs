@@ -459,7 +459,8 @@ pub fn normals_to_text(recs: &[NormalsRecord]) -> String {
 /// Reads `n` records of `NORMALS.init` (list-directed, as the solver does).
 pub fn parse_normals(file: &str, text: &str, n: usize) -> Result<Vec<NormalsRecord>> {
     let mut r = ListReader::new(file, text);
-    let mut out = Vec::with_capacity(n);
+    // a count that the text cannot hold must not allocate
+    let mut out = Vec::with_capacity(n.min(text.len() / 2 + 1));
     for _ in 0..n {
         let t = r.read(
             8,

@@ -2,6 +2,7 @@
 //! stderr, exit status 1 (2 for a bad command line).
 
 pub mod help;
+mod prepare;
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{Case, Geometry, PaddleType};
@@ -172,12 +173,21 @@ impl<W: Write> Write for Log<W> {
 }
 
 /// `sphysics gen [DECK] [--dir DIR]`.
-pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
+pub fn gen(
+    deck: Option<&Path>,
+    dir: Option<&Path>,
+    max_particles: Option<u64>,
+) -> anyhow::Result<()> {
     let deck = match deck {
         Some(p) => read_deck(p)?,
         None => read_stdin_deck()?,
     };
-    let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
+    let case = prepare::checked_deck(
+        &deck.name,
+        &deck.text,
+        sphysics::estimate::GEN_BYTES_PER_PARTICLE,
+        max_particles,
+    )?;
     let out = dir.unwrap_or(Path::new("."));
     let created = make_dir(out)?;
     let mut log = Log(std::io::stdout().lock());
@@ -197,7 +207,18 @@ pub fn run(dir: Option<&Path>, resume: bool) -> anyhow::Result<()> {
         resume,
         ..Default::default()
     };
-    sphysics::solver::run(dir, &opts)
+    let before = sphysics::solver::tidy::snapshot(dir);
+    let t0 = std::time::Instant::now();
+    let stats = sphysics::solver::run_with_stats(dir, &opts)?;
+    eprintln!(
+        "sphysics: wrote {} in {}: simulated time {} s in {} steps, wall time {:.1} s",
+        sphysics::solver::tidy::written_since(dir, &before).join(", "),
+        dir.display(),
+        stats.time,
+        stats.steps,
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(())
 }
 
 fn check_run_dir(dir: &Path) -> anyhow::Result<()> {
@@ -268,9 +289,18 @@ fn same_folder(a: &Path, b: &Path) -> bool {
 }
 
 /// `sphysics case DECK [--dir DIR]`: gen, then run, in the deck's folder (or DIR).
-pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
+pub fn case(
+    deck_path: &Path,
+    dir: Option<&Path>,
+    max_particles: Option<u64>,
+) -> anyhow::Result<()> {
     let deck = read_deck(deck_path)?;
-    let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
+    let case = prepare::checked_deck(
+        &deck.name,
+        &deck.text,
+        sphysics::estimate::GEN_BYTES_PER_PARTICLE + sphysics::estimate::RUN_BYTES_PER_PARTICLE,
+        max_particles,
+    )?;
     let run_dir = dir
         .map(Path::to_path_buf)
         .unwrap_or_else(|| deck.dir.clone());

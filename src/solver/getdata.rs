@@ -96,7 +96,18 @@ pub fn kernel_consts(i_kernel: i32, h: f32, pi: f32) -> Option<(KernelConsts, Ve
 
 /// Reads INDAT and everything it points to.
 pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> {
-    let ind = Indat::parse("INDAT", &read(dir, "INDAT")?)?;
+    let mut ind = Indat::parse("INDAT", &read(dir, "INDAT")?)?;
+    for w in crate::validate::indat("INDAT", &ind)? {
+        eprintln!("sphysics: warning: {w}");
+    }
+    if let Some(w) = crate::validate::inert_riemann(ind.i_riemann_solver, ind.ibc) {
+        // SPHysics links the plain boundary routines: the run is the run without it
+        eprintln!(
+            "sphysics: warning: INDAT:{}: {w}",
+            crate::validate::indat_line::I_RIEMANN_SOLVER
+        );
+        ind.i_riemann_solver = 0;
+    }
     log.blank_print();
     log.both(&list_record(&[Item::S("Periodicity ")]));
     log.both(&list_record(&[Item::S("i_periodicOBs")]));
@@ -273,7 +284,15 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     log.out(&list_record(&[Item::S("Using dt "), Item::R4(start.dt)]));
 
     // particles; the pressure column is recomputed by the EoS
-    let recs = legacy_format::part::parse::<K>(&name_ini, &read(dir, &name_ini)?, np)?;
+    let text = read(dir, &name_ini)?;
+    let held = text.lines().count();
+    if held < np {
+        bail!(
+            "INDAT:{}: np = {np} particles, but {name_ini} holds {held} records",
+            crate::validate::indat_line::NP
+        );
+    }
+    let recs = legacy_format::part::parse::<K>(&name_ini, &text, np)?;
     let particles: Vec<Particle<K>> = recs
         .iter()
         .map(|r| {

@@ -42,6 +42,7 @@ pub mod real;
 pub mod riemann;
 pub mod simulate;
 pub mod step;
+pub mod tidy;
 pub mod timestep;
 pub mod verlet;
 pub mod viscosity;
@@ -93,6 +94,8 @@ pub struct RunStats {
     pub kernel_calls: u64,
     /// neighbour interactions evaluated by `ac` (each pair once per sweep)
     pub pairs: u64,
+    /// simulated time at the end
+    pub time: f32,
 }
 
 /// The position kind: `--precision`-like option, `precision_kind.2D`, or the single deck.
@@ -198,6 +201,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         })?;
         sim.restore_checkpoint(&data)?;
     } else {
+        tidy::before_run(dir, sim.itime == 0)?;
         sim.write_initial_files()?;
     }
     let ind = &sim.cfg.ind;
@@ -232,7 +236,9 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         return match ind.ibc {
             1 if floating => kern!(conservative::MonaghanFloatingConservative),
             1 => kern!(conservative::MonaghanConservative),
-            n => bail!("the conservative Riemann solver with IBC = {n} is not ported yet"),
+            n => bail!(
+                "INDAT line 5: the conservative Riemann solver with IBC = {n} is refused: SPHysics links the plain Dalrymple pair routines into its conservative scheme, and that run diverges (Case1: pressures of 1e23 by its end)"
+            ),
         };
     }
     if ind.i_riemann_solver == 2 {

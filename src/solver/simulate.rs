@@ -106,8 +106,9 @@ impl<K: Real> Sim<K> {
             3 => Integrator::Symplectic,
             4 if cfg.ind.i_riemann_solver == 0 => Integrator::Beeman,
             2 | 4 => bail!(
-                "INDAT line 2: i_algorithm = {} with a Riemann solver is not a combination SPHysics offers",
-                cfg.ind.i_algorithm
+                "INDAT line 2: i_algorithm = {} with iRiemannSolver = {} is refused: SPHYSICSgen_2D stops on Verlet or Beeman with the conservative solver, and with the non-conservative one and repulsive walls SPHYSICS_2D's Verlet run stops at its first step with NaN in the Riemann solver",
+                cfg.ind.i_algorithm,
+                cfg.ind.i_riemann_solver
             ),
             n => bail!("INDAT line 2: i_algorithm must be 1..4, found {n}"),
         };
@@ -517,6 +518,7 @@ impl<K: Real> Sim<K> {
             np: self.cfg.np,
             kernel_calls: self.kernel_calls,
             pairs: self.pairs,
+            time: self.time,
         }
     }
 }

@@ -7,7 +7,30 @@
 
 pub mod parse;
 
-pub use parse::{parse_deck, parse_deck_file};
+pub use parse::{parse_deck, parse_deck_file, parse_deck_lines};
+
+/// Where each prompt of a deck was answered: its label and 1-based line, in reading order.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DeckLines {
+    /// the deck's name as given to the parser
+    pub file: String,
+    pub answers: Vec<(&'static str, usize)>,
+}
+
+impl DeckLines {
+    /// The line of the `nth` (0-based) answer to the prompt `label`.
+    pub fn nth(&self, label: &str, nth: usize) -> Option<usize> {
+        self.answers
+            .iter()
+            .filter(|(l, _)| *l == label)
+            .nth(nth)
+            .map(|(_, n)| *n)
+    }
+    /// The line of the first answer to `label`.
+    pub fn line(&self, label: &str) -> Option<usize> {
+        self.nth(label, 0)
+    }
+}
 
 /// Prompt 1: `i_restartRun`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

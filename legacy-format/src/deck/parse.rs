@@ -12,10 +12,20 @@ use crate::listread::{parse_int, ListReader};
 
 /// Parses a deck's text. `file` names it in errors.
 pub fn parse_deck(file: &str, text: &str) -> Result<Case> {
-    Deck {
+    parse_deck_lines(file, text).map(|(c, _)| c)
+}
+
+/// Parses a deck's text and says on which line each prompt was answered.
+pub fn parse_deck_lines(file: &str, text: &str) -> Result<(Case, DeckLines)> {
+    let mut d = Deck {
         r: ListReader::new(file, text),
-    }
-    .case()
+        lines: DeckLines {
+            file: file.to_string(),
+            answers: Vec::new(),
+        },
+    };
+    let case = d.case()?;
+    Ok((case, d.lines))
 }
 
 /// Reads and parses a deck file.
@@ -101,6 +111,7 @@ impl Rec<'_> {
 
 struct Deck<'a> {
     r: ListReader<'a>,
+    lines: DeckLines,
 }
 
 impl<'a> Deck<'a> {
@@ -108,6 +119,7 @@ impl<'a> Deck<'a> {
     fn rec(&mut self, label: &'static str, tys: &[Ty]) -> Result<Rec<'a>> {
         let expects = format!("{label:?} expects {}", describe(tys));
         let (line, toks) = self.r.record(&expects)?;
+        self.lines.answers.push((label, line));
         if toks.len() < tys.len() {
             let text = self.r.line_text(line);
             let text: Vec<&str> = text.split_whitespace().collect();
@@ -189,7 +201,7 @@ impl<'a> Deck<'a> {
         }
     }
 
-    fn case(mut self) -> Result<Case> {
+    fn case(&mut self) -> Result<Case> {
         let restart = match self.option(
             "Restart option",
             &[

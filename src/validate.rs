@@ -1,0 +1,385 @@
+//! One validation of a case, run before any file is written: by `gen` and `case` on the deck
+//! (with the deck's line numbers), and by `run` on INDAT's values (with INDAT's line numbers).
+//!
+//! The rules are plain functions over values ([`cfl_number`], [`filter_interval`],
+//! [`time_step`], [`smoothing`], [`spacing`], [`output_interval`], [`placement`]), so that any
+//! typed configuration can call them. Each says what it expected when the value is refused;
+//! [`deck`] and [`indat`] put the file, the line and the prompt in front.
+//!
+//! What SPHysics does with the refused values: a CFL number of 0 makes every variable time
+//! step 0, a filter interval of 0 or less divides by zero (`mod(itime, ndt_FilterPerform)`), a
+//! fixed time step of 0 never advances time, an `h` of 0 divides by zero in every kernel, a
+//! spacing of 0 or less fills no lattice (or an endless one), and fluid placed wholly outside
+//! the container falls out of it at the first steps.
+
+use legacy_format::deck::{
+    BoundaryKind, BoxFluid, Case, DeckLines, DensityFilter, FillRegion, Geometry, RiemannSolver,
+};
+use legacy_format::indat::Indat;
+use legacy_format::FormatError;
+
+/// A refused value: what was expected (the prompt's name is added by the caller).
+pub type Refusal = String;
+
+/// `CFL_number`: must be a number > 0.
+pub fn cfl_number(v: f32) -> Result<(), Refusal> {
+    positive(
+        v as f64,
+        "a Courant number > 0 (0 makes every variable time step 0)",
+    )
+}
+
+/// `ndt_FilterPerform`: with a density filter, a step interval of 1 or more.
+pub fn filter_interval(filter_on: bool, n: i32) -> Result<(), Refusal> {
+    if filter_on && n < 1 {
+        return Err("an interval of 1 or more steps with a density filter".into());
+    }
+    Ok(())
+}
+
+/// `dt` with `i_var_dt`: a fixed step must be > 0 (time would never advance); a variable
+/// step's first value must not be negative.
+pub fn time_step(dt: f32, ivar_dt: i32) -> Result<(), Refusal> {
+    if ivar_dt == 0 {
+        return positive(
+            dt as f64,
+            "a fixed time step > 0 (time would never advance)",
+        );
+    }
+    if !(dt.is_finite() && dt >= 0.0) {
+        return Err("a first time step of 0 or more".into());
+    }
+    Ok(())
+}
+
+/// The smoothing length `h` (or its coefficient in the deck): > 0.
+pub fn smoothing(v: f32) -> Result<(), Refusal> {
+    positive(
+        v as f64,
+        "a value > 0 (h = 0 divides by zero in every kernel)",
+    )
+}
+
+/// The particle spacing `dx`, `dz`: both > 0.
+pub fn spacing(dx: f64, dz: f64) -> Result<(), Refusal> {
+    positive(dx, "a spacing dx > 0")?;
+    positive(dz, "a spacing dz > 0")
+}
+
+/// The container size `vlx`, `vlz`: both 0 or more.
+pub fn container_size(vlx: f32, vlz: f32) -> Result<(), Refusal> {
+    if !(vlx.is_finite() && vlz.is_finite() && vlx >= 0.0 && vlz >= 0.0) {
+        return Err("2 sizes of 0 or more".into());
+    }
+    Ok(())
+}
+
+/// `tmax`, `out`: a warning when no PART file would be written (tmax < out).
+pub fn output_interval(tmax: f32, out: f32) -> Option<String> {
+    (tmax < out).then(|| {
+        format!(
+            "tmax = {tmax} is less than the output interval out = {out}: the run writes no PART file, only EPART"
+        )
+    })
+}
+
+/// `iRiemannSolver` with `IBC`: the non-conservative solver (2) with Dalrymple's boundaries (2)
+/// has no effect. SPHYSICSgen_2D's makefile then links celij_BC_Dalrymple_2D and
+/// self_BC_Dalrymple_2D (or their floating-body versions), which never call the Riemann solver,
+/// and the non-conservative formulation changes nothing else: the run is the plain run.
+pub fn inert_riemann(i_riemann_solver: i32, ibc: i32) -> Option<String> {
+    (i_riemann_solver == 2 && ibc == 2).then(|| {
+        "the non-conservative Riemann solver (iRiemannSolver = 2) has no effect with Dalrymple's boundaries (IBC = 2): SPHysics links the plain Dalrymple routines, and so does this run".to_string()
+    })
+}
+
+fn positive(v: f64, what: &str) -> Result<(), Refusal> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(what.to_string())
+    }
+}
+
+/// Where a block of fluid lies in the container `[0, vlx] × [0, vlz]`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Placement {
+    Inside,
+    /// partly beyond the walls (SPHysics decks do this on purpose: a wall cuts the fluid)
+    Cut,
+    /// wholly left or right of the container, or below its floor
+    Outside,
+}
+
+/// The placement of the fluid block `x0..x1 × z0..z1` in `[0, vlx] × [0, vlz]`. Above the
+/// walls' top is not outside (a drop may start there).
+pub fn placement(x0: f64, x1: f64, z0: f64, z1: f64, vlx: f64, vlz: f64) -> Placement {
+    let (x0, x1) = (x0.min(x1), x0.max(x1));
+    let (z0, z1) = (z0.min(z1), z0.max(z1));
+    if !(x0.is_finite() && x1.is_finite() && z0.is_finite() && z1.is_finite()) {
+        return Placement::Outside;
+    }
+    if x1 < 0.0 || x0 > vlx || z1 < 0.0 {
+        Placement::Outside
+    } else if x0 < 0.0 || x1 > vlx || z0 < 0.0 || z1 > vlz {
+        Placement::Cut
+    } else {
+        Placement::Inside
+    }
+}
+
+/// The warnings of a case that passed.
+pub type Warnings = Vec<String>;
+
+/// `file:line: "<prompt>" expects <what>, found <value>`.
+fn at(lines: &DeckLines, label: &str, nth: usize, what: Refusal, found: String) -> FormatError {
+    FormatError::new(
+        &lines.file,
+        lines.nth(label, nth).unwrap_or(0),
+        format!("{label:?} expects {what}"),
+        found,
+    )
+}
+
+fn warn_at(lines: &DeckLines, label: &str, nth: usize, msg: String) -> String {
+    match lines.nth(label, nth) {
+        Some(n) => format!("{}:{n}: {msg}", lines.file),
+        None => format!("{}: {msg}", lines.file),
+    }
+}
+
+/// Checks a whole deck; `Err` is the first refused answer, `Ok` the warnings.
+pub fn deck(case: &Case, lines: &DeckLines) -> Result<Warnings, FormatError> {
+    let mut warnings = Vec::new();
+    // ndt_FilterPerform is read only when a filter was asked for; a Riemann solver switches
+    // the filter off (and the interval is then never used)
+    if lines.line("Filter interval ndt_FilterPerform").is_some() {
+        filter_interval(
+            case.density_filter != DensityFilter::None,
+            case.ndt_filter_perform,
+        )
+        .map_err(|w| {
+            at(
+                lines,
+                "Filter interval ndt_FilterPerform",
+                0,
+                w,
+                case.ndt_filter_perform.to_string(),
+            )
+        })?;
+    }
+    let (vlx, vlz, dx, dz, size_label) = match &case.geometry {
+        Geometry::Box(b) => (b.vlx, b.vlz, b.dx, b.dz, "Box size vlx,vlz"),
+        Geometry::Beach(b) => (b.vlx, b.vlz, b.dx, b.dz, "Tank size vlx,vlz"),
+        Geometry::External => (0.0, 0.0, 1.0, 1.0, ""),
+    };
+    if !size_label.is_empty() {
+        container_size(vlx, vlz)
+            .map_err(|w| at(lines, size_label, 0, w, format!("{vlx}, {vlz}")))?;
+        spacing(dx, dz).map_err(|w| at(lines, "Spacing dx,dz", 0, w, format!("{dx}, {dz}")))?;
+        fluid(case, lines, vlx as f64, vlz as f64, &mut warnings)?;
+    }
+    if let Some(w) = output_interval(case.tmax, case.out) {
+        warnings.push(warn_at(lines, "End time tmax, output interval out", 0, w));
+    }
+    time_step(case.dt, case.ivar_dt).map_err(|w| {
+        at(
+            lines,
+            "Time step dt, variable dt",
+            0,
+            w,
+            format!("{}, {}", case.dt, case.ivar_dt),
+        )
+    })?;
+    cfl_number(case.cfl_number)
+        .map_err(|w| at(lines, "CFL number", 0, w, case.cfl_number.to_string()))?;
+    smoothing(case.coefficient).map_err(|w| {
+        at(
+            lines,
+            "Smoothing length coefficient",
+            0,
+            w,
+            case.coefficient.to_string(),
+        )
+    })?;
+    let i_riemann = match case.riemann {
+        RiemannSolver::None => 0,
+        RiemannSolver::Conservative { .. } => 1,
+        RiemannSolver::NonConservative { .. } => 2,
+    };
+    let ibc = match case.boundary {
+        BoundaryKind::Repulsive { .. } => 1,
+        BoundaryKind::Dynamic { .. } => 2,
+    };
+    if let Some(w) = inert_riemann(i_riemann, ibc) {
+        warnings.push(warn_at(lines, "Riemann solver", 0, w));
+    }
+    Ok(warnings)
+}
+
+/// The fluid blocks of the deck against the container.
+fn fluid(
+    case: &Case,
+    lines: &DeckLines,
+    vlx: f64,
+    vlz: f64,
+    warnings: &mut Warnings,
+) -> Result<(), FormatError> {
+    let container = format!("the container x 0 to {vlx}, z 0 to {vlz}");
+    let mut blocks: Vec<(&'static str, usize, [f64; 4])> = Vec::new();
+    let region = |r: &FillRegion| [r.xx_min, r.xx_max, r.zz_min, r.zz_max];
+    match &case.geometry {
+        Geometry::Box(b) => match &b.fluid {
+            BoxFluid::Fill { regions, .. } => {
+                for (k, r) in regions.iter().enumerate() {
+                    blocks.push(("Fill region x range", k, region(r)));
+                }
+            }
+            BoxFluid::Drop {
+                x_cen,
+                z_cen,
+                radius,
+                ..
+            } => blocks.push((
+                "Drop centre x,z",
+                0,
+                [
+                    x_cen - radius,
+                    x_cen + radius,
+                    z_cen - radius,
+                    z_cen + radius,
+                ],
+            )),
+            BoxFluid::Set(ps) => {
+                for (k, p) in ps.iter().enumerate() {
+                    blocks.push(("Set particle position x,z", k, [p.x, p.x, p.z, p.z]));
+                }
+            }
+        },
+        Geometry::Beach(b) => {
+            let mut k = 0;
+            for r in [&b.water_flat, &b.water_slope].into_iter().flatten() {
+                blocks.push(("Fill region x range", k, region(r)));
+                k += 1;
+            }
+            if let Some(w) = &b.wave {
+                let top = w.zz_min + (w.depth + w.amplitude) as f64;
+                blocks.push((
+                    "Solitary wave x range",
+                    0,
+                    [w.xx_min, w.xx_max, w.zz_min, top],
+                ));
+            }
+        }
+        Geometry::External => {}
+    }
+    for (label, nth, [x0, x1, z0, z1]) in blocks {
+        match placement(x0, x1, z0, z1, vlx, vlz) {
+            Placement::Inside => {}
+            Placement::Cut => warnings.push(warn_at(
+                lines,
+                label,
+                nth,
+                format!(
+                    "the fluid x {x0} to {x1}, z {z0} to {z1} reaches beyond {container}: the walls cut it"
+                ),
+            )),
+            Placement::Outside => {
+                return Err(at(
+                    lines,
+                    label,
+                    nth,
+                    format!("fluid inside {container}"),
+                    format!("x {x0} to {x1}, z {z0} to {z1}"),
+                ))
+            }
+        }
+    }
+    Ok(())
+}
+
+/// INDAT's line of each value the checks read (INDAT holds one value a line).
+pub mod indat_line {
+    pub const I_DENSITY_FILTER: usize = 3;
+    pub const DX: usize = 22;
+    pub const DZ: usize = 24;
+    pub const H: usize = 25;
+    pub const NP: usize = 26;
+    pub const IVAR_DT: usize = 29;
+    pub const DT: usize = 30;
+    pub const TMAX: usize = 31;
+    pub const CFL_NUMBER: usize = 38;
+    pub const I_RIEMANN_SOLVER: usize = 41;
+    pub const NDT_FILTER_PERFORM: usize = 46;
+}
+
+/// Checks INDAT's values as [`deck`] checks the deck's; `file` names INDAT in messages.
+pub fn indat(file: &str, ind: &Indat) -> Result<Warnings, FormatError> {
+    use crate::validate::indat_line as l;
+    let bad = |line: usize, name: &str, w: Refusal, found: String| {
+        FormatError::new(file, line, format!("{name} expects {w}"), found)
+    };
+    filter_interval(ind.i_density_filter != 0, ind.ndt_filter_perform).map_err(|w| {
+        bad(
+            l::NDT_FILTER_PERFORM,
+            &format!(
+                "ndt_FilterPerform (i_densityFilter = {} on line {})",
+                ind.i_density_filter,
+                l::I_DENSITY_FILTER
+            ),
+            w,
+            ind.ndt_filter_perform.to_string(),
+        )
+    })?;
+    let (dx, dz) = (ind.dx0_f32() as f64, ind.dz0_f32() as f64);
+    spacing(dx, 1.0).map_err(|w| bad(l::DX, "dx", w, dx.to_string()))?;
+    spacing(1.0, dz).map_err(|w| bad(l::DZ, "dz", w, dz.to_string()))?;
+    smoothing(ind.h).map_err(|w| bad(l::H, "h", w, ind.h.to_string()))?;
+    time_step(ind.dt, ind.ivar_dt).map_err(|w| {
+        bad(
+            l::DT,
+            &format!("dt (i_var_dt = {} on line {})", ind.ivar_dt, l::IVAR_DT),
+            w,
+            ind.dt.to_string(),
+        )
+    })?;
+    cfl_number(ind.cfl_number)
+        .map_err(|w| bad(l::CFL_NUMBER, "CFL_number", w, ind.cfl_number.to_string()))?;
+    Ok(output_interval(ind.tmax, ind.out)
+        .map(|w| format!("{file}:{}: {w}", l::TMAX))
+        .into_iter()
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rules() {
+        assert!(cfl_number(0.0).is_err());
+        assert!(cfl_number(f32::NAN).is_err());
+        assert!(cfl_number(0.2).is_ok());
+        assert!(filter_interval(true, 0).is_err());
+        assert!(filter_interval(false, 0).is_ok());
+        assert!(time_step(0.0, 0).is_err());
+        assert!(time_step(0.0, 1).is_ok());
+        assert!(time_step(-1e-4, 1).is_err());
+        assert!(smoothing(0.0).is_err());
+        assert!(spacing(0.01, -0.01).is_err());
+        assert!(output_interval(0.1, 0.2).is_some());
+        assert!(output_interval(0.2, 0.2).is_none());
+    }
+
+    #[test]
+    fn placements() {
+        use Placement::*;
+        assert_eq!(placement(0.1, 1.0, 0.1, 2.0, 4.0, 4.0), Inside);
+        assert_eq!(placement(-0.1, 1.0, 0.1, 2.0, 4.0, 4.0), Cut);
+        assert_eq!(placement(0.1, 1.0, 0.1, 5.0, 4.0, 4.0), Cut);
+        assert_eq!(placement(5.0, 6.0, 0.1, 2.0, 4.0, 4.0), Outside);
+        assert_eq!(placement(0.1, 1.0, -2.0, -1.0, 4.0, 4.0), Outside);
+        assert_eq!(placement(0.1, 1.0, 5.0, 6.0, 4.0, 4.0), Cut);
+        assert_eq!(placement(f64::NAN, 1.0, 0.0, 1.0, 4.0, 4.0), Outside);
+    }
+}

@@ -1,0 +1,360 @@
+//! Bad input refused up front, with nothing written; no allocation abort; runs that say what
+//! they did.
+//!
+//! - One validation for `gen`, `case` and `run`: CFL = 0, ndt_FilterPerform <= 0, a fixed
+//!   time step of 0, an `h` coefficient of 0, dx <= 0 and fluid outside the container are
+//!   refused with `deck.txt:LINE: "<prompt>" ...` (INDAT's line for `run`) before any file is
+//!   written; fluid cut by a wall is a warning with its line. Every golden deck and every deck
+//!   of `inputs/` passes.
+//! - A deck asking for more particles than fit is refused at once with the estimate, the
+//!   memory needed and the memory available (`--max-particles N` sets the limit); an INDAT
+//!   claiming more particles than IPART holds is refused before anything is allocated.
+//! - `tmax < out` warns; a fresh run removes the PART files of an earlier run in its folder
+//!   and says how many; temporary files of a killed run are removed; the run ends with one
+//!   line naming what it wrote.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+mod common;
+
+const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("robust")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn sphysics(cwd: &Path, args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(cwd)
+        .env("SPHYSICS_NO_PROGRESS", "1")
+        .output()
+        .expect("start sphysics")
+}
+
+fn err(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn tiny() -> String {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
+    std::fs::read_to_string(p).unwrap()
+}
+
+/// `text` with the answer (first token) of line `n` replaced by `v`.
+fn set(text: &str, n: usize, v: &str) -> String {
+    text.split('\n')
+        .enumerate()
+        .map(|(k, l)| {
+            if k + 1 == n {
+                let end = l.find(char::is_whitespace).unwrap_or(l.len());
+                format!("{v}{}", &l[end..])
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn names(d: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    v.sort();
+    v
+}
+
+/// `gen` on the tiny deck with line `n` set to `v`: refused, naming `deck.txt:n` and `words`,
+/// with nothing written but the deck.
+fn gen_refuses(tag: &str, n: usize, v: &str, words: &[&str]) {
+    let d = scratch(tag);
+    std::fs::write(d.join("deck.txt"), set(&tiny(), n, v)).unwrap();
+    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
+    let e = err(&o);
+    assert_eq!(o.status.code(), Some(1), "{tag}: {e}");
+    assert!(
+        e.starts_with(&format!("sphysics: deck.txt:{n}: ")),
+        "{tag}: {e}"
+    );
+    for w in words {
+        assert!(e.contains(w), "{tag}: {w:?} not in {e}");
+    }
+    assert_eq!(e.lines().count(), 1, "{tag}: {e}");
+    assert!(!d.join("out").exists(), "{tag}: gen wrote {:?}", names(&d));
+    // `case` refuses it the same way
+    let o = sphysics(&d, &["case", "deck.txt", "--dir", "out2"]);
+    assert_eq!(o.status.code(), Some(1), "{tag}: {}", err(&o));
+    assert!(
+        err(&o).contains(&format!("deck.txt:{n}: ")),
+        "{tag}: {}",
+        err(&o)
+    );
+    assert!(
+        !d.join("out2").exists(),
+        "{tag}: case wrote {:?}",
+        names(&d)
+    );
+}
+
+#[test]
+fn gen_refuses_cfl_zero() {
+    gen_refuses("cfl", 34, "0", &["\"CFL number\"", "> 0"]);
+}
+
+#[test]
+fn gen_refuses_filter_interval() {
+    let deck = tiny().replacen(
+        "0                   density re-initialisation: 0 = off",
+        "1                   Shepard\n0                   ndt_FilterPerform",
+        1,
+    );
+    let d = scratch("filter");
+    std::fs::write(d.join("deck.txt"), deck).unwrap();
+    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
+    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+    assert!(
+        err(&o).contains("deck.txt:5: \"Filter interval ndt_FilterPerform\""),
+        "{}",
+        err(&o)
+    );
+    assert!(!d.join("out").exists());
+}
+
+#[test]
+fn gen_refuses_fixed_time_step_zero() {
+    gen_refuses(
+        "dt",
+        33,
+        "0.0,0",
+        &["\"Time step dt, variable dt\"", "fixed time step"],
+    );
+}
+
+#[test]
+fn gen_refuses_h_coefficient_zero() {
+    gen_refuses("coef", 35, "0", &["\"Smoothing length coefficient\""]);
+}
+
+#[test]
+fn gen_refuses_spacing_with_its_line() {
+    gen_refuses("dx", 17, "0.0,0.01", &["\"Spacing dx,dz\"", "dx > 0"]);
+    gen_refuses("dz", 17, "0.01,-0.01", &["\"Spacing dx,dz\"", "dz > 0"]);
+}
+
+#[test]
+fn gen_refuses_fluid_outside_the_container() {
+    gen_refuses("outside", 27, "0.5,0.6", &["fluid inside the container"]);
+}
+
+#[test]
+fn fluid_cut_by_a_wall_is_a_warning_with_its_line() {
+    let d = scratch("cut");
+    std::fs::write(d.join("deck.txt"), set(&tiny(), 27, "-0.05,0.15")).unwrap();
+    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(
+        err(&o).starts_with("sphysics: warning: deck.txt:27: the fluid"),
+        "{}",
+        err(&o)
+    );
+    assert!(d.join("out/INDAT").is_file());
+}
+
+/// Every deck SPHysics ships (the golden cases, short and full) and every deck of `inputs/`
+/// passes the validation.
+#[test]
+fn shipped_decks_pass() {
+    let mut decks: Vec<PathBuf> = Vec::new();
+    let inputs = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs");
+    for e in std::fs::read_dir(inputs).unwrap().flatten() {
+        if e.path().extension().is_some_and(|x| x == "txt") {
+            decks.push(e.path());
+        }
+    }
+    let golden = common::golden_root();
+    if let Some(root) = &golden {
+        for c in std::fs::read_dir(root).unwrap().flatten() {
+            for sub in ["short", "full"] {
+                let n = c.file_name().to_string_lossy().into_owned();
+                let p = c.path().join(sub).join(format!("{n}.txt"));
+                if p.is_file() {
+                    decks.push(p);
+                }
+            }
+        }
+    }
+    assert!(decks.len() >= 2, "no deck found");
+    let mut checked = 0;
+    for p in &decks {
+        let text = String::from_utf8_lossy(&std::fs::read(p).unwrap()).into_owned();
+        let name = p.display().to_string();
+        let Ok((case, lines)) = legacy_format::deck::parse_deck_lines(&name, &text) else {
+            continue; // a deck outside the grammar is not this test's business
+        };
+        let w = sphysics::validate::deck(&case, &lines)
+            .unwrap_or_else(|e| panic!("{name}: refused: {e}"));
+        for w in w {
+            eprintln!("{name}: warning: {w}");
+        }
+        if let Some(n) = sphysics::estimate::particles(&case) {
+            assert!(n >= 1.0 && n < 1e7, "{name}: estimate {n}");
+        }
+        checked += 1;
+    }
+    eprintln!("{checked} decks pass");
+    assert!(checked >= 2);
+}
+
+fn generated(tag: &str, deck: &str) -> PathBuf {
+    let d = scratch(tag);
+    std::fs::write(d.join("deck.txt"), deck).unwrap();
+    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "case"]);
+    assert!(o.status.success(), "{tag}: {}", err(&o));
+    d.join("case")
+}
+
+/// INDAT `text` with line `n` replaced by `v`.
+fn indat_set(dir: &Path, n: usize, v: &str) {
+    let p = dir.join("INDAT");
+    let t = std::fs::read_to_string(&p).unwrap();
+    let t: Vec<String> = t
+        .lines()
+        .enumerate()
+        .map(|(k, l)| {
+            if k + 1 == n {
+                v.to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    std::fs::write(&p, t.join("\n") + "\n").unwrap();
+}
+
+/// `run` checks INDAT's values the same way, before writing anything.
+#[test]
+fn run_refuses_bad_indat_before_writing() {
+    for (n, v, what) in [
+        (38, "  0.0000000E+00", "CFL_number"),
+        (25, "  0.0000000E+00", "h expects"),
+        (22, "-1.0000000E-02", "dx expects"),
+    ] {
+        let d = generated(&format!("indat{n}"), &tiny());
+        let before = names(&d);
+        indat_set(&d, n, v);
+        let o = sphysics(&d, &["run", "."]);
+        assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+        assert!(
+            err(&o).starts_with(&format!("sphysics: INDAT:{n}: {what}")),
+            "{}",
+            err(&o)
+        );
+        assert_eq!(names(&d), before, "run wrote files before refusing");
+    }
+}
+
+#[test]
+fn huge_deck_is_refused_at_once() {
+    let d = scratch("huge");
+    std::fs::write(d.join("deck.txt"), set(&tiny(), 17, "0.000001,0.000001")).unwrap();
+    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
+    let e = err(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("deck.txt:17: asks for about"), "{e}");
+    assert!(e.contains("particles") && e.contains("available"), "{e}");
+    assert!(!d.join("out").exists());
+}
+
+#[test]
+fn max_particles_sets_the_limit() {
+    let d = scratch("maxp");
+    std::fs::write(d.join("deck.txt"), tiny()).unwrap();
+    let o = sphysics(
+        &d,
+        &["gen", "deck.txt", "--dir", "a", "--max-particles", "100"],
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+    assert!(
+        err(&o).contains("more than --max-particles 100"),
+        "{}",
+        err(&o)
+    );
+    assert!(!d.join("a").exists());
+    let o = sphysics(
+        &d,
+        &["gen", "deck.txt", "--dir", "b", "--max-particles", "100000"],
+    );
+    assert!(o.status.success(), "{}", err(&o));
+}
+
+#[test]
+fn indat_claiming_more_particles_than_ipart_is_refused() {
+    let d = generated("np", &tiny());
+    indat_set(&d, 26, "   999999999");
+    let o = sphysics(&d, &["run", "."]);
+    let e = err(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(
+        e.contains("INDAT:26: np = 999999999 particles, but IPART holds"),
+        "{e}"
+    );
+}
+
+#[test]
+fn tmax_below_out_warns() {
+    let d = generated("tmax", &set(&tiny(), 30, "0.004,0.005"));
+    let o = sphysics(&d, &["run", "."]);
+    assert!(o.status.success(), "{}", err(&o));
+    assert!(
+        err(&o)
+            .contains("sphysics: warning: INDAT:31: tmax = 0.004 is less than the output interval"),
+        "{}",
+        err(&o)
+    );
+}
+
+fn parts(d: &Path) -> Vec<String> {
+    names(d)
+        .into_iter()
+        .filter(|n| n.starts_with("PART_"))
+        .collect()
+}
+
+#[test]
+fn fresh_run_removes_earlier_parts_and_says_what_it_wrote() {
+    let d = generated("rerun", &tiny());
+    let o = sphysics(&d, &["run", "."]);
+    assert!(o.status.success(), "{}", err(&o));
+    let first = parts(&d);
+    assert_eq!(first.len(), 3, "{first:?}");
+    let e = err(&o);
+    assert!(
+        e.contains("sphysics: wrote PART_0001\u{2026}PART_0003, ")
+            && e.contains(" EPART")
+            && e.contains(" DT")
+            && e.contains("simulated time")
+            && e.contains("steps, wall time"),
+        "{e}"
+    );
+    // a leftover of a killed run's checkpoint write
+    std::fs::write(d.join(".sphysics.ckpt.tmp99999999"), b"half").unwrap();
+    indat_set(&d, 31, "  1.0000000E-02");
+    let o = sphysics(&d, &["run", "."]);
+    assert!(o.status.success(), "{}", err(&o));
+    let e = err(&o);
+    assert!(
+        e.contains("removed 3 PART file(s) of an earlier run"),
+        "{e}"
+    );
+    assert!(e.contains("removed 1 temporary file(s)"), "{e}");
+    assert_eq!(parts(&d), ["PART_0001"], "{e}");
+    assert!(!d.join(".sphysics.ckpt.tmp99999999").exists());
+}

@@ -10,10 +10,12 @@
 
 pub mod analysis;
 pub mod chart;
+pub mod estimate;
 pub mod export;
 pub mod gen;
 pub mod progress;
 pub mod solver;
 pub mod study;
+pub mod validate;
 
 pub use legacy_format;

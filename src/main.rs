@@ -32,6 +32,9 @@ enum Cmd {
         /// Folder to write into, created if needed [default: the current folder]
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
+        /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
+        #[arg(long, value_name = "N")]
+        max_particles: Option<u64>,
     },
     #[command(about = help::RUN_ABOUT, long_about = help::RUN_LONG, after_long_help = help::RUN_AFTER)]
     Run {
@@ -54,6 +57,9 @@ enum Cmd {
         /// Also write the ParaView files (DIR/vtu/*.vtu, PART.pvd) as the run goes
         #[arg(long)]
         vtu: bool,
+        /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
+        #[arg(long, value_name = "N")]
+        max_particles: Option<u64>,
     },
     #[command(about = cli::study::ABOUT, long_about = cli::study::LONG, after_long_help = cli::study::AFTER)]
     Study {
@@ -109,7 +115,11 @@ fn main() -> ExitCode {
                 2,
             );
         }
-        Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
+        Some(Cmd::Gen {
+            deck,
+            dir,
+            max_particles,
+        }) => cli::gen(deck.as_deref(), dir.as_deref(), max_particles),
         Some(Cmd::Study {
             plan,
             out,
@@ -133,7 +143,12 @@ fn main() -> ExitCode {
         Some(Cmd::Front(a)) => cli::analysis::front(&a),
         Some(Cmd::Compare(a)) => cli::analysis::compare(&a),
         Some(Cmd::Run { dir, resume, vtu }) => cli::run(dir.as_deref(), resume, vtu),
-        Some(Cmd::Case { deck, dir, vtu }) => cli::case(&deck, dir.as_deref(), vtu),
+        Some(Cmd::Case {
+            deck,
+            dir,
+            vtu,
+            max_particles,
+        }) => cli::case(&deck, dir.as_deref(), vtu, max_particles),
         Some(Cmd::Vtu(a)) => cli::export::vtu(&a),
         Some(Cmd::Plot(a)) => cli::export::plot(&a),
     };

@@ -7,7 +7,30 @@
 
 pub mod parse;
 
-pub use parse::{parse_deck, parse_deck_answers, parse_deck_file, Answer};
+pub use parse::{parse_deck, parse_deck_answers, parse_deck_file, parse_deck_lines, Answer};
+
+/// Where each prompt of a deck was answered, in reading order (from [`parse_deck_lines`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DeckLines {
+    /// the deck's name as given to the parser
+    pub file: String,
+    pub answers: Vec<Answer>,
+}
+
+impl DeckLines {
+    /// The line of the `nth` (0-based) answer to the prompt `label`.
+    pub fn nth(&self, label: &str, nth: usize) -> Option<usize> {
+        self.answers
+            .iter()
+            .filter(|a| a.label == label)
+            .nth(nth)
+            .map(|a| a.line)
+    }
+    /// The line of the first answer to `label`.
+    pub fn line(&self, label: &str) -> Option<usize> {
+        self.nth(label, 0)
+    }
+}
 
 /// Prompt 1: `i_restartRun`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -35,6 +35,18 @@ pub fn parse_deck_answers(file: &str, text: &str) -> Result<(Case, Vec<Answer>)>
     Ok((case, d.answers))
 }
 
+/// Parses a deck's text and says on which line each prompt was answered.
+pub fn parse_deck_lines(file: &str, text: &str) -> Result<(Case, super::DeckLines)> {
+    let (case, answers) = parse_deck_answers(file, text)?;
+    Ok((
+        case,
+        super::DeckLines {
+            file: file.to_string(),
+            answers,
+        },
+    ))
+}
+
 /// Reads and parses a deck file.
 pub fn parse_deck_file(path: &std::path::Path) -> Result<Case> {
     let name = path.display().to_string();

@@ -40,6 +40,9 @@ enum Cmd {
         /// Continue an interrupted run from its checkpoint sphysics.ckpt, bit for bit
         #[arg(long)]
         resume: bool,
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
+        engine: String,
     },
     #[command(about = help::CASE_ABOUT, long_about = help::CASE_LONG)]
     Case {
@@ -48,6 +51,9 @@ enum Cmd {
         /// Generate and run in DIR (created if needed) instead of the deck's folder
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
+        engine: String,
     },
 }
 
@@ -68,8 +74,14 @@ fn main() -> ExitCode {
             );
         }
         Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
-        Some(Cmd::Run { dir, resume }) => cli::run(dir.as_deref(), resume),
-        Some(Cmd::Case { deck, dir }) => cli::case(&deck, dir.as_deref()),
+        Some(Cmd::Run {
+            dir,
+            resume,
+            engine,
+        }) => cli::run_on(dir.as_deref(), resume, cli::engine(&engine)),
+        Some(Cmd::Case { deck, dir, engine }) => {
+            cli::case_on(&deck, dir.as_deref(), cli::engine(&engine))
+        }
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

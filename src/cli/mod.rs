@@ -5,6 +5,7 @@ pub mod help;
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{Case, Geometry, PaddleType};
+pub use sphysics::solver::fast::Engine;
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -188,13 +189,21 @@ pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
     r
 }
 
-/// `sphysics run [DIR] [--resume]`.
-pub fn run(dir: Option<&Path>, resume: bool) -> anyhow::Result<()> {
+/// The `--engine` value (clap has checked it).
+pub fn engine(name: &str) -> Engine {
+    match name {
+        "fast" => Engine::Fast,
+        _ => Engine::Parity,
+    }
+}
+
+/// `sphysics run [DIR] [--resume] [--engine E]`.
+pub fn run_on(dir: Option<&Path>, resume: bool, engine: Engine) -> anyhow::Result<()> {
     let dir = dir.unwrap_or(Path::new("."));
     check_run_dir(dir)?;
-    #[allow(clippy::needless_update)] // the solver's options may gain fields
     let opts = sphysics::solver::RunOptions {
         resume,
+        engine,
         ..Default::default()
     };
     sphysics::solver::run(dir, &opts)
@@ -267,8 +276,8 @@ fn same_folder(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// `sphysics case DECK [--dir DIR]`: gen, then run, in the deck's folder (or DIR).
-pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
+/// `sphysics case DECK [--dir DIR] [--engine E]`: gen, then run, in the deck's folder (or DIR).
+pub fn case_on(deck_path: &Path, dir: Option<&Path>, engine: Engine) -> anyhow::Result<()> {
     let deck = read_deck(deck_path)?;
     let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
     let run_dir = dir
@@ -313,7 +322,7 @@ pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
             log_path.display()
         );
     }
-    run(Some(&run_dir), false)
+    run_on(Some(&run_dir), false, engine)
 }
 
 #[cfg(test)]

@@ -807,8 +807,45 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     vort: bool,
     fb: super::boundary::FbSweep<'_>,
 ) -> (f32, u64) {
+    ac_begin::<K, Kern>(g, p, acc, c, per, nbfm, nstart, vort);
+    let mut ctx = AcCtx {
+        acc,
+        tau,
+        c,
+        normals,
+        visc_dt,
+        vort,
+        pairs: 0,
+        cons: &[],
+        cgrad: &mut [],
+        cgrad_o: &[],
+        riemann_fail: None,
+        fb,
+        at: 0,
+        primary: true,
+        fail_at: 0,
+    };
+    ac_sweep::<K, Kern, Visc, Bc>(g, p, per, &mut ctx);
+    let visc_dt = ctx.visc_dt;
+    ac_end(p, ctx.acc, rates, c, nstart, eps);
+    (visc_dt, ctx.pairs)
+}
+
+/// The start of `ac_main`: the KGC matrices, `pr` and `1/rho` refreshed, the accumulators
+/// zeroed (the previous gradients kept as `grad_o`).
+#[allow(clippy::too_many_arguments)]
+pub fn ac_begin<K: Real, Kern: Kernel>(
+    g: &Grid,
+    p: &mut [Particle<K>],
+    acc: &mut [Acc],
+    c: &PairConsts,
+    per: &Periodic,
+    nbfm: usize,
+    nstart: usize,
+    vort: bool,
+) {
     let nb = c.nb;
-    use super::kernel_correction::{kc_xsph, kgc_matrices, KernelCorrection};
+    use super::kernel_correction::{kgc_matrices, KernelCorrection};
     if c.kcorr == KernelCorrection::Kgc {
         kgc_matrices::<K, Kern>(g, p, per, &c.kc, acc, nstart, nb);
     }
@@ -839,26 +876,20 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
             a.curl_b = 0.0;
         }
     }
-    let mut ctx = AcCtx {
-        acc,
-        tau,
-        c,
-        normals,
-        visc_dt,
-        vort,
-        pairs: 0,
-        cons: &[],
-        cgrad: &mut [],
-        cgrad_o: &[],
-        riemann_fail: None,
-        fb,
-        at: 0,
-        primary: true,
-        fail_at: 0,
-    };
-    ac_sweep::<K, Kern, Visc, Bc>(g, p, per, &mut ctx);
-    let visc_dt = ctx.visc_dt;
-    for (r, a) in rates[nstart..].iter_mut().zip(&ctx.acc[nstart..]) {
+}
+
+/// The end of `ac_main`: the sums into the rates (XSPH scaled by `eps`), then the kernel
+/// correction's XSPH.
+pub fn ac_end<K: Real>(
+    p: &[Particle<K>],
+    acc: &mut [Acc],
+    rates: &mut [Rates],
+    c: &PairConsts,
+    nstart: usize,
+    eps: f32,
+) {
+    use super::kernel_correction::{kc_xsph, KernelCorrection};
+    for (r, a) in rates[nstart..].iter_mut().zip(&acc[nstart..]) {
         r.udot = a.ax;
         r.wdot = a.az;
         r.rdot = a.ar;
@@ -867,9 +898,8 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         r.tedot = a.ate;
     }
     if c.kcorr == KernelCorrection::Kc {
-        kc_xsph(p, ctx.acc, rates, nb, c.kc.adh, eps);
+        kc_xsph(p, acc, rates, c.nb, c.kc.adh, eps);
     }
-    (visc_dt, ctx.pairs)
 }
 
 #[cfg(test)]

@@ -62,20 +62,40 @@ pub(crate) fn prelude<K: Real, Kern: Kernel>(
     rr2: f32,
 ) -> Prelude<K> {
     let c = ctx.c;
+    let acc = &mut *ctx.acc;
+    let (pre, vd) = prelude_of::<K, Kern>(c, pi, pj, drx, drz, rr2, |wab, frx, frz| {
+        super::kernel_correction::kernel_correction(
+            c.kcorr, acc, i, j, c.nb, wab, frx, frz, pi.pvol, pj.pvol,
+        )
+    });
+    if vd > ctx.visc_dt {
+        ctx.visc_dt = vd;
+    }
+    pre
+}
+
+/// [`prelude`] as a pure function of the pair: `corr` turns `(Wab, frx, frz)` into the
+/// (corrected) gradients of i and j; returns the prelude and the pair's `visc_dt` candidate.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn prelude_of<K: Real, Kern: Kernel>(
+    c: &super::ac::PairConsts,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    drx: K,
+    drz: K,
+    rr2: f32,
+    corr: impl FnOnce(f32, f32, f32) -> (f32, f32, f32, f32),
+) -> (Prelude<K>, f32) {
     let dux = pi.u - pj.u;
     let duz = pi.w - pj.w;
     let (wab, frx, frz) = Kern::eval(&c.kc, rr2, drx, drz);
-    let (frxi, frzi, frxj, frzj) = super::kernel_correction::kernel_correction(
-        c.kcorr, ctx.acc, i, j, c.nb, wab, frx, frz, pi.pvol, pj.pvol,
-    );
+    let (frxi, frzi, frxj, frzj) = corr(wab, frx, frz);
     let robar = 0.5 * (pi.rho + pj.rho);
     let one_over_rhobar = 2.0 / (pi.rho + pj.rho);
     let cbar = 0.5 * (pi.cs + pj.cs);
     let dot = (drx * K::from_f32(dux) + drz * K::from_f32(duz)).to_f32();
     let vd = dot / (rr2 + c.eta2);
-    if vd > ctx.visc_dt {
-        ctx.visc_dt = vd;
-    }
     let mut p_v = pi.pr + pj.pr;
     if Kern::TENSILE {
         let mut fab = wab * c.kc.od_wdeltap;
@@ -93,7 +113,7 @@ pub(crate) fn prelude<K: Real, Kern: Kernel>(
         };
         p_v += (ra + rb) * fab;
     }
-    Prelude {
+    let pre = Prelude {
         t: PairTerms {
             dot,
             drx,
@@ -113,7 +133,8 @@ pub(crate) fn prelude<K: Real, Kern: Kernel>(
         },
         wab,
         p_v,
-    }
+    };
+    (pre, vd)
 }
 
 /// Pressure, CSPH gradients, viscosity, energy, continuity, XSPH and vorticity of a pair
@@ -128,13 +149,33 @@ fn full_pair<K: Real, V: Viscosity, const FB: bool>(
     j: usize,
     pre: &Prelude<K>,
 ) {
-    let c = ctx.c;
+    let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
+    let (tau_i, tau_j) = (&ctx.tau[i], &ctx.tau[j]);
+    pair_sums::<K, V, FB>(ctx.c, ctx.vort, pi, pj, i, j, pre, ai, aj, tau_i, tau_j);
+}
+
+/// [`full_pair`] as a pure function of the pair: the sums of i go into `ai`, those of j into
+/// `aj` (the fast engine's gather passes a scratch `aj`).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
+    c: &super::ac::PairConsts,
+    vort: bool,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    i: usize,
+    j: usize,
+    pre: &Prelude<K>,
+    ai: &mut Acc,
+    aj: &mut Acc,
+    tau_i: &[f32; 3],
+    tau_j: &[f32; 3],
+) {
     let t = &pre.t;
     let p_v = pre.p_v;
     let (pmi, pmj) = (t.pmi, t.pmj);
     let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
     let (dux, duz) = (t.dux, t.duz);
-    let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
     if !FB {
         ai.ax -= (pmj * p_v) * frxi;
         ai.az -= (pmj * p_v) * frzi;
@@ -184,7 +225,7 @@ fn full_pair<K: Real, V: Viscosity, const FB: bool>(
         aj.grad[6] -= dte * fnj;
         aj.grad[7] -= dte * fzj;
     }
-    let (term2i, term2j) = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
+    let (term2i, term2j) = V::pair(c, t, ai, aj, tau_i, tau_j);
     let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);
     let term1j = (0.5 * p_v) * (frxj * dux + frzj * duz);
     ai.ate += pmj * (term1i + term2i);
@@ -197,7 +238,7 @@ fn full_pair<K: Real, V: Viscosity, const FB: bool>(
     let b = (pmi * pre.wab) * t.one_over_rhobar;
     aj.ux += dux * b;
     aj.wx += duz * b;
-    if ctx.vort && i >= c.nb && j >= c.nb {
+    if vort && i >= c.nb && j >= c.nb {
         let cc = pmj / pi.rho;
         ai.curl_a += (duz * frxi) * cc;
         ai.curl_b += (dux * frzi) * cc;

@@ -30,6 +30,7 @@ pub mod conservative;
 pub mod correct;
 pub mod energy;
 pub mod eos;
+pub mod fast;
 pub mod filter;
 pub mod floating;
 pub mod getdata;
@@ -69,6 +70,8 @@ pub struct RunOptions {
     pub checkpoint: bool,
     /// no progress lines on stdout
     pub quiet: bool,
+    /// the parity engine (default) or the fast one
+    pub engine: fast::Engine,
 }
 
 impl Default for RunOptions {
@@ -80,6 +83,7 @@ impl Default for RunOptions {
             max_steps: None,
             checkpoint: true,
             quiet: false,
+            engine: fast::Engine::Parity,
         }
     }
 }
@@ -93,6 +97,10 @@ pub struct RunStats {
     pub kernel_calls: u64,
     /// neighbour interactions evaluated by `ac` (each pair once per sweep)
     pub pairs: u64,
+    /// seconds spent in the time loop (no start-up, no final files)
+    pub loop_secs: f64,
+    /// bytes held by the run's per-particle arrays and cell lists at the end
+    pub bytes: usize,
 }
 
 /// The position kind: `--precision`-like option, `precision_kind.2D`, or the single deck.
@@ -188,6 +196,10 @@ pub fn run_with_stats(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats>
 
 fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> {
     let mut sim = Sim::<K>::start(dir, opts)?;
+    if opts.engine == fast::Engine::Fast {
+        fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
+        sim.fast = Some(Box::default());
+    }
     if opts.resume {
         let p = dir.join(checkpoint::CKPT_NAME);
         let data = std::fs::read(&p).with_context(|| {

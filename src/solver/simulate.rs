@@ -67,6 +67,8 @@ pub struct Sim<K> {
     pub started: std::time::Instant,
     /// neighbour interactions evaluated by `ac` so far
     pub pairs: u64,
+    /// `--engine fast`: the fast engine's layout, which then evaluates every `ac`
+    pub fast: Option<Box<super::fast::FastEngine>>,
 }
 
 impl<K: Real> Sim<K> {
@@ -243,6 +245,7 @@ impl<K: Real> Sim<K> {
             kernel_calls: 0,
             started: std::time::Instant::now(),
             pairs: 0,
+            fast: None,
             cfg,
         };
         if sim.cfg.ind.i_riemann_solver == 1 {
@@ -391,6 +394,7 @@ impl<K: Real> Sim<K> {
         self.grx = 0.0;
         self.grz = -self.g;
         let mut steps: u64 = 0;
+        let t_loop = std::time::Instant::now();
         // stderr only: the progress line never touches an output file or stdout's log
         let mut progress = if opts.quiet {
             crate::progress::Progress::silent()
@@ -479,11 +483,12 @@ impl<K: Real> Sim<K> {
             if self.ipoute && opts.checkpoint {
                 self.write_checkpoint()?;
                 if opts.stop_after_part == Some(self.ngrab) {
-                    return Ok(self.stats(steps));
+                    return Ok(self.stats(steps, t_loop));
                 }
             }
         }
         progress.finish(self.itime as u64, self.time as f64);
+        let stats = self.stats(steps, t_loop);
         if opts.max_steps.is_none() || self.time >= ind.tmax {
             self.do_poute("EPART")?;
             if ind.i_vort == 1 {
@@ -508,15 +513,50 @@ impl<K: Real> Sim<K> {
             }
             self.out.flush_sph()?;
         }
-        Ok(self.stats(steps))
+        Ok(stats)
     }
 
-    fn stats(&self, steps: u64) -> RunStats {
+    fn stats(&self, steps: u64, t_loop: std::time::Instant) -> RunStats {
         RunStats {
             steps,
             np: self.cfg.np,
             kernel_calls: self.kernel_calls,
             pairs: self.pairs,
+            loop_secs: t_loop.elapsed().as_secs_f64(),
+            bytes: self.bytes(),
         }
+    }
+
+    /// Bytes held by the per-particle arrays, the cell lists and the fast engine's layout.
+    fn bytes(&self) -> usize {
+        let st = &self.st;
+        let cap = |n: usize, one: usize| n * one;
+        let lists: usize = self
+            .grid
+            .lists
+            .iter()
+            .flat_map(|l| l.iter())
+            .map(|c| c.capacity() * 4 + 24)
+            .sum();
+        cap(
+            st.p.capacity(),
+            std::mem::size_of::<super::particles::Particle<K>>(),
+        ) + cap(
+            st.old.capacity(),
+            std::mem::size_of::<super::particles::Old<K>>(),
+        ) + cap(
+            st.rates.capacity(),
+            std::mem::size_of::<super::particles::Rates>(),
+        ) + cap(
+            st.acc.capacity(),
+            std::mem::size_of::<super::particles::Acc>(),
+        ) + cap(st.tau.capacity(), 12)
+            + cap(
+                st.cons.capacity(),
+                std::mem::size_of::<super::particles::Cons>(),
+            )
+            + cap(st.cgrad.capacity() + st.cgrad_o.capacity(), 32)
+            + lists
+            + self.fast.as_ref().map_or(0, |f| f.bytes())
     }
 }

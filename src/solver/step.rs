@@ -65,22 +65,37 @@ impl<K: Real> Sim<K> {
     /// `ac` + `correct`; returns nothing, updates `visc_dt`.
     pub(crate) fn ac_correct<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(&mut self) {
         let vort = self.ipoute && self.cfg.ind.i_vort == 1;
-        let (visc_dt, pairs) = ac_main::<K, Kern, Visc, Bc>(
-            &self.grid,
-            &mut self.st.p,
-            &mut self.st.acc,
-            &mut self.st.rates,
-            &self.st.tau,
-            &self.pc,
-            &self.normals,
-            &self.per,
-            self.cfg.nbfm,
-            self.cfg.nstart,
-            self.cfg.ind.eps,
-            self.visc_dt,
-            vort,
-            super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass),
-        );
+        let (visc_dt, pairs) = if let Some(f) = self.fast.as_mut() {
+            f.ac::<K, Kern, Visc>(
+                &self.grid,
+                &mut self.st.p,
+                &mut self.st.acc,
+                &mut self.st.rates,
+                &self.pc,
+                &self.per,
+                self.cfg.nstart,
+                self.cfg.ind.eps,
+                self.visc_dt,
+                vort,
+            )
+        } else {
+            ac_main::<K, Kern, Visc, Bc>(
+                &self.grid,
+                &mut self.st.p,
+                &mut self.st.acc,
+                &mut self.st.rates,
+                &self.st.tau,
+                &self.pc,
+                &self.normals,
+                &self.per,
+                self.cfg.nbfm,
+                self.cfg.nstart,
+                self.cfg.ind.eps,
+                self.visc_dt,
+                vort,
+                super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass),
+            )
+        };
         self.visc_dt = visc_dt;
         self.pairs += pairs;
         let nb = self.cfg.nb;

@@ -1,0 +1,209 @@
+//! The fast engine against the parity engine (and the Fortran when `SPHYSICS_FORTRAN_BIN` is
+//! set), from one run on the same files, on 1 thread and on all of rayon's pool.
+//!
+//! 1. golden Case1 short (5123 particles to 0.1 s): seconds, ratios, particle-steps/s,
+//!    nanoseconds per interaction (each pair counted once, as the parity engine counts it);
+//! 2. a generated tank (Case1's deck at finer spacings: about 10⁴, 10⁵ and 10⁶ particles, a few
+//!    steps each): time per particle-step of the fast engine's time loop (all threads) across
+//!    the sizes (start-up and file writing left out),
+//!    and the bytes per particle of the run's per-particle arrays.
+//!
+//! The machine may be shared: only ratios measured in the same run mean anything.
+//!
+//! Environment: `SPHYSICS_GOLDEN` (default `../shared/golden`), `SPHYSICS_FORTRAN_BIN` (a
+//! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_STEPS` (cut the Case1 runs),
+//! `SPHYSICS_BENCH_TANK` (comma-separated particle counts, default `10000,100000,1000000`;
+//! `0` to skip the tank).
+
+use sphysics::solver::fast::Engine;
+use sphysics::solver::{run_with_stats, RunOptions, RunStats};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+const INPUTS: &[&str] = &[
+    "INDAT",
+    "IPART",
+    "matlabin",
+    "gate",
+    "obstacle",
+    "wavemaker",
+    "Floating_Bodies.txt",
+    "Tsunami_Landslide.txt",
+];
+
+fn scratch(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("sphysics-bfast-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn prepare(src: &Path, tag: &str) -> PathBuf {
+    let d = scratch(tag);
+    for f in INPUTS
+        .iter()
+        .map(|s| s.to_string())
+        .chain(["Case1.txt".into()])
+    {
+        if src.join(&f).exists() {
+            std::fs::copy(src.join(&f), d.join(&f)).unwrap();
+        }
+    }
+    d
+}
+
+fn timed(dir: &Path, threads: usize, opts: &RunOptions) -> (f64, RunStats) {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    let t = Instant::now();
+    let st = pool
+        .install(|| run_with_stats(dir, opts))
+        .expect("the solver run failed");
+    (t.elapsed().as_secs_f64(), st)
+}
+
+fn name(e: Engine) -> &'static str {
+    match e {
+        Engine::Parity => "parity",
+        Engine::Fast => "fast",
+    }
+}
+
+/// Case1's deck with the spacing `dx` (both directions), generated into a scratch folder.
+fn tank(deck: &str, dx: f64, tag: &str) -> PathBuf {
+    let text: String = deck
+        .lines()
+        .map(|l| {
+            if l.contains("Spacing dx,dz") {
+                format!("{dx},{dx}   \t    \tSpacing dx,dz?")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n";
+    let case = legacy_format::deck::parse_deck("tank.txt", &text).expect("tank deck");
+    let d = scratch(tag);
+    let mut log = Vec::new();
+    sphysics::gen::generate(&case, &d, &d, &mut log).expect("tank generation");
+    d
+}
+
+fn main() {
+    let golden = std::env::var_os("SPHYSICS_GOLDEN")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/golden"));
+    let src = golden.join("Case1").join("short");
+    if !src.is_dir() {
+        eprintln!("golden files not found at {}, bench skipped", src.display());
+        return;
+    }
+    let all = rayon::current_num_threads();
+    let steps = std::env::var("SPHYSICS_BENCH_STEPS")
+        .ok()
+        .and_then(|s| s.parse().ok());
+    println!("Case1 short, {all} thread(s) in the pool; a shared machine: compare ratios only");
+    let mut t = std::collections::BTreeMap::new();
+    for threads in [1, all] {
+        for e in [Engine::Parity, Engine::Fast] {
+            if t.contains_key(&(name(e), threads)) {
+                continue;
+            }
+            let dir = prepare(&src, &format!("{}{threads}", name(e)));
+            let opts = RunOptions {
+                quiet: true,
+                checkpoint: false,
+                max_steps: steps,
+                engine: e,
+                ..Default::default()
+            };
+            let (secs, st) = timed(&dir, threads, &opts);
+            println!(
+                "  {:6} {threads} thread(s): {:.3} s, {} steps of {} particles, {:.3e} particle-steps/s, {:.1} ns per interaction ({} interactions), {} bytes/particle",
+                name(e),
+                secs,
+                st.steps,
+                st.np,
+                st.steps as f64 * st.np as f64 / secs,
+                secs * 1e9 / st.pairs as f64,
+                st.pairs,
+                st.bytes / st.np.max(1)
+            );
+            t.insert((name(e), threads), secs);
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+    }
+    let r = |a: &str, ta: usize, b: &str, tb: usize| t[&(a, ta)] / t[&(b, tb)];
+    println!(
+        "  parity/fast time: {:.2} on 1 thread, {:.2} on {all}; fast 1->{all} threads: {:.2}; parity 1->{all}: {:.2}",
+        r("parity", 1, "fast", 1),
+        r("parity", all, "fast", all),
+        r("fast", 1, "fast", all),
+        r("parity", 1, "parity", all)
+    );
+    if let Some(bin) = std::env::var_os("SPHYSICS_FORTRAN_BIN") {
+        let dir = prepare(&src, "fortran");
+        let t0 = Instant::now();
+        let out = std::process::Command::new(&bin)
+            .current_dir(&dir)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .expect("cannot start SPHYSICS_FORTRAN_BIN");
+        let f = t0.elapsed().as_secs_f64();
+        println!(
+            "  Fortran: {f:.3} s ({out}); Fortran/fast time: {:.2} on 1 thread, {:.2} on {all}; Fortran/parity: {:.2} on {all}{}",
+            f / t[&("fast", 1)],
+            f / t[&("fast", all)],
+            f / t[&("parity", all)],
+            if steps.is_some() {
+                " (not comparable: the Rust runs were cut at SPHYSICS_BENCH_STEPS)"
+            } else {
+                ""
+            }
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    let sizes: Vec<f64> = std::env::var("SPHYSICS_BENCH_TANK")
+        .unwrap_or_else(|_| "10000,100000,1000000".into())
+        .split(',')
+        .filter_map(|s| s.trim().parse().ok())
+        .filter(|&n: &f64| n > 0.0)
+        .collect();
+    if sizes.is_empty() {
+        return;
+    }
+    let deck = std::fs::read_to_string(src.join("Case1.txt")).unwrap();
+    println!("generated tank (Case1's deck at a finer spacing), fast engine on {all} thread(s):");
+    let mut per = Vec::new();
+    for n in sizes {
+        let dx = 0.03 * (5123.0 / n).sqrt();
+        let dir = tank(&deck, dx, &format!("tank{n}"));
+        let steps = ((2.0e6 / n) as u64).clamp(3, 40);
+        let opts = RunOptions {
+            quiet: true,
+            checkpoint: false,
+            max_steps: Some(steps),
+            engine: Engine::Fast,
+            ..Default::default()
+        };
+        let (_, st) = timed(&dir, all, &opts);
+        let secs = st.loop_secs;
+        let ns = secs * 1e9 / (st.steps as f64 * st.np as f64);
+        println!(
+            "  {:8} particles (dx {dx:.5} m): {} steps in {secs:.3} s, {ns:.1} ns per particle-step, {:.1} ns per interaction, {} bytes/particle",
+            st.np,
+            st.steps,
+            secs * 1e9 / st.pairs as f64,
+            st.bytes / st.np.max(1)
+        );
+        per.push(ns);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    let (lo, hi) = per
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+    println!("  largest/smallest time per particle-step: {:.2}", hi / lo);
+}

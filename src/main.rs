@@ -46,6 +46,9 @@ enum Cmd {
         /// Also write the ParaView files (DIR/vtu/*.vtu, PART.pvd) as the run goes
         #[arg(long)]
         vtu: bool,
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
+        engine: String,
     },
     #[command(about = help::CASE_ABOUT, long_about = help::CASE_LONG)]
     Case {
@@ -60,6 +63,9 @@ enum Cmd {
         /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
         #[arg(long, value_name = "N")]
         max_particles: Option<u64>,
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
+        engine: String,
     },
     #[command(about = cli::study::ABOUT, long_about = cli::study::LONG, after_long_help = cli::study::AFTER)]
     Study {
@@ -142,13 +148,25 @@ fn main() -> ExitCode {
         Some(Cmd::Surface(a)) => cli::analysis::surface(&a),
         Some(Cmd::Front(a)) => cli::analysis::front(&a),
         Some(Cmd::Compare(a)) => cli::analysis::compare(&a),
-        Some(Cmd::Run { dir, resume, vtu }) => cli::run(dir.as_deref(), resume, vtu),
+        Some(Cmd::Run {
+            dir,
+            resume,
+            vtu,
+            engine,
+        }) => cli::run(dir.as_deref(), resume, vtu, cli::engine(&engine)),
         Some(Cmd::Case {
             deck,
             dir,
             vtu,
             max_particles,
-        }) => cli::case(&deck, dir.as_deref(), vtu, max_particles),
+            engine,
+        }) => cli::case(
+            &deck,
+            dir.as_deref(),
+            vtu,
+            max_particles,
+            cli::engine(&engine),
+        ),
         Some(Cmd::Vtu(a)) => cli::export::vtu(&a),
         Some(Cmd::Plot(a)) => cli::export::plot(&a),
     };

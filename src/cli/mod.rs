@@ -9,6 +9,7 @@ mod prepare;
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{Case, Geometry, PaddleType};
+pub use sphysics::solver::fast::Engine;
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -201,8 +202,16 @@ pub fn gen(
     r
 }
 
-/// `sphysics run [DIR] [--resume] [--vtu]`.
-pub fn run(dir: Option<&Path>, resume: bool, vtu: bool) -> anyhow::Result<()> {
+/// The `--engine` value (clap has checked it).
+pub fn engine(name: &str) -> Engine {
+    match name {
+        "fast" => Engine::Fast,
+        _ => Engine::Parity,
+    }
+}
+
+/// `sphysics run [DIR] [--resume] [--vtu] [--engine E]`.
+pub fn run(dir: Option<&Path>, resume: bool, vtu: bool, engine: Engine) -> anyhow::Result<()> {
     let dir = dir.unwrap_or(Path::new("."));
     check_run_dir(dir)?;
     let on_output = if vtu {
@@ -210,10 +219,10 @@ pub fn run(dir: Option<&Path>, resume: bool, vtu: bool) -> anyhow::Result<()> {
     } else {
         None
     };
-    #[allow(clippy::needless_update)] // the solver's options may gain fields
     let opts = sphysics::solver::RunOptions {
         resume,
         on_output,
+        engine,
         ..Default::default()
     };
     let before = sphysics::solver::tidy::snapshot(dir);
@@ -299,13 +308,14 @@ fn same_folder(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// `sphysics case DECK [--dir DIR] [--vtu] [--max-particles N]`: gen, then run, in the deck's
-/// folder (or DIR).
+/// `sphysics case DECK [--dir DIR] [--vtu] [--max-particles N] [--engine E]`: gen, then run, in
+/// the deck's folder (or DIR).
 pub fn case(
     deck_path: &Path,
     dir: Option<&Path>,
     vtu: bool,
     max_particles: Option<u64>,
+    engine: Engine,
 ) -> anyhow::Result<()> {
     let deck = read_deck(deck_path)?;
     let case = prepare::checked_deck(
@@ -356,7 +366,7 @@ pub fn case(
             log_path.display()
         );
     }
-    run(Some(&run_dir), false, vtu)
+    run(Some(&run_dir), false, vtu, engine)
 }
 
 #[cfg(test)]

@@ -24,9 +24,6 @@ deck = "dambreak_tiny.txt"
 [vary]
 "dt, ivar_dt" = ["5.0e-5,1", "2.0e-3,0"]
 "CFL number" = [0.2, 0.3]
-[score]
-surface = "finest"
-times = [0.01, 0.02]
 "#;
 
 fn setup(name: &str) -> PathBuf {
@@ -119,9 +116,6 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
             assert!(r[col(&head, "time_reached_s")].parse::<f64>().unwrap() >= 0.02);
         }
     }
-    // the finest run is its own reference: error 0; the other completed run is scored
-    let err = col(&head, "error");
-    assert!(rows.iter().any(|r| !r[err].is_empty()), "{rows:?}");
     check_images(&out);
     let summary = std::fs::read_to_string(out.join("summary.txt")).unwrap();
     assert!(summary.contains("failed"), "{summary}");

@@ -19,7 +19,8 @@ macro_rules! png_and_svg {
         let size: (u32, u32) = $size;
         chart::init();
         let png = dir.join(format!("{}.png", $stem));
-        let tmp = dir.join(format!(".{}.png.tmp{}", $stem, std::process::id()));
+        // the temporary name keeps the .png ending: the encoder picks the format by it
+        let tmp = dir.join(format!(".{}.tmp{}.png", $stem, std::process::id()));
         {
             let $root = BitMapBackend::new(&tmp, size).into_drawing_area();
             let r: Result<(), String> = (|| $body)();

@@ -208,7 +208,14 @@ fn last_message(dir: &Path) -> String {
 }
 
 /// Builds a finished run's record from its status, stderr and files.
-fn record(plan: &Plan, out: &Path, spec: &RunSpec, r: &Running, exit: &Exit) -> Record {
+fn record(
+    plan: &Plan,
+    out: &Path,
+    spec: &RunSpec,
+    r: &Running,
+    exit: &Exit,
+    max_wall: Option<f64>,
+) -> Record {
     let dir = run_dir(out, spec.index);
     let wall_s = r.start.elapsed().as_secs_f64();
     let st = status::read(&dir.join(STATUS));
@@ -244,7 +251,7 @@ fn record(plan: &Plan, out: &Path, spec: &RunSpec, r: &Running, exit: &Exit) -> 
             particle: None,
             cause: format!(
                 "cut by --max-wall after {wall_s:.0} s of wall time (limit {:.0} s)",
-                plan_wall(plan, r)
+                max_wall.unwrap_or(f64::INFINITY)
             ),
         });
     } else if let Some(s) = st.as_ref().filter(|s| s.outcome == "completed") {
@@ -295,10 +302,6 @@ fn record(plan: &Plan, out: &Path, spec: &RunSpec, r: &Running, exit: &Exit) -> 
         }
     }
     rec
-}
-
-fn plan_wall(plan: &Plan, _r: &Running) -> f64 {
-    plan.limits.max_wall.unwrap_or(f64::INFINITY)
 }
 
 /// Writes a run's record into its folder.
@@ -384,9 +387,7 @@ pub fn run_all(plan: &Plan, out: &Path, which: &[usize], opts: &RunOpts) -> anyh
             if let Some(exit) = try_reap(&r.child) {
                 let r = running.swap_remove(k);
                 let spec = &plan.runs[r.spec_i];
-                let mut p2 = plan.clone();
-                p2.limits.max_wall = max_wall;
-                let rec = record(&p2, out, spec, &r, &exit);
+                let rec = record(plan, out, spec, &r, &exit, max_wall);
                 save(out, &rec)?;
                 progress.finished(rec.failed());
                 progress.clear();

@@ -29,7 +29,14 @@ pub fn columns(plan: &Plan) -> Vec<&'static str> {
 
 /// Fills the scores of every completed run.
 pub fn score_all(plan: &Plan, out: &Path, rows: &mut [Row]) -> anyhow::Result<()> {
-    let _ = (plan, out, rows);
+    // The surface and front tools of the analysis module are not in this build yet: the error
+    // columns stay empty until they are.
+    let _ = (out, rows);
+    if plan.score.is_some() {
+        eprintln!(
+            "sphysics: warning: [score]: the analysis tools are not in this build; the error columns are left empty"
+        );
+    }
     Ok(())
 }
 

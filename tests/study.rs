@@ -69,7 +69,13 @@ fn col(head: &[String], name: &str) -> usize {
 }
 
 /// The columns that depend on the machine's timing (and on how the cores were shared).
-const TIMING: [&str; 5] = ["wall_s", "cpu_s", "interactions_per_s", "peak_mem_mb", "threads"];
+const TIMING: [&str; 5] = [
+    "wall_s",
+    "cpu_s",
+    "interactions_per_s",
+    "peak_mem_mb",
+    "threads",
+];
 
 fn without_timing(head: &[String], rows: &[Vec<String>]) -> Vec<Vec<String>> {
     let keep: Vec<usize> = (0..head.len())
@@ -84,9 +90,16 @@ fn check_images(dir: &Path) {
     for stem in ["accuracy_cost", "stability"] {
         let png = dir.join(format!("{stem}.png"));
         let img = image::open(&png).unwrap_or_else(|e| panic!("{}: {e}", png.display()));
-        assert!(img.width() >= 600 && img.height() >= 300, "{}", png.display());
+        assert!(
+            img.width() >= 600 && img.height() >= 300,
+            "{}",
+            png.display()
+        );
         let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).unwrap();
-        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{stem}.svg");
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{stem}.svg"
+        );
         assert!(svg.contains("<text"), "{stem}.svg has no text");
     }
 }
@@ -127,9 +140,18 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
     std::fs::remove_file(out.join("run_2/study_run.toml")).unwrap();
     let o = sphysics(&d, &["study", "plan.toml", "--out", "out"]);
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("3 run(s) finished earlier, kept"), "{stdout}");
-    assert!(stdout.contains("run 2/4") && !stdout.contains("run 1/4"), "{stdout}");
-    assert_eq!(std::fs::read(out.join("run_1/study_run.toml")).unwrap(), kept);
+    assert!(
+        stdout.contains("3 run(s) finished earlier, kept"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("run 2/4") && !stdout.contains("run 1/4"),
+        "{stdout}"
+    );
+    assert_eq!(
+        std::fs::read(out.join("run_1/study_run.toml")).unwrap(),
+        kept
+    );
     let (_, again) = read_csv(&out.join("results.csv"));
     assert_eq!(without_timing(&head, &again), without_timing(&head, &rows));
 
@@ -146,12 +168,19 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
             .env("SPHYSICS_NO_PROGRESS", "1")
             .output()
             .unwrap();
-        assert!(s.status.success(), "{l}: {}", String::from_utf8_lossy(&s.stderr));
+        assert!(
+            s.status.success(),
+            "{l}: {}",
+            String::from_utf8_lossy(&s.stderr)
+        );
     }
     sphysics(&d, &["study", "plan.toml", "--out", "jobs", "--collect"]);
     let (h2, collected) = read_csv(&d.join("jobs/results.csv"));
     assert_eq!(h2, head);
-    assert_eq!(without_timing(&h2, &collected), without_timing(&head, &rows));
+    assert_eq!(
+        without_timing(&h2, &collected),
+        without_timing(&head, &rows)
+    );
 }
 
 #[test]

@@ -2,7 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-pub const ABOUT: &str = "Run a study: one deck with answers varied, then results.csv, charts and a summary";
+pub const ABOUT: &str =
+    "Run a study: one deck with answers varied, then results.csv, charts and a summary";
 
 pub const LONG: &str = "\
 Run a study: every combination of the answers a plan varies, each generated and run in its own

@@ -365,7 +365,11 @@ pub fn check_limits<K: Real>(
             let (who, x, z) = top
                 .map(|i| (i + 1, p[i].x.to_f32(), p[i].z.to_f32()))
                 .unwrap_or((0, f32::NAN, zmax));
-            let what = if z.is_finite() { "a runaway" } else { "a non-finite" };
+            let what = if z.is_finite() {
+                "a runaway"
+            } else {
+                "a non-finite"
+            };
             return Err(GridError(format!(
                 "particle {who} has {what} position (x {x:?}, z {z:?}): check_limits cannot grow the cell grid to it (ncz = {ncz} at itime {itime}); the run went unstable"
             )));

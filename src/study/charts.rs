@@ -36,9 +36,9 @@ macro_rules! png_and_svg {
             let $root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
             let r: Result<(), String> = (|| $body)();
             r.map_err(|e| anyhow::anyhow!("{}: cannot draw the chart: {e}", svg_path.display()))?;
-            $root
-                .present()
-                .map_err(|e| anyhow::anyhow!("{}: cannot write the chart: {e:?}", svg_path.display()))?;
+            $root.present().map_err(|e| {
+                anyhow::anyhow!("{}: cannot write the chart: {e:?}", svg_path.display())
+            })?;
         }
         legacy_format::atomic::write_atomic(&svg_path, svg.as_bytes())
             .with_context(|| format!("{}: cannot write", svg_path.display()))?;
@@ -116,7 +116,12 @@ fn cost_panel<DB: DrawingBackend>(
 }
 
 /// `accuracy_cost.png` / `.svg`.
-pub fn accuracy_cost(plan: &Plan, rows: &[Row], dir: &Path, error_label: &str) -> anyhow::Result<()> {
+pub fn accuracy_cost(
+    plan: &Plan,
+    rows: &[Row],
+    dir: &Path,
+    error_label: &str,
+) -> anyhow::Result<()> {
     let pts: Vec<Point> = rows
         .iter()
         .filter(|r| !r.rec.failed())
@@ -195,7 +200,11 @@ fn short(kind: &str) -> &str {
 /// `stability.png` / `.svg`: the first varied answer across, the second up (one row when the
 /// plan varies one answer). Several runs in one cell (more answers varied) share it side by side.
 pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
-    let xs: Vec<String> = plan.vary.first().map(|v| v.values.clone()).unwrap_or_default();
+    let xs: Vec<String> = plan
+        .vary
+        .first()
+        .map(|v| v.values.clone())
+        .unwrap_or_default();
     let ys: Vec<String> = plan
         .vary
         .get(1)
@@ -208,9 +217,14 @@ pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
     // cell -> runs in it
     let mut cells: Vec<Vec<&Row>> = vec![Vec::new(); nx * ny];
     for r in rows {
-        let xi = xs.iter().position(|x| r.rec.values.first() == Some(x)).unwrap_or(0);
+        let xi = xs
+            .iter()
+            .position(|x| r.rec.values.first() == Some(x))
+            .unwrap_or(0);
         let yi = if plan.vary.len() > 1 {
-            ys.iter().position(|y| r.rec.values.get(1) == Some(y)).unwrap_or(0)
+            ys.iter()
+                .position(|y| r.rec.values.get(1) == Some(y))
+                .unwrap_or(0)
         } else {
             0
         };
@@ -275,7 +289,11 @@ pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
                     let (y0, y1) = (yi as f64 + 0.08, yi as f64 + 0.92);
                     let (colour, text) = if r.rec.failed() {
                         let reached = r.rec.fail_time.unwrap_or(r.rec.time_reached);
-                        let frac = if r.rec.tmax > 0.0 { reached / r.rec.tmax } else { 0.0 };
+                        let frac = if r.rec.tmax > 0.0 {
+                            reached / r.rec.tmax
+                        } else {
+                            0.0
+                        };
                         (
                             fail_colour(frac),
                             format!("{} t={:.3}s", short(&r.rec.failure), reached),
@@ -315,20 +333,33 @@ pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
             legend
                 .draw(&Rectangle::new([(x, 20), (x + 24, 40)], c.filled()))
                 .map_err(e)?;
-            legend.draw(&Text::new(t, (x + 30, 22), f.clone())).map_err(e)?;
+            legend
+                .draw(&Text::new(t, (x + 30, 22), f.clone()))
+                .map_err(e)?;
             x += 60 + 9 * t.len() as i32;
         }
         legend
-            .draw(&Text::new("failed, at fraction of tmax:", (x, 22), f.clone()))
+            .draw(&Text::new(
+                "failed, at fraction of tmax:",
+                (x, 22),
+                f.clone(),
+            ))
             .map_err(e)?;
         x += 220;
         for k in 0..=4 {
             let frac = k as f64 / 4.0;
             legend
-                .draw(&Rectangle::new([(x, 20), (x + 40, 40)], fail_colour(frac).filled()))
+                .draw(&Rectangle::new(
+                    [(x, 20), (x + 40, 40)],
+                    fail_colour(frac).filled(),
+                ))
                 .map_err(e)?;
             legend
-                .draw(&Text::new(format!("{frac:.2}"), (x + 4, 44), (FONT, 13).into_font()))
+                .draw(&Text::new(
+                    format!("{frac:.2}"),
+                    (x + 4, 44),
+                    (FONT, 13).into_font(),
+                ))
                 .map_err(e)?;
             x += 44;
         }

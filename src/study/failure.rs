@@ -187,10 +187,7 @@ pub fn density_out_of_band(
     trec_ini: f64,
 ) -> Option<Failure> {
     const RHO0: f64 = 1000.0;
-    let (lo, hi) = (
-        limits.density_band[0] * RHO0,
-        limits.density_band[1] * RHO0,
-    );
+    let (lo, hi) = (limits.density_band[0] * RHO0, limits.density_band[1] * RHO0);
     for n in 1.. {
         let name = format!("PART_{n:04}");
         let Ok(text) = std::fs::read_to_string(dir.join(&name)) else {

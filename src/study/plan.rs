@@ -139,7 +139,10 @@ const ALIASES: &[(&str, &[&str])] = &[
     ("TE0", &["Initial thermal energy TE0"]),
     ("boundary", &["Boundary type"]),
     ("wall viscosity", &["Wall viscosity"]),
-    ("ndt_DBCPerform", &["Dynamic boundary interval ndt_DBCPerform"]),
+    (
+        "ndt_DBCPerform",
+        &["Dynamic boundary interval ndt_DBCPerform"],
+    ),
     ("tmax, out", &["End time tmax, output interval out"]),
     (
         "dtrec_det, t_sta_det, t_end_det",
@@ -151,7 +154,11 @@ const ALIASES: &[(&str, &[&str])] = &[
     ("periodic x, y, z", &["Periodicity x,y,z"]),
     (
         "XXmin, XXmax",
-        &["Fill region x range", "Obstacle x range", "Solitary wave x range"],
+        &[
+            "Fill region x range",
+            "Obstacle x range",
+            "Solitary wave x range",
+        ],
     ),
     (
         "ZZmin, ZZmax",
@@ -243,7 +250,10 @@ pub fn resolve(key: &str, answers: &[Answer]) -> anyhow::Result<Answer> {
             .iter()
             .map(|a| format!("{:?} (deck line {})", a.label, a.line))
             .collect();
-        bail!("{key:?} is ambiguous: it names {}; give one of these names", list.join(", "));
+        bail!(
+            "{key:?} is ambiguous: it names {}; give one of these names",
+            list.join(", ")
+        );
     }
     match nth {
         Some(k) => found.get(k - 1).map(|a| (*a).clone()).with_context(|| {
@@ -288,7 +298,9 @@ fn key_line(plan_text: &str, key: &str, after: &str) -> usize {
         .skip(start)
         .find(|(_, l)| {
             let l = l.trim_start();
-            l.starts_with(key) || l.starts_with(&format!("\"{key}\"")) || l.starts_with(&format!("'{key}'"))
+            l.starts_with(key)
+                || l.starts_with(&format!("\"{key}\""))
+                || l.starts_with(&format!("'{key}'"))
         })
         .map(|(i, _)| i + 1)
         .unwrap_or(1)
@@ -542,6 +554,9 @@ mod tests {
             replace_answer(text, &sp, "0.005,0.005"),
             "0.005,0.005           particle spacing\n"
         );
-        assert_eq!(replace_answer("0.2\n", &Answer { values: 1, ..sp }, "2.5"), "2.5\n");
+        assert_eq!(
+            replace_answer("0.2\n", &Answer { values: 1, ..sp }, "2.5"),
+            "2.5\n"
+        );
     }
 }

@@ -126,7 +126,11 @@ pub fn table(plan: &Plan, rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
     ] {
         head.push(h.into());
     }
-    let times = plan.score.as_ref().map(|s| s.times.clone()).unwrap_or_default();
+    let times = plan
+        .score
+        .as_ref()
+        .map(|s| s.times.clone())
+        .unwrap_or_default();
     let kinds = super::score::columns(plan);
     for t in &times {
         for k in &kinds {
@@ -261,7 +265,10 @@ pub fn summary(plan: &Plan, rows: &[Row], target: Option<f64>) -> String {
             }
         }
         None => {
-            let _ = writeln!(s, "no --target given: the cheapest run cannot be chosen by error");
+            let _ = writeln!(
+                s,
+                "no --target given: the cheapest run cannot be chosen by error"
+            );
         }
     }
     if let Some(best) = scored.iter().min_by(|a, b| {
@@ -293,7 +300,10 @@ pub fn summary(plan: &Plan, rows: &[Row], target: Option<f64>) -> String {
             r.rec.cause
         );
     }
-    for r in rows.iter().filter(|r| !r.flag.is_empty() && !r.rec.failed()) {
+    for r in rows
+        .iter()
+        .filter(|r| !r.flag.is_empty() && !r.rec.failed())
+    {
         let _ = writeln!(
             s,
             "run {} ({}) flagged: {}",

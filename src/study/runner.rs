@@ -102,8 +102,9 @@ fn prepare(plan: &Plan, out: &Path, spec: &RunSpec) -> anyhow::Result<PathBuf> {
     for f in data_files(spec) {
         let from = base.join(&f);
         if from.is_file() {
-            std::fs::copy(&from, dir.join(&f))
-                .with_context(|| format!("{}: cannot copy it into {}", from.display(), dir.display()))?;
+            std::fs::copy(&from, dir.join(&f)).with_context(|| {
+                format!("{}: cannot copy it into {}", from.display(), dir.display())
+            })?;
         }
     }
     Ok(deck)
@@ -192,8 +193,20 @@ fn last_progress(dir: &Path) -> Option<(f64, f64, u64)> {
         .trim()
         .parse()
         .ok()?;
-    let t: f64 = l.split("t = ").nth(1)?.split_whitespace().next()?.parse().ok()?;
-    let step: u64 = l.split(" step ").nth(1)?.split_whitespace().next()?.parse().ok()?;
+    let t: f64 = l
+        .split("t = ")
+        .nth(1)?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()?;
+    let step: u64 = l
+        .split(" step ")
+        .nth(1)?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()?;
     Some((pct / 100.0, t, step))
 }
 
@@ -320,7 +333,9 @@ fn report(plan: &Plan, rec: &Record, total: usize) {
             "run {}/{total} ({what}): failed ({}) at t = {} s, step {}: {}",
             rec.run,
             rec.failure,
-            rec.fail_time.map(|t| format!("{t:.4}")).unwrap_or("?".into()),
+            rec.fail_time
+                .map(|t| format!("{t:.4}"))
+                .unwrap_or("?".into()),
             rec.fail_step.map(|s| s.to_string()).unwrap_or("?".into()),
             rec.cause
         )

@@ -126,7 +126,11 @@ pub fn table(plan: &Plan, rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
     ] {
         head.push(h.into());
     }
-    let times = plan.score.as_ref().map(|s| s.times.clone()).unwrap_or_default();
+    let times = plan
+        .score
+        .as_ref()
+        .map(|s| s.times.clone())
+        .unwrap_or_default();
     let kinds = super::score::columns(plan);
     for t in &times {
         for k in &kinds {
@@ -145,8 +149,9 @@ pub fn table(plan: &Plan, rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
             c.engine.clone(),
             c.particles.to_string(),
             c.steps.to_string(),
-            format!("{}", c.time_reached),
-            format!("{}", c.tmax),
+            // the solver's times are single precision: print them as such
+            format!("{}", c.time_reached as f32),
+            format!("{}", c.tmax as f32),
             format!("{:.3}", c.wall_s),
             format!("{:.3}", c.cpu_s),
             format!("{}", r.particle_steps()),
@@ -155,7 +160,7 @@ pub fn table(plan: &Plan, rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
             c.threads.to_string(),
             c.outcome.clone(),
             c.failure.clone(),
-            opt(c.fail_time),
+            opt(c.fail_time.map(|t| t as f32)),
             opt(c.fail_step),
             opt(c.fail_particle),
             c.cause.clone(),
@@ -260,7 +265,10 @@ pub fn summary(plan: &Plan, rows: &[Row], target: Option<f64>) -> String {
             }
         }
         None => {
-            let _ = writeln!(s, "no --target given: the cheapest run cannot be chosen by error");
+            let _ = writeln!(
+                s,
+                "no --target given: the cheapest run cannot be chosen by error"
+            );
         }
     }
     if let Some(best) = scored.iter().min_by(|a, b| {
@@ -292,7 +300,10 @@ pub fn summary(plan: &Plan, rows: &[Row], target: Option<f64>) -> String {
             r.rec.cause
         );
     }
-    for r in rows.iter().filter(|r| !r.flag.is_empty() && !r.rec.failed()) {
+    for r in rows
+        .iter()
+        .filter(|r| !r.flag.is_empty() && !r.rec.failed())
+    {
         let _ = writeln!(
             s,
             "run {} ({}) flagged: {}",

@@ -102,8 +102,9 @@ fn prepare(plan: &Plan, out: &Path, spec: &RunSpec) -> anyhow::Result<PathBuf> {
     for f in data_files(spec) {
         let from = base.join(&f);
         if from.is_file() {
-            std::fs::copy(&from, dir.join(&f))
-                .with_context(|| format!("{}: cannot copy it into {}", from.display(), dir.display()))?;
+            std::fs::copy(&from, dir.join(&f)).with_context(|| {
+                format!("{}: cannot copy it into {}", from.display(), dir.display())
+            })?;
         }
     }
     Ok(deck)
@@ -192,8 +193,20 @@ fn last_progress(dir: &Path) -> Option<(f64, f64, u64)> {
         .trim()
         .parse()
         .ok()?;
-    let t: f64 = l.split("t = ").nth(1)?.split_whitespace().next()?.parse().ok()?;
-    let step: u64 = l.split(" step ").nth(1)?.split_whitespace().next()?.parse().ok()?;
+    let t: f64 = l
+        .split("t = ")
+        .nth(1)?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()?;
+    let step: u64 = l
+        .split(" step ")
+        .nth(1)?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()?;
     Some((pct / 100.0, t, step))
 }
 
@@ -208,7 +221,14 @@ fn last_message(dir: &Path) -> String {
 }
 
 /// Builds a finished run's record from its status, stderr and files.
-fn record(plan: &Plan, out: &Path, spec: &RunSpec, r: &Running, exit: &Exit) -> Record {
+fn record(
+    plan: &Plan,
+    out: &Path,
+    spec: &RunSpec,
+    r: &Running,
+    exit: &Exit,
+    max_wall: Option<f64>,
+) -> Record {
     let dir = run_dir(out, spec.index);
     let wall_s = r.start.elapsed().as_secs_f64();
     let st = status::read(&dir.join(STATUS));
@@ -244,7 +264,7 @@ fn record(plan: &Plan, out: &Path, spec: &RunSpec, r: &Running, exit: &Exit) -> 
             particle: None,
             cause: format!(
                 "cut by --max-wall after {wall_s:.0} s of wall time (limit {:.0} s)",
-                plan_wall(plan, r)
+                max_wall.unwrap_or(f64::INFINITY)
             ),
         });
     } else if let Some(s) = st.as_ref().filter(|s| s.outcome == "completed") {
@@ -297,10 +317,6 @@ fn record(plan: &Plan, out: &Path, spec: &RunSpec, r: &Running, exit: &Exit) -> 
     rec
 }
 
-fn plan_wall(plan: &Plan, _r: &Running) -> f64 {
-    plan.limits.max_wall.unwrap_or(f64::INFINITY)
-}
-
 /// Writes a run's record into its folder.
 pub fn save(out: &Path, rec: &Record) -> anyhow::Result<()> {
     let p = run_dir(out, rec.run).join(RECORD);
@@ -317,7 +333,9 @@ fn report(plan: &Plan, rec: &Record, total: usize) {
             "run {}/{total} ({what}): failed ({}) at t = {} s, step {}: {}",
             rec.run,
             rec.failure,
-            rec.fail_time.map(|t| format!("{t:.4}")).unwrap_or("?".into()),
+            rec.fail_time
+                .map(|t| format!("{t:.4}"))
+                .unwrap_or("?".into()),
             rec.fail_step.map(|s| s.to_string()).unwrap_or("?".into()),
             rec.cause
         )
@@ -384,9 +402,7 @@ pub fn run_all(plan: &Plan, out: &Path, which: &[usize], opts: &RunOpts) -> anyh
             if let Some(exit) = try_reap(&r.child) {
                 let r = running.swap_remove(k);
                 let spec = &plan.runs[r.spec_i];
-                let mut p2 = plan.clone();
-                p2.limits.max_wall = max_wall;
-                let rec = record(&p2, out, spec, &r, &exit);
+                let rec = record(plan, out, spec, &r, &exit, max_wall);
                 save(out, &rec)?;
                 progress.finished(rec.failed());
                 progress.clear();

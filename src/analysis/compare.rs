@@ -148,7 +148,10 @@ pub fn compare_surfaces(
 ) -> Result<SurfaceComparison> {
     let mut rows = Vec::new();
     for r in reference {
-        let Some(p) = result.iter().find(|p| same_time(p.time, r.time, opts.time_tol)) else {
+        let Some(p) = result
+            .iter()
+            .find(|p| same_time(p.time, r.time, opts.time_tol))
+        else {
             continue;
         };
         let dh: Vec<f64> =
@@ -228,7 +231,10 @@ pub fn compare_fronts(
     }
     let (rows, left_out) = front_rows(&result.rows, &reference.rows, 0.0);
     if rows.is_empty() {
-        bail!("no reference time lies within the result's times ({} left out)", left_out);
+        bail!(
+            "no reference time lies within the result's times ({} left out)",
+            left_out
+        );
     }
     let rms0 = rms(&rows);
     if !opts.shift_time {
@@ -415,26 +421,46 @@ mod tests {
         let res: Vec<FrontRow> = (0..=100)
             .map(|k| {
                 let t = k as f64 * 0.05;
-                FrontRow { time: t, front: 1.0 + 2.0 * t, height: 0.0 }
+                FrontRow {
+                    time: t,
+                    front: 1.0 + 2.0 * t,
+                    height: 0.0,
+                }
             })
             .collect();
         let reference: Vec<FrontRow> = (1..=10)
             .map(|k| {
                 let t = k as f64 * 0.3;
-                FrontRow { time: t, front: 1.0 + 2.0 * (t + 0.3), height: 0.0 }
+                FrontRow {
+                    time: t,
+                    front: 1.0 + 2.0 * (t + 0.3),
+                    height: 0.0,
+                }
             })
             .collect();
         let (r, e) = (
-            Fronts { scaled: true, rows: res },
-            Fronts { scaled: true, rows: reference },
+            Fronts {
+                scaled: true,
+                rows: res,
+            },
+            Fronts {
+                scaled: true,
+                rows: reference,
+            },
         );
         let c = compare_fronts(&r, &e, &CompareOptions::default()).unwrap();
         assert!(c.rms > 0.05);
-        let opts = CompareOptions { shift_time: true, ..Default::default() };
+        let opts = CompareOptions {
+            shift_time: true,
+            ..Default::default()
+        };
         let c = compare_fronts(&r, &e, &opts).unwrap();
         assert!((c.shift - 0.3).abs() < 1e-6, "{}", c.shift);
         assert!(c.rms_shifted.unwrap() < 1e-6);
-        let bad = Fronts { scaled: false, rows: r.rows.clone() };
+        let bad = Fronts {
+            scaled: false,
+            rows: r.rows.clone(),
+        };
         assert!(compare_fronts(&bad, &e, &opts).is_err());
     }
 
@@ -442,9 +468,17 @@ mod tests {
     fn surface_shift() {
         // a bump travelling at 1 m/s; the reference is 0.1 s ahead
         let bump = |t: f64| move |x: f64| 0.1 + 0.05 * (-(x - 0.2 - t).powi(2) / 0.01).exp();
-        let res: Vec<Profile> = (0..=20).map(|k| prof(k as f64 * 0.025, bump(k as f64 * 0.025))).collect();
-        let reference: Vec<Profile> = (1..=4).map(|k| prof(k as f64 * 0.1, bump(k as f64 * 0.1 + 0.1))).collect();
-        let opts = CompareOptions { shift_time: true, max_shift: Some(0.2), ..Default::default() };
+        let res: Vec<Profile> = (0..=20)
+            .map(|k| prof(k as f64 * 0.025, bump(k as f64 * 0.025)))
+            .collect();
+        let reference: Vec<Profile> = (1..=4)
+            .map(|k| prof(k as f64 * 0.1, bump(k as f64 * 0.1 + 0.1)))
+            .collect();
+        let opts = CompareOptions {
+            shift_time: true,
+            max_shift: Some(0.2),
+            ..Default::default()
+        };
         let c = compare_surfaces(&res, &reference, &opts).unwrap();
         assert!((c.shift - 0.1).abs() < 2e-3, "{}", c.shift);
         assert!(c.shifted.unwrap().rmse < 0.2 * c.unshifted.rmse);

@@ -55,7 +55,13 @@ pub fn front_of(s: &Snapshot, dx: f64, opts: &FrontOptions) -> FrontRow {
     } else {
         super::neighbours::largest_component(&s.fluid, link)
     };
-    let inside = || s.fluid.iter().zip(&body).filter(|(_, &b)| b).map(|(p, _)| p);
+    let inside = || {
+        s.fluid
+            .iter()
+            .zip(&body)
+            .filter(|(_, &b)| b)
+            .map(|(p, _)| p)
+    };
     let left = inside().map(|p| p[0]).fold(f64::INFINITY, f64::min);
     let (mut front, mut height) = (f64::NEG_INFINITY, 0.0f64);
     for p in inside() {
@@ -111,9 +117,15 @@ pub fn to_csv(rows: &[FrontRow], scaled: bool) -> String {
 pub fn from_table(t: &Table) -> std::result::Result<Fronts, FormatError> {
     let scaled = t.column(&["front"]).is_none() && t.column(&["Z"]).is_some();
     let (it, iz) = if scaled {
-        (t.need(&["T"], "non-dimensional time")?, t.need(&["Z"], "front/a")?)
+        (
+            t.need(&["T"], "non-dimensional time")?,
+            t.need(&["Z"], "front/a")?,
+        )
     } else {
-        (t.need(&["time", "t"], "time")?, t.need(&["front"], "front")?)
+        (
+            t.need(&["time", "t"], "time")?,
+            t.need(&["front"], "front")?,
+        )
     };
     let ih = t.column(if scaled { &["H"] } else { &["height"] });
     let mut rows: Vec<FrontRow> = Vec::with_capacity(t.rows.len());

@@ -116,8 +116,8 @@ impl RunDir {
     /// Reads one particle file.
     pub fn read(&self, f: &Frame) -> Result<Snapshot> {
         let name = f.path.display().to_string();
-        let text = std::fs::read_to_string(&f.path)
-            .with_context(|| format!("{name}: cannot read"))?;
+        let text =
+            std::fs::read_to_string(&f.path).with_context(|| format!("{name}: cannot read"))?;
         let np = self.indat.np as usize;
         let nb = self.indat.nb as usize;
         let recs = legacy_format::part::parse::<f64>(&name, &text, np)?;

@@ -53,7 +53,10 @@ impl Table {
             match &mut table {
                 None => {
                     let columns: Vec<String> = rec.iter().map(str::to_string).collect();
-                    if columns.iter().any(|c| c.is_empty() || c.parse::<f64>().is_ok()) {
+                    if columns
+                        .iter()
+                        .any(|c| c.is_empty() || c.parse::<f64>().is_ok())
+                    {
                         return Err(FormatError::new(
                             file,
                             line,
@@ -102,11 +105,9 @@ impl Table {
 
     /// The index of the first column named like one of `names` (case-insensitive).
     pub fn column(&self, names: &[&str]) -> Option<usize> {
-        names.iter().find_map(|n| {
-            self.columns
-                .iter()
-                .position(|c| c.eq_ignore_ascii_case(n))
-        })
+        names
+            .iter()
+            .find_map(|n| self.columns.iter().position(|c| c.eq_ignore_ascii_case(n)))
     }
 
     /// Like [`Table::column`], an error naming the file and its header when missing.
@@ -125,7 +126,11 @@ impl Table {
 /// A number as the CSV files write it: nine significant digits, shortest form.
 pub fn num(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
-        return if v.is_finite() { "0".into() } else { format!("{v}") };
+        return if v.is_finite() {
+            "0".into()
+        } else {
+            format!("{v}")
+        };
     }
     let r: f64 = format!("{v:.8e}").parse().unwrap_or(v);
     format!("{r}")
@@ -177,7 +182,10 @@ mod tests {
             "r.csv:3: a finite number in column h, found \"abc\""
         );
         let e = Table::parse("r.csv", "time,x,h\n0,0.1\n").unwrap_err();
-        assert_eq!(e.to_string(), "r.csv:2: 3 values (time,x,h), found 2 values");
+        assert_eq!(
+            e.to_string(),
+            "r.csv:2: 3 values (time,x,h), found 2 values"
+        );
         let e = Table::parse("r.csv", "1,2\n").unwrap_err();
         assert!(e.to_string().starts_with("r.csv:1: a header line"), "{e}");
     }

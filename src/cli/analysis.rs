@@ -5,7 +5,8 @@ use anyhow::{bail, Result};
 use sphysics::analysis::{compare, front, surface, table};
 use std::path::{Path, PathBuf};
 
-pub const SURFACE_ABOUT: &str = "Free-surface profile h(x) at every output time of a run (CSV time,x,h)";
+pub const SURFACE_ABOUT: &str =
+    "Free-surface profile h(x) at every output time of a run (CSV time,x,h)";
 pub const SURFACE_LONG: &str = "\
 Free-surface profile h(x) at every output time of a run folder (IPART at time 0, then PART_k at
 trec_ini + k*out, read with INDAT's np, nb, dx and output interval). CSV header `time,x,h`
@@ -162,10 +163,7 @@ pub fn compare(a: &CompareArgs) -> Result<()> {
         time_tol: None,
     };
     let (csv, summary) = if is_surface(&res) || is_surface(&reference) {
-        let (r, e) = (
-            surface::from_table(&res)?,
-            surface::from_table(&reference)?,
-        );
+        let (r, e) = (surface::from_table(&res)?, surface::from_table(&reference)?);
         let c = compare::compare_surfaces(&r, &e, &opts)?;
         (compare::surfaces_csv(&c), compare::surfaces_summary(&c))
     } else {

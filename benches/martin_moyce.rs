@@ -1,0 +1,69 @@
+//! Accuracy of the project's Martin & Moyce deck (`inputs/martin_moyce.txt`, a water column of
+//! width a = 0.1 m and height 2a): generates and runs it, takes the front (largest x of any
+//! fluid particle, non-dimensional Z = x/a at T = t·sqrt(2g/a)) and prints its RMS relative
+//! error against Martin & Moyce (1952) Table 2 over the table's T = 0.41–3.33, with the cost of
+//! the run (wall time, steps, particles). Target: an RMS error of at most 2 %.
+//!
+//! Environment: `SPHYSICS_VALIDATION` names the folder of the validation tables (default
+//! `../shared/validation`); without the table the benchmark says so and stops.
+
+use sphysics::analysis::compare::{compare_fronts, fronts_csv};
+use sphysics::analysis::front::{self, fronts, FrontOptions, Fronts};
+use sphysics::analysis::table::Table;
+use sphysics::solver::{run_with_stats, RunOptions};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The column width of the deck (m).
+const A: f64 = 0.1;
+
+fn main() -> anyhow::Result<()> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let table = std::env::var_os("SPHYSICS_VALIDATION")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("../shared/validation"))
+        .join("martin_moyce_1952_front_n2_2.csv");
+    if !table.is_file() {
+        eprintln!("{}: not found, benchmark skipped", table.display());
+        return Ok(());
+    }
+    let deck = root.join("inputs/martin_moyce.txt");
+    let text = std::fs::read_to_string(&deck)?;
+    let case = sphysics::legacy_format::deck::parse_deck(&deck.display().to_string(), &text)?;
+    let dir = std::env::temp_dir().join(format!("sphysics-bench-mm-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir)?;
+    sphysics::gen::generate(&case, &root.join("inputs"), &dir, &mut std::io::sink())?;
+    let t0 = Instant::now();
+    let stats = run_with_stats(
+        &dir,
+        &RunOptions {
+            quiet: true,
+            ..Default::default()
+        },
+    )?;
+    let secs = t0.elapsed().as_secs_f64();
+    let opts = FrontOptions {
+        scale: Some(A),
+        any_particle: true,
+        link: None,
+    };
+    let result = Fronts {
+        scaled: true,
+        rows: fronts(&dir, &opts)?,
+    };
+    let reference = front::from_table(&Table::read(&table)?)?;
+    let c = compare_fronts(&result, &reference, &Default::default())?;
+    print!("{}", fronts_csv(&c));
+    println!(
+        "martin_moyce: {} particles, {} steps, {:.1} s on {} threads; front RMS error {:.2} % over {} times (target <= 2 %)",
+        stats.np,
+        stats.steps,
+        secs,
+        rayon::current_num_threads(),
+        100.0 * c.rms,
+        c.rows.len()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    Ok(())
+}

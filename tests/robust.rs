@@ -268,7 +268,10 @@ fn huge_deck_is_refused_at_once() {
     let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
     let e = err(&o);
     assert_eq!(o.status.code(), Some(1), "{e}");
-    assert!(e.contains("deck.txt:17: asks for about"), "{e}");
+    assert!(
+        e.contains("deck.txt:17: \"Spacing dx,dz\" asks for about"),
+        "{e}"
+    );
     assert!(e.contains("particles") && e.contains("available"), "{e}");
     assert!(!d.join("out").exists());
 }

@@ -19,7 +19,7 @@ pub fn checked_deck(
     if let Some(n) = sphysics::estimate::particles(&case) {
         let line = lines
             .line("Spacing dx,dz")
-            .map(|l| format!("{name}:{l}"))
+            .map(|l| format!("{name}:{l}: \"Spacing dx,dz\""))
             .unwrap_or_else(|| name.to_string());
         sphysics::estimate::check_fits(&line, n, bytes_per_particle, max_particles)
             .map_err(anyhow::Error::msg)?;

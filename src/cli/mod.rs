@@ -1,10 +1,15 @@
 //! What the subcommands do, and how failures are reported: one line `sphysics: <reason>` on
 //! stderr, exit status 1 (2 for a bad command line).
 
+pub mod analysis;
+pub mod export;
 pub mod help;
+pub mod study;
+mod prepare;
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{Case, Geometry, PaddleType};
+pub use sphysics::solver::fast::Engine;
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -172,12 +177,21 @@ impl<W: Write> Write for Log<W> {
 }
 
 /// `sphysics gen [DECK] [--dir DIR]`.
-pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
+pub fn gen(
+    deck: Option<&Path>,
+    dir: Option<&Path>,
+    max_particles: Option<u64>,
+) -> anyhow::Result<()> {
     let deck = match deck {
         Some(p) => read_deck(p)?,
         None => read_stdin_deck()?,
     };
-    let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
+    let case = prepare::checked_deck(
+        &deck.name,
+        &deck.text,
+        sphysics::estimate::GEN_BYTES_PER_PARTICLE,
+        max_particles,
+    )?;
     let out = dir.unwrap_or(Path::new("."));
     let created = make_dir(out)?;
     let mut log = Log(std::io::stdout().lock());
@@ -188,16 +202,43 @@ pub fn gen(deck: Option<&Path>, dir: Option<&Path>) -> anyhow::Result<()> {
     r
 }
 
-/// `sphysics run [DIR] [--resume]`.
-pub fn run(dir: Option<&Path>, resume: bool) -> anyhow::Result<()> {
+/// The `--engine` value (clap has checked it).
+pub fn engine(name: &str) -> Engine {
+    match name {
+        "fast" => Engine::Fast,
+        _ => Engine::Parity,
+    }
+}
+
+/// `sphysics run [DIR] [--resume] [--vtu] [--engine E]`.
+pub fn run(dir: Option<&Path>, resume: bool, vtu: bool, engine: Engine) -> anyhow::Result<()> {
     let dir = dir.unwrap_or(Path::new("."));
     check_run_dir(dir)?;
-    #[allow(clippy::needless_update)] // the solver's options may gain fields
+    let on_output = if vtu {
+        Some(export::vtu_hook(dir, resume)?)
+    } else {
+        None
+    };
     let opts = sphysics::solver::RunOptions {
         resume,
+        on_output,
+        engine,
         ..Default::default()
     };
-    sphysics::solver::run(dir, &opts)
+    let before = sphysics::solver::tidy::snapshot(dir);
+    let t0 = std::time::Instant::now();
+    let r = sphysics::solver::run_with_stats(dir, &opts);
+    sphysics::study::status::write_if_asked(&r);
+    let stats = r?;
+    eprintln!(
+        "sphysics: wrote {} in {}: simulated time {} s in {} steps, wall time {:.1} s",
+        sphysics::solver::tidy::written_since(dir, &before).join(", "),
+        dir.display(),
+        stats.time,
+        stats.steps,
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(())
 }
 
 fn check_run_dir(dir: &Path) -> anyhow::Result<()> {
@@ -267,10 +308,22 @@ fn same_folder(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// `sphysics case DECK [--dir DIR]`: gen, then run, in the deck's folder (or DIR).
-pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
+/// `sphysics case DECK [--dir DIR] [--vtu] [--max-particles N] [--engine E]`: gen, then run, in
+/// the deck's folder (or DIR).
+pub fn case(
+    deck_path: &Path,
+    dir: Option<&Path>,
+    vtu: bool,
+    max_particles: Option<u64>,
+    engine: Engine,
+) -> anyhow::Result<()> {
     let deck = read_deck(deck_path)?;
-    let case = legacy_format::deck::parse_deck(&deck.name, &deck.text)?;
+    let case = prepare::checked_deck(
+        &deck.name,
+        &deck.text,
+        sphysics::estimate::GEN_BYTES_PER_PARTICLE + sphysics::estimate::RUN_BYTES_PER_PARTICLE,
+        max_particles,
+    )?;
     let run_dir = dir
         .map(Path::to_path_buf)
         .unwrap_or_else(|| deck.dir.clone());
@@ -313,7 +366,7 @@ pub fn case(deck_path: &Path, dir: Option<&Path>) -> anyhow::Result<()> {
             log_path.display()
         );
     }
-    run(Some(&run_dir), false)
+    run(Some(&run_dir), false, vtu, engine)
 }
 
 #[cfg(test)]

@@ -90,7 +90,38 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> Forces<K>
     }
 }
 
-/// The parity engine's work, on the run's own grid.
+/// The fast engine (`--engine fast`, [`super::fast`]): the parity engine's cell lists and
+/// density filter, its own cell-sorted layout and gathered pair sums for `ac`. It evaluates
+/// the plain formulation with Dalrymple boundaries only ([`super::fast::check`] refuses the
+/// rest before any file is written).
+pub struct Fast<Kern, Visc>(PhantomData<(Kern, Visc)>);
+
+impl<Kern, Visc> Default for Fast<Kern, Visc> {
+    fn default() -> Self {
+        Fast(PhantomData)
+    }
+}
+
+impl<K: Real, Kern: Kernel, Visc: Viscosity> Forces<K> for Fast<Kern, Visc> {
+    #[inline]
+    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.check_limits_step()?;
+        sim.divide_grid()
+    }
+    #[inline]
+    fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.ac_correct_fast::<Kern, Visc>()
+    }
+    fn evaluate_conservative(&mut self, _sim: &mut Sim<K>) -> anyhow::Result<()> {
+        anyhow::bail!("the conservative Riemann formulation is not in the fast engine")
+    }
+    #[inline]
+    fn density_filter(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.density_filter::<Kern>()
+    }
+}
+
+/// The engines' work, on the run's own grid.
 impl<K: Real> Sim<K> {
     /// `ac` + `correct`; returns nothing, updates `visc_dt`.
     fn ac_correct<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(&mut self) {
@@ -111,6 +142,34 @@ impl<K: Real> Sim<K> {
             vort,
             super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass),
         );
+        self.after_ac::<Visc>(visc_dt, pairs);
+    }
+
+    /// `ac` of the fast engine (its own layout, gathered sums), then `correct`.
+    fn ac_correct_fast<Kern: Kernel, Visc: Viscosity>(&mut self) -> anyhow::Result<()> {
+        let vort = self.ipoute && self.cfg.ind.i_vort == 1;
+        let Some(f) = self.fast.as_mut() else {
+            anyhow::bail!("the fast engine's layout was not set up");
+        };
+        let (visc_dt, pairs) = f.ac::<K, Kern, Visc>(
+            &self.grid,
+            &mut self.st.p,
+            &mut self.st.acc,
+            &mut self.st.rates,
+            &self.pc,
+            &self.per,
+            self.cfg.nstart,
+            self.cfg.ind.eps,
+            self.visc_dt,
+            vort,
+        );
+        self.after_ac::<Visc>(visc_dt, pairs);
+        Ok(())
+    }
+
+    /// What follows every `ac` of the plain formulations: the new `visc_dt`, the statistics
+    /// and `correct` (or `correct_SPS`): gravity, and the XSPH velocities.
+    fn after_ac<Visc: Viscosity>(&mut self, visc_dt: f32, pairs: u64) {
         self.visc_dt = visc_dt;
         self.pairs += pairs;
         let nb = self.cfg.nb;

@@ -31,6 +31,7 @@ pub mod correct;
 pub mod energy;
 pub mod engine;
 pub mod eos;
+pub mod fast;
 pub mod filter;
 pub mod floating;
 pub mod getdata;
@@ -43,6 +44,7 @@ pub mod real;
 pub mod riemann;
 pub mod simulate;
 pub mod step;
+pub mod tidy;
 pub mod timestep;
 pub mod verlet;
 pub mod viscosity;
@@ -70,6 +72,21 @@ pub struct RunOptions {
     pub checkpoint: bool,
     /// no progress lines on stdout
     pub quiet: bool,
+    /// called after each PART_nnnn (with its VORT_nnnn) and EPART is on disk (`--vtu`)
+    pub on_output: Option<OutputHook>,
+    /// the parity engine (default) or the fast one
+    pub engine: fast::Engine,
+}
+
+/// A callback told the name and simulation time of each particle file once it is written.
+/// It reads what the run wrote and writes elsewhere; an error it returns stops the run.
+#[derive(Clone)]
+pub struct OutputHook(pub std::sync::Arc<dyn Fn(&str, f32) -> anyhow::Result<()> + Send + Sync>);
+
+impl std::fmt::Debug for OutputHook {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("OutputHook")
+    }
 }
 
 impl Default for RunOptions {
@@ -81,6 +98,8 @@ impl Default for RunOptions {
             max_steps: None,
             checkpoint: true,
             quiet: false,
+            on_output: None,
+            engine: fast::Engine::Parity,
         }
     }
 }
@@ -94,6 +113,12 @@ pub struct RunStats {
     pub kernel_calls: u64,
     /// neighbour interactions evaluated by `ac` (each pair once per sweep)
     pub pairs: u64,
+    /// simulated time reached (s)
+    pub time: f64,
+    /// seconds spent in the time loop (no start-up, no final files)
+    pub loop_secs: f64,
+    /// bytes held by the run's per-particle arrays and cell lists at the end
+    pub bytes: usize,
 }
 
 /// The position kind: `--precision`-like option, `precision_kind.2D`, or the single deck.
@@ -189,6 +214,10 @@ pub fn run_with_stats(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats>
 
 fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> {
     let mut sim = Sim::<K>::start(dir, opts)?;
+    if opts.engine == fast::Engine::Fast {
+        fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
+        sim.fast = Some(Box::default());
+    }
     if opts.resume {
         let p = dir.join(checkpoint::CKPT_NAME);
         let data = std::fs::read(&p).with_context(|| {
@@ -199,6 +228,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         })?;
         sim.restore_checkpoint(&data)?;
     } else {
+        tidy::before_run(dir, sim.itime == 0)?;
         sim.write_initial_files()?;
     }
     let ind = &sim.cfg.ind;
@@ -228,12 +258,33 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
             }
         };
     }
+    // the fast engine's options (fast::check refused every other one)
+    macro_rules! fast_engine {
+        () => {{
+            macro_rules! fast_visc {
+                ($kern:ty) => {
+                    match ind.i_viscos {
+                        1 => sim.run_loop(&mut engine::Fast::<$kern, Artificial>::default(), opts),
+                        _ => sim.run_loop(&mut engine::Fast::<$kern, Laminar>::default(), opts),
+                    }
+                };
+            }
+            match ind.i_kernel {
+                1 => fast_visc!(Gaussian),
+                2 => fast_visc!(Quadratic),
+                3 => fast_visc!(Cubic),
+                _ => fast_visc!(Wendland),
+            }
+        }};
+    }
     let floating = sim.rigid.file.first_answer == 1;
     if ind.i_riemann_solver == 1 {
         return match ind.ibc {
             1 if floating => kern!(conservative::MonaghanFloatingConservative),
             1 => kern!(conservative::MonaghanConservative),
-            n => bail!("the conservative Riemann solver with IBC = {n} is not ported yet"),
+            n => bail!(
+                "INDAT line 5: the conservative Riemann solver with IBC = {n} is refused: SPHysics links the plain Dalrymple pair routines into its conservative scheme, and that run diverges (Case1: pressures of 1e23 by its end)"
+            ),
         };
     }
     if ind.i_riemann_solver == 2 {
@@ -249,6 +300,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         1 if floating => kern!(floating::MonaghanFloating),
         1 => kern!(Monaghan),
         2 if floating => kern!(DalrympleFloating),
+        2 if opts.engine == fast::Engine::Fast => fast_engine!(),
         2 => kern!(Dalrymple),
         n => bail!("INDAT line 5: IBC must be 1 or 2, found {n}"),
     }

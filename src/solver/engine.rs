@@ -14,7 +14,7 @@
 //! into both particles of each pair.
 
 use super::ac::{ac_main, ac_sweep, AcCtx};
-use super::boundary::{BoundaryTreatment, FbSweep};
+use super::boundary::BoundaryTreatment;
 use super::correct::{correct, correct_sps};
 use super::filter::Filter;
 use super::kernels::Kernel;
@@ -223,22 +223,7 @@ impl<K: Real> Sim<K> {
                 a.curl_b = 0.0;
             }
         }
-        let rb = &mut self.rigid;
-        rb.x_friction.iter_mut().for_each(|v| *v = 0.0);
-        rb.z_friction.iter_mut().for_each(|v| *v = 0.0);
-        rb.nb_in_friction.iter_mut().for_each(|v| *v = 0);
-        let fb = FbSweep {
-            x_friction: &mut rb.x_friction,
-            z_friction: &mut rb.z_friction,
-            nb_in_friction: &mut rb.nb_in_friction,
-            x_nonfriction: &rb.x_nonfriction,
-            z_nonfriction: &rb.z_nonfriction,
-            friction_coeff: &rb.friction_coeff,
-            body_of: &rb.body_of,
-            one_over_u_parallel_max: rb.one_over_u_parallel_max,
-            vnorm_mass: self.cfg.vnorm_mass,
-            log: None,
-        };
+        let fb = super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass);
         let mut ctx = AcCtx {
             acc: &mut st.acc,
             tau: &st.tau,

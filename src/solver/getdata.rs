@@ -4,6 +4,7 @@
 use super::ac::Periodic;
 use super::boundary::{update_normals, Normals};
 use super::cells::{setup_grid, Container, Grid};
+use super::config::Options;
 use super::correct::SpsConsts;
 use super::eos::Eos;
 use super::kernels::{Cubic, Gaussian, Kernel, KernelConsts, Quadratic, Wendland};
@@ -12,6 +13,7 @@ use super::particles::Particle;
 use super::poute::Log;
 use super::real::Real;
 use anyhow::{bail, Context};
+use legacy_format::deck::{BoundaryKind, EquationOfState};
 use legacy_format::fortran::{char_n, list_record, Item};
 use legacy_format::indat::Indat;
 use legacy_format::sidefiles::{
@@ -23,6 +25,8 @@ use std::path::Path;
 #[derive(Debug, Clone)]
 pub struct Config {
     pub ind: Indat,
+    /// the options of INDAT, typed and checked
+    pub options: Options,
     pub dx0: f32,
     pub dy0: f32,
     pub dz0: f32,
@@ -108,6 +112,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         );
         ind.i_riemann_solver = 0;
     }
+    let options = Options::from_indat(&ind, false)?;
     log.blank_print();
     log.both(&list_record(&[Item::S("Periodicity ")]));
     log.both(&list_record(&[Item::S("i_periodicOBs")]));
@@ -169,8 +174,8 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     let nb = ind.nb as usize;
     let nbf = ind.nbf as usize;
     let mut cs0 = 0.0f32;
-    let eos = match ind.i_eos {
-        1 => {
+    let eos = match options.eos {
+        EquationOfState::Tait { .. } => {
             cs0 = ((ind.gamma * ind.b) / ind.rho0).sqrt();
             log.both(&list_record(&[
                 Item::S("cs0=sqrt(gamma*B/rho0)= "),
@@ -188,12 +193,11 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
                 cs0,
             }
         }
-        2 => Eos::IdealGas { gamma: ind.gamma },
-        3 => Eos::Morris {
+        EquationOfState::IdealGas { .. } => Eos::IdealGas { gamma: ind.gamma },
+        EquationOfState::Morris { .. } => Eos::Morris {
             cs0: 0.0,
             rho0: ind.rho0,
         },
-        n => bail!("INDAT line 10: i_EoS must be 1 (Tait), 2 (ideal gas) or 3 (Morris), found {n}"),
     };
     if ind.ibc == 2 {
         log.both(&list_record(&[
@@ -315,9 +319,9 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         })
         .collect();
     let mut normals = Normals::default();
-    let nstart = match ind.ibc {
-        2 => 0,
-        1 => {
+    let nstart = match options.boundary {
+        BoundaryKind::Dynamic { .. } => 0,
+        BoundaryKind::Repulsive { .. } => {
             let recs = legacy_format::sidefiles::parse_normals(
                 "NORMALS.init",
                 &read(dir, "NORMALS.init")?,
@@ -358,7 +362,6 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
             update_normals(&mut normals, &particles, 0..nb, &per0, 0, h);
             nb
         }
-        n => bail!("INDAT line 5: IBC must be 1 or 2, found {n}"),
     };
     // gate
     let gf = GateFile::parse("gate", &read(dir, "gate")?)?;
@@ -380,6 +383,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     let iopt_wavemaker = wavemaker.first_answer == 1;
     let iopt_wedge = tsunami.iopt_wedge == 1;
     let iopt_fb = bodies.first_answer == 1;
+    let options = Options::from_indat(&ind, iopt_fb)?;
     let mut movers = Movers::default();
     if iopt_wavemaker {
         let Some(w) = wavemaker.paddles.first() else {
@@ -596,6 +600,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         tsunami,
         iopt_moving_object,
         periodic_x,
+        options,
         ind,
     };
     Ok(Loaded {

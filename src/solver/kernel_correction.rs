@@ -28,18 +28,6 @@ pub enum KernelCorrection {
     Kgc,
 }
 
-impl KernelCorrection {
-    /// From INDAT's `i_kernelcorrection`.
-    pub fn from_indat(n: i32) -> Option<Self> {
-        match n {
-            0 => Some(KernelCorrection::None),
-            1 => Some(KernelCorrection::Kc),
-            2 => Some(KernelCorrection::Kgc),
-            _ => None,
-        }
-    }
-}
-
 /// `kernel_correction(i, j)`: the kernel gradients `(frxi, frzi, frxj, frzj)` the pair uses;
 /// KC also adds to the Shepard sums.
 #[allow(clippy::too_many_arguments)]

@@ -5,9 +5,11 @@
 //! [`kernels`], [`kernel_correction`], [`eos`], [`viscosity`], [`boundary`], [`ac`] (the pair
 //! sweep, written once), [`correct`], [`step`] (predictor–corrector, symplectic), [`verlet`],
 //! [`beeman`], [`timestep`], [`filter`], [`moving`], [`energy`], [`poute`], [`checkpoint`].
-//! The options that act per pair (kernel, viscosity, boundary treatment) and the position kind
-//! K are chosen once here and monomorphised into [`simulate::Sim::run_loop`]; the integrator,
-//! the kernel correction and the density filter are matched at run time.
+//! [`config`] reads INDAT's options into typed values and refuses what cannot run before any
+//! file is written; [`dispatch`] turns them into the monomorphised [`simulate::Sim::run_loop`]
+//! (kernel, viscosity, boundary treatment and the position kind K as type parameters); the
+//! steppers reach the neighbours only through [`engine::Forces`]. The integrator, the kernel
+//! correction and the density filter are matched at run time.
 //!
 //! Beyond the Fortran (no effect on any output it could write):
 //! - no fixed capacities: a cell holds any number of particles (the Fortran stopped above 120)
@@ -26,8 +28,10 @@ pub mod beeman;
 pub mod boundary;
 pub mod cells;
 pub mod checkpoint;
+pub mod config;
 pub mod conservative;
 pub mod correct;
+pub mod dispatch;
 pub mod energy;
 pub mod engine;
 pub mod eos;
@@ -50,12 +54,9 @@ pub mod verlet;
 pub mod viscosity;
 
 use anyhow::{bail, Context};
-use boundary::{Dalrymple, DalrympleFloating, Monaghan};
-use kernels::{Cubic, Gaussian, Quadratic, Wendland};
 use real::Real;
 use simulate::Sim;
 use std::path::Path;
-use viscosity::{Artificial, Laminar, LaminarSps};
 
 /// Options of `sphysics run`.
 #[derive(Debug, Clone)]
@@ -231,77 +232,6 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         tidy::before_run(dir, sim.itime == 0)?;
         sim.write_initial_files()?;
     }
-    let ind = &sim.cfg.ind;
-    macro_rules! go {
-        ($kern:ty, $visc:ty, $bc:ty) => {
-            sim.run_loop(&mut engine::Parity::<$kern, $visc, $bc>::default(), opts)
-        };
-    }
-    macro_rules! visc {
-        ($kern:ty, $bc:ty) => {
-            match ind.i_viscos {
-                1 => go!($kern, Artificial, $bc),
-                2 => go!($kern, Laminar, $bc),
-                3 => go!($kern, LaminarSps, $bc),
-                n => bail!("INDAT line 4: i_viscos must be 1, 2 or 3, found {n}"),
-            }
-        };
-    }
-    macro_rules! kern {
-        ($bc:ty) => {
-            match ind.i_kernel {
-                1 => visc!(Gaussian, $bc),
-                2 => visc!(Quadratic, $bc),
-                3 => visc!(Cubic, $bc),
-                5 => visc!(Wendland, $bc),
-                n => bail!("INDAT line 1: i_kernel must be 1, 2, 3 or 5, found {n}"),
-            }
-        };
-    }
-    // the fast engine's options (fast::check refused every other one)
-    macro_rules! fast_engine {
-        () => {{
-            macro_rules! fast_visc {
-                ($kern:ty) => {
-                    match ind.i_viscos {
-                        1 => sim.run_loop(&mut engine::Fast::<$kern, Artificial>::default(), opts),
-                        _ => sim.run_loop(&mut engine::Fast::<$kern, Laminar>::default(), opts),
-                    }
-                };
-            }
-            match ind.i_kernel {
-                1 => fast_visc!(Gaussian),
-                2 => fast_visc!(Quadratic),
-                3 => fast_visc!(Cubic),
-                _ => fast_visc!(Wendland),
-            }
-        }};
-    }
-    let floating = sim.rigid.file.first_answer == 1;
-    if ind.i_riemann_solver == 1 {
-        return match ind.ibc {
-            1 if floating => kern!(conservative::MonaghanFloatingConservative),
-            1 => kern!(conservative::MonaghanConservative),
-            n => bail!(
-                "INDAT line 5: the conservative Riemann solver with IBC = {n} is refused: SPHysics links the plain Dalrymple pair routines into its conservative scheme, and that run diverges (Case1: pressures of 1e23 by its end)"
-            ),
-        };
-    }
-    if ind.i_riemann_solver == 2 {
-        return match ind.ibc {
-            1 if floating => bail!(
-                "iRiemannSolver = 2 with floating bodies (celij/self_BC_Monaghan_FloatingBodies_RiemannNonConservative) is not ported yet"
-            ),
-            1 => kern!(riemann::MonaghanRiemannNc),
-            n => bail!("the non-conservative Riemann solver with IBC = {n} is not ported yet"),
-        };
-    }
-    match ind.ibc {
-        1 if floating => kern!(floating::MonaghanFloating),
-        1 => kern!(Monaghan),
-        2 if floating => kern!(DalrympleFloating),
-        2 if opts.engine == fast::Engine::Fast => fast_engine!(),
-        2 => kern!(Dalrymple),
-        n => bail!("INDAT line 5: IBC must be 1 or 2, found {n}"),
-    }
+    let options = sim.cfg.options;
+    dispatch::run_loop(&mut sim, &options, opts)
 }

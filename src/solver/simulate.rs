@@ -1,5 +1,5 @@
 //! The main program (`SPHYSICS_2D.f`): start-up, the time loop and its output schedule
-//! (SPEC §3.3), generic over the position kind and the per-pair options.
+//!, generic over the position kind and the per-pair options.
 
 use super::ac::{PairConsts, Periodic};
 use super::cells::{Container, Grid};
@@ -7,12 +7,14 @@ use super::energy::energy;
 use super::engine::Forces;
 use super::filter::{Filter, FilterWork};
 use super::getdata::{getdata, Config};
+use super::kernel_correction::KernelCorrection;
 use super::particles::State;
 use super::poute::{poute, vort_text, Log, Outputs, PouteInfo};
 use super::real::Real;
 use super::step::Integrator;
 use super::{RunOptions, RunStats};
-use anyhow::{anyhow, bail};
+use anyhow::anyhow;
+use legacy_format::deck::{Algorithm, DensityFilter, RiemannSolver};
 use legacy_format::fortran::{char_n, i_w_zero, list_record, Item};
 use legacy_format::sidefiles::{FloatingBodiesFile, RestartRecord};
 use std::path::Path;
@@ -98,54 +100,28 @@ impl<K: Real> Sim<K> {
         log.out("  ");
         let ld = getdata::<K>(dir, &mut log)?;
         let cfg = ld.cfg;
-        let integrator = match cfg.ind.i_algorithm {
-            1 if cfg.ind.i_riemann_solver == 1 => Integrator::PredictorCorrectorConservative,
-            1 => Integrator::PredictorCorrector,
-            2 if cfg.ind.i_riemann_solver == 0 => Integrator::Verlet,
-            3 if cfg.ind.i_riemann_solver == 1 => Integrator::SymplecticConservative,
-            3 => Integrator::Symplectic,
-            4 if cfg.ind.i_riemann_solver == 0 => Integrator::Beeman,
-            2 | 4 => bail!(
-                "INDAT line 2: i_algorithm = {} with iRiemannSolver = {} is refused: SPHYSICSgen_2D stops on Verlet or Beeman with the conservative solver, and with the non-conservative one and repulsive walls SPHYSICS_2D's Verlet run stops at its first step with NaN in the Riemann solver",
-                cfg.ind.i_algorithm,
-                cfg.ind.i_riemann_solver
-            ),
-            n => bail!("INDAT line 2: i_algorithm must be 1..4, found {n}"),
+        let o = cfg.options;
+        let conservative = matches!(o.riemann, RiemannSolver::Conservative { .. });
+        let integrator = match o.algorithm {
+            Algorithm::PredictorCorrector if conservative => {
+                Integrator::PredictorCorrectorConservative
+            }
+            Algorithm::PredictorCorrector => Integrator::PredictorCorrector,
+            Algorithm::Verlet { .. } => Integrator::Verlet,
+            Algorithm::Symplectic if conservative => Integrator::SymplecticConservative,
+            Algorithm::Symplectic => Integrator::Symplectic,
+            Algorithm::Beeman => Integrator::Beeman,
         };
-        let filter = match cfg.ind.i_density_filter {
-            0 => Filter::None,
-            1 => Filter::Shepard,
-            2 => Filter::Mls,
-            n => bail!("INDAT line 3: i_densityFilter must be 0, 1 or 2, found {n}"),
+        let filter = match o.filter {
+            DensityFilter::None => Filter::None,
+            DensityFilter::Shepard => Filter::Shepard,
+            DensityFilter::Mls => Filter::Mls,
         };
-        if filter != Filter::None && cfg.ind.ndt_filter_perform < 1 {
-            bail!(
-                "INDAT line 46: ndt_FilterPerform must be >= 1 with a density filter, found {}",
-                cfg.ind.ndt_filter_perform
-            );
-        }
-        let Some(kcorr) =
-            super::kernel_correction::KernelCorrection::from_indat(cfg.ind.i_kernel_correction)
-        else {
-            bail!(
-                "INDAT line 38: i_kernelcorrection must be 0, 1 or 2, found {}",
-                cfg.ind.i_kernel_correction
-            );
+        let kcorr = match o.kernel_correction {
+            legacy_format::deck::KernelCorrection::None => KernelCorrection::None,
+            legacy_format::deck::KernelCorrection::Kernel => KernelCorrection::Kc,
+            legacy_format::deck::KernelCorrection::Gradient => KernelCorrection::Kgc,
         };
-        if kcorr != super::kernel_correction::KernelCorrection::None
-            && cfg.ind.i_riemann_solver != 0
-        {
-            bail!("INDAT line 38: kernel corrections with a Riemann solver are not ported yet");
-        }
-        match cfg.ind.i_riemann_solver {
-            0 | 1 => {}
-            2 if cfg.ind.ibc != 1 => bail!(
-                "INDAT line 5: the non-conservative Riemann solver with IBC = {} is not a combination SPHysics offers",
-                cfg.ind.ibc
-            ),
-            2 => {}
-            n => bail!("INDAT line 39: iRiemannSolver must be 0, 1 or 2, found {n}"),
-        }
         let per = Periodic {
             on: cfg.periodic_x,
             seam: (2.0 * cfg.kc.support) * cfg.ind.h,

@@ -1,4 +1,4 @@
-//! INDAT: the 47 one-value lines the generator writes and the solver reads (SPEC §2.2).
+//! INDAT: the 47 one-value lines the generator writes and the solver reads.
 
 use crate::error::Result;
 use crate::fortran::{es13_7, list_record, Item};

@@ -1,4 +1,4 @@
-//! IPART / PART_nnnn / EPART / DETPART: np records of `7E16.8` (SPEC §2.5, §3.2).
+//! IPART / PART_nnnn / EPART / DETPART: np records of `7E16.8`.
 
 use crate::error::{FormatError, Result};
 use crate::fortran::FortranReal;

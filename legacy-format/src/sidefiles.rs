@@ -1,4 +1,4 @@
-//! The generator's small side files (all list-directed, one WRITE per line; SPEC §2.6, §2.7):
+//! The generator's small side files (all list-directed, one WRITE per line):
 //! matlabin, gate, obstacle, wavemaker, Floating_Bodies.txt (and the solver's
 //! Floating_Bodies.RESTART), Tsunami_Landslide.txt, NORMALS.init, Benchmark_4_initialPositions.dat,
 //! and the RESTART record. Each has `to_text` (byte-exact) and `parse` (accepts the Fortran's files).

@@ -14,7 +14,7 @@ use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// The data file the solver reads for a sliding wedge (SPEC §3.1).
+/// The data file the solver reads for a sliding wedge.
 const WEDGE_DATA: &str = "Benchmark_4_run30.txt";
 
 /// Prints `sphysics: <msg>` on one line of stderr and returns `code`.

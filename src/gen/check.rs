@@ -1,5 +1,5 @@
-//! `position_check`: warns about particles closer than 0.1·dx and 0.1·dz to each other (SPEC
-//! §2.10). Warnings only; the Fortran's cell-capacity stops are not limits here.
+//! `position_check`: warns about particles closer than 0.1·dx and 0.1·dz to each other.
+//! Warnings only; the Fortran's cell-capacity stops are not limits here.
 
 use super::state::State;
 use std::collections::HashMap;

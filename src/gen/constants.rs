@@ -1,4 +1,4 @@
-//! Derived constants of the program body (SPEC §2.1) and the INDAT record (§2.2).
+//! Derived constants of the program body and the INDAT record.
 
 use super::state::State;
 use legacy_format::deck::{

@@ -1,4 +1,4 @@
-//! Geometry 3: particles given in the file `INI_POS_VEL` (`external_geometry`, SPEC §1.5).
+//! Geometry 3: particles given in the file `INI_POS_VEL` (`external_geometry`).
 //!
 //! File: line 1 `np, nb, nbf`; line 2 `dx, dz`; line 3 `lattice`; then np records `x, z, u, w`
 //! (list-directed). The Fortran gives every particle `pressure()` and the boundary particles

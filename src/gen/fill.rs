@@ -1,4 +1,4 @@
-//! Fluid particles (SPEC §2.3.3): `fill_part`, `drop`, `set` and the solitary `wave`.
+//! Fluid particles: `fill_part`, `drop`, `set` and the solitary `wave`.
 
 use super::state::{int, nint, r4, Consts, Region, State};
 use legacy_format::deck::{FillRegion, SetParticle, SolitaryWave};

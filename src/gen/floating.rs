@@ -1,4 +1,4 @@
-//! Floating bodies (`FloatingSquare_Particles`, `Antifer_Particles`; SPEC §1.11 / §2.3.2).
+//! Floating bodies (`FloatingSquare_Particles`, `Antifer_Particles`).
 
 use super::output::BodyRec;
 use super::state::{nint, BodyShape, Consts, State};

@@ -1,5 +1,5 @@
 //! The case generator (SPHYSICSgen_2D): a deck in, INDAT / IPART / matlabin and the side files
-//! out, byte for byte as the Fortran writes them (SPEC §1–§2).
+//! out, byte for byte as the Fortran writes them.
 //!
 //! Everything is generated in memory first; files are written (atomically, one by one) only
 //! when the whole case has been generated, so a deck or side-input error leaves no output.

@@ -1,4 +1,4 @@
-//! Boundary normals for repulsive boundaries (IBC = 1): `normals_Calc_2D` (SPEC §2.7).
+//! Boundary normals for repulsive boundaries (IBC = 1): `normals_Calc_2D`.
 
 use super::output::NormalRec;
 use super::state::State;

@@ -1,4 +1,4 @@
-//! Rectangular obstacles (`obstacle`, SPEC §1.6 / §2.3.2).
+//! Rectangular obstacles (`obstacle`).
 
 use super::output::ObstacleRec;
 use super::state::{nint, r4, Consts, State};

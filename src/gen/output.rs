@@ -1,4 +1,4 @@
-//! The generator's files as text, through the `legacy_format` writers (SPEC §2.5–2.9).
+//! The generator's files as text, through the `legacy_format` writers.
 
 use legacy_format::fortran::i_w;
 pub use legacy_format::sidefiles::{

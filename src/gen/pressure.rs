@@ -1,4 +1,4 @@
-//! Initial density, pressure and mass (SPEC §2.4): `pressure`, `correct_p_boundaries`,
+//! Initial density, pressure and mass: `pressure`, `correct_p_boundaries`,
 //! `p_boundaries`.
 
 use super::state::{Consts, Region, State};
@@ -93,7 +93,7 @@ mod tests {
 
     #[test]
     fn case1_particle_802() {
-        // SPEC §2.4: Case1 particle 802 at (0.045, 0.015); reference level h_SWL = 2 (67·dz = 2.01
+        // Case1 particle 802 at (0.045, 0.015); reference level h_SWL = 2 (67·dz = 2.01
         // is capped at h_SWL)
         let c = case1();
         assert_eq!(c.b as f64, 280285.71875f64);

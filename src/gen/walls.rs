@@ -1,5 +1,5 @@
 //! Tank walls (`boundaries_left`, `boundaries_right`, `boundaries_bottom`) and inner walls
-//! (`wall`), SPEC §2.3.1–2.3.2.
+//! (`wall`).
 
 use super::state::{int, nint, r4, Consts, State};
 

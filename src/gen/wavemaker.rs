@@ -1,4 +1,4 @@
-//! Wavemakers (`wavemaker`, SPEC §1.9 / §2.3.2): piston, piston-flap and piston with a
+//! Wavemakers (`wavemaker`): piston, piston-flap and piston with a
 //! prescribed motion file.
 
 use super::output::{FreqRec, WavemakerRec};

@@ -1,4 +1,4 @@
-//! The Raichlen sliding wedge (`RaichlenWedge_Particles`, BEACH only; SPEC §1.10 / §2.3.2).
+//! The Raichlen sliding wedge (`RaichlenWedge_Particles`, BEACH only).
 
 use super::state::{int, r4, Consts, State};
 use legacy_format::deck::Wedge;

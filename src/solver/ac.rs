@@ -1,6 +1,6 @@
 //! The pair sweep (`ac_2D.f`, and the identical traversals of `ac_Shepard`/`ac_MLS`), written
 //! once: cells row by row (x fastest), for each home cell East, North, North-West, North-East,
-//! then every cell with itself, then the x-periodic seams; boundary-home cells first (SPEC §5.5).
+//! then every cell with itself, then the x-periodic seams; boundary-home cells first.
 //! A [`PairOp`] receives each pair that passes the neighbour test, in the Fortran's visiting
 //! order, and scatters into both particles.
 

@@ -1,5 +1,5 @@
 //! The cell grid and its linked lists: `ini_divide`, `divide`, `keep_list`, `recover_list`,
-//! `check_limits_2D` and the grid set-up of getdata (SPEC §5.4).
+//! `check_limits_2D` and the grid set-up of getdata.
 //!
 //! Each cell holds, per kind (0 = boundary, 1 = fluid), the particle indices in the order
 //! `divide` appended them (ascending index). There is no per-cell capacity limit.
@@ -134,7 +134,7 @@ impl Grid {
     }
 }
 
-/// Grid set-up of getdata (SPEC §5.4 steps 1–7). Returns the grid, the container and the sph.out
+/// Grid set-up of getdata. Returns the grid, the container and the sph.out
 /// lines (container, zcontrol, grid) in order, and the stdout lines.
 pub struct GridSetup {
     pub grid: Grid,

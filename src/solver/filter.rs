@@ -1,6 +1,6 @@
-//! Density filters (SPEC §5.11): Shepard (`densityFilter_Shepard_2D.f`) and moving least
+//! Density filters: Shepard (`densityFilter_Shepard_2D.f`) and moving least
 //! squares (`densityFilter_MLS_2D.f` with `LU_decomposition_2D.f`). Both use the cell lists the
-//! corrector left and visit only fluid–fluid pairs, in the §5.5 order.
+//! corrector left and visit only fluid–fluid pairs, in the order of the `ac` pair sweep.
 
 #![allow(clippy::needless_range_loop)] // the Fortran's index loops over several arrays
 

@@ -1,4 +1,4 @@
-//! Time integrators. `step_predictor_corrector_2D.f` now (SPEC §5.2); symplectic, Verlet and
+//! Time integrators. `step_predictor_corrector_2D.f` now; symplectic, Verlet and
 //! Beeman plug in beside it through [`Integrator`], matched once per step.
 
 use super::boundary::update_normals;

@@ -1,4 +1,4 @@
-//! The SPHYSICSgen_2D deck (`CaseN.txt`): its prompt tree (SPEC §1) as a typed [`Case`].
+//! The SPHYSICSgen_2D deck (`CaseN.txt`): its prompt tree as a typed [`Case`].
 //!
 //! Values keep the Fortran variable's type (f32 for implicit REAL, f64 where the generator
 //! declares DOUBLE PRECISION). Where the original writes the raw answer to a file (the first
@@ -339,7 +339,7 @@ pub struct Objects {
     pub floating_bodies: Vec<FloatingBody>,
 }
 
-/// BOX geometry (SPEC §1.3).
+/// BOX geometry.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BoxGeometry {
     pub vlx: f32,
@@ -353,7 +353,7 @@ pub struct BoxGeometry {
     pub fluid: BoxFluid,
 }
 
-/// BEACH geometry (SPEC §1.4).
+/// BEACH geometry.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BeachGeometry {
     pub vlx: f32,

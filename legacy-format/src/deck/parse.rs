@@ -1,5 +1,5 @@
 //! The prompt-tree parser: one list-directed READ per prompt, in the order SPHYSICSgen_2D asks
-//! them (SPEC §1.2–1.12).
+//! them.
 //!
 //! Every prompt is one record (line). The line must hold every value the prompt needs; what
 //! follows them is a comment. A short line, a value of the wrong kind or an option the generator

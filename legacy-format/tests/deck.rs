@@ -208,6 +208,7 @@ fn each_kernel() {
         ("2", Kernel::Quadratic),
         ("3", Kernel::CubicSpline),
         ("5", Kernel::Wendland),
+        ("6", Kernel::QuinticSpline),
     ] {
         let c = parse("k.txt", &edit(&d, &[(2, &[answer])]));
         assert_eq!(c.kernel, kernel);

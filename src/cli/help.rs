@@ -55,7 +55,8 @@ given when the answer above them asks for them.
 
    1  restart             0 new run, 1 restart from RESTART, 2 new run writing RESTART,
                           3 restart with checkpointing
-   2  kernel              1 Gaussian, 2 quadratic, 3 cubic spline, 5 Wendland quintic
+   2  kernel              1 Gaussian, 2 quadratic, 3 cubic spline, 5 Wendland quintic,
+                          6 quintic spline (M6, reaches 3h)
    3  time integration    1 predictor-corrector, 2 Verlet, 3 symplectic, 4 Beeman
         Verlet:           ndt_VerletPerform (steps between corrective Euler steps)
    4  density filter      0 off, 1 Shepard, 2 MLS

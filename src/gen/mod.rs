@@ -108,7 +108,8 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
                 (1, "Gaussian"),
                 (2, "quadratic"),
                 (3, "cubic spline"),
-                (5, "Wendland")
+                (5, "Wendland"),
+                (6, "quintic spline")
             ]
         ),
         name(

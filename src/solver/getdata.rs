@@ -6,7 +6,7 @@ use super::boundary::{update_normals, Normals};
 use super::cells::{setup_grid, Container, Grid};
 use super::correct::SpsConsts;
 use super::eos::Eos;
-use super::kernels::{Cubic, Gaussian, Kernel, KernelConsts, Quadratic, Wendland};
+use super::kernels::{Cubic, Gaussian, Kernel, KernelConsts, Quadratic, Quintic, Wendland};
 use super::moving::{Paddle, Wedge};
 use super::particles::Particle;
 use super::poute::Log;
@@ -90,6 +90,7 @@ pub fn kernel_consts(i_kernel: i32, h: f32, pi: f32) -> Option<(KernelConsts, Ve
         Quadratic::ID => Quadratic::consts(h, pi),
         Cubic::ID => Cubic::consts(h, pi),
         Wendland::ID => Wendland::consts(h, pi),
+        Quintic::ID => Quintic::consts(h, pi),
         _ => return None,
     })
 }
@@ -527,7 +528,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
     log.sph("  ");
     let Some((kc, klines)) = kernel_consts(ind.i_kernel, h, pi) else {
         bail!(
-            "INDAT line 1: i_kernel={} is not a valid option (1 Gaussian, 2 quadratic, 3 cubic spline, 5 Wendland)",
+            "INDAT line 1: i_kernel={} is not a valid option (1 Gaussian, 2 quadratic, 3 cubic spline, 5 Wendland, 6 quintic spline)",
             ind.i_kernel
         );
     };

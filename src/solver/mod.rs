@@ -49,7 +49,7 @@ pub mod viscosity;
 
 use anyhow::{bail, Context};
 use boundary::{Dalrymple, DalrympleFloating, Monaghan};
-use kernels::{Cubic, Gaussian, Quadratic, Wendland};
+use kernels::{Cubic, Gaussian, Quadratic, Quintic, Wendland};
 use real::Real;
 use simulate::Sim;
 use std::path::Path;
@@ -224,7 +224,8 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
                 2 => visc!(Quadratic, $bc),
                 3 => visc!(Cubic, $bc),
                 5 => visc!(Wendland, $bc),
-                n => bail!("INDAT line 1: i_kernel must be 1, 2, 3 or 5, found {n}"),
+                6 => visc!(Quintic, $bc),
+                n => bail!("INDAT line 1: i_kernel must be 1, 2, 3, 5 or 6, found {n}"),
             }
         };
     }

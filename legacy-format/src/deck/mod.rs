@@ -29,6 +29,8 @@ pub enum Kernel {
     Quadratic = 2,
     CubicSpline = 3,
     Wendland = 5,
+    /// 6: quintic spline (M6), reaching 3h (not in the Fortran)
+    QuinticSpline = 6,
 }
 
 /// Prompt 3 (and 3a): `i_algorithm`, `ndt_VerletPerform`.

@@ -211,12 +211,14 @@ impl<'a> Deck<'a> {
                 (2, "quadratic"),
                 (3, "cubic spline"),
                 (5, "Wendland"),
+                (6, "quintic spline"),
             ],
         )? {
             1 => Kernel::Gaussian,
             2 => Kernel::Quadratic,
             3 => Kernel::CubicSpline,
-            _ => Kernel::Wendland,
+            5 => Kernel::Wendland,
+            _ => Kernel::QuinticSpline,
         };
         let algorithm = match self.option(
             "Time-stepping algorithm",

@@ -53,10 +53,11 @@ impl Options {
             2 => Kernel::Quadratic,
             3 => Kernel::CubicSpline,
             5 => Kernel::Wendland,
+            6 => Kernel::QuinticSpline,
             n => {
                 return refuse(
                     line::I_KERNEL,
-                    "i_kernel 1 (Gaussian), 2 (quadratic), 3 (cubic spline) or 5 (Wendland)",
+                    "i_kernel 1 (Gaussian), 2 (quadratic), 3 (cubic spline), 5 (Wendland) or 6 (quintic spline)",
                     n,
                 )
             }

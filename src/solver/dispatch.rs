@@ -9,7 +9,7 @@ use super::boundary::{Dalrymple, DalrympleFloating, Monaghan};
 use super::config::Options;
 use super::engine::{Fast, Parity};
 use super::fast::Engine;
-use super::kernels::{Cubic, Gaussian, Quadratic, Wendland};
+use super::kernels::{Cubic, Gaussian, Quadratic, Quintic, Wendland};
 use super::real::Real;
 use super::simulate::Sim;
 use super::viscosity::{Artificial, Laminar, LaminarSps};
@@ -43,6 +43,7 @@ pub fn run_loop<K: Real>(
                 Kernel::Quadratic => visc!(Quadratic, $bc),
                 Kernel::CubicSpline => visc!(Cubic, $bc),
                 Kernel::Wendland => visc!(Wendland, $bc),
+                Kernel::QuinticSpline => visc!(Quintic, $bc),
             }
         };
     }
@@ -75,6 +76,7 @@ pub fn run_loop<K: Real>(
                 Kernel::Quadratic => fast!(Quadratic),
                 Kernel::CubicSpline => fast!(Cubic),
                 Kernel::Wendland => fast!(Wendland),
+                Kernel::QuinticSpline => fast!(Quintic),
             }
         }
         (RiemannSolver::None, false, false) => kern!(Dalrymple),

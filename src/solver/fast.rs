@@ -57,7 +57,7 @@ pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
     let refuse = |what: String| -> anyhow::Result<()> {
         bail!("{what} is not in the fast engine; use the default engine (leave out --engine fast)")
     };
-    if !matches!(ind.i_kernel, 1 | 2 | 3 | 5) {
+    if !matches!(ind.i_kernel, 1 | 2 | 3 | 5 | 6) {
         return refuse(format!("INDAT line 1: kernel i_kernel = {}", ind.i_kernel));
     }
     if !matches!(ind.i_algorithm, 1 | 3) {

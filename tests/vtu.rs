@@ -169,6 +169,23 @@ fn run_vtu_is_read_back_by_meshio_and_equals_sphysics_vtu() {
         assert!(x == y, "vtu/{n}: run --vtu and sphysics vtu differ");
     }
 
+    // --vtu changes none of the run's own files (sph.out holds wall-clock seconds)
+    let c = root.join("c");
+    ok(
+        &sphysics(&["case", deck.to_str().unwrap(), "--dir", c.to_str().unwrap()]),
+        "sphysics case",
+    );
+    let run_files: Vec<String> = sorted_names(&c)
+        .into_iter()
+        .filter(|n| n != "sph.out")
+        .collect();
+    assert!(run_files.contains(&"PART_0001".to_string()));
+    for n in &run_files {
+        let x = std::fs::read(a.join(n)).unwrap();
+        let y = std::fs::read(c.join(n)).unwrap();
+        assert!(x == y, "{n}: differs between runs with and without --vtu");
+    }
+
     if let Some(py) = python() {
         check(&py, &a);
     }

@@ -18,6 +18,7 @@ use anyhow::{anyhow, bail, Context};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::{DerivedColorMap, ViridisRGB};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::{Path, PathBuf};
 
 /// The field that colours the fluid particles of a frame.
@@ -121,12 +122,14 @@ fn tick_label(v: f64, span: f64) -> String {
     } else {
         (-step.log10()).ceil().max(0.0) as usize + 1
     };
-    let s = format!("{v:.decimals$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
+    let mut s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s = s.trim_end_matches('0').trim_end_matches('.').to_string();
     }
+    if s == "-0" {
+        s = "0".to_string();
+    }
+    s
 }
 
 /// Colours of the boundary particles (drawn apart from the coloured fluid).
@@ -213,7 +216,8 @@ pub fn frame_png(
             .titled(&title, (FONT, 26).into_font().style(FontStyle::Bold))
             .map_err(plot_err)?;
         let (w, _) = body.dim_in_pixel();
-        let (main, bar) = body.split_horizontally(w.saturating_sub(170));
+        let (main, bar) = body.split_horizontally(w.saturating_sub(150));
+        let (key, main) = main.split_vertically(LEGEND_H);
         let pad = 0.02 * (xr.1 - xr.0).max(zr.1 - zr.0) + dx;
         let (xr, zr) = ((xr.0 - pad, xr.1 + pad), (zr.0 - pad, zr.1 + pad));
         let build = |xr: (f64, f64), zr: (f64, f64)| {
@@ -251,16 +255,15 @@ pub fn frame_png(
             .map_err(plot_err)?;
         let radius = ((0.5 * dx / scale).round() as i32).clamp(1, 10);
         let at = |i: usize| (parts.x[i], parts.z[i]);
-        let mid = colour(0.5 * (vmin + vmax));
         chart
             .draw_series(
                 (0..run.np)
                     .filter(|&i| fluid(i))
                     .map(|i| Circle::new(at(i), radius, colour(values[i]).filled())),
             )
-            .map_err(plot_err)?
-            .label(format!("fluid ({})", field.key()))
-            .legend(move |(x, y)| Circle::new((x + 10, y), 6, mid.filled()));
+            .map_err(plot_err)?;
+        let fluid_label = format!("fluid (coloured by {})", field.key());
+        let mut keys = vec![(colour(0.5 * (vmin + vmax)), fluid_label.as_str())];
         for (kind, c, label) in [
             (KIND_FIXED, FIXED_COLOUR, "fixed boundary"),
             (KIND_MOVING, MOVING_COLOUR, "moving boundary"),
@@ -275,20 +278,36 @@ pub fn frame_png(
                         .filter(|&i| run.kinds[i] == kind)
                         .map(|i| Circle::new(at(i), radius, c.filled())),
                 )
-                .map_err(plot_err)?
-                .label(label)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 6, c.filled()));
+                .map_err(plot_err)?;
+            keys.push((c, label));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 17))
-            .draw()
-            .map_err(plot_err)?;
+        legend_strip(&key, 15 + 80, &keys)?;
         colour_bar(&bar, field, (vmin, vmax), &colour)
     })
+}
+
+/// Height of the legend strip above a frame's plot.
+const LEGEND_H: u32 = 34;
+
+/// The legend of a frame, one row above the plot (never over a particle): a dot and a label
+/// per kind of particle drawn, from `x0` pixels.
+fn legend_strip(
+    area: &DrawingArea<BitMapBackend, Shift>,
+    x0: i32,
+    keys: &[(RGBColor, &str)],
+) -> anyhow::Result<()> {
+    let style = TextStyle::from((FONT, 17).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    let y = LEGEND_H as i32 / 2;
+    let mut x = x0;
+    for (c, label) in keys {
+        area.draw(&Circle::new((x + 7, y), 7, c.filled()))
+            .map_err(plot_err)?;
+        area.draw(&Text::new(label.to_string(), (x + 20, y), style.clone()))
+            .map_err(plot_err)?;
+        let (w, _) = area.estimate_text_size(label, &style).map_err(plot_err)?;
+        x += 20 + w as i32 + 30;
+    }
+    Ok(())
 }
 
 /// The colour bar at the right of a frame, over the same height as the plot.
@@ -299,11 +318,11 @@ fn colour_bar(
     colour: &dyn Fn(f64) -> RGBColor,
 ) -> anyhow::Result<()> {
     let mut bar = ChartBuilder::on(area)
-        .margin_top(15)
+        .margin_top(15 + LEGEND_H)
         .margin_bottom(15 + 55)
         .margin_left(10)
         .margin_right(5)
-        .set_label_area_size(LabelAreaPosition::Right, 105)
+        .set_label_area_size(LabelAreaPosition::Right, 85)
         .build_cartesian_2d(0.0..1.0, vmin..vmax)
         .map_err(plot_err)?;
     let span = vmax - vmin;
@@ -367,6 +386,7 @@ fn line_chart(
     builder
         .caption(caption, (FONT, 22))
         .margin(15)
+        .margin_right(35)
         .x_label_area_size(55)
         .y_label_area_size(105);
     let series_style = |l: &Line| l.colour.stroke_width(2);
@@ -635,8 +655,9 @@ mod tests {
     #[test]
     fn ticks() {
         assert_eq!(tick_label(0.25, 1.0), "0.25");
+        assert_eq!(tick_label(0.5, 1.0), "0.5");
         assert_eq!(tick_label(1200.0, 3000.0), "1200");
-        assert_eq!(tick_label(-0.0, 1.0), "0.00");
+        assert_eq!(tick_label(-0.0, 1.0), "0");
         assert_eq!(tick_label(2.0e-4, 1.0e-4), "2.00e-4");
     }
 

@@ -32,6 +32,9 @@ enum Cmd {
         /// Folder to write into, created if needed [default: the current folder]
         #[arg(long, value_name = "DIR")]
         dir: Option<PathBuf>,
+        /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
+        #[arg(long, value_name = "N")]
+        max_particles: Option<u64>,
     },
     #[command(about = help::RUN_ABOUT, long_about = help::RUN_LONG, after_long_help = help::RUN_AFTER)]
     Run {
@@ -43,6 +46,9 @@ enum Cmd {
         /// Also write the ParaView files (DIR/vtu/*.vtu, PART.pvd) as the run goes
         #[arg(long)]
         vtu: bool,
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
+        engine: String,
     },
     #[command(about = help::CASE_ABOUT, long_about = help::CASE_LONG)]
     Case {
@@ -54,7 +60,45 @@ enum Cmd {
         /// Also write the ParaView files (DIR/vtu/*.vtu, PART.pvd) as the run goes
         #[arg(long)]
         vtu: bool,
+        /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
+        #[arg(long, value_name = "N")]
+        max_particles: Option<u64>,
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
+        engine: String,
     },
+    #[command(about = cli::study::ABOUT, long_about = cli::study::LONG, after_long_help = cli::study::AFTER)]
+    Study {
+        /// The study plan (TOML; see --help for its format)
+        plan: PathBuf,
+        /// Folder of the study [default: the plan's name without .toml]
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Error bound for summary.txt's cheapest run
+        #[arg(long, value_name = "ERROR")]
+        target: Option<f64>,
+        /// Cut a run after this many wall seconds (recorded as cut_max_wall)
+        #[arg(long, value_name = "SECONDS")]
+        max_wall: Option<f64>,
+        /// Runs at once [default: the number of cores]
+        #[arg(long, value_name = "N")]
+        jobs: Option<usize>,
+        /// Print one command line per run (`... --only K`) instead of running
+        #[arg(long)]
+        emit_jobs: bool,
+        /// Run only run K (1-based), keep its record for --collect
+        #[arg(long, value_name = "K")]
+        only: Option<usize>,
+        /// Gather the run folders into results.csv, the charts and summary.txt
+        #[arg(long)]
+        collect: bool,
+    },
+    #[command(about = cli::analysis::SURFACE_ABOUT, long_about = cli::analysis::SURFACE_LONG)]
+    Surface(cli::analysis::SurfaceArgs),
+    #[command(about = cli::analysis::FRONT_ABOUT, long_about = cli::analysis::FRONT_LONG)]
+    Front(cli::analysis::FrontArgs),
+    #[command(about = cli::analysis::COMPARE_ABOUT, long_about = cli::analysis::COMPARE_LONG)]
+    Compare(cli::analysis::CompareArgs),
     /// ParaView files of a run: DIR/vtu/*.vtu (one per IPART, PART_nnnn, EPART) and PART.pvd
     Vtu(cli::export::VtuArgs),
     /// PNG pictures of a run: a frame coloured by a field, the ENERGY and DT series
@@ -77,9 +121,52 @@ fn main() -> ExitCode {
                 2,
             );
         }
-        Some(Cmd::Gen { deck, dir }) => cli::gen(deck.as_deref(), dir.as_deref()),
-        Some(Cmd::Run { dir, resume, vtu }) => cli::run(dir.as_deref(), resume, vtu),
-        Some(Cmd::Case { deck, dir, vtu }) => cli::case(&deck, dir.as_deref(), vtu),
+        Some(Cmd::Gen {
+            deck,
+            dir,
+            max_particles,
+        }) => cli::gen(deck.as_deref(), dir.as_deref(), max_particles),
+        Some(Cmd::Study {
+            plan,
+            out,
+            target,
+            max_wall,
+            jobs,
+            emit_jobs,
+            only,
+            collect,
+        }) => cli::study::study(
+            &plan,
+            out.as_deref(),
+            target,
+            max_wall,
+            jobs,
+            emit_jobs,
+            only,
+            collect,
+        ),
+        Some(Cmd::Surface(a)) => cli::analysis::surface(&a),
+        Some(Cmd::Front(a)) => cli::analysis::front(&a),
+        Some(Cmd::Compare(a)) => cli::analysis::compare(&a),
+        Some(Cmd::Run {
+            dir,
+            resume,
+            vtu,
+            engine,
+        }) => cli::run(dir.as_deref(), resume, vtu, cli::engine(&engine)),
+        Some(Cmd::Case {
+            deck,
+            dir,
+            vtu,
+            max_particles,
+            engine,
+        }) => cli::case(
+            &deck,
+            dir.as_deref(),
+            vtu,
+            max_particles,
+            cli::engine(&engine),
+        ),
         Some(Cmd::Vtu(a)) => cli::export::vtu(&a),
         Some(Cmd::Plot(a)) => cli::export::plot(&a),
     };

@@ -57,11 +57,8 @@ fn python() -> Option<String> {
     if found {
         return Some(py);
     }
-    if std::env::var_os("CI").is_some() {
-        panic!("{py} with meshio not found (CI is set): python3 -m pip install meshio");
-    }
-    eprintln!("{py} with meshio not found: the VTK read-back tests are skipped (pip install meshio)");
-    None
+    // A missing reader fails: a read-back test that skips would prove nothing (.ci/run installs it).
+    panic!("{py} with meshio and numpy not found: python3 -m pip install meshio (or set SPHYSICS_PYTHON)");
 }
 
 /// Runs the meshio check on a run folder.
@@ -193,7 +190,7 @@ fn run_vtu_is_read_back_by_meshio_and_equals_sphysics_vtu() {
 
 #[test]
 fn golden_case6_floating_bodies_read_back_by_meshio() {
-    let Some(golden) = common::golden_root() else {
+    let Some(golden) = Some(common::golden()) else {
         return;
     };
     let d = scratch("case6");

@@ -30,6 +30,7 @@ pub mod conservative;
 pub mod correct;
 pub mod energy;
 pub mod eos;
+pub mod fast;
 pub mod filter;
 pub mod floating;
 pub mod getdata;
@@ -42,6 +43,7 @@ pub mod real;
 pub mod riemann;
 pub mod simulate;
 pub mod step;
+pub mod tidy;
 pub mod timestep;
 pub mod verlet;
 pub mod viscosity;
@@ -71,6 +73,8 @@ pub struct RunOptions {
     pub quiet: bool,
     /// called after each PART_nnnn (with its VORT_nnnn) and EPART is on disk (`--vtu`)
     pub on_output: Option<OutputHook>,
+    /// the parity engine (default) or the fast one
+    pub engine: fast::Engine,
 }
 
 /// A callback told the name and simulation time of each particle file once it is written.
@@ -94,6 +98,7 @@ impl Default for RunOptions {
             checkpoint: true,
             quiet: false,
             on_output: None,
+            engine: fast::Engine::Parity,
         }
     }
 }
@@ -107,6 +112,12 @@ pub struct RunStats {
     pub kernel_calls: u64,
     /// neighbour interactions evaluated by `ac` (each pair once per sweep)
     pub pairs: u64,
+    /// simulated time reached (s)
+    pub time: f64,
+    /// seconds spent in the time loop (no start-up, no final files)
+    pub loop_secs: f64,
+    /// bytes held by the run's per-particle arrays and cell lists at the end
+    pub bytes: usize,
 }
 
 /// The position kind: `--precision`-like option, `precision_kind.2D`, or the single deck.
@@ -202,6 +213,10 @@ pub fn run_with_stats(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats>
 
 fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> {
     let mut sim = Sim::<K>::start(dir, opts)?;
+    if opts.engine == fast::Engine::Fast {
+        fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
+        sim.fast = Some(Box::default());
+    }
     if opts.resume {
         let p = dir.join(checkpoint::CKPT_NAME);
         let data = std::fs::read(&p).with_context(|| {
@@ -212,6 +227,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         })?;
         sim.restore_checkpoint(&data)?;
     } else {
+        tidy::before_run(dir, sim.itime == 0)?;
         sim.write_initial_files()?;
     }
     let ind = &sim.cfg.ind;
@@ -246,7 +262,9 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         return match ind.ibc {
             1 if floating => kern!(conservative::MonaghanFloatingConservative),
             1 => kern!(conservative::MonaghanConservative),
-            n => bail!("the conservative Riemann solver with IBC = {n} is not ported yet"),
+            n => bail!(
+                "INDAT line 5: the conservative Riemann solver with IBC = {n} is refused: SPHysics links the plain Dalrymple pair routines into its conservative scheme, and that run diverges (Case1: pressures of 1e23 by its end)"
+            ),
         };
     }
     if ind.i_riemann_solver == 2 {

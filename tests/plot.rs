@@ -62,7 +62,11 @@ fn crc32(data: &[u8]) -> u32 {
     for &b in data {
         c ^= b as u32;
         for _ in 0..8 {
-            c = if c & 1 != 0 { 0xedb8_8320 ^ (c >> 1) } else { c >> 1 };
+            c = if c & 1 != 0 {
+                0xedb8_8320 ^ (c >> 1)
+            } else {
+                c >> 1
+            };
         }
     }
     !c
@@ -71,17 +75,31 @@ fn crc32(data: &[u8]) -> u32 {
 /// Checks the PNG structure of `path`; returns (width, height).
 fn png_size(path: &Path) -> (u32, u32) {
     let b = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    assert_eq!(&b[..8], b"\x89PNG\r\n\x1a\n", "{}: PNG signature", path.display());
+    assert_eq!(
+        &b[..8],
+        b"\x89PNG\r\n\x1a\n",
+        "{}: PNG signature",
+        path.display()
+    );
     let mut at = 8;
     let mut kinds = Vec::new();
     let mut size = (0, 0);
     while at + 12 <= b.len() {
         let len = u32::from_be_bytes(b[at..at + 4].try_into().unwrap()) as usize;
         let kind = &b[at + 4..at + 8];
-        assert!(at + 12 + len <= b.len(), "{}: truncated chunk", path.display());
+        assert!(
+            at + 12 + len <= b.len(),
+            "{}: truncated chunk",
+            path.display()
+        );
         let data = &b[at + 8..at + 8 + len];
         let crc = u32::from_be_bytes(b[at + 8 + len..at + 12 + len].try_into().unwrap());
-        assert_eq!(crc, crc32(&b[at + 4..at + 8 + len]), "{}: CRC", path.display());
+        assert_eq!(
+            crc,
+            crc32(&b[at + 4..at + 8 + len]),
+            "{}: CRC",
+            path.display()
+        );
         if kind == b"IHDR" {
             size = (
                 u32::from_be_bytes(data[0..4].try_into().unwrap()),
@@ -91,10 +109,19 @@ fn png_size(path: &Path) -> (u32, u32) {
         kinds.push(String::from_utf8_lossy(kind).into_owned());
         at += 12 + len;
     }
-    assert_eq!(at, b.len(), "{}: bytes after the last chunk", path.display());
+    assert_eq!(
+        at,
+        b.len(),
+        "{}: bytes after the last chunk",
+        path.display()
+    );
     assert_eq!(kinds.first().map(String::as_str), Some("IHDR"));
     assert_eq!(kinds.last().map(String::as_str), Some("IEND"));
-    assert!(kinds.iter().any(|k| k == "IDAT"), "{}: no IDAT", path.display());
+    assert!(
+        kinds.iter().any(|k| k == "IDAT"),
+        "{}: no IDAT",
+        path.display()
+    );
     size
 }
 
@@ -135,7 +162,10 @@ fn every_frame_coloured_by_vorticity_and_speed() {
     ok(&o, "plot --all --field vorticity");
     // IPART has no vorticity: left out with a warning
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.starts_with("sphysics: warning:") && err.contains("IPART"), "{err}");
+    assert!(
+        err.starts_with("sphysics: warning:") && err.contains("IPART"),
+        "{err}"
+    );
     let mut n = 0;
     for e in std::fs::read_dir(&dest).unwrap() {
         let p = e.unwrap().path();
@@ -145,7 +175,14 @@ fn every_frame_coloured_by_vorticity_and_speed() {
     // PART_0001..PART_0004 and EPART
     assert_eq!(n, 5);
     ok(
-        &sphysics(&["plot", run.to_str().unwrap(), "--frame", "0", "--field", "speed"]),
+        &sphysics(&[
+            "plot",
+            run.to_str().unwrap(),
+            "--frame",
+            "0",
+            "--field",
+            "speed",
+        ]),
         "plot --frame 0 --field speed",
     );
     assert_eq!(png_size(&run.join("plots/IPART_speed.png")), (1280, 720));
@@ -155,7 +192,13 @@ fn every_frame_coloured_by_vorticity_and_speed() {
 fn the_series() {
     let run = run_dir();
     ok(
-        &sphysics(&["plot", run.to_str().unwrap(), "--series", "--size", "1000x800"]),
+        &sphysics(&[
+            "plot",
+            run.to_str().unwrap(),
+            "--series",
+            "--size",
+            "1000x800",
+        ]),
         "plot --series",
     );
     for f in ["ENERGY.png", "DT.png"] {
@@ -171,7 +214,11 @@ fn bad_requests_are_one_line() {
         (vec!["plot", d, "--frame", "99"], 1, "PART_0099: not found"),
         (vec!["plot", d], 2, "--frame"),
         (vec!["plot", d, "--series", "--size", "10x10"], 2, "pixels"),
-        (vec!["plot", d, "--frame", "1", "--field", "colour"], 2, "colour"),
+        (
+            vec!["plot", d, "--frame", "1", "--field", "colour"],
+            2,
+            "colour",
+        ),
     ] {
         let o = sphysics(&args);
         let err = String::from_utf8_lossy(&o.stderr);
@@ -184,10 +231,22 @@ fn bad_requests_are_one_line() {
     let _ = std::fs::remove_dir_all(&root);
     let deck = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
     ok(
-        &sphysics(&["case", deck.to_str().unwrap(), "--dir", root.to_str().unwrap()]),
+        &sphysics(&[
+            "case",
+            deck.to_str().unwrap(),
+            "--dir",
+            root.to_str().unwrap(),
+        ]),
         "sphysics case",
     );
-    let o = sphysics(&["plot", root.to_str().unwrap(), "--frame", "1", "--field", "vorticity"]);
+    let o = sphysics(&[
+        "plot",
+        root.to_str().unwrap(),
+        "--frame",
+        "1",
+        "--field",
+        "vorticity",
+    ]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("i_vort = 1"), "{err}");

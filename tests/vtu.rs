@@ -7,8 +7,8 @@
 //!   `sphysics vtu` on a copy of the same run writes the same bytes;
 //! - the Fortran's golden Case6 (floating bodies, a paddle), converted by `sphysics vtu`.
 //!
-//! Without python3 and meshio: a skip message, a failure when env `CI` is set (`.ci/run`
-//! installs meshio). `SPHYSICS_PYTHON` names another interpreter.
+//! Without python3 and meshio the tests fail (`.ci/run` installs meshio); `SPHYSICS_PYTHON`
+//! names another interpreter.
 
 mod common;
 
@@ -44,8 +44,8 @@ fn ok(o: &Output, what: &str) {
     );
 }
 
-/// The Python with meshio, or None after a skip message (a panic when CI is set).
-fn python() -> Option<String> {
+/// The Python with meshio; a panic when it is missing.
+fn python() -> String {
     let py = std::env::var("SPHYSICS_PYTHON").unwrap_or_else(|_| "python3".to_string());
     let found = Command::new(&py)
         .args(["-c", "import meshio, numpy"])
@@ -55,7 +55,7 @@ fn python() -> Option<String> {
         .map(|s| s.success())
         .unwrap_or(false);
     if found {
-        return Some(py);
+        return py;
     }
     // A missing reader fails: a read-back test that skips would prove nothing (.ci/run installs it).
     panic!("{py} with meshio and numpy not found: python3 -m pip install meshio (or set SPHYSICS_PYTHON)");
@@ -183,16 +183,12 @@ fn run_vtu_is_read_back_by_meshio_and_equals_sphysics_vtu() {
         assert!(x == y, "{n}: differs between runs with and without --vtu");
     }
 
-    if let Some(py) = python() {
-        check(&py, &a);
-    }
+    check(&python(), &a);
 }
 
 #[test]
 fn golden_case6_floating_bodies_read_back_by_meshio() {
-    let Some(golden) = Some(common::golden()) else {
-        return;
-    };
+    let golden = common::golden();
     let d = scratch("case6");
     copy_files(&golden.join("Case6/short"), &d);
     let o = sphysics(&["vtu", d.to_str().unwrap()]);
@@ -202,9 +198,7 @@ fn golden_case6_floating_bodies_read_back_by_meshio() {
         said.contains("6 files (IPART, PART_0001..PART_0004, EPART)"),
         "stdout: {said}"
     );
-    if let Some(py) = python() {
-        check(&py, &d);
-    }
+    check(&python(), &d);
 }
 
 #[test]
@@ -214,6 +208,9 @@ fn a_folder_that_is_no_run_is_one_line_and_exit_1() {
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with("sphysics: ") && err.contains("INDAT"), "{err}");
+    assert!(
+        err.starts_with("sphysics: ") && err.contains("INDAT"),
+        "{err}"
+    );
     assert!(!d.join("vtu").exists(), "nothing is written");
 }

@@ -189,8 +189,8 @@ pub fn plot(args: &PlotArgs) -> anyhow::Result<()> {
 /// The run's option that writes the ParaView files as the run goes: IPART now (a new run),
 /// then each PART_nnnn and EPART as the solver announces it.
 pub fn vtu_hook(dir: &Path, resume: bool) -> anyhow::Result<sphysics::solver::OutputHook> {
-    let rec = vtu::Recorder::new(dir, resume)
-        .with_context(|| format!("{}: --vtu", dir.display()))?;
+    let rec =
+        vtu::Recorder::new(dir, resume).with_context(|| format!("{}: --vtu", dir.display()))?;
     if !resume && dir.join("IPART").is_file() {
         rec.add("IPART", 0.0)?;
     }

@@ -393,7 +393,11 @@ fn line_chart(
     let tspan = tr.1 - tr.0;
     let tfmt = move |v: &f64| tick_label(*v, tspan);
     if log_y {
-        let (a, b) = if yr.1 > yr.0 { yr } else { (yr.0 / 2.0, yr.1 * 2.0) };
+        let (a, b) = if yr.1 > yr.0 {
+            yr
+        } else {
+            (yr.0 / 2.0, yr.1 * 2.0)
+        };
         let yr = (a / 1.5, b * 1.5);
         let mut c = builder
             .build_cartesian_2d(tr.0..tr.1, (yr.0..yr.1).log_scale())
@@ -663,7 +667,10 @@ mod tests {
 
     #[test]
     fn ranges() {
-        assert_eq!(finite_range([1.0, f64::NAN, -2.0].into_iter()), Some((-2.0, 1.0)));
+        assert_eq!(
+            finite_range([1.0, f64::NAN, -2.0].into_iter()),
+            Some((-2.0, 1.0))
+        );
         assert_eq!(widen((0.0, 0.0)), (-1.0, 1.0));
     }
 }

@@ -103,7 +103,11 @@ impl RunFolder {
             );
         }
         let indat = Indat::parse(&ip.display().to_string(), &read_text(&ip)?)?;
-        if indat.np < 1 || indat.nb < 0 || indat.nbf < 0 || indat.nbf > indat.nb || indat.nb > indat.np
+        if indat.np < 1
+            || indat.nb < 0
+            || indat.nbf < 0
+            || indat.nbf > indat.nb
+            || indat.nb > indat.np
         {
             bail!(
                 "{}: np = {}, nb = {}, nbf = {}: expected 0 <= nbf <= nb <= np and np >= 1",

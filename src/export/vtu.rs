@@ -77,7 +77,10 @@ pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> V
             name: Some("body"),
             vtk_type: "Int32",
             components: 1,
-            bytes: run.bodies[..n].iter().flat_map(|b| b.to_le_bytes()).collect(),
+            bytes: run.bodies[..n]
+                .iter()
+                .flat_map(|b| b.to_le_bytes())
+                .collect(),
         });
     }
     if let Some(v) = vorticity {
@@ -100,7 +103,11 @@ pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> V
             .flat_map(f64::to_le_bytes)
             .collect(),
     };
-    let ids = |start: i32| -> Vec<u8> { (0..n as i32).flat_map(|i| (i + start).to_le_bytes()).collect() };
+    let ids = |start: i32| -> Vec<u8> {
+        (0..n as i32)
+            .flat_map(|i| (i + start).to_le_bytes())
+            .collect()
+    };
     let cells = [
         Array {
             name: Some("connectivity"),
@@ -123,8 +130,27 @@ pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> V
         },
     ];
 
-    let mut xml = String::new();
+    // The appended block holds the arrays in the reverse of their XML order. meshio (5.3)
+    // turns a raw block into base64 by walking it in order, taking for each array the first
+    // DataArray (in XML order) whose offset equals the raw position, and replacing that
+    // offset with the base64 position; in XML order, an array already rewritten could carry
+    // the raw offset of a later one (with n points, pressure's base64 offset 16n+8 is
+    // density's raw offset) and the two fields were swapped. Stored in reverse, every
+    // rewritten array comes after those still waiting, so the lookup finds the right one.
+    // VTK's reader follows the offsets and sees the same data either way.
+    let all: Vec<&Array> = point_data
+        .iter()
+        .chain(std::iter::once(&points))
+        .chain(cells.iter())
+        .collect();
+    let mut offsets = vec![0usize; all.len()];
     let mut block: Vec<u8> = Vec::new();
+    for (k, a) in all.iter().enumerate().rev() {
+        offsets[k] = block.len();
+        block.extend_from_slice(&(a.bytes.len() as u32).to_le_bytes());
+        block.extend_from_slice(&a.bytes);
+    }
+    let mut next = 0usize;
     let mut array = |xml: &mut String, a: &Array| {
         let name = a.name.map(|s| format!(" Name=\"{s}\"")).unwrap_or_default();
         // as VTK's own writer: the component count only for vectors
@@ -134,12 +160,11 @@ pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> V
         };
         xml.push_str(&format!(
             "        <DataArray type=\"{}\"{name}{comps} format=\"appended\" offset=\"{}\"/>\n",
-            a.vtk_type,
-            block.len()
+            a.vtk_type, offsets[next]
         ));
-        block.extend_from_slice(&(a.bytes.len() as u32).to_le_bytes());
-        block.extend_from_slice(&a.bytes);
+        next += 1;
     };
+    let mut xml = String::new();
     xml.push_str("<?xml version=\"1.0\"?>\n");
     xml.push_str(
         "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n",

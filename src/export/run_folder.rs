@@ -354,7 +354,9 @@ pub fn sph_out_times(text: &str) -> HashMap<String, f32> {
     out
 }
 
+// the literals are the values as the Fortran prints them (9 significant digits)
 #[cfg(test)]
+#[allow(clippy::excessive_precision)]
 mod tests {
     use super::*;
 

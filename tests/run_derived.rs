@@ -383,8 +383,10 @@ fn beeman_resume_is_bit_identical() {
     resume_identical("beeman-resume", &[Set(3, "4")]);
 }
 
-/// A run whose time no longer advances (INDAT dt = 0, fixed step) stops with an error naming
-/// time, step and cause, and `sphysics run` exits non-zero.
+/// A fixed time step of 0 would never advance time. No file reaches the solver's own check
+/// any more: `run` refuses INDAT's dt = 0 (line 30) before it writes anything, and `gen`
+/// refuses the deck's (line 34). A dt small enough that time + dt == time cannot be reached
+/// either: time starts at 0, and a positive dt advances it for 2^24 steps or more.
 #[test]
 #[cfg_attr(skip_golden, ignore = "SPHYSICS_SKIP_GOLDEN=1")]
 fn non_advancing_time_is_an_error() {
@@ -393,11 +395,22 @@ fn non_advancing_time_is_an_error() {
     let e = run(&dir, &quiet()).expect_err("dt = 0 cannot advance time");
     let msg = format!("{e:#}");
     assert!(
-        msg.contains("no longer advances time") && msg.contains("time") && msg.contains("itime"),
+        msg.contains("INDAT:30:") && msg.contains("time step"),
         "{msg}"
     );
     let out = sphysics(&dir, ["run", "."]);
     assert!(!out.status.success(), "exit status {:?}", out.status);
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("no longer advances time"), "stderr: {err}");
+    assert!(err.contains("INDAT:30:"), "stderr: {err}");
+    let written: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.starts_with("PART_") || n == "EPART" || n == "DT")
+        .collect();
+    assert!(written.is_empty(), "the refused run wrote {written:?}");
+    let out = sphysics(&dir, ["gen", "Case1.txt", "--dir", "again"]);
+    assert!(!out.status.success(), "gen accepted dt = 0");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("Case1.txt:34:"), "stderr: {err}");
+    assert!(!dir.join("again").exists(), "gen wrote files");
 }

@@ -18,12 +18,16 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// A plan on the tiny dam break: a fixed time step of 2 ms (forty times what the Courant
-/// condition allows) goes unstable within the 0.02 s simulated; 50 us adaptive completes.
+/// condition allows) goes unstable within the 0.02 s simulated; 50 us adaptive completes. The
+/// completed runs are scored against the finest of the three spacings.
 const PLAN: &str = r#"
 deck = "dambreak_tiny.txt"
 [vary]
 "dt, ivar_dt" = ["5.0e-5,1", "2.0e-3,0"]
-"CFL number" = [0.2, 0.3]
+"dx, dz" = ["0.01,0.01", "0.0085,0.0085", "0.0075,0.0075"]
+[score]
+surface = "finest"
+times = [0.01, 0.02]
 "#;
 
 fn setup(name: &str) -> PathBuf {
@@ -110,7 +114,7 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
     let o = sphysics(&d, &["study", "plan.toml", "--out", "out", "--target", "1"]);
     let out = d.join("out");
     let (head, rows) = read_csv(&out.join("results.csv"));
-    assert_eq!(rows.len(), 4, "{rows:?}");
+    assert_eq!(rows.len(), 6, "{rows:?}");
     let (outcome, failure, cause, varied) = (
         col(&head, "outcome"),
         col(&head, "failure"),
@@ -118,8 +122,21 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
         col(&head, "dt, ivar_dt"),
     );
     for r in &rows {
-        assert!(r[col(&head, "particles")] == "368", "{r:?}");
+        let particles: u64 = r[col(&head, "particles")].parse().unwrap();
+        let dx = &r[col(&head, "dx, dz")];
+        assert!(
+            (dx == "0.01,0.01") == (particles == 368) && particles >= 368,
+            "{r:?}"
+        );
+        let errors: Vec<&String> = ["surface_rmse_t0.01", "surface_rmse_t0.02", "error"]
+            .iter()
+            .map(|c| &r[col(&head, c)])
+            .collect();
         if r[varied] == "2.0e-3,0" {
+            assert!(
+                errors.iter().all(|e| e.is_empty()),
+                "a failed run scored: {r:?}"
+            );
             assert_eq!(r[outcome], "failed", "{r:?}");
             assert!(!r[failure].is_empty() && !r[cause].is_empty(), "{r:?}");
             assert!(!r[col(&head, "fail_time_s")].is_empty(), "{r:?}");
@@ -127,13 +144,29 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
             assert_eq!(r[outcome], "completed", "{r:?}");
             assert!(r[col(&head, "steps")].parse::<u64>().unwrap() > 10, "{r:?}");
             assert!(r[col(&head, "time_reached_s")].parse::<f64>().unwrap() >= 0.02);
+            if dx == "0.0075,0.0075" {
+                assert!(
+                    errors.iter().all(|e| e.is_empty()),
+                    "the reference scored: {r:?}"
+                );
+            } else {
+                // against a finer run the surface differs, by less than a few spacings
+                for e in &errors {
+                    let e: f64 = e.parse().unwrap_or_else(|_| panic!("no score: {r:?}"));
+                    assert!(e > 0.0 && e < 0.03, "{r:?}");
+                }
+            }
         }
     }
     check_images(&out);
+    // the two scored runs are markers on both panels of the accuracy chart
+    let svg = std::fs::read_to_string(out.join("accuracy_cost.svg")).unwrap();
+    assert_eq!(svg.matches("<circle").count(), 4, "{svg}");
+    assert!(!svg.contains("no scored run"));
     let summary = std::fs::read_to_string(out.join("summary.txt")).unwrap();
     assert!(summary.contains("failed"), "{summary}");
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("run 3/4"), "{stdout}");
+    assert!(stdout.contains("run 3/6"), "{stdout}");
 
     // resume: a run without its record is redone, the others are kept as they were
     let kept = std::fs::read(out.join("run_1/study_run.toml")).unwrap();
@@ -141,11 +174,11 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
     let o = sphysics(&d, &["study", "plan.toml", "--out", "out"]);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(
-        stdout.contains("3 run(s) finished earlier, kept"),
+        stdout.contains("5 run(s) finished earlier, kept"),
         "{stdout}"
     );
     assert!(
-        stdout.contains("run 2/4") && !stdout.contains("run 1/4"),
+        stdout.contains("run 2/6") && !stdout.contains("run 1/6"),
         "{stdout}"
     );
     assert_eq!(
@@ -158,7 +191,7 @@ fn a_small_study_runs_fails_well_resumes_and_collects() {
     // the same plan through --emit-jobs, each line run by a shell, then --collect
     let o = sphysics(&d, &["study", "plan.toml", "--out", "jobs", "--emit-jobs"]);
     let lines = String::from_utf8(o.stdout).unwrap();
-    assert_eq!(lines.lines().count(), 4, "{lines}");
+    assert_eq!(lines.lines().count(), 6, "{lines}");
     for l in lines.lines() {
         assert!(l.ends_with(&format!("--only {}", l.rsplit(' ').next().unwrap())));
         let s = Command::new("sh")

@@ -43,10 +43,14 @@ THE PLAN (TOML)
   \"CFL number\" = [0.2, 0.4]
   engine = [\"parity\", \"fast\"]       # engine may be varied too
   [score]                           # optional: what to score against, and when
-  front = \"martin_moyce.csv\"        # a front CSV (T,Z or time,front), or surface = \"FILE\" (a
-                                    # surface CSV), or front/surface = \"finest\" (the completed
-                                    # run with the most particles)
-  times = [0.1, 0.2, 0.3]           # s
+  front = \"martin_moyce.csv\"        # a front CSV (T,Z or time,front, as `sphysics front`
+                                    # writes), or surface = \"FILE\" (a `sphysics surface` CSV),
+                                    # or front/surface = \"finest\": the completed run with the
+                                    # finest spacing among those with the same other values
+  times = [0.1, 0.2, 0.3]           # s: the scored times, one error column each in results.csv;
+                                    # their mean is the error of the chart and of --target
+  scale = 0.057                     # m, only for a T,Z front file: the column width a, the run
+                                    # read at T = t*sqrt(2g/a) with Z = front/a
   [limits]                          # optional, defaults shown
   max_wall = 3600                   # s of wall time per run (no limit by default; --max-wall)
   dt_fraction = 0.01                # dt below this fraction of its first value: dt_collapsed
@@ -78,6 +82,13 @@ lists the candidates with their deck lines. A value must hold as many values as 
 that opens or closes other prompts (a filter switched on, another rectangle) is not supported:
 vary the lines that exist in the base deck. Every combination's deck is parsed before any run
 starts; a bad value is reported with the plan's line and the deck's line.
+
+SCORES
+With surface = ..., the column surface_rmse_tT is the RMSE (m) of the run's free surface
+against the reference's at time T, which must be an output instant of both; with front = ...,
+front_error_tT is |front - reference| / reference at T, the reference interpolated linearly in
+time. `error` is their mean over the times that could be scored; a failed run, a run without
+output at a time, and the \"finest\" reference run itself leave theirs empty.
 
 FAILURES
 A failed run is a row, not the end of the study: failure is non_finite (a position, velocity or

@@ -23,7 +23,7 @@ macro_rules! png_and_svg {
         let tmp = dir.join(format!(".{}.tmp{}.png", $stem, std::process::id()));
         {
             let $root = BitMapBackend::new(&tmp, size).into_drawing_area();
-            let r: Result<(), String> = (|| $body)();
+            let r = attempt(|| $body);
             r.map_err(|e| anyhow::anyhow!("{}: cannot draw the chart: {e}", png.display()))?;
             $root
                 .present()
@@ -34,7 +34,7 @@ macro_rules! png_and_svg {
         let mut svg = String::new();
         {
             let $root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-            let r: Result<(), String> = (|| $body)();
+            let r = attempt(|| $body);
             r.map_err(|e| anyhow::anyhow!("{}: cannot draw the chart: {e}", svg_path.display()))?;
             $root.present().map_err(|e| {
                 anyhow::anyhow!("{}: cannot write the chart: {e:?}", svg_path.display())
@@ -44,6 +44,11 @@ macro_rules! png_and_svg {
             .with_context(|| format!("{}: cannot write", svg_path.display()))?;
         Ok(())
     }};
+}
+
+/// Runs a drawing body whose `?` stops at its first plotters error.
+fn attempt(body: impl FnOnce() -> Result<(), String>) -> Result<(), String> {
+    body()
 }
 
 fn e<E: std::fmt::Debug>(x: E) -> String {
@@ -336,16 +341,22 @@ pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
             legend
                 .draw(&Text::new(t, (x + 30, 22), f.clone()))
                 .map_err(e)?;
-            x += 60 + 9 * t.len() as i32;
+            x += 30
+                + legend
+                    .estimate_text_size(t, &TextStyle::from(f.clone()))
+                    .map_err(e)?
+                    .0 as i32
+                + 30;
         }
+        let failed_text = "failed, at fraction of tmax:";
         legend
-            .draw(&Text::new(
-                "failed, at fraction of tmax:",
-                (x, 22),
-                f.clone(),
-            ))
+            .draw(&Text::new(failed_text, (x, 22), f.clone()))
             .map_err(e)?;
-        x += 220;
+        x += legend
+            .estimate_text_size(failed_text, &TextStyle::from(f.clone()))
+            .map_err(e)?
+            .0 as i32
+            + 12;
         for k in 0..=4 {
             let frac = k as f64 / 4.0;
             legend

@@ -60,6 +60,7 @@ fn absolute(p: &Path) -> PathBuf {
 /// Runs, emits or collects a study.
 pub fn study(plan_path: &Path, opts: &StudyOptions) -> anyhow::Result<()> {
     let plan = plan::Plan::load(plan_path)?;
+    score::check(&plan)?;
     let n = plan.runs.len();
     if opts.emit_jobs {
         let exe = std::env::current_exe().context("cannot find the sphysics binary")?;

@@ -33,6 +33,7 @@ struct ScoreFile {
     surface: Option<String>,
     #[serde(default)]
     times: Vec<f64>,
+    scale: Option<f64>,
 }
 
 /// What turns a run into a failure or a flag (the `[limits]` table), with its defaults.
@@ -74,14 +75,18 @@ pub enum Reference {
     Front(PathBuf),
     /// a `surface` CSV
     Surface(PathBuf),
-    /// the completed run with the most particles among those with the same other settings
-    Finest,
+    /// the completed run with the finest spacing among those with the same other settings:
+    /// its fronts (`front = "finest"`) or its surface profiles (`surface = "finest"`)
+    Finest { front: bool },
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Score {
     pub reference: Reference,
+    /// the scored times (s)
     pub times: Vec<f64>,
+    /// the column width a (m) of a non-dimensional front reference: T = t·sqrt(2g/a), Z = x/a
+    pub scale: Option<f64>,
 }
 
 /// Where a varied key goes.
@@ -422,18 +427,32 @@ impl Plan {
             Some(s) => {
                 let loc = at("[score]", "");
                 let reference = match (s.front, s.surface) {
-                    (Some(f), None) if f == "finest" => Reference::Finest,
+                    (Some(f), None) if f == "finest" => Reference::Finest { front: true },
                     (Some(f), None) => Reference::Front(dir.join(f)),
-                    (None, Some(f)) if f == "finest" => Reference::Finest,
+                    (None, Some(f)) if f == "finest" => Reference::Finest { front: false },
                     (None, Some(f)) => Reference::Surface(dir.join(f)),
                     _ => bail!("{loc}: [score] expects one of front = \"FILE\" or surface = \"FILE\" (or \"finest\")"),
                 };
                 if s.times.is_empty() {
                     bail!("{loc}: [score] expects times = [t1, t2, ...] (s), found none");
                 }
+                if let Some(t) = s.times.iter().find(|t| !t.is_finite() || **t < 0.0) {
+                    bail!("{loc}: [score] expects times >= 0 (s), found {t}");
+                }
+                match (s.scale, &reference) {
+                    (Some(a), _) if !(a.is_finite() && a > 0.0) => {
+                        bail!("{loc}: [score] expects scale = a > 0 (the column width, m), found {a}")
+                    }
+                    (Some(_), Reference::Surface(_) | Reference::Finest { .. }) => bail!(
+                        "{loc}: [score] scale is for a non-dimensional front file (T,Z), found it with {}",
+                        if matches!(reference, Reference::Surface(_)) { "a surface file" } else { "\"finest\"" }
+                    ),
+                    _ => {}
+                }
                 Some(Score {
                     reference,
                     times: s.times,
+                    scale: s.scale,
                 })
             }
         };

@@ -9,16 +9,21 @@
 
 use legacy_format::deck::{BoxFluid, Case, FillRegion, FloatingShape, Geometry, Objects, Obstacle};
 
+/// The factor on the counted lattices that keeps the estimate an upper one.
+const MARGIN: f64 = 1.25;
+
 /// Bytes the generator holds per particle (positions, fields, the position check's grid and
 /// the IPART text), rounded up.
 pub const GEN_BYTES_PER_PARTICLE: f64 = 320.0;
 /// Bytes a run holds per particle (state, the step's copies, cells, the threads' sums).
 pub const RUN_BYTES_PER_PARTICLE: f64 = 1024.0;
 
-/// Points of a lattice over `len_x × len_z` with spacing `dx, dz` (`per_cell` a cell).
+/// Points of a lattice over `len_x × len_z` with spacing `dx, dz` (`per_cell` a cell), at most:
+/// the generator rounds its row and column counts (`nint`, `int` plus one), so each is taken
+/// as the ceiling plus one.
 fn lattice(len_x: f64, len_z: f64, dx: f64, dz: f64, per_cell: f64) -> f64 {
-    let nx = (len_x.abs() / dx).floor() + 1.0;
-    let nz = (len_z.abs() / dz).floor() + 1.0;
+    let nx = (len_x.abs() / dx).ceil() + 1.0;
+    let nz = (len_z.abs() / dz).ceil() + 1.0;
     nx * nz * per_cell
 }
 
@@ -69,6 +74,9 @@ pub fn particles(case: &Case) -> Option<f64> {
         }
         Geometry::External => {}
     }
+    // a margin for what the lattices above do not see (staggered rows, the generator's own
+    // rounding), so that the estimate stays above the count `gen` writes
+    let n = n * MARGIN + 64.0;
     Some(if n.is_finite() { n } else { f64::INFINITY })
 }
 
@@ -183,6 +191,8 @@ mod tests {
     fn lattice_counts() {
         assert_eq!(lattice(1.0, 1.0, 0.5, 0.5, 1.0), 9.0);
         assert_eq!(lattice(1.0, 0.0, 0.5, 0.5, 2.0), 6.0);
+        // 1.05 / 0.5 is 2.1: a third column may be written, so the count is 4 columns
+        assert_eq!(lattice(1.05, 0.0, 0.5, 0.5, 1.0), 4.0);
     }
 
     #[test]

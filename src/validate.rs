@@ -74,6 +74,16 @@ pub fn container_size(vlx: f32, vlz: f32) -> Result<(), Refusal> {
     Ok(())
 }
 
+/// The beach slope `beta` in degrees: 0 or more and below 90. SPHysics takes its tangent, so
+/// any other angle (1000000 degrees is 280) tilts the bed down or upright and fills the
+/// tank below the bed, hundreds of thousands of particles that fall through the floor.
+pub fn beach_slope(beta_deg: f32) -> Result<(), Refusal> {
+    if !(beta_deg.is_finite() && (0.0..90.0).contains(&beta_deg)) {
+        return Err("a slope of 0 or more and below 90 degrees".into());
+    }
+    Ok(())
+}
+
 /// `tmax`, `out`: a warning when no PART file would be written (tmax < out).
 pub fn output_interval(tmax: f32, out: f32) -> Option<String> {
     (tmax < out).then(|| {
@@ -177,6 +187,17 @@ pub fn deck(case: &Case, lines: &DeckLines) -> Result<Warnings, FormatError> {
         container_size(vlx, vlz)
             .map_err(|w| at(lines, size_label, 0, w, format!("{vlx}, {vlz}")))?;
         spacing(dx, dz).map_err(|w| at(lines, "Spacing dx,dz", 0, w, format!("{dx}, {dz}")))?;
+        if let Geometry::Beach(b) = &case.geometry {
+            beach_slope(b.beta_deg).map_err(|w| {
+                at(
+                    lines,
+                    "Beach slope beta (deg)",
+                    0,
+                    w,
+                    b.beta_deg.to_string(),
+                )
+            })?;
+        }
         fluid(case, lines, vlx as f64, vlz as f64, &mut warnings)?;
     }
     if let Some(w) = output_interval(case.tmax, case.out) {

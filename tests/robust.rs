@@ -361,3 +361,72 @@ fn fresh_run_removes_earlier_parts_and_says_what_it_wrote() {
     assert_eq!(parts(&d), ["PART_0001"], "{e}");
     assert!(!d.join(".sphysics.ckpt.tmp99999999").exists());
 }
+
+/// The particle estimate is an upper bound: never below what `gen` writes (INDAT line 26,
+/// `np`), so `--max-particles` at the written count never refuses a deck that fits, and at
+/// most twice it, so that the limit still means something.
+#[test]
+fn particle_estimate_is_an_upper_bound() {
+    let inputs = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs");
+    for name in [
+        "dambreak_tiny.txt",
+        "dambreak.txt",
+        "two_obstacles.txt",
+        "two_steps.txt",
+    ] {
+        let text = std::fs::read_to_string(inputs.join(name)).unwrap();
+        let (case, _) = legacy_format::deck::parse_deck_lines(name, &text).unwrap();
+        let est = sphysics::estimate::particles(&case).expect("an estimate");
+        let d = scratch(&format!("estimate-{name}"));
+        std::fs::write(d.join("deck.txt"), &text).unwrap();
+        let o = sphysics(&d, &["gen", "deck.txt", "--dir", "case"]);
+        assert!(o.status.success(), "{name}: {}", err(&o));
+        let indat = std::fs::read_to_string(d.join("case/INDAT")).unwrap();
+        let np: f64 = indat.lines().nth(25).unwrap().trim().parse().unwrap();
+        assert!(
+            est >= np && est <= 2.0 * np,
+            "{name}: estimate {est}, np {np}"
+        );
+        // a limit at the estimate itself lets the deck through
+        let limit = format!("{}", est.ceil() as u64);
+        let o = sphysics(
+            &d,
+            &[
+                "gen",
+                "deck.txt",
+                "--dir",
+                "again",
+                "--max-particles",
+                &limit,
+            ],
+        );
+        assert!(o.status.success(), "{name} at {limit}: {}", err(&o));
+    }
+}
+
+/// A beach slope outside 0 to 90 degrees is refused with its line before anything is
+/// written (1000000 degrees once tilted the bed downward and generated 223474 particles
+/// under it, which took `gen` over 20 s).
+#[test]
+fn beach_slope_outside_0_to_90_is_refused() {
+    let deck = common::golden().join("Case3/short/Case3.txt");
+    let text = std::fs::read_to_string(deck).unwrap();
+    assert!(
+        text.lines().nth(19).unwrap().contains("Slope"),
+        "line 20 is the slope"
+    );
+    for (k, v) in ["1000000", "90", "-5"].into_iter().enumerate() {
+        let d = scratch(&format!("slope-{k}"));
+        std::fs::write(d.join("deck.txt"), set(&text, 20, v)).unwrap();
+        let o = sphysics(&d, &["gen", "deck.txt", "--dir", "case"]);
+        assert!(!o.status.success(), "slope {v} accepted");
+        let e = err(&o);
+        assert!(
+            e.starts_with("sphysics: deck.txt:20: ")
+                && e.contains("below 90 degrees")
+                && e.contains(v),
+            "slope {v}: {e}"
+        );
+        assert!(!d.join("case").exists(), "slope {v}: files were written");
+    }
+}

@@ -22,7 +22,6 @@ use std::path::{Path, PathBuf};
 
 mod common;
 
-
 const INPUTS: &[&str] = &[
     "INDAT",
     "IPART",

@@ -172,8 +172,17 @@ fn every_frame_coloured_by_vorticity_and_speed() {
         assert_eq!(png_size(&p), (1280, 720), "{}", p.display());
         n += 1;
     }
-    // PART_0001..PART_0004 and EPART
-    assert_eq!(n, 5);
+    // one picture per PART_nnnn the run wrote, and EPART
+    let parts = std::fs::read_dir(run)
+        .unwrap()
+        .filter(|e| {
+            let name = e.as_ref().unwrap().file_name();
+            let name = name.to_string_lossy();
+            name.starts_with("PART_") && name.len() == 9
+        })
+        .count();
+    assert!(parts >= 3, "the run wrote {parts} PART files");
+    assert_eq!(n, parts + 1);
     ok(
         &sphysics(&[
             "plot",

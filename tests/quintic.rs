@@ -55,12 +55,13 @@ fn quintic_dambreak_tiny_runs_to_its_end() {
         "no quintic constants in sph.out"
     );
 
-    // 0.02 s written every 0.005 s: PART_0001 .. PART_0004 (PART_0005 if the last lands on 0.02)
+    // 0.02 s written every 0.005 s: PART_0001 .. PART_0003, then EPART at tmax (README: tmax/out - 1)
     let parts: Vec<PathBuf> = (1..=9)
         .map(|n| dir.join(format!("PART_{n:04}")))
         .filter(|p| p.is_file())
         .collect();
-    assert!(parts.len() >= 4, "only {} PART files", parts.len());
+    assert!(parts.len() >= 3, "only {} PART files", parts.len());
+    assert!(dir.join("EPART").is_file(), "no EPART");
     let first = part_rows(&parts[0]);
     assert!(first.len() > 100, "{} particles", first.len());
     for p in &parts {

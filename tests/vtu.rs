@@ -174,7 +174,8 @@ fn run_vtu_is_read_back_by_meshio_and_equals_sphysics_vtu() {
     );
     let run_files: Vec<String> = sorted_names(&c)
         .into_iter()
-        .filter(|n| n != "sph.out")
+        // sph.out holds wall-clock times; the generator's log names the folder it wrote into
+        .filter(|n| n != "sph.out" && n != "dambreak_vort.out")
         .collect();
     assert!(run_files.contains(&"PART_0001".to_string()));
     for n in &run_files {

@@ -4,8 +4,8 @@
 pub mod analysis;
 pub mod export;
 pub mod help;
-pub mod study;
 mod prepare;
+pub mod study;
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{Case, Geometry, PaddleType};

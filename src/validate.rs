@@ -278,10 +278,12 @@ fn fluid(
             }
         },
         Geometry::Beach(b) => {
-            let mut k = 0;
-            for r in [&b.water_flat, &b.water_slope].into_iter().flatten() {
+            for (k, r) in [&b.water_flat, &b.water_slope]
+                .into_iter()
+                .flatten()
+                .enumerate()
+            {
                 blocks.push(("Fill region x range", k, region(r)));
-                k += 1;
             }
             if let Some(w) = &b.wave {
                 let top = w.zz_min + (w.depth + w.amplitude) as f64;

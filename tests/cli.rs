@@ -176,11 +176,11 @@ fn run_and_case_help_name_their_files() {
 #[test]
 fn bad_command_lines_exit_2_with_one_line() {
     let d = scratch("usage");
-    let o = sphysics(&d, &["gen", "--bogus"]);
+    let o = sphysics(&d, ["gen", "--bogus"]);
     assert_fails(&o, 2, &["--bogus", "usage: sphysics gen"]);
-    let o = sphysics(&d, &["case"]);
+    let o = sphysics(&d, ["case"]);
     assert_fails(&o, 2, &["DECK"]);
-    let o = sphysics(&d, &["frobnicate"]);
+    let o = sphysics(&d, ["frobnicate"]);
     assert_fails(&o, 2, &["frobnicate"]);
     let o = sphysics(&d, [] as [&str; 0]);
     assert_fails(&o, 2, &["no command"]);
@@ -191,9 +191,9 @@ fn bad_command_lines_exit_2_with_one_line() {
 #[test]
 fn run_names_the_missing_file() {
     let d = scratch("run_missing");
-    let o = sphysics(&d, &["run"]);
+    let o = sphysics(&d, ["run"]);
     assert_fails(&o, 1, &["INDAT", "not found"]);
-    let o = sphysics(&d, &["run", "nowhere"]);
+    let o = sphysics(&d, ["run", "nowhere"]);
     assert_fails(&o, 1, &["nowhere", "no such folder"]);
     assert!(names(&d).is_empty());
 }
@@ -201,9 +201,9 @@ fn run_names_the_missing_file() {
 #[test]
 fn case_and_gen_name_a_missing_deck() {
     let d = scratch("deck_missing");
-    let o = sphysics(&d, &["case", "Case9.txt"]);
+    let o = sphysics(&d, ["case", "Case9.txt"]);
     assert_fails(&o, 1, &["Case9.txt", "deck not found"]);
-    let o = sphysics(&d, &["gen", "sub/Case9.txt", "--dir", "out"]);
+    let o = sphysics(&d, ["gen", "sub/Case9.txt", "--dir", "out"]);
     assert_fails(&o, 1, &["sub/Case9.txt", "deck not found"]);
     assert!(names(&d).is_empty());
 }
@@ -248,11 +248,11 @@ fn gen_on_a_bad_deck_writes_nothing() {
         let d = scratch(&format!("bad_gen_{name}"));
         std::fs::write(d.join("bad.txt"), &text).unwrap();
         // from a file, into a folder that does not exist yet
-        let o = sphysics(&d, &["gen", "bad.txt", "--dir", "out"]);
+        let o = sphysics(&d, ["gen", "bad.txt", "--dir", "out"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:"), word]);
         assert!(!d.join("out").exists(), "{name}: gen created its folder");
         // into the current folder
-        let o = sphysics(&d, &["gen", "bad.txt"]);
+        let o = sphysics(&d, ["gen", "bad.txt"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
         assert_eq!(names(&d), ["bad.txt"], "{name}: gen wrote files");
         // from stdin
@@ -268,9 +268,9 @@ fn case_on_a_bad_deck_writes_nothing() {
     for (name, text, line, _) in bad_decks() {
         let d = scratch(&format!("bad_case_{name}"));
         std::fs::write(d.join("bad.txt"), &text).unwrap();
-        let o = sphysics(&d, &["case", "bad.txt"]);
+        let o = sphysics(&d, ["case", "bad.txt"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
-        let o = sphysics(&d, &["case", "bad.txt", "--dir", "run"]);
+        let o = sphysics(&d, ["case", "bad.txt", "--dir", "run"]);
         assert_fails(&o, 1, &[&format!("bad.txt:{line}:")]);
         assert_eq!(names(&d), ["bad.txt"], "{name}: case wrote files");
     }
@@ -293,7 +293,7 @@ fn gen_reads_stdin_and_creates_its_folder() {
 fn gen_with_a_deck_writes_into_the_current_folder() {
     let d = scratch("gen_cwd");
     std::fs::write(d.join("tiny.txt"), tiny_deck()).unwrap();
-    let o = sphysics(&d, &["gen", "tiny.txt"]);
+    let o = sphysics(&d, ["gen", "tiny.txt"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_generated(&d);
     // the same bytes as through stdin
@@ -316,7 +316,7 @@ fn case_generates_and_runs_in_the_decks_folder() {
     std::fs::write(d.join("decks/tiny.txt"), tiny_deck()).unwrap();
 
     // --dir: the deck's folder stays as it was
-    let o = sphysics(&d, &["case", "decks/tiny.txt", "--dir", "run"]);
+    let o = sphysics(&d, ["case", "decks/tiny.txt", "--dir", "run"]);
     assert_eq!(
         names(&d.join("decks")),
         ["tiny.txt"],
@@ -331,7 +331,7 @@ fn case_generates_and_runs_in_the_decks_folder() {
     assert!(run.join("EPART").is_file() && run.join("DT").is_file());
 
     // in the deck's folder, as the batch file did
-    let o = sphysics(&d.join("decks"), &["case", "tiny.txt"]);
+    let o = sphysics(&d.join("decks"), ["case", "tiny.txt"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let decks = d.join("decks");
     assert_generated(&decks);
@@ -345,7 +345,7 @@ fn case_generates_and_runs_in_the_decks_folder() {
     }
 
     // run again on the generated folder
-    let o = sphysics(&d, &["run", "run"]);
+    let o = sphysics(&d, ["run", "run"]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
@@ -364,7 +364,7 @@ fn gen_finds_the_paddle_file_next_to_the_deck() {
         std::fs::copy(src.join(f), d.join("decks").join(f)).unwrap();
     }
     // run from elsewhere: the motion file is looked up in the deck's folder
-    let o = sphysics(&d, &["gen", "decks/Case7.txt", "--dir", "out"]);
+    let o = sphysics(&d, ["gen", "decks/Case7.txt", "--dir", "out"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_generated(&d.join("out"));
     for f in ["INDAT", "IPART", "wavemaker", "NORMALS.init"] {

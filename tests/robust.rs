@@ -205,7 +205,7 @@ fn shipped_decks_pass() {
             eprintln!("{name}: warning: {w}");
         }
         if let Some(n) = sphysics::estimate::particles(&case) {
-            assert!(n >= 1.0 && n < 1e7, "{name}: estimate {n}");
+            assert!((1.0..1e7).contains(&n), "{name}: estimate {n}");
         }
         checked += 1;
     }

@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 
 /// Calls `f(i, j)` once for every pair `i < j` of points closer than `r` (distance <= r).
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(r > 0.0)` also refuses a NaN radius
 pub fn for_each_pair(pts: &[[f64; 2]], r: f64, mut f: impl FnMut(usize, usize)) {
     if pts.is_empty() || !(r > 0.0) {
         return;

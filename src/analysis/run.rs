@@ -58,7 +58,9 @@ impl RunDir {
                 indat.nb
             );
         }
-        if !(indat.dx > 0.0) || !(indat.dz > 0.0) {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negation also refuses NaN spacings
+        let bad = !(indat.dx > 0.0) || !(indat.dz > 0.0);
+        if bad {
             bail!(
                 "{}: dx and dz expect positive spacings, found dx = {}, dz = {}",
                 p.display(),

@@ -82,7 +82,10 @@ pub struct RunOptions {
 /// A callback told the name and simulation time of each particle file once it is written.
 /// It reads what the run wrote and writes elsewhere; an error it returns stops the run.
 #[derive(Clone)]
-pub struct OutputHook(pub std::sync::Arc<dyn Fn(&str, f32) -> anyhow::Result<()> + Send + Sync>);
+pub struct OutputHook(pub std::sync::Arc<OutputFn>);
+
+/// What an [`OutputHook`] calls: the file's name and its simulation time.
+pub type OutputFn = dyn Fn(&str, f32) -> anyhow::Result<()> + Send + Sync;
 
 impl std::fmt::Debug for OutputHook {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

@@ -163,10 +163,10 @@ pub fn score_all(plan: &Plan, out: &Path, rows: &mut [Row]) -> anyhow::Result<()
                     rows,
                 })
             };
-            if !fronts.contains_key(&best) {
+            if let std::collections::hash_map::Entry::Vacant(e) = fronts.entry(best) {
                 match read(best) {
                     Ok(f) => {
-                        fronts.insert(best, f);
+                        e.insert(f);
                     }
                     Err(e) => {
                         warn(run, e.context(format!("the reference run {best}")));
@@ -176,10 +176,10 @@ pub fn score_all(plan: &Plan, out: &Path, rows: &mut [Row]) -> anyhow::Result<()
             }
             read(run).map(|f| front_scores(f.rows, &fronts[&best], times, None))
         } else {
-            if !surfaces.contains_key(&best) {
+            if let std::collections::hash_map::Entry::Vacant(e) = surfaces.entry(best) {
                 match surface::profiles(&dir(best), &sopts) {
                     Ok(p) => {
-                        surfaces.insert(best, p);
+                        e.insert(p);
                     }
                     Err(e) => {
                         warn(run, e.context(format!("the reference run {best}")));

@@ -124,11 +124,12 @@ pub enum Placement {
 /// The placement of the fluid block `x0..x1 × z0..z1` in `[0, vlx] × [0, vlz]`. Above the
 /// walls' top is not outside (a drop may start there).
 pub fn placement(x0: f64, x1: f64, z0: f64, z1: f64, vlx: f64, vlz: f64) -> Placement {
-    let (x0, x1) = (x0.min(x1), x0.max(x1));
-    let (z0, z1) = (z0.min(z1), z0.max(z1));
+    // finiteness first: f64::min would drop a NaN corner
     if !(x0.is_finite() && x1.is_finite() && z0.is_finite() && z1.is_finite()) {
         return Placement::Outside;
     }
+    let (x0, x1) = (x0.min(x1), x0.max(x1));
+    let (z0, z1) = (z0.min(z1), z0.max(z1));
     if x1 < 0.0 || x0 > vlx || z1 < 0.0 {
         Placement::Outside
     } else if x0 < 0.0 || x1 > vlx || z0 < 0.0 || z1 > vlz {

@@ -1,4 +1,5 @@
-//! The gfortran edit descriptors and list-directed output (SPEC §4), table-driven, plus property
+//! The gfortran edit descriptors (E16.8, ES13.7) and list-directed output that SPHysics' `poute`
+//! and the generator write through, table-driven, plus property
 //! tests, plus round trips of every golden legacy file through its reader and writer.
 
 use legacy_format::fortran::*;
@@ -7,12 +8,13 @@ use legacy_format::part;
 use legacy_format::sidefiles::*;
 use std::path::PathBuf;
 
-/// `·` in the SPEC table is a blank.
+/// `·` in the tables below is a blank (so that leading blanks stay visible).
 fn b(s: &str) -> String {
     s.replace('·', " ")
 }
 
-/// SPEC §4.4: value, list REAL(4), list REAL(8), E16.8 of f32, E16.8 of f64, ES13.7 of f32.
+/// How gfortran prints one value: list REAL(4), list REAL(8), E16.8 of f32, E16.8 of f64, ES13.7 of
+/// f32, for the values that choose between its F and E forms, signed zeros and extreme exponents.
 /// The list columns include the record's leading blank.
 #[allow(clippy::type_complexity)]
 const TABLE: &[(f64, &str, &str, &str, &str, &str)] = &[

@@ -826,7 +826,7 @@ fn unknown_options() {
         ),
         (
             edit(&d, &[(2, &["4"])]),
-            "Case1.txt:2: \"Kernel\" expects 1 (Gaussian), 2 (quadratic), 3 (cubic spline) or 5 (Wendland), found \"4\"",
+            "Case1.txt:2: \"Kernel\" expects 1 (Gaussian), 2 (quadratic), 3 (cubic spline), 5 (Wendland) or 6 (quintic spline), found \"4\"",
         ),
         (
             edit(&d, &[(3, &["5"])]),

@@ -99,15 +99,22 @@ pub fn fronts(dir: &Path, opts: &FrontOptions) -> Result<Vec<FrontRow>> {
     })
 }
 
-/// The CSV text: `time,front,height` (s, m, m), or `T,Z,H` when `scaled`.
+/// The CSV text: `time,front,height` (s, m, m), or `T,Z,H` when `scaled`. A series without
+/// heights (read from a `T,Z` table) is written without the height column, never as `NaN`.
 pub fn to_csv(rows: &[FrontRow], scaled: bool) -> String {
-    let mut s = String::from(if scaled {
-        "T,Z,H\n"
-    } else {
-        "time,front,height\n"
+    let heights = rows.iter().all(|r| r.height.is_finite());
+    let mut s = String::from(match (scaled, heights) {
+        (true, true) => "T,Z,H\n",
+        (true, false) => "T,Z\n",
+        (false, true) => "time,front,height\n",
+        (false, false) => "time,front\n",
     });
     for r in rows {
-        s.push_str(&line(&[r.time, r.front, r.height]));
+        if heights {
+            s.push_str(&line(&[r.time, r.front, r.height]));
+        } else {
+            s.push_str(&line(&[r.time, r.front]));
+        }
     }
     s
 }
@@ -183,7 +190,6 @@ mod tests {
     }
 
     #[test]
-    #[ignore = "known defect: to_csv writes NaN for a missing wall height and from_table refuses it (to fix)"]
     fn reads_the_validation_header() {
         let t = Table::parse("mm.csv", "# c\nT,Z\n0.41,1.11\n0.84,1.22\n").unwrap();
         let f = from_table(&t).unwrap();

@@ -37,22 +37,20 @@ impl Table {
     /// Parses CSV text: the first non-comment line is the header, every other one holds as
     /// many numbers as there are columns.
     pub fn parse(file: &str, text: &str) -> std::result::Result<Table, FormatError> {
-        let mut rd = csv::ReaderBuilder::new()
-            .comment(Some(b'#'))
-            .trim(csv::Trim::All)
-            .has_headers(false)
-            .flexible(true)
-            .from_reader(text.as_bytes());
+        // The files are plain comma-separated numbers, never quoted, so each line is split
+        // here: the csv crate's reader skips comment and empty lines without counting them,
+        // which would put every message on the wrong line.
         let mut table: Option<Table> = None;
-        for rec in rd.records() {
-            let rec = rec.map_err(|e| {
-                let line = e.position().map_or(0, |p| p.line() as usize);
-                FormatError::new(file, line, "a CSV record", e.to_string())
-            })?;
-            let line = rec.position().map_or(0, |p| p.line() as usize);
+        for (k, raw) in text.lines().enumerate() {
+            let line = k + 1;
+            let trimmed = raw.trim();
+            if trimmed.is_empty() || trimmed.starts_with('#') {
+                continue;
+            }
+            let rec: Vec<&str> = trimmed.split(',').map(str::trim).collect();
             match &mut table {
                 None => {
-                    let columns: Vec<String> = rec.iter().map(str::to_string).collect();
+                    let columns: Vec<String> = rec.iter().map(|c| c.to_string()).collect();
                     if columns
                         .iter()
                         .any(|c| c.is_empty() || c.parse::<f64>().is_ok())
@@ -61,7 +59,7 @@ impl Table {
                             file,
                             line,
                             "a header line of column names",
-                            format!("{:?}", rec.iter().collect::<Vec<_>>().join(",")),
+                            format!("{:?}", rec.join(",")),
                         ));
                     }
                     table = Some(Table {
@@ -165,7 +163,6 @@ mod tests {
     use super::*;
 
     #[test]
-    #[ignore = "known defect: the csv crate does not count comment lines, so header and row lines are off by the comments (to fix)"]
     fn reads_comments_header_and_rows() {
         let t = Table::parse("t.csv", "# source\n# more\nT,Z\n0.41,1.11\n 0.84 , 1.22\n").unwrap();
         assert_eq!(t.columns, ["T", "Z"]);

@@ -547,7 +547,6 @@ mod tests {
     }
 
     #[test]
-    #[ignore = "known defect: `line N` names the answer after line N (to fix)"]
     fn names_resolve_to_deck_lines() {
         let a = answers();
         assert_eq!(resolve("kernel", &a).unwrap().line, 2);
@@ -556,7 +555,8 @@ mod tests {
         assert_eq!(resolve("CFL number", &a).unwrap().line, 34);
         assert_eq!(resolve("coefficient", &a).unwrap().line, 35);
         assert_eq!(resolve("alpha", &a).unwrap().line, 7);
-        assert_eq!(resolve("line 35", &a).unwrap().label, "CFL number");
+        assert_eq!(resolve("line 34", &a).unwrap().label, "CFL number");
+        assert_eq!(resolve("line 35", &a).unwrap().line, 35);
         assert_eq!(resolve("XXmin, XXmax[1]", &a).unwrap().line, 27);
         assert!(resolve("XXmin, XXmax[2]", &a).is_err());
         assert!(resolve("no such answer", &a).is_err());

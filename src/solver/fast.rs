@@ -312,24 +312,29 @@ impl FastEngine {
     }
 }
 
-/// One thread's scratch: the neighbours of the current particle, copied side by side (phase
-/// 1), and each neighbour's terms (phase 2).
+/// One thread's scratch: the sorted indices of the current particle's neighbours (phase 1),
+/// padded to a whole number of lane groups.
 #[derive(Default)]
 struct Nbrs {
-    x: Vec<f32>,
-    z: Vec<f32>,
-    u: Vec<f32>,
-    w: Vec<f32>,
-    rho: Vec<f32>,
-    p: Vec<f32>,
-    pm: Vec<f32>,
-    cs: Vec<f32>,
-    pr: Vec<f32>,
-    pvol: Vec<f32>,
-    bnd: Vec<u32>,
-    /// per neighbour: ax, az, ar, ux, wx, ate, curl_a, curl_b
-    d: [Vec<f32>; 8],
-    vd: Vec<f32>,
+    idx: Vec<u32>,
+}
+
+/// One lane group of neighbours, copied side by side: every field as an array of `LANES`.
+#[derive(Clone, Copy)]
+struct Lanes {
+    x: [f32; LANES],
+    z: [f32; LANES],
+    u: [f32; LANES],
+    w: [f32; LANES],
+    rho: [f32; LANES],
+    p: [f32; LANES],
+    pm: [f32; LANES],
+    cs: [f32; LANES],
+    pr: [f32; LANES],
+    pvol: [f32; LANES],
+    bnd: [u32; LANES],
+    /// a neighbour (false: a padding lane)
+    live: [bool; LANES],
 }
 
 impl View<'_> {
@@ -364,9 +369,12 @@ impl View<'_> {
         self.gather_body::<Kern, Visc>(s, o, nb)
     }
 
-    /// Phase 1: the neighbours (the distance test, fluid–fluid and fluid–boundary pairs),
-    /// copied side by side; phase 2: every neighbour's terms, independently (a loop the
-    /// compiler vectorises); phase 3: their sums, in neighbour order.
+    /// Phase 1: the indices of the neighbours (the distance test; fluid–fluid and
+    /// fluid–boundary pairs), compacted without branches; phase 2: lane groups of `LANES`
+    /// neighbours, copied side by side, every lane's terms computed independently by the
+    /// parity engine's pair formulas (a fixed-width loop the compiler can vectorise) and added
+    /// into one running sum per lane; phase 3: the lanes added in lane order. The order of
+    /// every addition depends only on the sorted order, never on the threads.
     #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     fn gather_body<Kern: Kernel, Visc: Viscosity>(
@@ -383,109 +391,141 @@ impl View<'_> {
         let (cx, cz) = (k % ncx, k / ncx);
         let pi = e.particle(s);
         let bi = e.bnd[s];
-        for v in [
-            &mut nb.x,
-            &mut nb.z,
-            &mut nb.u,
-            &mut nb.w,
-            &mut nb.rho,
-            &mut nb.p,
-            &mut nb.pm,
-            &mut nb.cs,
-            &mut nb.pr,
-            &mut nb.pvol,
-        ] {
-            v.clear();
-        }
-        nb.bnd.clear();
         let (xa, xb) = (cx.saturating_sub(1), (cx + 1).min(ncx - 1));
-        for rz in cz.saturating_sub(1)..=(cz + 1).min(ncz - 1) {
-            let a = e.start[rz * ncx + xa] as usize;
-            let b = e.start[rz * ncx + xb + 1] as usize;
-            for j in a..b {
-                let drx = pi.x - e.x[j];
-                let drz = pi.z - e.z[j];
+        let rows = cz.saturating_sub(1)..=(cz + 1).min(ncz - 1);
+        let span = |rz: usize| {
+            (
+                e.start[rz * ncx + xa] as usize,
+                e.start[rz * ncx + xb + 1] as usize,
+            )
+        };
+        let candidates: usize = rows
+            .clone()
+            .map(|rz| {
+                let (a, b) = span(rz);
+                b - a
+            })
+            .sum();
+        if nb.idx.len() < candidates + LANES {
+            nb.idx.resize(candidates + LANES, 0);
+        }
+        let buf = &mut nb.idx[..];
+        let mut m = 0usize;
+        for rz in rows {
+            let (a, b) = span(rz);
+            let (xs, zs, bs) = (&e.x[a..b], &e.z[a..b], &e.bnd[a..b]);
+            for (l, ((&xj, &zj), &bj)) in xs.iter().zip(zs).zip(bs).enumerate() {
+                let drx = pi.x - xj;
+                let drz = pi.z - zj;
                 let rr2 = drx * drx + drz * drz;
-                if rr2 < reach2 && rr2 > 1.0e-18 && (bi & e.bnd[j]) == 0 {
-                    nb.x.push(e.x[j]);
-                    nb.z.push(e.z[j]);
-                    nb.u.push(e.u[j]);
-                    nb.w.push(e.w[j]);
-                    nb.rho.push(e.rho[j]);
-                    nb.p.push(e.p[j]);
-                    nb.pm.push(e.pm[j]);
-                    nb.cs.push(e.cs[j]);
-                    nb.pr.push(e.pr[j]);
-                    nb.pvol.push(e.pvol[j]);
-                    nb.bnd.push(e.bnd[j]);
-                }
+                let keep = rr2 < reach2 && rr2 > 1.0e-18 && (bi & bj) == 0;
+                buf[m] = (a + l) as u32;
+                m += keep as usize;
             }
         }
-        let m = nb.x.len();
-        for d in nb.d.iter_mut().chain([&mut nb.vd]) {
-            d.clear();
-            d.resize(m, 0.0);
-        }
-        let (x, z, u, w) = (&nb.x[..m], &nb.z[..m], &nb.u[..m], &nb.w[..m]);
-        let (rho, pp, pm, cs) = (&nb.rho[..m], &nb.p[..m], &nb.pm[..m], &nb.cs[..m]);
-        let (pr, pvol, bnd) = (&nb.pr[..m], &nb.pvol[..m], &nb.bnd[..m]);
-        let [d0, d1, d2, d3, d4, d5, d6, d7] = &mut nb.d;
-        let (d0, d1, d2, d3) = (&mut d0[..m], &mut d1[..m], &mut d2[..m], &mut d3[..m]);
-        let (d4, d5, d6, d7) = (&mut d4[..m], &mut d5[..m], &mut d6[..m], &mut d7[..m]);
-        let vd = &mut nb.vd[..m];
+        // the lanes past the last neighbour read a valid particle and are masked out
+        let mut sum = [[0.0f32; LANES]; 8];
+        let mut vmax = [f32::MIN; LANES];
         let zero_tau = [0.0f32; 3];
         // the vorticity test of pair_sums reads only whether each index is below nb
         let side = |b: u32| if b != 0 { 0 } else { c.nb };
-        for l in 0..m {
-            let pj = Particle {
-                x: x[l],
-                z: z[l],
-                u: u[l],
-                w: w[l],
-                rho: rho[l],
-                p: pp[l],
-                pm: pm[l],
-                cs: cs[l],
-                te: 0.0,
-                pr: pr[l],
-                pvol: pvol[l],
-                one_over_rho: 0.0,
-                iflag: 1,
+        let side_i = side(bi);
+        let mut g = 0;
+        while g < m {
+            let mut ln = Lanes {
+                x: [0.0; LANES],
+                z: [0.0; LANES],
+                u: [0.0; LANES],
+                w: [0.0; LANES],
+                rho: [1.0; LANES],
+                p: [0.0; LANES],
+                pm: [0.0; LANES],
+                cs: [0.0; LANES],
+                pr: [0.0; LANES],
+                pvol: [0.0; LANES],
+                bnd: [0; LANES],
+                live: [false; LANES],
             };
-            let drx = pi.x - pj.x;
-            let drz = pi.z - pj.z;
-            let rr2 = drx * drx + drz * drz;
-            let (pre, v) =
-                prelude_of::<f32, Kern>(c, &pi, &pj, drx, drz, rr2, |_, fx, fz| (fx, fz, fx, fz));
-            let mut ai = Acc::default();
-            let mut aj = Acc::default();
-            pair_sums::<f32, Visc, false>(
-                c,
-                self.vort,
-                &pi,
-                &pj,
-                side(bi),
-                side(bnd[l]),
-                &pre,
-                &mut ai,
-                &mut aj,
-                &zero_tau,
-                &zero_tau,
-            );
-            d0[l] = ai.ax;
-            d1[l] = ai.az;
-            d2[l] = ai.ar;
-            d3[l] = ai.ux;
-            d4[l] = ai.wx;
-            d5[l] = ai.ate;
-            d6[l] = ai.curl_a;
-            d7[l] = ai.curl_b;
-            vd[l] = v;
+            for l in 0..LANES {
+                let j = buf[g + l] as usize;
+                ln.x[l] = e.x[j];
+                ln.z[l] = e.z[j];
+                ln.u[l] = e.u[j];
+                ln.w[l] = e.w[j];
+                ln.rho[l] = e.rho[j];
+                ln.p[l] = e.p[j];
+                ln.pm[l] = e.pm[j];
+                ln.cs[l] = e.cs[j];
+                ln.pr[l] = e.pr[j];
+                ln.pvol[l] = e.pvol[j];
+                ln.bnd[l] = e.bnd[j];
+                ln.live[l] = g + l < m;
+            }
+            let mut t = [[0.0f32; LANES]; 8];
+            let mut vd = [f32::MIN; LANES];
+            for l in 0..LANES {
+                let pj = Particle {
+                    x: ln.x[l],
+                    z: ln.z[l],
+                    u: ln.u[l],
+                    w: ln.w[l],
+                    rho: ln.rho[l],
+                    p: ln.p[l],
+                    pm: ln.pm[l],
+                    cs: ln.cs[l],
+                    te: 0.0,
+                    pr: ln.pr[l],
+                    pvol: ln.pvol[l],
+                    one_over_rho: 0.0,
+                    iflag: 1,
+                };
+                let drx = pi.x - pj.x;
+                let drz = pi.z - pj.z;
+                let rr2 = drx * drx + drz * drz;
+                let (pre, v) = prelude_of::<f32, Kern>(c, &pi, &pj, drx, drz, rr2, |_, fx, fz| {
+                    (fx, fz, fx, fz)
+                });
+                let mut ai = Acc::default();
+                let mut aj = Acc::default();
+                pair_sums::<f32, Visc, false>(
+                    c,
+                    self.vort,
+                    &pi,
+                    &pj,
+                    side_i,
+                    side(ln.bnd[l]),
+                    &pre,
+                    &mut ai,
+                    &mut aj,
+                    &zero_tau,
+                    &zero_tau,
+                );
+                let live = ln.live[l];
+                let pick = |x: f32| if live { x } else { 0.0 };
+                t[0][l] = pick(ai.ax);
+                t[1][l] = pick(ai.az);
+                t[2][l] = pick(ai.ar);
+                t[3][l] = pick(ai.ux);
+                t[4][l] = pick(ai.wx);
+                t[5][l] = pick(ai.ate);
+                t[6][l] = pick(ai.curl_a);
+                t[7][l] = pick(ai.curl_b);
+                vd[l] = if live { v } else { f32::MIN };
+            }
+            for f in 0..8 {
+                for l in 0..LANES {
+                    sum[f][l] += t[f][l];
+                }
+            }
+            for l in 0..LANES {
+                vmax[l] = vmax[l].max(vd[l]);
+            }
+            g += LANES;
         }
-        for (f, d) in o.iter_mut().zip(&nb.d) {
-            *f = d.iter().fold(0.0, |a, &b| a + b);
+        for (f, lanes) in o.iter_mut().zip(&sum) {
+            *f = lanes.iter().fold(0.0, |a, &b| a + b);
         }
-        let v = nb.vd.iter().fold(f32::MIN, |a, &b| a.max(b));
+        let v = vmax.iter().fold(f32::MIN, |a, &b| a.max(b));
         (v, m as u64)
     }
 }

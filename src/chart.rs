@@ -6,6 +6,8 @@
 //! `assets/fonts/LICENSE-DejaVu.txt`). [`init`] registers it under the family name
 //! [`FONT`]; every chart calls it before drawing text.
 
+pub mod ticks;
+
 use plotters::style::{register_font, FontStyle};
 use std::sync::Once;
 

@@ -4,9 +4,9 @@
 //! - `stability`: for the first two varied answers, a grid of the runs, completed ones in green,
 //!   failed ones coloured by the fraction of tmax they reached, each with its failure class.
 
-use super::plan::Plan;
+use super::plan::{norm, Plan};
 use super::results::Row;
-use crate::chart::{self, FONT};
+use crate::chart::{self, ticks, FONT};
 use anyhow::Context;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -58,62 +58,164 @@ fn e<E: std::fmt::Debug>(x: E) -> String {
 /// One scored run on the accuracy/cost chart.
 struct Point {
     run: usize,
+    /// index into the chart's groups (the values of the first varied answer)
+    group: usize,
     wall: f64,
     psteps: f64,
     error: f64,
 }
 
-/// One panel: error against one cost, log-log, markers labelled with the run number and the
-/// Pareto front.
+/// Marker colours of the groups, in order (then all the same when there are more groups).
+const GROUP_COLOURS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+];
+
+fn group_colour(g: usize) -> RGBColor {
+    GROUP_COLOURS[g.min(GROUP_COLOURS.len() - 1)]
+}
+
+const TICK_FONT: u32 = 15;
+const DESC_FONT: u32 = 17;
+
+/// The width in pixels of the widest of `labels` in the tick font.
+fn widest<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, labels: &[String]) -> u32 {
+    let f = TextStyle::from((FONT, TICK_FONT).into_font());
+    labels
+        .iter()
+        .filter_map(|l| area.estimate_text_size(l, &f).ok())
+        .map(|(w, _)| w)
+        .max()
+        .unwrap_or(0)
+}
+
+/// The size of a y label area holding tick labels `width` pixels wide and a rotated axis title:
+/// plotters puts the labels 10 px from the axis and the title at the outer edge, so the title
+/// keeps a 14 px gap from the widest label.
+fn y_area_for(width: u32) -> u32 {
+    width + 10 + DESC_FONT + 4 + 14
+}
+
+/// The size of an x label area: tick labels 10 px below the axis, a gap, the axis title.
+const X_AREA: u32 = 10 + TICK_FONT + 12 + DESC_FONT + 6;
+
+/// One panel: error against one cost, log-log, with ticks of [`crate::chart::ticks`] (labelled
+/// even when an axis spans less than a decade), one marker per run coloured by its group and
+/// labelled with its run number beside the marker (on the side where the label meets no other
+/// marker or label), and the Pareto front as a line through ringed markers.
 fn cost_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     pts: &[Point],
+    groups: &[String],
     cost: fn(&Point) -> f64,
     xlabel: &str,
     ylabel: &str,
 ) -> Result<(), String> {
     let xr = log_range(pts.iter().map(cost));
     let yr = log_range(pts.iter().map(|p| p.error));
+    let (xt, yt) = (
+        ticks::log_ticks(xr.start, xr.end),
+        ticks::log_ticks(yr.start, yr.end),
+    );
+    let (xl, yl) = (ticks::labels(&xt), ticks::labels(&yt));
     let mut ch = ChartBuilder::on(area)
         .margin(12)
-        .x_label_area_size(48)
-        .y_label_area_size(78)
-        .build_cartesian_2d(xr.log_scale(), yr.log_scale())
+        .x_label_area_size(X_AREA)
+        .y_label_area_size(y_area_for(widest(area, &yl)))
+        .build_cartesian_2d(
+            xr.clone()
+                .log_scale()
+                .with_key_points(xt.clone())
+                .with_light_points(ticks::log_minor(xr.start, xr.end)),
+            yr.clone()
+                .log_scale()
+                .with_key_points(yt.clone())
+                .with_light_points(ticks::log_minor(yr.start, yr.end)),
+        )
         .map_err(e)?;
     ch.configure_mesh()
         .x_desc(xlabel)
         .y_desc(ylabel)
-        .label_style((FONT, 15))
-        .axis_desc_style((FONT, 17))
-        .x_label_formatter(&|v| format!("{v:.3e}"))
-        .y_label_formatter(&|v| format!("{v:.2e}"))
+        .label_style((FONT, TICK_FONT))
+        .axis_desc_style((FONT, DESC_FONT))
+        .x_label_formatter(&|v| ticks::label_of(&xt, &xl, *v))
+        .y_label_formatter(&|v| ticks::label_of(&yt, &yl, *v))
         .draw()
         .map_err(e)?;
     let xy: Vec<(f64, f64)> = pts.iter().map(|p| (cost(p), p.error)).collect();
     let front: Vec<(f64, f64)> = pareto(&xy).into_iter().map(|i| xy[i]).collect();
-    ch.draw_series(LineSeries::new(front.clone(), RED.stroke_width(2)))
+    let front_style = RED.stroke_width(2);
+    ch.draw_series(LineSeries::new(front.clone(), front_style))
         .map_err(e)?
-        .label("Pareto front")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(2)));
-    ch.draw_series(
-        pts.iter()
-            .map(|p| Circle::new((cost(p), p.error), 6, BLUE.filled())),
-    )
-    .map_err(e)?
-    .label("completed run (number = run)")
-    .legend(|(x, y)| Circle::new((x + 10, y), 6, BLUE.filled()));
-    ch.draw_series(pts.iter().map(|p| {
-        Text::new(
-            format!("{}", p.run),
-            (cost(p), p.error),
-            (FONT, 15).into_font().color(&BLACK),
+        .label("Pareto front (no run cheaper and more accurate)")
+        .legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (20, 0)], front_style)
+                + Circle::new((10, 0), 9, front_style)
+        });
+    ch.draw_series(front.iter().map(|p| Circle::new(*p, 10, front_style)))
+        .map_err(e)?;
+    for (g, name) in groups.iter().enumerate() {
+        let c = group_colour(g);
+        ch.draw_series(
+            pts.iter()
+                .filter(|p| p.group == g)
+                .map(|p| Circle::new((cost(p), p.error), 6, c.filled())),
         )
-    }))
-    .map_err(e)?;
+        .map_err(e)?
+        .label(name.clone())
+        .legend(move |(x, y)| Circle::new((x + 10, y), 6, c.filled()));
+    }
+    // run numbers beside their markers: the first of a few placements that overlaps no marker
+    // and no label already placed, and stays inside the plot
+    let font = (FONT, TICK_FONT).into_font().color(&BLACK);
+    let at: Vec<(i32, i32)> = xy.iter().map(|p| ch.backend_coord(p)).collect();
+    let (px, py) = ch.plotting_area().get_pixel_range();
+    let mut taken: Vec<[i32; 4]> = at
+        .iter()
+        .map(|&(x, y)| [x - 7, y - 7, x + 7, y + 7])
+        .collect();
+    for (p, &(x, y)) in pts.iter().zip(&at) {
+        let text = format!("{}", p.run);
+        let (w, h) = area
+            .estimate_text_size(&text, &TextStyle::from(font.clone()))
+            .map_err(e)?;
+        let (w, h) = (w as i32, h as i32);
+        let candidates = [
+            (10, -h - 4),
+            (10, 4),
+            (-10 - w, -h - 4),
+            (-10 - w, 4),
+            (-w / 2, -h - 12),
+            (-w / 2, 12),
+        ];
+        let fits = |&(dx, dy): &(i32, i32)| {
+            let b = [x + dx, y + dy, x + dx + w, y + dy + h];
+            let inside = b[0] >= px.start && b[2] <= px.end && b[1] >= py.start && b[3] <= py.end;
+            inside
+                && !taken
+                    .iter()
+                    .any(|t| b[0] < t[2] && t[0] < b[2] && b[1] < t[3] && t[1] < b[3])
+        };
+        let (dx, dy) = candidates
+            .iter()
+            .copied()
+            .find(fits)
+            .unwrap_or(candidates[0]);
+        taken.push([x + dx, y + dy, x + dx + w, y + dy + h]);
+        ch.draw_series(std::iter::once(
+            EmptyElement::at((cost(p), p.error)) + Text::new(text, (dx, dy), font.clone()),
+        ))
+        .map_err(e)?;
+    }
     ch.configure_series_labels()
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
-        .label_font((FONT, 15))
+        .label_font((FONT, TICK_FONT))
         .position(SeriesLabelPosition::UpperRight)
         .draw()
         .map_err(e)?;
@@ -127,45 +229,98 @@ pub fn accuracy_cost(
     dir: &Path,
     error_label: &str,
 ) -> anyhow::Result<()> {
+    // markers are grouped (coloured) by the value of the first varied answer
+    let key = plan.vary.first().map(|v| v.key.clone()).unwrap_or_default();
+    let mut groups: Vec<String> = Vec::new();
     let pts: Vec<Point> = rows
         .iter()
         .filter(|r| !r.rec.failed())
         .filter_map(|r| {
+            let error = r.scores.error.filter(|x| *x > 0.0)?;
+            let value = r.rec.values.first().cloned().unwrap_or_default();
+            let group = match groups.iter().position(|g| *g == value) {
+                Some(g) => g,
+                None => {
+                    groups.push(value);
+                    groups.len() - 1
+                }
+            };
             Some(Point {
                 run: r.rec.run,
+                group,
                 wall: r.rec.wall_s.max(1e-3),
                 psteps: r.particle_steps().max(1.0),
-                error: r.scores.error.filter(|x| *x > 0.0)?,
+                error,
             })
         })
         .collect();
+    // more values than colours (or nothing varied): one group
+    let (groups, pts): (Vec<String>, Vec<Point>) =
+        if groups.len() > GROUP_COLOURS.len() || key.is_empty() {
+            let one = pts.into_iter().map(|p| Point { group: 0, ..p }).collect();
+            (vec!["scored run".to_string()], one)
+        } else {
+            let named = groups
+                .iter()
+                .map(|g| format!("{key} = {}", value_name(&key, g)));
+            (named.collect(), pts)
+        };
     let title = format!(
         "Accuracy against cost: {} ({} scored runs of {})",
         plan_name(plan),
         pts.len(),
         rows.len()
     );
-    png_and_svg!(dir, "accuracy_cost", (1400, 620), |root| {
+    let times = plan
+        .score
+        .as_ref()
+        .map(|s| {
+            s.times
+                .iter()
+                .map(|t| format!("{t}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .unwrap_or_default();
+    let subtitle = format!(
+        "error: mean over t = {times} s against the plan's reference; numbers beside the markers: run (results.csv); failed and unscored runs not shown"
+    );
+    let no_score = if plan.score.is_some() {
+        "no run was scored (see the study's warnings): \"finest\" needs a finer run with the same other settings"
+    } else {
+        "no scored run: add a [score] table to the plan (see sphysics study --help)"
+    };
+    png_and_svg!(dir, "accuracy_cost", (1400, 660), |root| {
         root.fill(&WHITE).map_err(e)?;
-        let (top, rest) = root.split_vertically(44);
+        let (top, rest) = root.split_vertically(70);
         top.draw(&Text::new(title.clone(), (20, 12), (FONT, 22).into_font()))
             .map_err(e)?;
+        top.draw(&Text::new(
+            subtitle.clone(),
+            (20, 42),
+            (FONT, 15).into_font(),
+        ))
+        .map_err(e)?;
         if pts.is_empty() {
-            rest.draw(&Text::new(
-                "no scored run: add a [score] table to the plan (see sphysics study --help)",
-                (40, 200),
-                (FONT, 20).into_font(),
-            ))
-            .map_err(e)?;
+            rest.draw(&Text::new(no_score, (40, 200), (FONT, 20).into_font()))
+                .map_err(e)?;
             return Ok(());
         }
         let panels = rest.split_evenly((1, 2));
-        cost_panel(&panels[0], &pts, |p| p.wall, "wall time (s)", error_label)?;
+        cost_panel(
+            &panels[0],
+            &pts,
+            &groups,
+            |p| p.wall,
+            "wall time (s)",
+            error_label,
+        )?;
         cost_panel(
             &panels[1],
             &pts,
+            &groups,
             |p| p.psteps,
-            "cost (particles x steps)",
+            "cost: particles x time steps (-)",
             error_label,
         )?;
         Ok(())
@@ -177,6 +332,38 @@ fn plan_name(plan: &Plan) -> String {
         .file_name()
         .map(|f| f.to_string_lossy().into_owned())
         .unwrap_or_default()
+}
+
+/// The title of an axis of varied values: the plan's key, with the unit of the answers whose
+/// unit is known (names compared as the plan compares them).
+fn axis_title(key: &str) -> String {
+    let base = key.split('[').next().unwrap_or(key);
+    let unit = match norm(base).as_str() {
+        "dxdz" | "spacingdxdz" | "vlxvlz" | "h_swl" | "xxminxxmax" | "zzminzzmax" => "m",
+        "fillregionxrange" | "fillregionzrange" => "m",
+        "tmaxout" | "trec_ini" | "dtrec_dett_sta_dett_end_det" => "s",
+        "dtivar_dt" => "s, 0/1",
+        "cflnumber" | "alpha" | "artificialviscosityalpha" | "coef" | "coefficient" => "-",
+        "smoothinglengthcoefficient" => "-",
+        _ => return key.to_string(),
+    };
+    format!("{key} ({unit})")
+}
+
+/// A varied value as a tick or legend label: a kernel number with its name.
+fn value_name(key: &str, value: &str) -> String {
+    if !matches!(norm(key).as_str(), "kernel" | "smoothingkernel") {
+        return value.to_string();
+    }
+    let name = match value.trim() {
+        "1" => "Gaussian",
+        "2" => "quadratic",
+        "3" => "cubic spline",
+        "5" => "Wendland quintic",
+        "6" => "quintic spline",
+        _ => return value.to_string(),
+    };
+    format!("{value} ({name})")
 }
 
 /// The colour of a failed run that reached `frac` of tmax: dark red early, yellow late.
@@ -215,8 +402,25 @@ pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
         .get(1)
         .map(|v| v.values.clone())
         .unwrap_or_else(|| vec![String::new()]);
-    let xname = plan.vary.first().map(|v| v.key.clone()).unwrap_or_default();
-    let yname = plan.vary.get(1).map(|v| v.key.clone()).unwrap_or_default();
+    let xname = plan
+        .vary
+        .first()
+        .map(|v| axis_title(&v.key))
+        .unwrap_or_default();
+    let yname = plan
+        .vary
+        .get(1)
+        .map(|v| axis_title(&v.key))
+        .unwrap_or_default();
+    // tick labels: the values, kernels with their names
+    let xs_named: Vec<String> = match plan.vary.first() {
+        Some(v) => xs.iter().map(|x| value_name(&v.key, x)).collect(),
+        None => xs.clone(),
+    };
+    let ys_named: Vec<String> = match plan.vary.get(1) {
+        Some(v) => ys.iter().map(|y| value_name(&v.key, y)).collect(),
+        None => ys.clone(),
+    };
     let nx = xs.len().max(1);
     let ny = ys.len().max(1);
     // cell -> runs in it
@@ -250,38 +454,34 @@ pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
         top.draw(&Text::new(title.clone(), (20, 12), (FONT, 22).into_font()))
             .map_err(e)?;
         let (grid, legend) = rest.split_vertically(h - 44 - 70);
+        // labels at the cell centres (the ticks halfway between are left blank), the varied
+        // values; the y label area is as wide as the widest value plus the rotated title and a
+        // gap between them
         let mut ch = ChartBuilder::on(&grid)
             .margin(12)
-            .x_label_area_size(50)
-            .y_label_area_size(110)
+            .x_label_area_size(X_AREA)
+            .y_label_area_size(y_area_for(widest(&grid, &ys_named)))
             .build_cartesian_2d(0f64..nx as f64, 0f64..ny as f64)
             .map_err(e)?;
-        let xl = xs.clone();
-        let yl = ys.clone();
+        let (xl, yl) = (xs_named.clone(), ys_named.clone());
+        let centre = |l: &[String], v: f64| {
+            let k = v.floor() as usize;
+            if (v - k as f64 - 0.5).abs() < 1e-6 {
+                l.get(k).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        };
         ch.configure_mesh()
             .disable_mesh()
             .x_labels(nx * 2 + 1)
             .y_labels(ny * 2 + 1)
-            .x_label_formatter(&|v| {
-                let k = v.floor() as usize;
-                if (v - k as f64 - 0.5).abs() < 1e-6 {
-                    xl.get(k).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
-            .y_label_formatter(&|v| {
-                let k = v.floor() as usize;
-                if (v - k as f64 - 0.5).abs() < 1e-6 {
-                    yl.get(k).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_label_formatter(&|v| centre(&xl, *v))
+            .y_label_formatter(&|v| centre(&yl, *v))
             .x_desc(xname.clone())
             .y_desc(yname.clone())
-            .label_style((FONT, 15))
-            .axis_desc_style((FONT, 17))
+            .label_style((FONT, TICK_FONT))
+            .axis_desc_style((FONT, DESC_FONT))
             .draw()
             .map_err(e)?;
         for yi in 0..ny {

@@ -179,7 +179,7 @@ const ALIASES: &[(&str, &[&str])] = &[
 
 /// Lower case, letters, digits and `_` only: `"dx, dz"` and `"Spacing dx,dz"` compare as
 /// `dxdz` and `spacingdxdz`.
-fn norm(s: &str) -> String {
+pub(super) fn norm(s: &str) -> String {
     s.chars()
         .filter(|c| c.is_alphanumeric() || *c == '_')
         .flat_map(char::to_lowercase)

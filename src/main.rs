@@ -46,7 +46,7 @@ enum Cmd {
         /// Also write the ParaView files (DIR/vtu/*.vtu, PART.pvd) as the run goes
         #[arg(long)]
         vtu: bool,
-        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 layout, each pair once on all threads, not byte-identical
         #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
         engine: String,
     },
@@ -63,7 +63,7 @@ enum Cmd {
         /// Refuse a deck asking for more particles than N [default: as many as fit in memory]
         #[arg(long, value_name = "N")]
         max_particles: Option<u64>,
-        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 gather, not byte-identical
+        /// parity: byte-identical to SPHysics; fast: cell-sorted f32 layout, each pair once on all threads, not byte-identical
         #[arg(long, value_name = "ENGINE", default_value = "parity", value_parser = ["parity", "fast"])]
         engine: String,
     },

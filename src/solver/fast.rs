@@ -7,18 +7,18 @@
 //! - the active particles are sorted by cell (a counting sort over a grid of cells as wide as
 //!   the kernel's support, stable, so the order depends only on the positions) into a
 //!   structure of f32 arrays;
-//! - each particle gathers the sum over its own neighbours, in the rows of three cells below,
-//!   at and above it (each row is one contiguous run of the sorted arrays): no write
-//!   conflicts, and every particle sums its terms in a fixed order, so the result is the same
-//!   bytes on any number of threads;
+//! - every pair is evaluated once, with a half stencil (the later particles of its own cell,
+//!   the cell East of it, the three cells above it: two contiguous runs of the sorted arrays),
+//!   and its sums are added into both particles;
+//! - the rows of cells are swept in two phases, the even rows on all threads at once, then the
+//!   odd ones: a home row writes only into itself and the row above, so rows swept together
+//!   never touch the same particle (no atomics, no locks), and every particle receives its
+//!   sums in an order fixed by the sorted layout, so the files are the same bytes on any
+//!   number of threads;
 //! - a pair term is the parity engine's own formula ([`super::boundary::prelude_of`],
-//!   [`super::boundary::pair_sums`], the kernel's `eval`, the viscosity's `pair`): the
-//!   neighbours that pass the distance test are first copied side by side, then every
-//!   neighbour's terms are computed independently (a loop without a running sum, which the
-//!   compiler vectorises; 8-wide with AVX2), then added in neighbour order;
-//! - rayon shares out blocks of consecutive sorted particles (blocks of cells).
+//!   [`super::boundary::pair_sums`], the kernel's `eval`, the viscosity's `pair`).
 //!
-//! Options: Dalrymple's boundary (IBC = 2) without floating bodies, kernels 1, 2, 3 and 5,
+//! Options: Dalrymple's boundary (IBC = 2) without floating bodies, kernels 1, 2, 3, 5 and 6,
 //! artificial and laminar viscosity, predictor–corrector and symplectic steps, any EoS, the
 //! Shepard and MLS filters, the gate, paddles and wedge. Anything else is refused by
 //! [`check`] before a file is written.
@@ -40,14 +40,12 @@ pub enum Engine {
     /// byte-identical to SPHysics at any thread count
     #[default]
     Parity,
-    /// cell-sorted f32 arrays, gathered pair sums (see [`super::fast`])
+    /// cell-sorted f32 arrays, each pair once, rows swept in two phases (see [`super::fast`])
     Fast,
 }
 
 /// Padding particles after the sorted ones.
 const LANES: usize = 8;
-/// Sorted particles per rayon task.
-const BLOCK: usize = 256;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
 const MAX_CELLS: usize = 1 << 22;
 
@@ -131,7 +129,7 @@ pub struct FastEngine {
     out: Vec<[f32; 8]>,
 }
 
-/// What one particle's gather reads of the grid.
+/// What the sweep reads: the sorted particles and the pair constants.
 struct View<'a> {
     e: &'a FastEngine,
     c: &'a PairConsts,
@@ -252,7 +250,7 @@ impl FastEngine {
         }
     }
 
-    /// `ac_main` in the fast layout: the same start and end, the pair sums gathered. Returns
+    /// `ac_main` in the fast layout: the same start and end, the pair sums of the two-phase sweep. Returns
     /// the new `visc_dt` and the number of interacting pairs (each counted once).
     #[allow(clippy::too_many_arguments)]
     pub fn ac<K: Real, Kern: Kernel, Visc: Viscosity>(
@@ -275,24 +273,7 @@ impl FastEngine {
         out.clear();
         out.resize(n, [0.0; 8]);
         let view = View { e: self, c, vort };
-        #[cfg(target_arch = "x86_64")]
-        let avx2 = std::is_x86_feature_detected!("avx2");
-        #[cfg(not(target_arch = "x86_64"))]
-        let avx2 = false;
-        let (vd, evals) = out
-            .par_chunks_mut(BLOCK)
-            .enumerate()
-            .map_init(Nbrs::default, |nb, (b, chunk)| {
-                let mut vd = f32::MIN;
-                let mut evals = 0u64;
-                for (k, o) in chunk.iter_mut().enumerate() {
-                    let (v, e) = view.gather::<Kern, Visc>(b * BLOCK + k, o, nb, avx2);
-                    vd = vd.max(v);
-                    evals += e;
-                }
-                (vd, evals)
-            })
-            .reduce(|| (f32::MIN, 0), |a, b| (a.0.max(b.0), a.1 + b.1));
+        let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
         for (s, o) in out.iter().enumerate() {
             let a = &mut acc[self.idx[s] as usize];
             a.ax = o[0];
@@ -308,235 +289,155 @@ impl FastEngine {
         }
         self.out = out;
         ac_end(p, acc, rates, c, nstart, eps);
-        (if vd > visc_dt { vd } else { visc_dt }, evals / 2)
+        (if vd > visc_dt { vd } else { visc_dt }, evals)
     }
 }
 
-/// One thread's scratch: the sorted indices of the current particle's neighbours (phase 1),
-/// padded to a whole number of lane groups.
-#[derive(Default)]
-struct Nbrs {
-    idx: Vec<u32>,
-}
-
-/// One lane group of neighbours, copied side by side: every field as an array of `LANES`.
-#[derive(Clone, Copy)]
-struct Lanes {
-    x: [f32; LANES],
-    z: [f32; LANES],
-    u: [f32; LANES],
-    w: [f32; LANES],
-    rho: [f32; LANES],
-    p: [f32; LANES],
-    pm: [f32; LANES],
-    cs: [f32; LANES],
-    pr: [f32; LANES],
-    pvol: [f32; LANES],
-    bnd: [u32; LANES],
-    /// a neighbour (false: a padding lane)
-    live: [bool; LANES],
-}
-
 impl View<'_> {
-    /// The sums of sorted particle `s` over its neighbours; returns its largest `visc_dt`
-    /// candidate and the number of neighbours. On x86-64 with AVX2 the same code is compiled
-    /// for 8-wide vectors (the same operations in the same order: the same bytes).
-    #[inline(always)]
-    fn gather<Kern: Kernel, Visc: Viscosity>(
-        &self,
-        s: usize,
-        o: &mut [f32; 8],
-        nb: &mut Nbrs,
-        avx2: bool,
-    ) -> (f32, u64) {
+    /// Every pair once, scattered into both particles: cell rows are swept in two phases,
+    /// the even rows on all threads at once, then the odd rows. A home row's pairs reach
+    /// only into that row and the one above it, so the rows swept together never write the
+    /// same particle, and a particle receives its sums in an order set by the sorted layout
+    /// alone (its own row's sweep and the sweep of the row below, in a fixed phase order):
+    /// the same bytes on any number of threads. Returns the largest `visc_dt` candidate and
+    /// the number of interacting pairs.
+    fn sweep<Kern: Kernel, Visc: Viscosity>(&self, out: &mut [[f32; 8]]) -> (f32, u64) {
         #[cfg(target_arch = "x86_64")]
-        if avx2 {
-            // SAFETY: the CPU has AVX2 (checked by the caller)
-            return unsafe { self.gather_avx2::<Kern, Visc>(s, o, nb) };
+        let avx2 = std::is_x86_feature_detected!("avx2");
+        #[cfg(not(target_arch = "x86_64"))]
+        let avx2 = false;
+        let e = self.e;
+        let (ncx, ncz) = (e.ncx, e.ncz);
+        let row_start = |r: usize| e.start[(r * ncx).min(ncx * ncz)] as usize;
+        let (mut vd, mut evals) = (f32::MIN, 0u64);
+        for phase in 0..2 {
+            // the write range of home row r: its own particles and those of row r + 1
+            let mut tasks: Vec<(usize, usize, &mut [[f32; 8]])> = Vec::new();
+            let mut rest: &mut [[f32; 8]] = out;
+            let mut taken = 0usize;
+            for r in (phase..ncz).step_by(2) {
+                let (a, b) = (row_start(r), row_start(r + 2));
+                let (_, tail) = std::mem::take(&mut rest).split_at_mut(a - taken);
+                let (mine, tail) = tail.split_at_mut(b - a);
+                tasks.push((r, a, mine));
+                rest = tail;
+                taken = b;
+            }
+            let (v, n) = tasks
+                .into_par_iter()
+                .map(|(r, off, slice)| {
+                    if avx2 {
+                        #[cfg(target_arch = "x86_64")]
+                        // SAFETY: the CPU has AVX2 (checked above)
+                        return unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) };
+                    }
+                    self.row::<Kern, Visc>(r, off, slice)
+                })
+                .reduce(|| (f32::MIN, 0), |a, b| (a.0.max(b.0), a.1 + b.1));
+            vd = vd.max(v);
+            evals += n;
         }
-        let _ = avx2;
-        self.gather_body::<Kern, Visc>(s, o, nb)
+        (vd, evals)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn gather_avx2<Kern: Kernel, Visc: Viscosity>(
+    unsafe fn row_avx2<Kern: Kernel, Visc: Viscosity>(
         &self,
-        s: usize,
-        o: &mut [f32; 8],
-        nb: &mut Nbrs,
+        r: usize,
+        off: usize,
+        out: &mut [[f32; 8]],
     ) -> (f32, u64) {
-        self.gather_body::<Kern, Visc>(s, o, nb)
+        self.row::<Kern, Visc>(r, off, out)
     }
 
-    /// Phase 1: the indices of the neighbours (the distance test; fluid–fluid and
-    /// fluid–boundary pairs), compacted without branches; phase 2: lane groups of `LANES`
-    /// neighbours, copied side by side, every lane's terms computed independently by the
-    /// parity engine's pair formulas (a fixed-width loop the compiler can vectorise) and added
-    /// into one running sum per lane; phase 3: the lanes added in lane order. The order of
-    /// every addition depends only on the sorted order, never on the threads.
-    #[allow(clippy::needless_range_loop)]
+    /// The pairs of home row `r`: for every particle, the later particles of its own cell and
+    /// those of the cell East of it (one run of the sorted arrays), then the three cells
+    /// above it (another run). `out[k]` holds sorted particle `off + k`.
     #[inline(always)]
-    fn gather_body<Kern: Kernel, Visc: Viscosity>(
+    fn row<Kern: Kernel, Visc: Viscosity>(
         &self,
-        s: usize,
-        o: &mut [f32; 8],
-        nb: &mut Nbrs,
+        r: usize,
+        off: usize,
+        out: &mut [[f32; 8]],
     ) -> (f32, u64) {
         let e = self.e;
         let c = self.c;
         let reach2 = c.kc.reach2;
         let (ncx, ncz) = (e.ncx, e.ncz);
-        let k = e.cell_of(s);
-        let (cx, cz) = (k % ncx, k / ncx);
-        let pi = e.particle(s);
-        let bi = e.bnd[s];
-        let (xa, xb) = (cx.saturating_sub(1), (cx + 1).min(ncx - 1));
-        let rows = cz.saturating_sub(1)..=(cz + 1).min(ncz - 1);
-        let span = |rz: usize| {
-            (
-                e.start[rz * ncx + xa] as usize,
-                e.start[rz * ncx + xb + 1] as usize,
-            )
-        };
-        let candidates: usize = rows
-            .clone()
-            .map(|rz| {
-                let (a, b) = span(rz);
-                b - a
-            })
-            .sum();
-        if nb.idx.len() < candidates + LANES {
-            nb.idx.resize(candidates + LANES, 0);
-        }
-        let buf = &mut nb.idx[..];
-        let mut m = 0usize;
-        for rz in rows {
-            let (a, b) = span(rz);
-            let (xs, zs, bs) = (&e.x[a..b], &e.z[a..b], &e.bnd[a..b]);
-            for (l, ((&xj, &zj), &bj)) in xs.iter().zip(zs).zip(bs).enumerate() {
-                let drx = pi.x - xj;
-                let drz = pi.z - zj;
-                let rr2 = drx * drx + drz * drz;
-                let keep = rr2 < reach2 && rr2 > 1.0e-18 && (bi & bj) == 0;
-                buf[m] = (a + l) as u32;
-                m += keep as usize;
-            }
-        }
-        // the lanes past the last neighbour read a valid particle and are masked out
-        let mut sum = [[0.0f32; LANES]; 8];
-        let mut vmax = [f32::MIN; LANES];
         let zero_tau = [0.0f32; 3];
         // the vorticity test of pair_sums reads only whether each index is below nb
         let side = |b: u32| if b != 0 { 0 } else { c.nb };
-        let side_i = side(bi);
-        let mut g = 0;
-        while g < m {
-            let mut ln = Lanes {
-                x: [0.0; LANES],
-                z: [0.0; LANES],
-                u: [0.0; LANES],
-                w: [0.0; LANES],
-                rho: [1.0; LANES],
-                p: [0.0; LANES],
-                pm: [0.0; LANES],
-                cs: [0.0; LANES],
-                pr: [0.0; LANES],
-                pvol: [0.0; LANES],
-                bnd: [0; LANES],
-                live: [false; LANES],
-            };
-            for l in 0..LANES {
-                let j = buf[g + l] as usize;
-                ln.x[l] = e.x[j];
-                ln.z[l] = e.z[j];
-                ln.u[l] = e.u[j];
-                ln.w[l] = e.w[j];
-                ln.rho[l] = e.rho[j];
-                ln.p[l] = e.p[j];
-                ln.pm[l] = e.pm[j];
-                ln.cs[l] = e.cs[j];
-                ln.pr[l] = e.pr[j];
-                ln.pvol[l] = e.pvol[j];
-                ln.bnd[l] = e.bnd[j];
-                ln.live[l] = g + l < m;
-            }
-            let mut t = [[0.0f32; LANES]; 8];
-            let mut vd = [f32::MIN; LANES];
-            for l in 0..LANES {
-                let pj = Particle {
-                    x: ln.x[l],
-                    z: ln.z[l],
-                    u: ln.u[l],
-                    w: ln.w[l],
-                    rho: ln.rho[l],
-                    p: ln.p[l],
-                    pm: ln.pm[l],
-                    cs: ln.cs[l],
-                    te: 0.0,
-                    pr: ln.pr[l],
-                    pvol: ln.pvol[l],
-                    one_over_rho: 0.0,
-                    iflag: 1,
-                };
-                let drx = pi.x - pj.x;
-                let drz = pi.z - pj.z;
-                let rr2 = drx * drx + drz * drz;
-                let (pre, v) = prelude_of::<f32, Kern>(c, &pi, &pj, drx, drz, rr2, |_, fx, fz| {
-                    (fx, fz, fx, fz)
-                });
-                let mut ai = Acc::default();
-                let mut aj = Acc::default();
-                pair_sums::<f32, Visc, false>(
-                    c,
-                    self.vort,
-                    &pi,
-                    &pj,
-                    side_i,
-                    side(ln.bnd[l]),
-                    &pre,
-                    &mut ai,
-                    &mut aj,
-                    &zero_tau,
-                    &zero_tau,
-                );
-                let live = ln.live[l];
-                let pick = |x: f32| if live { x } else { 0.0 };
-                t[0][l] = pick(ai.ax);
-                t[1][l] = pick(ai.az);
-                t[2][l] = pick(ai.ar);
-                t[3][l] = pick(ai.ux);
-                t[4][l] = pick(ai.wx);
-                t[5][l] = pick(ai.ate);
-                t[6][l] = pick(ai.curl_a);
-                t[7][l] = pick(ai.curl_b);
-                vd[l] = if live { v } else { f32::MIN };
-            }
-            for f in 0..8 {
-                for l in 0..LANES {
-                    sum[f][l] += t[f][l];
+        let (mut vd, mut evals) = (f32::MIN, 0u64);
+        for cx in 0..ncx {
+            let k = r * ncx + cx;
+            let (ha, hb) = (e.start[k] as usize, e.start[k + 1] as usize);
+            let east = e.start[(k + 2).min(r * ncx + ncx)] as usize;
+            let above = (r + 1 < ncz).then(|| {
+                let up = (r + 1) * ncx;
+                (
+                    e.start[up + cx.saturating_sub(1)] as usize,
+                    e.start[up + (cx + 2).min(ncx)] as usize,
+                )
+            });
+            for i in ha..hb {
+                let pi = e.particle(i);
+                let bi = e.bnd[i];
+                let runs = [(i + 1, east), above.unwrap_or((0, 0))];
+                for (a, b) in runs {
+                    for j in a..b {
+                        let drx = pi.x - e.x[j];
+                        let drz = pi.z - e.z[j];
+                        let rr2 = drx * drx + drz * drz;
+                        if !(rr2 < reach2 && rr2 > 1.0e-18 && (bi & e.bnd[j]) == 0) {
+                            continue;
+                        }
+                        let pj = e.particle(j);
+                        let (pre, v) =
+                            prelude_of::<f32, Kern>(c, &pi, &pj, drx, drz, rr2, |_, fx, fz| {
+                                (fx, fz, fx, fz)
+                            });
+                        let mut ai = Acc::default();
+                        let mut aj = Acc::default();
+                        pair_sums::<f32, Visc, false>(
+                            c,
+                            self.vort,
+                            &pi,
+                            &pj,
+                            side(bi),
+                            side(e.bnd[j]),
+                            &pre,
+                            &mut ai,
+                            &mut aj,
+                            &zero_tau,
+                            &zero_tau,
+                        );
+                        add(&mut out[i - off], &ai);
+                        add(&mut out[j - off], &aj);
+                        vd = vd.max(v);
+                        evals += 1;
+                    }
                 }
             }
-            for l in 0..LANES {
-                vmax[l] = vmax[l].max(vd[l]);
-            }
-            g += LANES;
         }
-        for (f, lanes) in o.iter_mut().zip(&sum) {
-            *f = lanes.iter().fold(0.0, |a, &b| a + b);
-        }
-        let v = vmax.iter().fold(f32::MIN, |a, &b| a.max(b));
-        (v, m as u64)
+        (vd, evals)
     }
 }
 
-impl FastEngine {
-    /// The cell of sorted particle `s`.
-    #[inline(always)]
-    fn cell_of(&self, s: usize) -> usize {
-        self.cell[self.idx[s] as usize] as usize
-    }
+/// Adds a pair's sums of one particle into its accumulators.
+#[inline(always)]
+fn add(o: &mut [f32; 8], a: &Acc) {
+    o[0] += a.ax;
+    o[1] += a.az;
+    o[2] += a.ar;
+    o[3] += a.ux;
+    o[4] += a.wx;
+    o[5] += a.ate;
+    o[6] += a.curl_a;
+    o[7] += a.curl_b;
+}
 
+impl FastEngine {
     /// Sorted particle `s` as the pair formulas read it.
     #[inline(always)]
     fn particle(&self, s: usize) -> Particle<f32> {

@@ -274,7 +274,16 @@ impl<'a> ListReader<'a> {
     /// A character item read list-directed: up to the first blank, comma or slash (quotes removed).
     pub fn word(&mut self, what: &str) -> Result<String> {
         let t = self.read(1, what)?;
-        let s = t[0].text;
+        // a record ended by `/` before any value leaves nothing to read
+        let Some(tok) = t.first() else {
+            return Err(FormatError::new(
+                &self.file,
+                self.pos,
+                what,
+                "\"/\" before any value",
+            ));
+        };
+        let s = tok.text;
         Ok(s.trim_matches(|c| c == '\'' || c == '"').to_string())
     }
 }
@@ -304,7 +313,18 @@ pub fn parse_int(s: &str) -> Option<i32> {
 
 #[cfg(test)]
 mod tests {
+
     use super::*;
+
+    #[test]
+    fn a_word_ended_by_a_slash_is_an_error() {
+        let mut r = ListReader::new("wavemaker", " /\n");
+        let e = r.word("paddle_fileName expects a file name").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "wavemaker:1: paddle_fileName expects a file name, found \"/\" before any value"
+        );
+    }
 
     #[test]
     fn literals() {

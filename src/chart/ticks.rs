@@ -8,8 +8,12 @@
 /// round, evenly spaced values. Every tick lies in the range; empty for a range that is not
 /// positive and finite.
 pub fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    // checked before min/max, which drop a NaN
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Vec::new();
+    }
     let (lo, hi) = (lo.min(hi), lo.max(hi));
-    if !(lo > 0.0 && hi.is_finite()) {
+    if lo <= 0.0 {
         return Vec::new();
     }
     let mantissas: [&[f64]; 3] = [

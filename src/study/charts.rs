@@ -181,9 +181,7 @@ fn cost_panel<DB: DrawingBackend>(
         .collect();
     for (p, &(x, y)) in pts.iter().zip(&at) {
         let text = format!("{}", p.run);
-        let (w, h) = area
-            .estimate_text_size(&text, &TextStyle::from(font.clone()))
-            .map_err(e)?;
+        let (w, h) = area.estimate_text_size(&text, &font.clone()).map_err(e)?;
         let (w, h) = (w as i32, h as i32);
         let candidates = [
             (10, -h - 4),

@@ -172,6 +172,52 @@ derived_test!(
     [Set(6, "2")]
 );
 derived_test!(case2_kc, 2, [Set(5, "1")]);
+
+/// A Riemann solver with a kernel correction on Monaghan's repulsive boundary (laminar viscosity):
+/// the edits of Case1, then kernel correction `$kc` and `iRiemannSolver = $rs`.
+macro_rules! riemann_kc_test {
+    ($(#[$m:meta])* $fn:ident, $kc:expr, $rs:expr) => {
+        derived_test!(
+            $(#[$m])*
+            $fn,
+            1,
+            [
+                Set(6, $kc),
+                Set(7, "2"),
+                Set(8, "1.0e-6"),
+                Set(13, "1"),
+                Set(14, "1.0e-5"),
+                Set(37, $rs),
+                InsertAfter(37, TVD_LINE),
+            ]
+        );
+    };
+}
+const TVD_LINE: &str = "0,1.3   TVD, beta_lim";
+riemann_kc_test!(
+    /// non-conservative solver with KC (ac_KC_2D around the plain ac_main)
+    case1_riemann_nc_kc,
+    "1",
+    "2"
+);
+riemann_kc_test!(
+    /// non-conservative solver with KGC
+    case1_riemann_nc_kgc,
+    "2",
+    "2"
+);
+riemann_kc_test!(
+    /// conservative solver with KC (ac_KC_2D around the conservative ac_main)
+    case1_riemann_c_kc,
+    "1",
+    "1"
+);
+riemann_kc_test!(
+    /// conservative solver with KGC (the correction matrices before the conservative ac_main)
+    case1_riemann_c_kgc,
+    "2",
+    "1"
+);
 derived_test!(
     case2_verlet_vort,
     2,

@@ -152,13 +152,6 @@ impl Options {
                 self.riemann_number()
             );
         }
-        if riemann && self.kernel_correction != KernelCorrection::None {
-            return refuse(
-                line::I_KERNEL_CORRECTION,
-                "i_kernelcorrection 0 with a Riemann solver (kernel corrections with a Riemann solver are not ported yet)",
-                self.kernel_correction as i32,
-            );
-        }
         let dynamic = matches!(self.boundary, BoundaryKind::Dynamic { .. });
         if matches!(self.riemann, RiemannSolver::Conservative { .. }) && dynamic {
             bail!(
@@ -171,11 +164,6 @@ impl Options {
                 line::IBC,
                 "IBC 1 with the non-conservative Riemann solver (SPHysics offers no other)",
                 2,
-            );
-        }
-        if matches!(self.riemann, RiemannSolver::NonConservative { .. }) && self.floating_bodies {
-            bail!(
-                "Floating_Bodies.txt:1: expected no floating bodies with the non-conservative Riemann solver (iRiemannSolver = 2; celij/self_BC_Monaghan_FloatingBodies_RiemannNonConservative is not ported yet), found floating bodies"
             );
         }
         Ok(())

@@ -55,7 +55,12 @@ pub fn run_loop<K: Real>(
         (RiemannSolver::Conservative { .. }, _, false) => {
             kern!(super::conservative::MonaghanConservative)
         }
-        (RiemannSolver::NonConservative { .. }, _, _) => kern!(super::riemann::MonaghanRiemannNc),
+        (RiemannSolver::NonConservative { .. }, _, true) => {
+            kern!(super::riemann::MonaghanFloatingRiemannNc)
+        }
+        (RiemannSolver::NonConservative { .. }, _, false) => {
+            kern!(super::riemann::MonaghanRiemannNc)
+        }
         (RiemannSolver::None, true, true) => kern!(super::floating::MonaghanFloating),
         (RiemannSolver::None, true, false) => kern!(Monaghan),
         (RiemannSolver::None, false, true) => kern!(DalrympleFloating),

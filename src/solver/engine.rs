@@ -190,14 +190,21 @@ impl<K: Real> Sim<K> {
         self.kernel_calls += 1;
     }
 
-    /// `ac` (conservative) and `correct` (conservative).
+    /// `ac` (conservative) and `correct` (conservative). With a kernel correction, `ac_KGC_2D`
+    /// builds the correction matrices before the conservative `ac_main` and `ac_KC_2D`
+    /// divides the XSPH term by the Shepard sum after it, as in the plain formulation.
     fn ac_correct_cons<Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         &mut self,
     ) -> anyhow::Result<()> {
+        use super::kernel_correction::{kc_xsph, kgc_matrices, KernelCorrection};
         let vort = self.ipoute && self.cfg.ind.i_vort == 1;
         let nb = self.cfg.nb;
         let nbfm = self.cfg.nbfm;
         let ns = self.cfg.nstart;
+        if self.pc.kcorr == KernelCorrection::Kgc {
+            let (g, p, per, kc) = (&self.grid, &self.st.p, &self.per, &self.pc.kc);
+            kgc_matrices::<K, Kern>(g, p, per, kc, &mut self.st.acc, ns, nb);
+        }
         let st = &mut self.st;
         for a in &mut st.acc[nbfm..nb] {
             a.ax = 0.0;
@@ -216,6 +223,7 @@ impl<K: Real> Sim<K> {
             a.ux = 0.0;
             a.wx = 0.0;
             a.grad = [0.0; 8];
+            a.sum_wab = 0.0;
             st.cgrad_o[i] = st.cgrad[i];
             st.cgrad[i] = [0.0; 8];
             if vort {
@@ -256,6 +264,9 @@ impl<K: Real> Sim<K> {
         for i in ns..st.p.len() {
             st.rates[i].xcor = eps * st.acc[i].ux;
             st.rates[i].zcor = eps * st.acc[i].wx;
+        }
+        if self.pc.kcorr == KernelCorrection::Kc {
+            kc_xsph(&st.p, &mut st.acc, &mut st.rates, nb, self.pc.kc.adh, eps);
         }
         // correct (conservative)
         let (grx, grz) = (self.grx, self.grz);

@@ -128,12 +128,37 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
     let (pi, pj) = (&p[i], &p[j]);
     let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
     let nb = ctx.c.nb;
+    if i >= nb && j >= nb {
+        fluid_pair::<K, V, SELF>(ctx, pi, pj, i, j, &pre);
+    } else {
+        floating_wall_pair::<K, SELF, false>(ctx, p, i, j, drx, drz, rr2, &pre);
+    }
+}
+
+/// The pairs of a floating-body build with a boundary particle in them: a fluid particle
+/// pushed off a wall or a body (and the body pushed back, times the fluid particle's mass),
+/// or two boundary particles. `SELF` is the `self` routine, whose opposite wall viscosity on
+/// a body `j` takes `pVol(j)` where `celij` takes `pVol(i)`; `NC_CELIJ` is the `celij` of the
+/// non-conservative Riemann build, whose opposite wall viscosity on a body `i` takes `pVol(j)`
+/// where the others take `pVol(i)`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    rr2: f32,
+    pre: &Prelude<K>,
+) {
+    let (pi, pj) = (&p[i], &p[j]);
+    let nb = ctx.c.nb;
     let nbfm = ctx.c.nbfm;
     let t = pre.t;
     let (dux, duz) = (t.dux, t.duz);
-    if i >= nb && j >= nb {
-        fluid_pair::<K, V, SELF>(ctx, pi, pj, i, j, &pre);
-    } else if i >= nb {
+    if i >= nb {
         let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
         let temp = wall_visc(ctx, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
         {
@@ -164,7 +189,8 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
             a.az -= temp * duz;
         }
         if i >= nbfm {
-            let temp = wall_visc(ctx, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
+            let pv = if NC_CELIJ { pj.pvol } else { pi.pvol };
+            let temp = wall_visc(ctx, pv, drx, drz, t.frxi, t.frzi, rr2);
             let a = &mut ctx.acc[i];
             a.ax -= fx * pj.pm;
             a.az -= fz * pj.pm;

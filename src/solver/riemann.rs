@@ -3,8 +3,9 @@
 //! reconstruction (`limiter_betaMinMod_2D.f`).
 
 use super::ac::AcCtx;
-use super::boundary::{prelude, BoundaryTreatment, Monaghan};
+use super::boundary::{prelude, BoundaryTreatment, Monaghan, Prelude};
 use super::eos::Eos;
+use super::floating::floating_wall_pair;
 use super::kernels::Kernel;
 use super::particles::{pair_mut, Particle};
 use super::real::Real;
@@ -427,65 +428,142 @@ impl BoundaryTreatment for MonaghanRiemannNc {
             Monaghan::pair::<K, Kern, V>(ctx, p, i, j, drx, drz, rr2);
             return;
         }
-        let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
-        let c = ctx.c;
-        let t = &pre.t;
-        let (dux, duz) = (t.dux, t.duz);
-        let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
-        let (gi, gj) = (ctx.acc[i].grad_o, ctx.acc[j].grad_o);
-        let Some(star) = solve_nonconservative(&c.riemann, pi, pj, &gi, &gj, drx, drz, rr2) else {
-            // the Fortran stops in the solver; here the NaN it met spreads into the pair's
-            // particles, and the step's stability check stops the run
-            ctx.riemann_failed(i, j);
-            let (ai, aj) = pair_mut(ctx.acc, i, j);
-            ai.ax = f32::NAN;
-            aj.ax = f32::NAN;
-            return;
-        };
-        let (u_a, w_a, p_a) = (star.u_a, star.w_a, star.p_a);
-        let frx_tmpj = (pj.pvol * 2.0) * frxi;
-        let frz_tmpj = (pj.pvol * 2.0) * frzi;
-        let frx_tmpi = (pi.pvol * 2.0) * frxj;
-        let frz_tmpi = (pi.pvol * 2.0) * frzj;
+        let pre = prelude::<K, Kern>(ctx, &p[i], &p[j], i, j, drx, drz, rr2);
+        nc_fluid_pair::<K, V>(ctx, p, i, j, drx, drz, rr2, &pre);
+    }
+}
+
+/// `celij/self_BC_Monaghan_FloatingBodies_RiemannNonConservative_2D.f`: floating bodies with
+/// Monaghan's repulsive boundary and the non-conservative Riemann solver between fluid
+/// particles. The pairs with a boundary particle in them are those of the plain floating-body
+/// build ([`super::floating::MonaghanFloating`]) but for one term: this `celij` weighs the
+/// opposite wall viscosity on a body particle `i` with `pVol(j)`.
+#[derive(Debug, Clone, Copy)]
+pub struct MonaghanFloatingRiemannNc;
+
+impl BoundaryTreatment for MonaghanFloatingRiemannNc {
+    const IBC: i32 = 1;
+    const BOUNDARY_PAIRS: bool = true;
+    #[inline(always)]
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        floating_nc_pair::<K, Kern, V, false>(ctx, p, i, j, drx, drz, rr2);
+    }
+    #[inline(always)]
+    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        i: usize,
+        j: usize,
+        drx: K,
+        drz: K,
+        rr2: f32,
+    ) {
+        floating_nc_pair::<K, Kern, V, true>(ctx, p, i, j, drx, drz, rr2);
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn floating_nc_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    rr2: f32,
+) {
+    let pre = prelude::<K, Kern>(ctx, &p[i], &p[j], i, j, drx, drz, rr2);
+    let nb = ctx.c.nb;
+    if i >= nb && j >= nb {
+        nc_fluid_pair::<K, V>(ctx, p, i, j, drx, drz, rr2, &pre);
+    } else if SELF {
+        floating_wall_pair::<K, true, false>(ctx, p, i, j, drx, drz, rr2, &pre);
+    } else {
+        floating_wall_pair::<K, false, true>(ctx, p, i, j, drx, drz, rr2, &pre);
+    }
+}
+
+/// Two fluid particles through the non-conservative solver: the pressure of the Riemann
+/// problem between them in the momentum and energy equations, its velocity in continuity,
+/// the CSPH gradients for the next sweep's reconstruction, the viscosity, XSPH and vorticity.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn nc_fluid_pair<K: Real, V: Viscosity>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    i: usize,
+    j: usize,
+    drx: K,
+    drz: K,
+    rr2: f32,
+    pre: &Prelude<K>,
+) {
+    let (pi, pj) = (&p[i], &p[j]);
+    let c = ctx.c;
+    let t = &pre.t;
+    let (dux, duz) = (t.dux, t.duz);
+    let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
+    let (gi, gj) = (ctx.acc[i].grad_o, ctx.acc[j].grad_o);
+    let Some(star) = solve_nonconservative(&c.riemann, pi, pj, &gi, &gj, drx, drz, rr2) else {
+        // the Fortran stops in the solver; here the NaN it met spreads into the pair's
+        // particles, and the step's stability check stops the run
+        ctx.riemann_failed(i, j);
         let (ai, aj) = pair_mut(ctx.acc, i, j);
-        ai.ax -= (p_a * frx_tmpj) * pi.one_over_rho;
-        ai.az -= (p_a * frz_tmpj) * pi.one_over_rho;
-        aj.ax += (p_a * frx_tmpi) * pj.one_over_rho;
-        aj.az += (p_a * frz_tmpi) * pj.one_over_rho;
-        // gradients_calc (basic)
-        let fni = pj.pvol * frxi;
-        let fzi = pj.pvol * frzi;
-        let fnj = pi.pvol * frxj;
-        let fzj = pi.pvol * frzj;
-        let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
-        for (k, dk) in d.iter().enumerate() {
-            ai.grad[2 * k] -= dk * fni;
-            ai.grad[2 * k + 1] -= dk * fzi;
-            aj.grad[2 * k] -= dk * fnj;
-            aj.grad[2 * k + 1] -= dk * fzj;
-        }
-        let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
-        let dot2ai = (u_a - pj.u) * frx_tmpi + (w_a - pj.w) * frz_tmpi;
-        let dot2aj = (u_a - pi.u) * frx_tmpj + (w_a - pi.w) * frz_tmpj;
-        ai.ar -= pi.rho * dot2aj;
-        aj.ar += pj.rho * dot2ai;
-        ai.ate -= (p_a * dot2aj) * pi.one_over_rho;
-        aj.ate += (p_a * dot2ai) * pj.one_over_rho;
-        let a = (pj.pm * pre.wab) * t.one_over_rhobar;
-        ai.ux -= dux * a;
-        ai.wx -= duz * a;
-        let b = (pi.pm * pre.wab) * t.one_over_rhobar;
-        aj.ux += dux * b;
-        aj.wx += duz * b;
-        if ctx.vort {
-            let cc = pj.pm / pi.rho;
-            ai.curl_a += (duz * frxi) * cc;
-            ai.curl_b += (dux * frzi) * cc;
-            let d = pi.pm / pj.rho;
-            aj.curl_a += (duz * frxj) * d;
-            aj.curl_b += (dux * frzj) * d;
-        }
+        ai.ax = f32::NAN;
+        aj.ax = f32::NAN;
+        return;
+    };
+    let (u_a, w_a, p_a) = (star.u_a, star.w_a, star.p_a);
+    let frx_tmpj = (pj.pvol * 2.0) * frxi;
+    let frz_tmpj = (pj.pvol * 2.0) * frzi;
+    let frx_tmpi = (pi.pvol * 2.0) * frxj;
+    let frz_tmpi = (pi.pvol * 2.0) * frzj;
+    let (ai, aj) = pair_mut(ctx.acc, i, j);
+    ai.ax -= (p_a * frx_tmpj) * pi.one_over_rho;
+    ai.az -= (p_a * frz_tmpj) * pi.one_over_rho;
+    aj.ax += (p_a * frx_tmpi) * pj.one_over_rho;
+    aj.az += (p_a * frz_tmpi) * pj.one_over_rho;
+    // gradients_calc (basic)
+    let fni = pj.pvol * frxi;
+    let fzi = pj.pvol * frzi;
+    let fnj = pi.pvol * frxj;
+    let fzj = pi.pvol * frzj;
+    let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
+    for (k, dk) in d.iter().enumerate() {
+        ai.grad[2 * k] -= dk * fni;
+        ai.grad[2 * k + 1] -= dk * fzi;
+        aj.grad[2 * k] -= dk * fnj;
+        aj.grad[2 * k + 1] -= dk * fzj;
+    }
+    let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
+    let dot2ai = (u_a - pj.u) * frx_tmpi + (w_a - pj.w) * frz_tmpi;
+    let dot2aj = (u_a - pi.u) * frx_tmpj + (w_a - pi.w) * frz_tmpj;
+    ai.ar -= pi.rho * dot2aj;
+    aj.ar += pj.rho * dot2ai;
+    ai.ate -= (p_a * dot2aj) * pi.one_over_rho;
+    aj.ate += (p_a * dot2ai) * pj.one_over_rho;
+    let a = (pj.pm * pre.wab) * t.one_over_rhobar;
+    ai.ux -= dux * a;
+    ai.wx -= duz * a;
+    let b = (pi.pm * pre.wab) * t.one_over_rhobar;
+    aj.ux += dux * b;
+    aj.wx += duz * b;
+    if ctx.vort {
+        let cc = pj.pm / pi.rho;
+        ai.curl_a += (duz * frxi) * cc;
+        ai.curl_b += (dux * frzi) * cc;
+        let d = pi.pm / pj.rho;
+        aj.curl_a += (duz * frxj) * d;
+        aj.curl_b += (dux * frzj) * d;
     }
 }
 

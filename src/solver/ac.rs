@@ -26,6 +26,36 @@ pub struct Periodic {
     pub xmax_d: f64,
 }
 
+/// A pair that passed the neighbour test: `i` in the home cell, `drx = x_i - x_j` (after the
+/// periodic correction), `rr2` the squared distance rounded to f32.
+#[derive(Debug, Clone, Copy)]
+pub struct Pair<K> {
+    pub i: usize,
+    pub j: usize,
+    pub drx: K,
+    pub drz: K,
+    pub rr2: f32,
+}
+
+impl<K: Copy> Pair<K> {
+    #[inline(always)]
+    pub fn new(i: usize, j: usize, drx: K, drz: K, rr2: f32) -> Self {
+        Pair {
+            i,
+            j,
+            drx,
+            drz,
+            rr2,
+        }
+    }
+
+    /// `(i, j, drx, drz, rr2)`
+    #[inline(always)]
+    pub fn parts(self) -> (usize, usize, K, K, f32) {
+        (self.i, self.j, self.drx, self.drz, self.rr2)
+    }
+}
+
 /// One operation on a pair `(i, j)`, `i` in the home cell; `drx = x_i - x_j` (after the
 /// periodic correction), `rr2` rounded to f32.
 pub trait PairOp<K: Real> {
@@ -240,17 +270,7 @@ pub fn sweep<K: Real, O: PairOp<K>>(
 /// A pair operation whose only writes are sums into one per-particle array (of `S`).
 pub trait ArrayOp<K: Real>: Sync {
     type S: Copy + Send + Sync;
-    #[allow(clippy::too_many_arguments)]
-    fn pair(
-        &self,
-        data: &mut [Self::S],
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    );
+    fn pair(&self, data: &mut [Self::S], p: &[Particle<K>], q: Pair<K>);
 }
 
 /// An [`ArrayOp`] over its array, as a [`PairOp`].
@@ -262,7 +282,7 @@ struct OnArray<'a, O: ArrayOp<K>, K: Real> {
 impl<K: Real, O: ArrayOp<K>> PairOp<K> for OnArray<'_, O, K> {
     #[inline(always)]
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
-        self.op.pair(self.data, p, i, j, drx, drz, rr2)
+        self.op.pair(self.data, p, Pair::new(i, j, drx, drz, rr2))
     }
 }
 
@@ -781,12 +801,12 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
     #[inline(always)]
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
         self.ctx.pairs += self.ctx.primary as u64;
-        Bc::pair::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
+        Bc::pair::<K, Kern, Visc>(self.ctx, p, Pair::new(i, j, drx, drz, rr2));
     }
     #[inline(always)]
     fn pair_self(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
         self.ctx.pairs += self.ctx.primary as u64;
-        Bc::pair_self::<K, Kern, Visc>(self.ctx, p, i, j, drx, drz, rr2);
+        Bc::pair_self::<K, Kern, Visc>(self.ctx, p, Pair::new(i, j, drx, drz, rr2));
     }
 }
 

@@ -92,15 +92,7 @@ impl<K: Real> Sim<K> {
                 bh.wdotm1[i] = bh.wdoto[i];
                 bh.rdotm1[i] = bh.rdoto[i];
                 let q = &st.p[i];
-                st.old[i] = Old {
-                    x: q.x,
-                    z: q.z,
-                    u: q.u,
-                    w: q.w,
-                    p: q.p,
-                    rho: q.rho,
-                    te: q.te,
-                };
+                st.old[i] = Old::of(q);
             }
         }
         f.evaluate(self)?;

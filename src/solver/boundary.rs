@@ -2,8 +2,9 @@
 //! identical per pair). Dalrymple's dynamic boundary (IBC = 2) and Monaghan's repulsive
 //! boundary (IBC = 1, `monaghanBC_2D.f`, with the normals of `updateNormals_2D.f`).
 
-use super::ac::{AcCtx, Periodic};
+use super::ac::{AcCtx, Pair, Periodic};
 use super::kernels::Kernel;
+use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
 use super::particles::{pair_mut, Acc, Particle};
 use super::real::Real;
 use super::viscosity::{PairTerms, Viscosity};
@@ -14,30 +15,16 @@ pub trait BoundaryTreatment: Copy + Send + Sync + 'static {
     const IBC: i32;
     /// boundary–boundary pairs are evaluated (floating-body variants)
     const BOUNDARY_PAIRS: bool = false;
-    #[allow(clippy::too_many_arguments)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    );
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>);
     /// A pair from `self` (within one cell); [`BoundaryTreatment::pair`] unless the variant's
     /// `self` and `celij` routines differ.
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
         ctx: &mut AcCtx,
         p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
+        q: Pair<K>,
     ) {
-        Self::pair::<K, Kern, V>(ctx, p, i, j, drx, drz, rr2)
+        Self::pair::<K, Kern, V>(ctx, p, q)
     }
 }
 
@@ -202,28 +189,8 @@ pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
     if V::SPS {
         // gradients_calc (basic): the CSPH velocity gradients feed correct_SPS; the
         // density and energy gradients are only read by the Riemann variants.
-        let fni = pj.pvol * frxi;
-        let fzi = pj.pvol * frzi;
-        let fnj = pi.pvol * frxj;
-        let fzj = pi.pvol * frzj;
-        ai.grad[0] -= dux * fni;
-        ai.grad[1] -= dux * fzi;
-        ai.grad[2] -= duz * fni;
-        ai.grad[3] -= duz * fzi;
-        aj.grad[0] -= dux * fnj;
-        aj.grad[1] -= dux * fzj;
-        aj.grad[2] -= duz * fnj;
-        aj.grad[3] -= duz * fzj;
-        let drho = pi.rho - pj.rho;
-        ai.grad[4] -= drho * fni;
-        ai.grad[5] -= drho * fzi;
-        aj.grad[4] -= drho * fnj;
-        aj.grad[5] -= drho * fzj;
-        let dte = pi.te - pj.te;
-        ai.grad[6] -= dte * fni;
-        ai.grad[7] -= dte * fzi;
-        aj.grad[6] -= dte * fnj;
-        aj.grad[7] -= dte * fzj;
+        let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
+        csph_gradients(&mut ai.grad, &mut aj.grad, t, pi.pvol, pj.pvol, d);
     }
     let (term2i, term2j) = V::pair(c, t, ai, aj, tau_i, tau_j);
     let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);
@@ -232,20 +199,8 @@ pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
     aj.ate += pmi * (term1j + term2j);
     ai.ar += pmj * (dux * frxi + duz * frzi);
     aj.ar += pmi * (dux * frxj + duz * frzj);
-    let a = (pmj * pre.wab) * t.one_over_rhobar;
-    ai.ux -= dux * a;
-    ai.wx -= duz * a;
-    let b = (pmi * pre.wab) * t.one_over_rhobar;
-    aj.ux += dux * b;
-    aj.wx += duz * b;
-    if vort && i >= c.nb && j >= c.nb {
-        let cc = pmj / pi.rho;
-        ai.curl_a += (duz * frxi) * cc;
-        ai.curl_b += (dux * frzi) * cc;
-        let d = pmi / pj.rho;
-        aj.curl_a += (duz * frxj) * d;
-        aj.curl_b += (dux * frzj) * d;
-    }
+    let vort = vort && i >= c.nb && j >= c.nb;
+    xsph_vorticity(ai, aj, t, pre.wab, pmi, pi.rho, pj.rho, vort);
 }
 
 /// 2: Dalrymple (dynamic boundary particles), non-floating version.
@@ -255,15 +210,8 @@ pub struct Dalrymple;
 impl BoundaryTreatment for Dalrymple {
     const IBC: i32 = 2;
     #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
         let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         full_pair::<K, V, false>(ctx, pi, pj, i, j, &pre);
@@ -279,15 +227,8 @@ impl BoundaryTreatment for DalrympleFloating {
     const IBC: i32 = 2;
     const BOUNDARY_PAIRS: bool = true;
     #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
         let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         full_pair::<K, V, true>(ctx, pi, pj, i, j, &pre);
@@ -376,22 +317,27 @@ pub fn update_normals<K: Real>(
     }
 }
 
-/// `monaghanBC(W, P, drx, drz, dux, duz)`: the repulsive force of boundary particle `bp` on
-/// fluid particle `fp`; `drx = x_W - x_P`.
-#[allow(clippy::too_many_arguments)]
+/// Where fluid (or body) particle P stands against boundary particle W: W's normal, P's
+/// normal distance `pdot3` and tangential offset `xpp`, the spacing `deltappt` on that side,
+/// and `q`, the normal distance over 2h (a fraction of it behind the wall, h/1000 on it).
+struct WallGeometry {
+    xnb: f32,
+    znb: f32,
+    pdot3: f32,
+    xpp: f32,
+    deltappt: f32,
+    q: f32,
+}
+
+/// [`WallGeometry`] of the pair `drx = x_W - x_P` against boundary particle `bp`.
 #[inline(always)]
-pub(crate) fn monaghan_bc<K: Real>(
-    ctx: &AcCtx,
-    p: &[Particle<K>],
-    fp: usize,
+fn wall_geometry<K: Real>(
+    c: &super::ac::PairConsts,
+    n: &Normals,
     bp: usize,
     drx: K,
     drz: K,
-    duxp: f32,
-    duzp: f32,
-) -> (f32, f32) {
-    let c = ctx.c;
-    let n = ctx.normals;
+) -> WallGeometry {
     let (xnb, znb) = (n.xnb[bp], n.znb[bp]);
     let pdot3 = (drx * K::from_f32(xnb) + drz * K::from_f32(znb)).to_f32();
     let drx_proj = (drx - K::from_f32(pdot3 * xnb)).to_f32();
@@ -409,39 +355,95 @@ pub(crate) fn monaghan_bc<K: Real>(
     } else {
         (c.h * 1.0e-3) * c.one_over_2h
     };
-    if q < 1.0 && pdot3 > 0.0 && xpp.abs() < deltappt {
-        let csw = p[fp].cs;
-        let u_normal = duxp * xnb + duzp * znb;
-        let app = if u_normal > 0.0 {
-            (((0.01 * csw) * csw) * c.obc2 - (csw * u_normal) * c.obc) * c.one_over_h
-        } else {
-            (0.01 * ((csw * csw) * c.obc2)) * c.one_over_h
-        };
-        let eps_min: f32 = 0.02;
-        let mut eps_z = (K::from_f32(1.0) - p[bp].z / K::from_f32(c.h_swl))
-            .abs()
-            .to_f32();
-        let (ub, wb) = (p[bp].u, p[bp].w);
-        let dyn_head = (ub * ub + wb * wb) / ((2.0 * c.grz.abs()) * c.h_swl);
-        if eps_z > 1.0 - eps_min {
-            eps_z = 1.0;
-        } else if p[fp].z > K::from_f32(c.h_swl) {
-            eps_z = eps_min + dyn_head;
-        } else {
-            eps_z = (eps_min + eps_z) + dyn_head;
-        }
-        let mut eps_dyn = if u_normal > 0.0 {
-            0.0
-        } else {
-            (40.0 * u_normal.abs()) / c.cs0
-        };
-        if eps_dyn > 1.0 {
-            eps_dyn = 1.0;
-        }
-        let appc = app * (eps_z + eps_dyn);
-        let facp =
-            (0.5 * (1.0 + ((c.pi * xpp.abs()) / deltappt).cos())) * ((appc * (1.0 - q)) / q.sqrt());
-        (xnb * facp, znb * facp)
+    WallGeometry {
+        xnb,
+        znb,
+        pdot3,
+        xpp,
+        deltappt,
+        q,
+    }
+}
+
+/// The repulsion's strength for a fluid particle of sound speed `cs` moving at `u_normal`
+/// towards the wall (`App`).
+#[inline(always)]
+fn fluid_app(c: &super::ac::PairConsts, cs: f32, u_normal: f32) -> f32 {
+    if u_normal > 0.0 {
+        (((0.01 * cs) * cs) * c.obc2 - (cs * u_normal) * c.obc) * c.one_over_h
+    } else {
+        (0.01 * ((cs * cs) * c.obc2)) * c.one_over_h
+    }
+}
+
+/// The wall's dynamic head `(u² + w²)/(2|g| h_SWL)` of boundary particle `bw`.
+#[inline(always)]
+fn dyn_head<K>(c: &super::ac::PairConsts, bw: &Particle<K>) -> f32 {
+    let (ub, wb) = (bw.u, bw.w);
+    (ub * ub + wb * wb) / ((2.0 * c.grz.abs()) * c.h_swl)
+}
+
+/// `eps_z` for a fluid particle at height `zf` against wall particle `bw`.
+#[inline(always)]
+fn fluid_eps_z<K: Real>(c: &super::ac::PairConsts, bw: &Particle<K>, zf: K, dyn_head: f32) -> f32 {
+    let eps_min: f32 = 0.02;
+    let eps_z = (K::from_f32(1.0) - bw.z / K::from_f32(c.h_swl))
+        .abs()
+        .to_f32();
+    if eps_z > 1.0 - eps_min {
+        1.0
+    } else if zf > K::from_f32(c.h_swl) {
+        eps_min + dyn_head
+    } else {
+        (eps_min + eps_z) + dyn_head
+    }
+}
+
+/// `eps_dyn`: the repulsion grows with the approach speed, up to twice its static value.
+#[inline(always)]
+fn eps_dyn(c: &super::ac::PairConsts, u_normal: f32) -> f32 {
+    let e = if u_normal > 0.0 {
+        0.0
+    } else {
+        (40.0 * u_normal.abs()) / c.cs0
+    };
+    if e > 1.0 {
+        1.0
+    } else {
+        e
+    }
+}
+
+/// The taper `(1 + cos(pi |xpp|/deltappt))/2` along the wall.
+#[inline(always)]
+fn taper(c: &super::ac::PairConsts, g: &WallGeometry) -> f32 {
+    0.5 * (1.0 + ((c.pi * g.xpp.abs()) / g.deltappt).cos())
+}
+
+/// `monaghanBC(W, P, drx, drz, dux, duz)`: the repulsive force of boundary particle `bp` on
+/// fluid particle `fp`; `drx = x_W - x_P`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn monaghan_bc<K: Real>(
+    ctx: &AcCtx,
+    p: &[Particle<K>],
+    fp: usize,
+    bp: usize,
+    drx: K,
+    drz: K,
+    duxp: f32,
+    duzp: f32,
+) -> (f32, f32) {
+    let c = ctx.c;
+    let g = wall_geometry(c, ctx.normals, bp, drx, drz);
+    let (q, pdot3) = (g.q, g.pdot3);
+    if q < 1.0 && pdot3 > 0.0 && g.xpp.abs() < g.deltappt {
+        let u_normal = duxp * g.xnb + duzp * g.znb;
+        let app = fluid_app(c, p[fp].cs, u_normal);
+        let eps_z = fluid_eps_z(c, &p[bp], p[fp].z, dyn_head(c, &p[bp]));
+        let appc = app * (eps_z + eps_dyn(c, u_normal));
+        let facp = taper(c, &g) * ((appc * (1.0 - q)) / q.sqrt());
+        (g.xnb * facp, g.znb * facp)
     } else {
         (0.0, 0.0)
     }
@@ -454,15 +456,8 @@ pub struct Monaghan;
 impl BoundaryTreatment for Monaghan {
     const IBC: i32 = 1;
     #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
         let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
@@ -471,11 +466,7 @@ impl BoundaryTreatment for Monaghan {
             full_pair::<K, V, false>(ctx, pi, pj, i, j, &pre);
         } else if i >= nb {
             let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
-            let c = ctx.c;
-            let temp = (K::from_f32(pi.pvol * c.visc_wall)
-                * ((drx * K::from_f32(t.frxi) + drz * K::from_f32(t.frzi))
-                    / K::from_f32(rr2 + c.eta2)))
-            .to_f32();
+            let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
             let a = &mut ctx.acc[i];
             a.ax += fx;
             a.az += fz;
@@ -483,11 +474,7 @@ impl BoundaryTreatment for Monaghan {
             a.az += temp * t.duz;
         } else if j >= nb {
             let (fx, fz) = monaghan_bc(ctx, p, j, i, -drx, -drz, -t.dux, -t.duz);
-            let c = ctx.c;
-            let temp = (K::from_f32(pj.pvol * c.visc_wall)
-                * ((drx * K::from_f32(t.frxj) + drz * K::from_f32(t.frzj))
-                    / K::from_f32(rr2 + c.eta2)))
-            .to_f32();
+            let temp = wall_visc(ctx.c, pj.pvol, drx, drz, t.frxj, t.frzj, rr2);
             let a = &mut ctx.acc[j];
             a.ax += fx;
             a.az += fz;
@@ -598,38 +585,19 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
     let c = ctx.c;
     let n = ctx.normals;
     let nb = c.nb;
-    let (xnb, znb) = (n.xnb[jjp], n.znb[jjp]);
-    let pdot3 = (drx * K::from_f32(xnb) + drz * K::from_f32(znb)).to_f32();
-    let drx_proj = (drx - K::from_f32(pdot3 * xnb)).to_f32();
-    let drz_proj = (drz - K::from_f32(pdot3 * znb)).to_f32();
-    let xpp = drx_proj * n.xtb[jjp] + drz_proj * n.ztb[jjp];
-    let deltappt = if xpp > 0.0 {
-        n.delta[jjp][1]
-    } else {
-        n.delta[jjp][0]
-    };
+    let g = wall_geometry(c, n, jjp, drx, drz);
+    let (xnb, znb, xpp, deltappt) = (g.xnb, g.znb, g.xpp, g.deltappt);
     let prx = xpp.abs() / deltappt;
-    let mut q = if pdot3 > 0.0 {
-        pdot3 * c.one_over_2h
-    } else if pdot3 < 0.0 {
-        (0.2 * pdot3.abs()) * c.one_over_2h
-    } else {
-        (c.h * 1.0e-3) * c.one_over_2h
-    };
+    let mut q = g.q;
     // a fluid particle must be inside (pdot3 > 0); NaN compares false, as in the Fortran
-    let active = q < 1.0 && xpp.abs() < deltappt && (iip < nb || pdot3 > 0.0);
+    let active = q < 1.0 && xpp.abs() < deltappt && (iip < nb || g.pdot3 > 0.0);
     if !active {
         return (0.0, 0.0);
     }
     let u_normal = duxp * xnb + duzp * znb;
     let app;
     if iip >= nb {
-        let cs = p[iip].cs;
-        app = if u_normal > 0.0 {
-            (((0.01 * cs) * cs) * c.obc2 - (cs * u_normal) * c.obc) * c.one_over_h
-        } else {
-            (0.01 * ((cs * cs) * c.obc2)) * c.one_over_h
-        };
+        app = fluid_app(c, p[iip].cs, u_normal);
     } else {
         let cs_i = c.cs0;
         app = if u_normal > 0.0 {
@@ -646,37 +614,18 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
             q *= q;
         }
     }
-    let eps_min: f32 = 0.02;
-    let mut eps_z = (K::from_f32(1.0) - p[jjp].z / K::from_f32(c.h_swl))
-        .abs()
-        .to_f32();
-    let (ub, wb) = (p[jjp].u, p[jjp].w);
-    let dyn_head = (ub * ub + wb * wb) / ((2.0 * c.grz.abs()) * c.h_swl);
-    if iip >= nb {
-        if eps_z > 1.0 - eps_min {
-            eps_z = 1.0;
-        } else if p[iip].z > K::from_f32(c.h_swl) {
-            eps_z = eps_min + dyn_head;
-        } else {
-            eps_z = (eps_min + eps_z) + dyn_head;
-        }
+    let dyn_head = dyn_head(c, &p[jjp]);
+    let eps_z = if iip >= nb {
+        fluid_eps_z(c, &p[jjp], p[iip].z, dyn_head)
     } else {
-        eps_z = 1.0 + dyn_head;
-    }
-    let mut eps_dyn = if u_normal > 0.0 {
-        0.0
-    } else {
-        (40.0 * u_normal.abs()) / c.cs0
+        1.0 + dyn_head
     };
-    if eps_dyn > 1.0 {
-        eps_dyn = 1.0;
-    }
+    let eps_dyn = eps_dyn(c, u_normal);
     let (at, primary) = (ctx.at, ctx.primary);
     let fb = &mut ctx.fb;
     let appc = app * (eps_z + eps_dyn);
     let q_fn = (1.0 - q) / q.sqrt();
-    let facp =
-        ((0.5 * (1.0 + ((c.pi * xpp.abs()) / deltappt).cos())) * (appc * q_fn)) * fb.vnorm_mass;
+    let facp = (taper(c, &g) * (appc * q_fn)) * fb.vnorm_mass;
     let mut fxbp = xnb * facp;
     let mut fzbp = znb * facp;
     if iip < nb {

@@ -5,10 +5,12 @@
 //! The state is carried as volume-weighted conserved variables ([`Cons`]); PART files then
 //! hold `Volrho` in column 7.
 
-use super::ac::AcCtx;
+use super::ac::{AcCtx, Pair};
 use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment};
 use super::engine::Forces;
+use super::floating::boundary_boundary;
 use super::kernels::Kernel;
+use super::pair::{csph_gradients, xsph_vorticity};
 use super::particles::{pair_mut, Cons, Particle};
 use super::real::Real;
 use super::riemann::solve;
@@ -22,15 +24,8 @@ pub struct MonaghanConservative;
 impl BoundaryTreatment for MonaghanConservative {
     const IBC: i32 = 1;
     #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
         let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
@@ -105,30 +100,9 @@ pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
     ai.az -= p_v_z1 * frx_tmpj + p_v_z2 * frz_tmpj;
     aj.ax += p_v_x1 * frx_tmpi + p_v_x2 * frz_tmpi;
     aj.az += p_v_z1 * frx_tmpi + p_v_z2 * frz_tmpi;
-    {
-        // gradients_calc (conservative)
-        let fni = pj.pvol * frxi;
-        let fzi = pj.pvol * frzi;
-        let fnj = pi.pvol * frxj;
-        let fzj = pi.pvol * frzj;
-        let (gi, gj) = pair_mut(ctx.cgrad, i, j);
-        gi[0] -= drho * fni;
-        gi[1] -= drho * fzi;
-        gi[2] -= drhou * fni;
-        gi[3] -= drhou * fzi;
-        gi[4] -= drhow * fni;
-        gi[5] -= drhow * fzi;
-        gj[0] -= drho * fnj;
-        gj[1] -= drho * fzj;
-        gj[2] -= drhou * fnj;
-        gj[3] -= drhou * fzj;
-        gj[4] -= drhow * fnj;
-        gj[5] -= drhow * fzj;
-        gi[6] -= dtotal_e * fni;
-        gi[7] -= dtotal_e * fzi;
-        gj[6] -= dtotal_e * fnj;
-        gj[7] -= dtotal_e * fzj;
-    }
+    // gradients_calc (conservative)
+    let (gi, gj) = pair_mut(ctx.cgrad, i, j);
+    csph_gradients(gi, gj, t, pi.pvol, pj.pvol, [drho, drhou, drhow, dtotal_e]);
     let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
     let dot2ai = (s.u_a - s.u_0) * frx_tmpi + (s.w_a - s.w_0) * frz_tmpi;
     let dot2aj = (s.u_a - s.u_0) * frx_tmpj + (s.w_a - s.w_0) * frz_tmpj;
@@ -141,20 +115,8 @@ pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
     aj.avol -= dot2j * pi.pvol;
     ai.ate -= s.e_a * dot2aj + s.p_a * (s.u_a * frx_tmpj + s.w_a * frz_tmpj);
     aj.ate += s.e_a * dot2ai + s.p_a * (s.u_a * frx_tmpi + s.w_a * frz_tmpi);
-    let a = (t.pmj * pre.wab) * t.one_over_rhobar;
-    ai.ux -= dux * a;
-    ai.wx -= duz * a;
-    let b = (t.pmi * pre.wab) * t.one_over_rhobar;
-    aj.ux += dux * b;
-    aj.wx += duz * b;
-    if ctx.vort && i >= c.nb && j >= c.nb {
-        let cc = t.pmj / pi.rho;
-        ai.curl_a += (duz * frxi) * cc;
-        ai.curl_b += (dux * frzi) * cc;
-        let d = t.pmi / pj.rho;
-        aj.curl_a += (duz * frxj) * d;
-        aj.curl_b += (dux * frzj) * d;
-    }
+    let vort = ctx.vort && i >= c.nb && j >= c.nb;
+    xsph_vorticity(ai, aj, t, pre.wab, t.pmi, pi.rho, pj.rho, vort);
 }
 
 /// The initial conserved variables (getdata, `iRiemannSolver == 1`).
@@ -274,15 +236,7 @@ impl<K: Real> Sim<K> {
             let st = &mut self.st;
             for i in ns..np {
                 let q = &st.p[i];
-                st.old[i] = super::particles::Old {
-                    x: q.x,
-                    z: q.z,
-                    u: q.u,
-                    w: q.w,
-                    p: q.p,
-                    rho: q.rho,
-                    te: q.te,
-                };
+                st.old[i] = super::particles::Old::of(q);
                 let c = &mut st.cons[i];
                 c.vol_o = q.pvol;
                 c.vol_rho_o = c.vol_rho;
@@ -430,15 +384,8 @@ impl BoundaryTreatment for MonaghanFloatingConservative {
     const IBC: i32 = 1;
     const BOUNDARY_PAIRS: bool = true;
     #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
         let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
@@ -464,25 +411,8 @@ impl BoundaryTreatment for MonaghanFloatingConservative {
                 ctx.acc[i].ax -= fx * vr;
                 ctx.acc[i].az -= fz * vr;
             }
-        } else if i >= nbfm {
-            if j >= nbfm {
-                let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
-                if ctx.fb.x_friction.len() > 1 && bi != bj {
-                    let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
-                    ctx.acc[i].ax += fx * pj.pm;
-                    ctx.acc[i].az += fz * pj.pm;
-                    ctx.acc[j].ax -= fx * pj.pm;
-                    ctx.acc[j].az -= fz * pj.pm;
-                }
-            } else {
-                let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
-                ctx.acc[i].ax += fx * pj.pm;
-                ctx.acc[i].az += fz * pj.pm;
-            }
-        } else if j >= nbfm {
-            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
-            ctx.acc[j].ax += fx * pi.pm;
-            ctx.acc[j].az += fz * pi.pm;
+        } else {
+            boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
         }
     }
 }

@@ -4,7 +4,7 @@
 
 #![allow(clippy::needless_range_loop)] // the Fortran's index loops over several arrays
 
-use super::ac::{sweep_into, ArrayOp, Periodic};
+use super::ac::{sweep_into, ArrayOp, Pair, Periodic};
 use super::cells::Grid;
 use super::eos::Eos;
 use super::kernels::{Kernel, KernelConsts};
@@ -39,16 +39,8 @@ struct ShepardOp<'a, Kern> {
 impl<K: Real, Kern: Kernel> ArrayOp<K> for ShepardOp<'_, Kern> {
     type S = [f32; 2];
     #[inline(always)]
-    fn pair(
-        &self,
-        s: &mut [[f32; 2]],
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair(&self, s: &mut [[f32; 2]], p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
         s[i][0] += wab * p[j].pvol;
         s[i][1] += p[j].pm * wab;
@@ -95,16 +87,8 @@ struct MlsOp1<'a, Kern> {
 impl<K: Real, Kern: Kernel> ArrayOp<K> for MlsOp1<'_, Kern> {
     type S = [f32; 6];
     #[inline(always)]
-    fn pair(
-        &self,
-        a: &mut [[f32; 6]],
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair(&self, a: &mut [[f32; 6]], p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
         let vj = p[j].pvol;
         let vi = p[i].pvol;
@@ -143,16 +127,8 @@ struct MlsOp2<'a, Kern> {
 impl<K: Real, Kern: Kernel> ArrayOp<K> for MlsOp2<'_, Kern> {
     type S = f32;
     #[inline(always)]
-    fn pair(
-        &self,
-        rs: &mut [f32],
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair(&self, rs: &mut [f32], p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
         let w = K::from_f32(wab);
         let bi = self.beta[i];

@@ -7,10 +7,11 @@
 //! pair is [`super::boundary::DalrympleFloating`], the conservative one
 //! [`super::conservative::MonaghanFloatingConservative`].
 
-use super::ac::AcCtx;
+use super::ac::{AcCtx, Pair};
 use super::boundary::{monaghan_bc_fb, prelude, BoundaryTreatment, FbSweep, Prelude};
 use super::kernels::Kernel;
 use super::moving::RigidBodies;
+use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
 use super::particles::{pair_mut, Acc, Particle};
 use super::real::Real;
 use super::viscosity::Viscosity;
@@ -59,28 +60,8 @@ fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
     aj.ax += (pmi * p_v) * frxj;
     aj.az += (pmi * p_v) * frzj;
     if V::SPS {
-        let fni = pj.pvol * frxi;
-        let fzi = pj.pvol * frzi;
-        let fnj = pi.pvol * frxj;
-        let fzj = pi.pvol * frzj;
-        ai.grad[0] -= dux * fni;
-        ai.grad[1] -= dux * fzi;
-        ai.grad[2] -= duz * fni;
-        ai.grad[3] -= duz * fzi;
-        aj.grad[0] -= dux * fnj;
-        aj.grad[1] -= dux * fzj;
-        aj.grad[2] -= duz * fnj;
-        aj.grad[3] -= duz * fzj;
-        let drho = pi.rho - pj.rho;
-        ai.grad[4] -= drho * fni;
-        ai.grad[5] -= drho * fzi;
-        aj.grad[4] -= drho * fnj;
-        aj.grad[5] -= drho * fzj;
-        let dte = pi.te - pj.te;
-        ai.grad[6] -= dte * fni;
-        ai.grad[7] -= dte * fzi;
-        aj.grad[6] -= dte * fnj;
-        aj.grad[7] -= dte * fzj;
+        let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
+        csph_gradients(&mut ai.grad, &mut aj.grad, t, pi.pvol, pj.pvol, d);
     }
     let (term2i, term2j) = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
     ai.ar += pmj * (dux * frxi + duz * frzi);
@@ -89,29 +70,8 @@ fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
     let term1j = (0.5 * p_v) * (frxj * dux + frzj * duz);
     ai.ate += pmj * (term1i + if SELF { term2j } else { term2i });
     aj.ate += pmi * (term1j + term2j);
-    let a = (pmj * pre.wab) * t.one_over_rhobar;
-    ai.ux -= dux * a;
-    ai.wx -= duz * a;
-    let b = (if SELF { pmi } else { pmj } * pre.wab) * t.one_over_rhobar;
-    aj.ux += dux * b;
-    aj.wx += duz * b;
-    if ctx.vort {
-        let cc = pmj / pi.rho;
-        ai.curl_a += (duz * frxi) * cc;
-        ai.curl_b += (dux * frzi) * cc;
-        let d = pmi / pj.rho;
-        aj.curl_a += (duz * frxj) * d;
-        aj.curl_b += (dux * frzj) * d;
-    }
-}
-
-/// `temp = pVol*visc_wall*((drx*frx + drz*frz)/(rr2 + eta2))`, the viscous wall term.
-#[inline(always)]
-fn wall_visc<K: Real>(ctx: &AcCtx, pvol: f32, drx: K, drz: K, frx: f32, frz: f32, rr2: f32) -> f32 {
-    let c = ctx.c;
-    (K::from_f32(pvol * c.visc_wall)
-        * ((drx * K::from_f32(frx) + drz * K::from_f32(frz)) / K::from_f32(rr2 + c.eta2)))
-    .to_f32()
+    let pm_xsph_j = if SELF { pmi } else { pmj };
+    xsph_vorticity(ai, aj, t, pre.wab, pm_xsph_j, pi.rho, pj.rho, ctx.vort);
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -135,7 +95,7 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
         fluid_pair::<K, V, SELF>(ctx, pi, pj, i, j, &pre);
     } else if i >= nb {
         let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
-        let temp = wall_visc(ctx, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
+        let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
         {
             let a = &mut ctx.acc[i];
             a.ax += fx;
@@ -146,7 +106,7 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
         if j >= nbfm {
             // the opposite force on the body, times the fluid particle's mass
             let pv = if SELF { pj.pvol } else { pi.pvol };
-            let temp = wall_visc(ctx, pv, drx, drz, t.frxj, t.frzj, rr2);
+            let temp = wall_visc(ctx.c, pv, drx, drz, t.frxj, t.frzj, rr2);
             let a = &mut ctx.acc[j];
             a.ax -= fx * pi.pm;
             a.az -= fz * pi.pm;
@@ -155,7 +115,7 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
         }
     } else if j >= nb {
         let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
-        let temp = wall_visc(ctx, pj.pvol, drx, drz, t.frxj, t.frzj, rr2);
+        let temp = wall_visc(ctx.c, pj.pvol, drx, drz, t.frxj, t.frzj, rr2);
         {
             let a = &mut ctx.acc[j];
             a.ax += fx;
@@ -164,7 +124,7 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
             a.az -= temp * duz;
         }
         if i >= nbfm {
-            let temp = wall_visc(ctx, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
+            let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
             let a = &mut ctx.acc[i];
             a.ax -= fx * pj.pm;
             a.az -= fz * pj.pm;
@@ -180,7 +140,7 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
 /// another body (only with several bodies); forces times the other particle's mass.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn boundary_boundary<K: Real>(
+pub(crate) fn boundary_boundary<K: Real>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
     i: usize,
@@ -227,27 +187,17 @@ impl BoundaryTreatment for MonaghanFloating {
     const IBC: i32 = 1;
     const BOUNDARY_PAIRS: bool = true;
     #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         monaghan_floating_pair::<K, Kern, V, false>(ctx, p, i, j, drx, drz, rr2);
     }
     #[inline(always)]
     fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
         ctx: &mut AcCtx,
         p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
+        q: Pair<K>,
     ) {
+        let (i, j, drx, drz, rr2) = q.parts();
         monaghan_floating_pair::<K, Kern, V, true>(ctx, p, i, j, drx, drz, rr2);
     }
 }

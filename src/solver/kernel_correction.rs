@@ -13,7 +13,7 @@
 //! One routine per piece, selected at run time by [`KernelCorrection`] in the pair constants;
 //! the per-particle sums live in [`Acc`] (`sum_wab`, `kgc_l`).
 
-use super::ac::{sweep_into, ArrayOp, Periodic};
+use super::ac::{sweep_into, ArrayOp, Pair, Periodic};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::{pair_mut, Acc, Particle, Rates};
@@ -100,16 +100,8 @@ struct PreKgc<'a, Kern> {
 impl<K: Real, Kern: Kernel> ArrayOp<K> for PreKgc<'_, Kern> {
     type S = [f32; 4];
     #[inline(always)]
-    fn pair(
-        &self,
-        m: &mut [[f32; 4]],
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair(&self, m: &mut [[f32; 4]], p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let (_, frx, frz) = Kern::eval(self.kc, rr2, drx, drz);
         let (mi, mj) = pair_mut(m, i, j);
         let sub = |m: &mut [f32; 4], v: f32| {

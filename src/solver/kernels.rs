@@ -60,6 +60,33 @@ fn base(h: f32, support: f32) -> KernelConsts {
     }
 }
 
+/// [`base`] with the normalisation of the spline kernels: `a1`, then `a2 = a1/h²` (of W) and
+/// `aa = a1/h³` (of its gradient).
+fn normalised(h: f32, support: f32, a1: f32) -> KernelConsts {
+    let mut c = base(h, support);
+    c.a1 = a1;
+    c.a2 = c.a1 / c.h2;
+    c.aa = c.a1 / (c.h2 * h);
+    c
+}
+
+/// The radial kernels' common frame: `rad`, `q = rad/h`, then `shape(rad, q)` gives
+/// `(Wab, fac)` and the gradient is `fac * (drx, drz)`.
+#[inline(always)]
+fn radial<K: Real>(
+    c: &KernelConsts,
+    rr2: f32,
+    drx: K,
+    drz: K,
+    shape: impl FnOnce(f32, f32) -> (f32, f32),
+) -> (f32, f32, f32) {
+    let rad = rr2.sqrt();
+    let qq = rad / c.h;
+    let (wab, fac) = shape(rad, qq);
+    let (frx, frz) = fr(fac, drx, drz);
+    (wab, frx, frz)
+}
+
 use legacy_format::fortran::{list_record, Item};
 
 #[inline(always)]
@@ -78,12 +105,9 @@ impl Kernel for Gaussian {
     const TENSILE: bool = true;
     const SUPPORT: f32 = 2.0;
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h, Self::SUPPORT);
+        let mut c = normalised(h, Self::SUPPORT, 1.0 / pi);
         let gauss: f32 = 1.0;
         let gauss2 = gauss * gauss;
-        c.a1 = 1.0 / pi;
-        c.a2 = c.a1 / (h * h);
-        c.aa = c.a1 / ((h * h) * h);
         c.adh = c.a2;
         c.f1 = (-2.0 * c.aa) / gauss2;
         let deltap2: f32 = 0.5;
@@ -98,13 +122,10 @@ impl Kernel for Gaussian {
     }
     #[inline(always)]
     fn eval<K: Real>(c: &KernelConsts, rr2: f32, drx: K, drz: K) -> (f32, f32, f32) {
-        let rad = rr2.sqrt();
-        let qq = rad / c.h;
-        let e = (-qq * qq / 1.0f32).exp();
-        let wab = c.a2 * e;
-        let fac = ((c.f1 * qq) * e) / rad;
-        let (frx, frz) = fr(fac, drx, drz);
-        (wab, frx, frz)
+        radial(c, rr2, drx, drz, |rad, qq| {
+            let e = (-qq * qq / 1.0f32).exp();
+            (c.a2 * e, ((c.f1 * qq) * e) / rad)
+        })
     }
 }
 
@@ -116,10 +137,7 @@ impl Kernel for Quadratic {
     const TENSILE: bool = false;
     const SUPPORT: f32 = 2.0;
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h, Self::SUPPORT);
-        c.a1 = 10.0 / (pi * 7.0);
-        c.a2 = c.a1 / c.h2;
-        c.aa = c.a1 / (c.h2 * h);
+        let mut c = normalised(h, Self::SUPPORT, 10.0 / (pi * 7.0));
         c.b1 = (21.0 * c.a2) / 20.0;
         c.e1 = (21.0 * c.aa) / 20.0;
         c.adh = c.b1;
@@ -131,12 +149,10 @@ impl Kernel for Quadratic {
     }
     #[inline(always)]
     fn eval<K: Real>(c: &KernelConsts, rr2: f32, drx: K, drz: K) -> (f32, f32, f32) {
-        let rad = rr2.sqrt();
-        let qq = rad / c.h;
-        let wab = c.b1 * (((0.25 * qq) * qq - qq) + 1.0);
-        let fac = (c.e1 * (0.5 * qq - 1.0)) / rad;
-        let (frx, frz) = fr(fac, drx, drz);
-        (wab, frx, frz)
+        radial(c, rr2, drx, drz, |rad, qq| {
+            let wab = c.b1 * (((0.25 * qq) * qq - qq) + 1.0);
+            (wab, (c.e1 * (0.5 * qq - 1.0)) / rad)
+        })
     }
 }
 
@@ -148,10 +164,7 @@ impl Kernel for Cubic {
     const TENSILE: bool = true;
     const SUPPORT: f32 = 2.0;
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h, Self::SUPPORT);
-        c.a1 = 10.0 / (pi * 7.0);
-        c.a2 = c.a1 / c.h2;
-        c.aa = c.a1 / (c.h2 * h);
+        let mut c = normalised(h, Self::SUPPORT, 10.0 / (pi * 7.0));
         c.adh = c.a2;
         c.a24 = 0.25 * c.a2;
         c.c1 = -3.0 * c.aa;
@@ -170,23 +183,21 @@ impl Kernel for Cubic {
     }
     #[inline(always)]
     fn eval<K: Real>(c: &KernelConsts, rr2: f32, drx: K, drz: K) -> (f32, f32, f32) {
-        let rad = rr2.sqrt();
-        let qq = rad / c.h;
-        let (wab, fac) = if rr2 > c.h2 {
-            let tmq = 2.0 - qq;
-            let tm2 = tmq * tmq;
-            let tm3 = tm2 * tmq;
-            (c.a24 * tm3, (c.c2 * tm2) / rad)
-        } else {
-            let q2 = qq * qq;
-            let q3 = q2 * qq;
-            (
-                c.a2 * ((1.0 - 1.5 * q2) + 0.75 * q3),
-                (c.c1 * qq + c.d1 * q2) / rad,
-            )
-        };
-        let (frx, frz) = fr(fac, drx, drz);
-        (wab, frx, frz)
+        radial(c, rr2, drx, drz, |rad, qq| {
+            if rr2 > c.h2 {
+                let tmq = 2.0 - qq;
+                let tm2 = tmq * tmq;
+                let tm3 = tm2 * tmq;
+                (c.a24 * tm3, (c.c2 * tm2) / rad)
+            } else {
+                let q2 = qq * qq;
+                let q3 = q2 * qq;
+                (
+                    c.a2 * ((1.0 - 1.5 * q2) + 0.75 * q3),
+                    (c.c1 * qq + c.d1 * q2) / rad,
+                )
+            }
+        })
     }
 }
 
@@ -214,17 +225,14 @@ impl Kernel for Wendland {
     }
     #[inline(always)]
     fn eval<K: Real>(c: &KernelConsts, rr2: f32, drx: K, drz: K) -> (f32, f32, f32) {
-        let rad = rr2.sqrt();
-        let qq = rad / c.h;
-        let wqq = 2.0 * qq + 1.0;
-        let wqq1 = 1.0 - 0.5 * qq;
-        let wqq2 = wqq1 * wqq1;
-        let wqq3 = wqq2 * wqq1;
-        let wqq4 = wqq3 * wqq1;
-        let wab = (c.awen * wqq) * wqq4;
-        let fac = ((c.bwen * qq) * wqq3) / rad;
-        let (frx, frz) = fr(fac, drx, drz);
-        (wab, frx, frz)
+        radial(c, rr2, drx, drz, |rad, qq| {
+            let wqq = 2.0 * qq + 1.0;
+            let wqq1 = 1.0 - 0.5 * qq;
+            let wqq2 = wqq1 * wqq1;
+            let wqq3 = wqq2 * wqq1;
+            let wqq4 = wqq3 * wqq1;
+            ((c.awen * wqq) * wqq4, ((c.bwen * qq) * wqq3) / rad)
+        })
     }
 }
 
@@ -259,10 +267,7 @@ impl Kernel for Quintic {
     const TENSILE: bool = true;
     const SUPPORT: f32 = 3.0;
     fn consts(h: f32, pi: f32) -> (KernelConsts, Vec<String>) {
-        let mut c = base(h, Self::SUPPORT);
-        c.a1 = 7.0 / (pi * 478.0);
-        c.a2 = c.a1 / c.h2;
-        c.aa = c.a1 / (c.h2 * h);
+        let mut c = normalised(h, Self::SUPPORT, 7.0 / (pi * 478.0));
         c.c1 = -5.0 * c.aa;
         c.adh = 66.0 * c.a2;
         let deltap: f32 = 1.0 / 1.5;

@@ -42,6 +42,7 @@ pub mod getdata;
 pub mod kernel_correction;
 pub mod kernels;
 pub mod moving;
+pub mod pair;
 pub mod particles;
 pub mod poute;
 pub mod real;

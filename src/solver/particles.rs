@@ -39,6 +39,22 @@ pub struct Old<K> {
     pub te: f32,
 }
 
+impl<K: Real> Old<K> {
+    /// The state of particle `q` now (`xo = xp`, ...).
+    #[inline(always)]
+    pub fn of(q: &Particle<K>) -> Self {
+        Old {
+            x: q.x,
+            z: q.z,
+            u: q.u,
+            w: q.w,
+            p: q.p,
+            rho: q.rho,
+            te: q.te,
+        }
+    }
+}
+
 /// Time derivatives produced by `ac` and `correct`.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Rates {

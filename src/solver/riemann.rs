@@ -2,10 +2,11 @@
 //! (`approx_RiemannSolver_Conservative_2D.f`) with the beta-minmod limiter of the MUSCL
 //! reconstruction (`limiter_betaMinMod_2D.f`).
 
-use super::ac::AcCtx;
+use super::ac::{AcCtx, Pair};
 use super::boundary::{prelude, BoundaryTreatment, Monaghan};
 use super::eos::Eos;
 use super::kernels::Kernel;
+use super::pair::{csph_gradients, xsph_vorticity};
 use super::particles::{pair_mut, Particle};
 use super::real::Real;
 use super::viscosity::Viscosity;
@@ -124,6 +125,46 @@ struct Faces {
     e_ji: f32,
 }
 
+impl Faces {
+    /// First order: the particles' own states, with energies `e_i`, `e_j`.
+    #[inline(always)]
+    fn first_order<K: Real>(pi: &Particle<K>, pj: &Particle<K>, e_i: f32, e_j: f32) -> Faces {
+        Faces {
+            u_ij: pi.u,
+            w_ij: pi.w,
+            u_ji: pj.u,
+            w_ji: pj.w,
+            rho_ij: pi.rho,
+            rho_ji: pj.rho,
+            e_ij: e_i,
+            e_ji: e_j,
+        }
+    }
+}
+
+/// The limited MUSCL increments `(i side, j side)` of four reconstructed variables: `k[v]` is
+/// the index of variable v's x gradient in the previous sweep's gradients, `jump[v]` its jump
+/// as the limiter is given it.
+#[inline(always)]
+fn limited<K: Real>(
+    c: &RiemannConsts,
+    pi: &Particle<K>,
+    pj: &Particle<K>,
+    grad_oi: &[f32; 8],
+    grad_oj: &[f32; 8],
+    k: [usize; 4],
+    jump: [f32; 4],
+) -> [(f32, f32); 4] {
+    let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
+    let mut out = [(0.0, 0.0); 4];
+    for v in 0..4 {
+        let di = slope(grad_oi, k[v], dx_i, dz_i);
+        let dj = slope(grad_oj, k[v], dx_j, dz_j);
+        out[v] = limiter(c.beta_lim, di, dj, jump[v]);
+    }
+    out
+}
+
 /// The MUSCL half-distances `(dx_i, dz_i, dx_j, dz_j)` to the pair's mid-point.
 #[inline(always)]
 fn half_distances<K: Real>(pi: &Particle<K>, pj: &Particle<K>) -> (K, K, K, K) {
@@ -161,30 +202,11 @@ pub fn solve<K: Real>(
     dtotal_e: f32,
 ) -> Option<Star> {
     let f = if !c.tvd {
-        Faces {
-            u_ij: pi.u,
-            w_ij: pi.w,
-            u_ji: pj.u,
-            w_ji: pj.w,
-            rho_ij: pi.rho,
-            rho_ji: pj.rho,
-            e_ij: e_i,
-            e_ji: e_j,
-        }
+        Faces::first_order(pi, pj, e_i, e_j)
     } else {
-        let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
-        let delrhou_i = slope(grad_oi, 2, dx_i, dz_i);
-        let delrhow_i = slope(grad_oi, 4, dx_i, dz_i);
-        let delrho_i = slope(grad_oi, 0, dx_i, dz_i);
-        let delrhou_j = slope(grad_oj, 2, dx_j, dz_j);
-        let delrhow_j = slope(grad_oj, 4, dx_j, dz_j);
-        let delrho_j = slope(grad_oj, 0, dx_j, dz_j);
-        let dele_i = slope(grad_oi, 6, dx_i, dz_i);
-        let dele_j = slope(grad_oj, 6, dx_j, dz_j);
-        let (lu_i, lu_j) = limiter(c.beta_lim, delrhou_i, delrhou_j, -drhou);
-        let (lw_i, lw_j) = limiter(c.beta_lim, delrhow_i, delrhow_j, -drhow);
-        let (le_i, le_j) = limiter(c.beta_lim, dele_i, dele_j, -dtotal_e);
-        let (lr_i, lr_j) = limiter(c.beta_lim, delrho_i, delrho_j, -drho);
+        let jumps = [-drhou, -drhow, -dtotal_e, -drho];
+        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] =
+            limited(c, pi, pj, grad_oi, grad_oj, [2, 4, 6, 0], jumps);
         let rho_ij = pi.rho + lr_i;
         let rho_ji = pj.rho - lr_j;
         Faces {
@@ -218,31 +240,11 @@ pub fn solve_nonconservative<K: Real>(
     rr2: f32,
 ) -> Option<Star> {
     let f = if !c.tvd {
-        Faces {
-            u_ij: pi.u,
-            w_ij: pi.w,
-            u_ji: pj.u,
-            w_ji: pj.w,
-            rho_ij: pi.rho,
-            rho_ji: pj.rho,
-            e_ij: pi.te,
-            e_ji: pj.te,
-        }
+        Faces::first_order(pi, pj, pi.te, pj.te)
     } else {
-        let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
-        let du_i = slope(grad_oi, 0, dx_i, dz_i);
-        let dw_i = slope(grad_oi, 2, dx_i, dz_i);
-        let drho_i = slope(grad_oi, 4, dx_i, dz_i);
-        let de_i = slope(grad_oi, 6, dx_i, dz_i);
-        let du_j = slope(grad_oj, 0, dx_j, dz_j);
-        let dw_j = slope(grad_oj, 2, dx_j, dz_j);
-        let drho_j = slope(grad_oj, 4, dx_j, dz_j);
-        let de_j = slope(grad_oj, 6, dx_j, dz_j);
-        let b = c.beta_lim;
-        let (lu_i, lu_j) = limiter(b, du_i, du_j, pj.u - pi.u);
-        let (lw_i, lw_j) = limiter(b, dw_i, dw_j, pj.w - pi.w);
-        let (le_i, le_j) = limiter(b, de_i, de_j, pj.te - pi.te);
-        let (lr_i, lr_j) = limiter(b, drho_i, drho_j, pj.rho - pi.rho);
+        let jumps = [pj.u - pi.u, pj.w - pi.w, pj.te - pi.te, pj.rho - pi.rho];
+        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] =
+            limited(c, pi, pj, grad_oi, grad_oj, [0, 2, 6, 4], jumps);
         Faces {
             rho_ij: pi.rho + lr_i,
             rho_ji: pj.rho - lr_j,
@@ -413,18 +415,11 @@ pub struct MonaghanRiemannNc;
 impl BoundaryTreatment for MonaghanRiemannNc {
     const IBC: i32 = 1;
     #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        i: usize,
-        j: usize,
-        drx: K,
-        drz: K,
-        rr2: f32,
-    ) {
+    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let (i, j, drx, drz, rr2) = q.parts();
         let nb = ctx.c.nb;
         if i < nb || j < nb {
-            Monaghan::pair::<K, Kern, V>(ctx, p, i, j, drx, drz, rr2);
+            Monaghan::pair::<K, Kern, V>(ctx, p, q);
             return;
         }
         let (pi, pj) = (&p[i], &p[j]);
@@ -454,17 +449,8 @@ impl BoundaryTreatment for MonaghanRiemannNc {
         aj.ax += (p_a * frx_tmpi) * pj.one_over_rho;
         aj.az += (p_a * frz_tmpi) * pj.one_over_rho;
         // gradients_calc (basic)
-        let fni = pj.pvol * frxi;
-        let fzi = pj.pvol * frzi;
-        let fnj = pi.pvol * frxj;
-        let fzj = pi.pvol * frzj;
         let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
-        for (k, dk) in d.iter().enumerate() {
-            ai.grad[2 * k] -= dk * fni;
-            ai.grad[2 * k + 1] -= dk * fzi;
-            aj.grad[2 * k] -= dk * fnj;
-            aj.grad[2 * k + 1] -= dk * fzj;
-        }
+        csph_gradients(&mut ai.grad, &mut aj.grad, t, pi.pvol, pj.pvol, d);
         let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
         let dot2ai = (u_a - pj.u) * frx_tmpi + (w_a - pj.w) * frz_tmpi;
         let dot2aj = (u_a - pi.u) * frx_tmpj + (w_a - pi.w) * frz_tmpj;
@@ -472,20 +458,7 @@ impl BoundaryTreatment for MonaghanRiemannNc {
         aj.ar += pj.rho * dot2ai;
         ai.ate -= (p_a * dot2aj) * pi.one_over_rho;
         aj.ate += (p_a * dot2ai) * pj.one_over_rho;
-        let a = (pj.pm * pre.wab) * t.one_over_rhobar;
-        ai.ux -= dux * a;
-        ai.wx -= duz * a;
-        let b = (pi.pm * pre.wab) * t.one_over_rhobar;
-        aj.ux += dux * b;
-        aj.wx += duz * b;
-        if ctx.vort {
-            let cc = pj.pm / pi.rho;
-            ai.curl_a += (duz * frxi) * cc;
-            ai.curl_b += (dux * frzi) * cc;
-            let d = pi.pm / pj.rho;
-            aj.curl_a += (duz * frxj) * d;
-            aj.curl_b += (dux * frzj) * d;
-        }
+        xsph_vorticity(ai, aj, t, pre.wab, pi.pm, pi.rho, pj.rho, ctx.vort);
     }
 }
 

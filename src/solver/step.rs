@@ -243,15 +243,7 @@ impl<K: Real> Sim<K> {
         {
             let st = &mut self.st;
             for (q, o) in st.p[ns..].iter().zip(&mut st.old[ns..]) {
-                *o = super::particles::Old {
-                    x: q.x,
-                    z: q.z,
-                    u: q.u,
-                    w: q.w,
-                    p: q.p,
-                    rho: q.rho,
-                    te: q.te,
-                };
+                *o = super::particles::Old::of(q);
             }
             for i in nb..st.p.len() {
                 let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);

@@ -64,13 +64,8 @@ impl<K: Real> Sim<K> {
             // the values at t - dt, then the old values become those at t
             let m1 = *o;
             *o = Old {
-                x: q.x,
-                z: q.z,
-                u: q.u,
-                w: q.w,
                 p: o.p,
-                rho: q.rho,
-                te: q.te,
+                ..Old::of(q)
             };
             if i >= nb {
                 q.x = o.x + K::from_f32(r.xdot * dt) + K::from_f32(r.udot * dtsq_05);

@@ -37,6 +37,36 @@ fn vec3_f32(a: &[f32], c: &[f32]) -> Vec<u8> {
     f32s(a.iter().zip(c).flat_map(|(&x, &z)| [x, 0.0, z]))
 }
 
+/// The cells of `n` points, one vertex each (connectivity, offsets, types).
+fn vertex_cells(n: usize) -> [Array; 3] {
+    let ids = |start: i32| -> Vec<u8> {
+        (0..n as i32)
+            .flat_map(|i| (i + start).to_le_bytes())
+            .collect()
+    };
+    [
+        Array {
+            name: Some("connectivity"),
+            vtk_type: "Int32",
+            components: 1,
+            bytes: ids(0),
+        },
+        Array {
+            name: Some("offsets"),
+            vtk_type: "Int32",
+            components: 1,
+            bytes: ids(1),
+        },
+        Array {
+            name: Some("types"),
+            vtk_type: "UInt8",
+            components: 1,
+            // VTK_VERTEX
+            bytes: vec![1u8; n],
+        },
+    ]
+}
+
 /// The bytes of one `.vtu` file for the particles `p` (and their vorticity, if any).
 pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> Vec<u8> {
     let n = p.x.len();
@@ -103,32 +133,7 @@ pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> V
             .flat_map(f64::to_le_bytes)
             .collect(),
     };
-    let ids = |start: i32| -> Vec<u8> {
-        (0..n as i32)
-            .flat_map(|i| (i + start).to_le_bytes())
-            .collect()
-    };
-    let cells = [
-        Array {
-            name: Some("connectivity"),
-            vtk_type: "Int32",
-            components: 1,
-            bytes: ids(0),
-        },
-        Array {
-            name: Some("offsets"),
-            vtk_type: "Int32",
-            components: 1,
-            bytes: ids(1),
-        },
-        Array {
-            name: Some("types"),
-            vtk_type: "UInt8",
-            components: 1,
-            // VTK_VERTEX
-            bytes: vec![1u8; n],
-        },
-    ];
+    let cells = vertex_cells(n);
 
     // The appended block holds the arrays in the reverse of their XML order. meshio (5.3)
     // turns a raw block into base64 by walking it in order, taking for each array the first

@@ -18,7 +18,82 @@ struct Emit {
     omega: f32,
 }
 
+/// `v + d` in double precision, rounded back to REAL (the generator's coordinate steps).
+fn add(v: f32, d: f64) -> f32 {
+    (v as f64 + d) as f32
+}
+
+impl BodyShape {
+    /// A body's box: its angle, centre, sizes and lower corner (the kind and the Antifer's
+    /// proportions left at 0).
+    fn boxed(angle: f32, centre: [f32; 2], dims: [f32; 2], min: [f32; 2]) -> BodyShape {
+        BodyShape {
+            angle,
+            box_xc: centre[0],
+            box_zc: centre[1],
+            x_dim: dims[0],
+            z_dim: dims[1],
+            x_cyl_min: min[0],
+            z_cyl_min: min[1],
+            ..Default::default()
+        }
+    }
+}
+
 impl State {
+    /// One face of a body: for each `k` of `ks`, `advance` moves the point `at`, which is
+    /// emitted if `keep(x)`; with Monaghan's boundary (`ibc1`) the face's particles are chained
+    /// (`ends` are the indices of the face's two ends).
+    #[allow(clippy::too_many_arguments)]
+    fn face(
+        &mut self,
+        e: &Emit,
+        ibc1: bool,
+        ks: impl Iterator<Item = i32>,
+        ends: (i32, i32),
+        at: &mut (f32, f32),
+        advance: impl Fn(&mut (f32, f32)),
+        keep: impl Fn(f32) -> bool,
+    ) {
+        let ntemp = self.nn();
+        for k in ks {
+            advance(at);
+            if keep(at.0) {
+                let nn = self.emit(e, at.0, at.1);
+                if ibc1 {
+                    self.ptr_forward(nn, k == ends.0, k == ends.1);
+                }
+            }
+        }
+        if ibc1 {
+            self.ptr_face_ends(ntemp);
+        }
+    }
+
+    /// Records the body (its shape for the later fluid filling, and its line of the
+    /// floating-body file), `nb_fb` being its last particle.
+    fn finish_body(&mut self, fb: &FloatingBody, shape: BodyShape, mass_inertia_dens: [f32; 3]) {
+        let [mass, inertia, dens] = mass_inertia_dens;
+        let nb_fb = self.nn();
+        self.body_recs.push(BodyRec {
+            num_fb: self.bodies.len() as i32 + 1,
+            big_mass: mass,
+            big_inertia_yy: inertia,
+            x_dim: shape.x_dim,
+            z_dim: shape.z_dim,
+            cylinder_density: dens,
+            specific_weight: fb.specific_weight,
+            friction_coeff: fb.friction_coeff,
+            box_xc: shape.box_xc,
+            box_zc: shape.box_zc,
+            big_u: fb.u,
+            big_w: fb.w,
+            big_omega: fb.omega,
+            nb_fb,
+        });
+        self.bodies.push(shape);
+    }
+
     fn emit(&mut self, e: &Emit, x: f32, z: f32) -> i32 {
         let dxb = x - e.xc;
         let dzb = z - e.zc;
@@ -78,94 +153,39 @@ impl State {
             omega: fb.omega,
         };
         let ibc1 = c.ibc == 1;
-        let mut x = ((n_start - 1) as f64 * c.dx) as f32;
+        let x = ((n_start - 1) as f64 * c.dx) as f32;
         let mut z = ((l_start - 1) as f64 * c.dz) as f32;
         if z < z_cyl_min {
             z = z_cyl_min;
         }
-        z = (z as f64 - c.dz) as f32;
+        let mut at = (x, add(z, -c.dz));
+        let (dx, dz) = (c.dx, c.dz);
+        let all = |_: f32| true;
+        let up = |a: &mut (f32, f32)| a.1 = add(a.1, dz);
+        let right = |a: &mut (f32, f32)| a.0 = add(a.0, dx);
+        let down = |a: &mut (f32, f32)| a.1 = add(a.1, -dz);
+        let left = |a: &mut (f32, f32)| a.0 = add(a.0, -dx);
+        let (ls, lf, ns, nf) = (l_start, l_finish, n_start, n_finish);
         // side 1: x = x1, upwards
-        let mut ntemp = self.nn();
-        for k in l_start..=l_finish {
-            z = (z as f64 + c.dz) as f32;
-            let nn = self.emit(&e, x, z);
-            if ibc1 {
-                self.ptr_forward(nn, k == l_start, k == l_finish);
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-            ntemp = self.nn();
-        }
+        self.face(&e, ibc1, ls..=lf, (ls, lf), &mut at, up, all);
         // side 2: top, rightwards
-        x = (x as f64 - c.dx) as f32;
-        for i in n_start..=n_finish {
-            x = (x as f64 + c.dx) as f32;
-            let nn = self.emit(&e, x, z);
-            if ibc1 {
-                self.ptr_forward(nn, i == n_start, i == n_finish);
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-            ntemp = self.nn();
-        }
+        at.0 = add(at.0, -dx);
+        self.face(&e, ibc1, ns..=nf, (ns, nf), &mut at, right, all);
         // side 3: x = x2, downwards
-        z = (z as f64 + c.dz) as f32;
-        for k in l_start..=l_finish {
-            z = (z as f64 - c.dz) as f32;
-            let nn = self.emit(&e, x, z);
-            if ibc1 {
-                self.ptr_forward(nn, k == l_start, k == l_finish);
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-            ntemp = self.nn();
-        }
+        at.1 = add(at.1, dz);
+        self.face(&e, ibc1, ls..=lf, (ls, lf), &mut at, down, all);
         // side 4: bottom, leftwards
-        x = (x as f64 + c.dx) as f32;
-        for i in n_start..=n_finish {
-            x = (x as f64 - c.dx) as f32;
-            let nn = self.emit(&e, x, z);
-            if ibc1 {
-                self.ptr_forward(nn, i == n_start, i == n_finish);
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-        }
+        at.0 = add(at.0, dx);
+        self.face(&e, ibc1, ns..=nf, (ns, nf), &mut at, left, all);
         let nb_fb = self.nn();
         self.logln(format!(
             "  floating body {num_fb} (square {xd} x {zd}): particles {start}..{nb_fb}"
         ));
-        self.bodies.push(BodyShape {
+        let shape = BodyShape {
             kind: 1,
-            angle,
-            box_xc: xc,
-            box_zc: zc,
-            x_dim: xd,
-            z_dim: zd,
-            x_cyl_min,
-            z_cyl_min,
-            ..Default::default()
-        });
-        self.body_recs.push(BodyRec {
-            num_fb,
-            big_mass: mass,
-            big_inertia_yy: inertia,
-            x_dim: xd,
-            z_dim: zd,
-            cylinder_density: dens,
-            specific_weight: fb.specific_weight,
-            friction_coeff: fb.friction_coeff,
-            box_xc: xc,
-            box_zc: zc,
-            big_u: fb.u,
-            big_w: fb.w,
-            big_omega: fb.omega,
-            nb_fb,
-        });
+            ..BodyShape::boxed(angle, [xc, zc], [xd, zd], [x_cyl_min, z_cyl_min])
+        };
+        self.finish_body(fb, shape, [mass, inertia, dens]);
     }
 
     fn antifer(&mut self, c: &Consts, fb: &FloatingBody, bottom0: f32, top0: f32, height0: f32) {
@@ -230,97 +250,48 @@ impl State {
         };
         let ibc1 = c.ibc == 1;
         let step = (x_ratio * bottom) / ((l_finish - l_start) as f32);
-        let mut x = (n_start_bottom as f64 * c.dx - step as f64) as f32;
-        let mut z = ((l_start - 1) as f64 * c.dz) as f32;
+        let x = (n_start_bottom as f64 * c.dx - step as f64) as f32;
+        let mut at = (x, ((l_start - 1) as f64 * c.dz) as f32);
+        let (dx, dz) = (c.dx, c.dz);
+        let all = |_: f32| true;
+        let (ls, lf) = (l_start, l_finish);
         // side 1: slanted, upwards
-        let mut ntemp = self.nn();
-        for k in l_start..=l_finish {
-            x += step;
-            z = (z as f64 + c.dz) as f32;
-            let nn = self.emit(&e, x, z);
-            if ibc1 {
-                self.ptr_forward(nn, k == l_start, k == l_finish);
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-            ntemp = self.nn();
-        }
+        let up = |a: &mut (f32, f32)| {
+            a.0 += step;
+            a.1 = add(a.1, dz);
+        };
+        self.face(&e, ibc1, ls..=lf, (ls, lf), &mut at, up, all);
         // side 2: top
-        x = (x as f64 - c.dx) as f32;
-        for i in n_start_top..=n_finish_top {
-            x = (x as f64 + c.dx) as f32;
-            let nn = self.emit(&e, x, z);
-            if ibc1 {
-                self.ptr_forward(nn, i == n_start_top, i == n_finish_top);
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-            ntemp = self.nn();
-        }
+        at.0 = add(at.0, -dx);
+        let (ns, nf) = (n_start_top, n_finish_top);
+        let right = |a: &mut (f32, f32)| a.0 = add(a.0, dx);
+        self.face(&e, ibc1, ns..=nf, (ns, nf), &mut at, right, all);
         // side 3: slanted, downwards
-        x -= step;
-        z = (z as f64 + c.dz) as f32;
-        for k in (l_start..=l_finish).rev() {
-            x += step;
-            z = (z as f64 - c.dz) as f32;
-            let nn = self.emit(&e, x, z);
-            if ibc1 {
-                self.ptr_forward(nn, k == l_start, k == l_finish);
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-            ntemp = self.nn();
-        }
+        at.0 -= step;
+        at.1 = add(at.1, dz);
+        let down = |a: &mut (f32, f32)| {
+            a.0 += step;
+            a.1 = add(a.1, -dz);
+        };
+        self.face(&e, ibc1, (ls..=lf).rev(), (ls, lf), &mut at, down, all);
         // side 4: bottom, leftwards, only right of the corner
-        x = (x as f64 + c.dx) as f32;
-        for i in (n_start_bottom..=n_finish_bottom).rev() {
-            x = (x as f64 - c.dx) as f32;
-            if x > x_cyl_min {
-                let nn = self.emit(&e, x, z);
-                if ibc1 {
-                    self.ptr_forward(nn, i == n_start_bottom, i == n_finish_bottom);
-                }
-            }
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-        }
+        at.0 = add(at.0, dx);
+        let (ns, nf) = (n_start_bottom, n_finish_bottom);
+        let left = |a: &mut (f32, f32)| a.0 = add(a.0, -dx);
+        let inside = |x: f32| x > x_cyl_min;
+        self.face(&e, ibc1, (ns..=nf).rev(), (ns, nf), &mut at, left, inside);
         let nb_fb = self.nn();
         self.logln(format!(
             "  floating body {num_fb} (Antifer, bottom {bottom}, top {top}, height {height}): particles {start}..{nb_fb}"
         ));
-        self.bodies.push(BodyShape {
+        let shape = BodyShape {
             kind: 2,
-            angle,
-            box_xc: xc,
-            box_zc: zc,
-            x_dim: xd,
-            z_dim: zd,
-            x_cyl_min,
-            z_cyl_min,
             antifer_bottom: bottom,
             antifer_height: height,
             antifer_x_ratio: x_ratio,
             antifer_height_ratio: height_ratio,
-        });
-        self.body_recs.push(BodyRec {
-            num_fb,
-            big_mass: mass,
-            big_inertia_yy: inertia,
-            x_dim: xd,
-            z_dim: zd,
-            cylinder_density: dens,
-            specific_weight: fb.specific_weight,
-            friction_coeff: fb.friction_coeff,
-            box_xc: xc,
-            box_zc: zc,
-            big_u: fb.u,
-            big_w: fb.w,
-            big_omega: fb.omega,
-            nb_fb,
-        });
+            ..BodyShape::boxed(angle, [xc, zc], [xd, zd], [x_cyl_min, z_cyl_min])
+        };
+        self.finish_body(fb, shape, [mass, inertia, dens]);
     }
 }

@@ -96,53 +96,7 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
     st.logln("SPHYSICSgen_2D (sphysics gen)");
     check_options(case)?;
     let d = Derived::new(case)?;
-    let name = |v: i32, names: &[(i32, &'static str)]| -> String {
-        let n = names.iter().find(|x| x.0 == v).map(|x| x.1).unwrap_or("?");
-        format!("{v} ({n})")
-    };
-    st.logln(format!(
-        "  kernel {}, algorithm {}, density filter {}, viscosity {}",
-        name(
-            d.i_kernel,
-            &[
-                (1, "Gaussian"),
-                (2, "quadratic"),
-                (3, "cubic spline"),
-                (5, "Wendland"),
-                (6, "quintic spline")
-            ]
-        ),
-        name(
-            d.i_algorithm,
-            &[
-                (1, "predictor-corrector"),
-                (2, "Verlet"),
-                (3, "symplectic"),
-                (4, "Beeman")
-            ]
-        ),
-        name(
-            d.i_density_filter,
-            &[(0, "none"), (1, "Shepard"), (2, "MLS")]
-        ),
-        name(
-            d.i_viscos,
-            &[(1, "artificial"), (2, "laminar"), (3, "laminar + SPS")]
-        ),
-    ));
-    st.logln(format!(
-        "  EoS {}, boundaries {}, Riemann solver {}",
-        name(d.i_eos, &[(1, "Tait"), (2, "ideal gas"), (3, "Morris")]),
-        name(d.ibc, &[(1, "repulsive"), (2, "dynamic")]),
-        name(
-            d.i_riemann_solver,
-            &[(0, "none"), (1, "conservative"), (2, "non-conservative")]
-        ),
-    ));
-    st.logln(format!(
-        "  B = {}, gamma = {}, rho0 = {}",
-        d.b, d.gamma, d.rho0
-    ));
+    log_options(st, &d);
 
     let no_objects = Objects::default();
     let mut ext_spacing = None;
@@ -239,47 +193,7 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
         files.push(("RESTART".into(), output::restart_text(case.dt).into_bytes()));
     }
     if !external {
-        files.push((
-            "obstacle".into(),
-            output::obstacle_text(objects.obstacle_answer, &st.obstacle_recs).into_bytes(),
-        ));
-        // The Fortran closes unit 66 after each paddle record: the first goes to `wavemaker`, each
-        // later one to a re-opened `fort.66`, which keeps only the last.
-        let first_paddle = st
-            .wavemaker_recs
-            .first()
-            .cloned()
-            .into_iter()
-            .collect::<Vec<_>>();
-        files.push((
-            "wavemaker".into(),
-            output::wavemaker_text(objects.wavemaker_answer, &first_paddle).into_bytes(),
-        ));
-        if st.wavemaker_recs.len() > 1 {
-            let last = st.wavemaker_recs.last().expect("two or more paddles");
-            files.push((
-                "fort.66".into(),
-                legacy_format::sidefiles::wavemaker_record_text(last).into_bytes(),
-            ));
-        }
-        files.push((
-            "gate".into(),
-            output::gate_text(objects.gate_answer, &st.gate_recs).into_bytes(),
-        ));
-        files.push((
-            "Tsunami_Landslide.txt".into(),
-            output::tsunami_text(wedge_answer, st.bslope).into_bytes(),
-        ));
-        if st.bslope.is_some() {
-            files.push((
-                "Benchmark_4_initialPositions.dat".into(),
-                output::benchmark_positions_text(&st.wedge_positions).into_bytes(),
-            ));
-        }
-        files.push((
-            "Floating_Bodies.txt".into(),
-            output::floating_text(objects.floating_answer, st.nbfm, &st.body_recs).into_bytes(),
-        ));
+        object_files(st, objects, wedge_answer, &mut files);
     }
     let kind = match case.precision {
         Precision::Single => 4,
@@ -301,6 +215,110 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
         nbfm: st.nbfm,
     };
     Ok(g)
+}
+
+/// `v (its name)`, the name looked up in `names` (`?` when not there).
+fn name(v: i32, names: &[(i32, &str)]) -> String {
+    let n = names.iter().find(|x| x.0 == v).map(|x| x.1).unwrap_or("?");
+    format!("{v} ({n})")
+}
+
+/// The log's lines naming the deck's options.
+fn log_options(st: &mut State, d: &Derived) {
+    st.logln(format!(
+        "  kernel {}, algorithm {}, density filter {}, viscosity {}",
+        name(
+            d.i_kernel,
+            &[
+                (1, "Gaussian"),
+                (2, "quadratic"),
+                (3, "cubic spline"),
+                (5, "Wendland"),
+                (6, "quintic spline")
+            ]
+        ),
+        name(
+            d.i_algorithm,
+            &[
+                (1, "predictor-corrector"),
+                (2, "Verlet"),
+                (3, "symplectic"),
+                (4, "Beeman")
+            ]
+        ),
+        name(
+            d.i_density_filter,
+            &[(0, "none"), (1, "Shepard"), (2, "MLS")]
+        ),
+        name(
+            d.i_viscos,
+            &[(1, "artificial"), (2, "laminar"), (3, "laminar + SPS")]
+        ),
+    ));
+    st.logln(format!(
+        "  EoS {}, boundaries {}, Riemann solver {}",
+        name(d.i_eos, &[(1, "Tait"), (2, "ideal gas"), (3, "Morris")]),
+        name(d.ibc, &[(1, "repulsive"), (2, "dynamic")]),
+        name(
+            d.i_riemann_solver,
+            &[(0, "none"), (1, "conservative"), (2, "non-conservative")]
+        ),
+    ));
+    st.logln(format!(
+        "  B = {}, gamma = {}, rho0 = {}",
+        d.b, d.gamma, d.rho0
+    ));
+}
+
+/// The generator's files of the moving objects and side inputs (obstacle, wavemaker, gate,
+/// tsunami, wedge positions, floating bodies), added to `files`.
+fn object_files(
+    st: &State,
+    objects: &Objects,
+    wedge_answer: i32,
+    files: &mut Vec<(String, Vec<u8>)>,
+) {
+    files.push((
+        "obstacle".into(),
+        output::obstacle_text(objects.obstacle_answer, &st.obstacle_recs).into_bytes(),
+    ));
+    // The Fortran closes unit 66 after each paddle record: the first goes to `wavemaker`, each
+    // later one to a re-opened `fort.66`, which keeps only the last.
+    let first_paddle = st
+        .wavemaker_recs
+        .first()
+        .cloned()
+        .into_iter()
+        .collect::<Vec<_>>();
+    files.push((
+        "wavemaker".into(),
+        output::wavemaker_text(objects.wavemaker_answer, &first_paddle).into_bytes(),
+    ));
+    if st.wavemaker_recs.len() > 1 {
+        let last = st.wavemaker_recs.last().expect("two or more paddles");
+        files.push((
+            "fort.66".into(),
+            legacy_format::sidefiles::wavemaker_record_text(last).into_bytes(),
+        ));
+    }
+    files.push((
+        "gate".into(),
+        output::gate_text(objects.gate_answer, &st.gate_recs).into_bytes(),
+    ));
+    files.push((
+        "Tsunami_Landslide.txt".into(),
+        output::tsunami_text(wedge_answer, st.bslope).into_bytes(),
+    ));
+    if st.bslope.is_some() {
+        files.push((
+            "Benchmark_4_initialPositions.dat".into(),
+            output::benchmark_positions_text(&st.wedge_positions).into_bytes(),
+        ));
+    }
+    files.push((
+        "Floating_Bodies.txt".into(),
+        output::floating_text(objects.floating_answer, st.nbfm, &st.body_recs).into_bytes(),
+    ));
 }
 
 fn geometry_spacing(g: &Geometry) -> (f64, f64) {

@@ -216,9 +216,66 @@ impl<K: Real> Sim<K> {
         self.nstep_dbc = r.i32()?;
         self.lost_total = r.u64()? as usize;
         self.kernel_calls = r.u64()?;
+        self.restore_particle_arrays(&mut r)?;
+        let bodies = r.string()?;
+        self.rigid.file = legacy_format::sidefiles::FloatingBodiesFile::parse(CKPT_NAME, &bodies)?;
+        for k in 0..self.rigid.xr.len() {
+            self.rigid.xr[k] = r_k(&mut r)?;
+            self.rigid.zr[k] = r_k(&mut r)?;
+        }
+        for k in 0..self.rigid.x_nonfriction.len() {
+            self.rigid.x_nonfriction[k] = r.f32()?;
+            self.rigid.z_nonfriction[k] = r.f32()?;
+        }
+        let nn = r.u64()? as usize;
+        if nn != self.normals.xnb.len() {
+            bail!(
+                "{CKPT_NAME}: {nn} boundary normals, but this run has {}",
+                self.normals.xnb.len()
+            );
+        }
+        let n = &mut self.normals;
+        for k in 0..nn {
+            n.xnb[k] = r.f32()?;
+            n.znb[k] = r.f32()?;
+            n.xtb[k] = r.f32()?;
+            n.ztb[k] = r.f32()?;
+            n.delta[k][0] = r.f32()?;
+            n.delta[k][1] = r.f32()?;
+        }
+        let iw = r.u64()? as usize;
+        let i1 = r.u64()? as usize;
+        if let Some(p) = &mut self.movers.paddle {
+            p.ind_wm = iw;
+            p.ind1_wm = i1;
+        }
+        self.out.dt_text = r.string()?;
+        self.out.energy_text = r.string()?;
+        self.out.log.sph = r.string()?;
+        self.mbh_text = r.string()?;
+        self.nstep_verlet = r.i32()?;
+        self.beeman.ddt_p = r.f32()?;
+        self.beeman.ddt_c = r.f32()?;
+        for a in self.beeman.arrays_mut() {
+            let n = r.u64()? as usize;
+            a.clear();
+            for _ in 0..n {
+                a.push(r.f32()?);
+            }
+        }
+        if !r.at_end() {
+            bail!("{CKPT_NAME}: unexpected data after the end of the checkpoint");
+        }
+        Ok(())
+    }
+
+    /// The per-particle arrays of a checkpoint, in the order [`Sim::checkpoint_bytes`] writes
+    /// them: particles, old state, rates, accumulators, SPS stresses, volume rates,
+    /// conserved variables and their gradients.
+    fn restore_particle_arrays(&mut self, r: &mut CkptReader) -> anyhow::Result<()> {
         for q in &mut self.st.p {
-            let x = r_k(&mut r)?;
-            let z = r_k(&mut r)?;
+            let x = r_k(r)?;
+            let z = r_k(r)?;
             let mut v = [0f32; 10];
             for e in &mut v {
                 *e = r.f32()?;
@@ -240,8 +297,8 @@ impl<K: Real> Sim<K> {
             };
         }
         for o in &mut self.st.old {
-            let x = r_k(&mut r)?;
-            let z = r_k(&mut r)?;
+            let x = r_k(r)?;
+            let z = r_k(r)?;
             *o = Old {
                 x,
                 z,
@@ -320,55 +377,6 @@ impl<K: Real> Sim<K> {
             for e in g.iter_mut() {
                 *e = r.f32()?;
             }
-        }
-        let bodies = r.string()?;
-        self.rigid.file = legacy_format::sidefiles::FloatingBodiesFile::parse(CKPT_NAME, &bodies)?;
-        for k in 0..self.rigid.xr.len() {
-            self.rigid.xr[k] = r_k(&mut r)?;
-            self.rigid.zr[k] = r_k(&mut r)?;
-        }
-        for k in 0..self.rigid.x_nonfriction.len() {
-            self.rigid.x_nonfriction[k] = r.f32()?;
-            self.rigid.z_nonfriction[k] = r.f32()?;
-        }
-        let nn = r.u64()? as usize;
-        if nn != self.normals.xnb.len() {
-            bail!(
-                "{CKPT_NAME}: {nn} boundary normals, but this run has {}",
-                self.normals.xnb.len()
-            );
-        }
-        let n = &mut self.normals;
-        for k in 0..nn {
-            n.xnb[k] = r.f32()?;
-            n.znb[k] = r.f32()?;
-            n.xtb[k] = r.f32()?;
-            n.ztb[k] = r.f32()?;
-            n.delta[k][0] = r.f32()?;
-            n.delta[k][1] = r.f32()?;
-        }
-        let iw = r.u64()? as usize;
-        let i1 = r.u64()? as usize;
-        if let Some(p) = &mut self.movers.paddle {
-            p.ind_wm = iw;
-            p.ind1_wm = i1;
-        }
-        self.out.dt_text = r.string()?;
-        self.out.energy_text = r.string()?;
-        self.out.log.sph = r.string()?;
-        self.mbh_text = r.string()?;
-        self.nstep_verlet = r.i32()?;
-        self.beeman.ddt_p = r.f32()?;
-        self.beeman.ddt_c = r.f32()?;
-        for a in self.beeman.arrays_mut() {
-            let n = r.u64()? as usize;
-            a.clear();
-            for _ in 0..n {
-                a.push(r.f32()?);
-            }
-        }
-        if !r.at_end() {
-            bail!("{CKPT_NAME}: unexpected data after the end of the checkpoint");
         }
         Ok(())
     }

@@ -117,46 +117,13 @@ impl<K: Real> Sim<K> {
             DensityFilter::Shepard => Filter::Shepard,
             DensityFilter::Mls => Filter::Mls,
         };
-        let kcorr = match o.kernel_correction {
-            legacy_format::deck::KernelCorrection::None => KernelCorrection::None,
-            legacy_format::deck::KernelCorrection::Kernel => KernelCorrection::Kc,
-            legacy_format::deck::KernelCorrection::Gradient => KernelCorrection::Kgc,
-        };
         let per = Periodic {
             on: cfg.periodic_x,
             seam: (2.0 * cfg.kc.support) * cfg.ind.h,
             xmin_d: ld.container.xmin_d,
             xmax_d: ld.container.xmax_d,
         };
-        let pc = PairConsts {
-            kc: cfg.kc,
-            h: cfg.ind.h,
-            eta2: cfg.eta2,
-            viscos_val: cfg.ind.viscos_val,
-            visc_wall: cfg.ind.visc_wall,
-            nb: cfg.nb,
-            nbfm: cfg.nbfm,
-            one_over_2h: 1.0 / (2.0 * cfg.ind.h),
-            one_over_h: 1.0 / cfg.ind.h,
-            obc2: cfg.one_over_beta_coef2,
-            obc: cfg.one_over_beta_coef,
-            h_swl: cfg.ind.h_swl,
-            grz: -9.81,
-            cs0: cfg.cs0,
-            pi: cfg.pi,
-            kcorr,
-            riemann: super::riemann::RiemannConsts {
-                eos: cfg.eos,
-                i_eos: cfg.ind.i_eos,
-                gamma: cfg.ind.gamma,
-                b: cfg.ind.b,
-                rho0: cfg.ind.rho0,
-                cs0: cfg.cs0,
-                i_gamma: (cfg.ind.gamma as f64).round() as i32,
-                tvd: cfg.ind.i_tvd == 1,
-                beta_lim: cfg.ind.beta_lim,
-            },
-        };
+        let pc = pair_consts(&cfg);
         let iopt_fb = ld.bodies.first_answer == 1;
         let mut rigid = super::moving::RigidBodies {
             file: FloatingBodiesFile {
@@ -499,5 +466,44 @@ impl<K: Real> Sim<K> {
             + cap(st.cgrad.capacity() + st.cgrad_o.capacity(), 32)
             + lists
             + self.fast.as_ref().map_or(0, |f| f.bytes())
+    }
+}
+
+/// The constants of the pair interaction, from the validated configuration.
+fn pair_consts(cfg: &Config) -> PairConsts {
+    let o = cfg.options;
+    let kcorr = match o.kernel_correction {
+        legacy_format::deck::KernelCorrection::None => KernelCorrection::None,
+        legacy_format::deck::KernelCorrection::Kernel => KernelCorrection::Kc,
+        legacy_format::deck::KernelCorrection::Gradient => KernelCorrection::Kgc,
+    };
+    PairConsts {
+        kc: cfg.kc,
+        h: cfg.ind.h,
+        eta2: cfg.eta2,
+        viscos_val: cfg.ind.viscos_val,
+        visc_wall: cfg.ind.visc_wall,
+        nb: cfg.nb,
+        nbfm: cfg.nbfm,
+        one_over_2h: 1.0 / (2.0 * cfg.ind.h),
+        one_over_h: 1.0 / cfg.ind.h,
+        obc2: cfg.one_over_beta_coef2,
+        obc: cfg.one_over_beta_coef,
+        h_swl: cfg.ind.h_swl,
+        grz: -9.81,
+        cs0: cfg.cs0,
+        pi: cfg.pi,
+        kcorr,
+        riemann: super::riemann::RiemannConsts {
+            eos: cfg.eos,
+            i_eos: cfg.ind.i_eos,
+            gamma: cfg.ind.gamma,
+            b: cfg.ind.b,
+            rho0: cfg.ind.rho0,
+            cs0: cfg.cs0,
+            i_gamma: (cfg.ind.gamma as f64).round() as i32,
+            tvd: cfg.ind.i_tvd == 1,
+            beta_lim: cfg.ind.beta_lim,
+        },
     }
 }

@@ -226,53 +226,9 @@ impl<'a> Deck<'a> {
     }
 
     fn case(&mut self) -> Result<Case> {
-        let restart = match self.option(
-            "Restart option",
-            &[
-                (0, "new run"),
-                (1, "restart"),
-                (2, "new run with checkpointing"),
-                (3, "restart with checkpointing"),
-            ],
-        )? {
-            0 => RestartMode::New,
-            1 => RestartMode::Restart,
-            2 => RestartMode::NewCheckpointing,
-            _ => RestartMode::RestartCheckpointing,
-        };
-        let kernel = match self.option(
-            "Kernel",
-            &[
-                (1, "Gaussian"),
-                (2, "quadratic"),
-                (3, "cubic spline"),
-                (5, "Wendland"),
-                (6, "quintic spline"),
-            ],
-        )? {
-            1 => Kernel::Gaussian,
-            2 => Kernel::Quadratic,
-            3 => Kernel::CubicSpline,
-            5 => Kernel::Wendland,
-            _ => Kernel::QuinticSpline,
-        };
-        let algorithm = match self.option(
-            "Time-stepping algorithm",
-            &[
-                (1, "predictor-corrector"),
-                (2, "Verlet"),
-                (3, "symplectic"),
-                (4, "Beeman"),
-            ],
-        )? {
-            1 => Algorithm::PredictorCorrector,
-            2 => Algorithm::Verlet {
-                ndt_verlet_perform: self
-                    .int("Verlet corrective step interval ndt_VerletPerform")?,
-            },
-            3 => Algorithm::Symplectic,
-            _ => Algorithm::Beeman,
-        };
+        let restart = self.restart_mode()?;
+        let kernel = self.kernel()?;
+        let algorithm = self.algorithm()?;
         let mut density_filter =
             match self.option("Density filter", &[(0, "none"), (1, "Shepard"), (2, "MLS")])? {
                 0 => DensityFilter::None,
@@ -296,21 +252,7 @@ impl<'a> Deck<'a> {
             1 => KernelCorrection::Kernel,
             _ => KernelCorrection::Gradient,
         };
-        let i_viscos = self.option(
-            "Viscosity treatment",
-            &[(1, "artificial"), (2, "laminar"), (3, "laminar + SPS")],
-        )?;
-        let viscosity = match i_viscos {
-            1 => Viscosity::Artificial {
-                alpha: self.real("Artificial viscosity alpha")?,
-            },
-            2 => Viscosity::Laminar {
-                nu: self.real("Kinematic viscosity nu")?,
-            },
-            _ => Viscosity::LaminarSps {
-                nu: self.real("Kinematic viscosity nu")?,
-            },
-        };
+        let (i_viscos, viscosity) = self.viscosity()?;
         let i_vort = self.int("Vorticity output")?;
         let i_eos = self.option(
             "Equation of state",
@@ -328,24 +270,7 @@ impl<'a> Deck<'a> {
                 coef: self.real("Sound speed coefficient")?,
             },
         };
-        let ibc = self.option(
-            "Boundary type",
-            &[(1, "repulsive force"), (2, "Dalrymple dynamic")],
-        )?;
-        let boundary = if ibc == 1 {
-            BoundaryKind::Repulsive {
-                visc_wall: self.real("Wall viscosity")?,
-            }
-        } else {
-            let (mut n, rec) = self.int_rec("Dynamic boundary interval ndt_DBCPerform")?;
-            if n == 0 {
-                n = 1;
-            }
-            if matches!(algorithm, Algorithm::Verlet { .. }) && n != 1 {
-                return Err(self.refuse(&rec, 0, "0 or 1 with the Verlet algorithm"));
-            }
-            BoundaryKind::Dynamic { ndt_dbc_perform: n }
-        };
+        let (ibc, boundary) = self.boundary(&algorithm)?;
         let i_geometry = self.option(
             "Geometry",
             &[(1, "box"), (2, "beach"), (3, "external file")],
@@ -372,28 +297,7 @@ impl<'a> Deck<'a> {
         let (dt, ivar_dt) = (rec.real(0), rec.int(1));
         let cfl_number = self.real("CFL number")?;
         let coefficient = self.real("Smoothing length coefficient")?;
-        let (i_riemann, rec) = self.int_rec("Riemann solver")?;
-        let valid = [(0, "none"), (1, "conservative"), (2, "non-conservative")];
-        if !valid.iter().any(|(o, _)| *o == i_riemann) {
-            return Err(self.refuse(&rec, 0, describe_options(&valid)));
-        }
-        let riemann = if i_riemann > 0 {
-            if i_viscos == 1 {
-                return Err(self.refuse(&rec, 0, "0 (none) with artificial viscosity"));
-            }
-            // The generator switches the filter off here (and INDAT records that), but keeps
-            // ndt_FilterPerform as it was answered.
-            density_filter = DensityFilter::None;
-            let rec = self.rec("TVD switch, limiter beta_lim", &[Ty::Int, Ty::Real])?;
-            let (i_tvd, beta_lim) = (rec.int(0), rec.real(1));
-            if i_riemann == 1 {
-                RiemannSolver::Conservative { i_tvd, beta_lim }
-            } else {
-                RiemannSolver::NonConservative { i_tvd, beta_lim }
-            }
-        } else {
-            RiemannSolver::None
-        };
+        let riemann = self.riemann(i_viscos, &mut density_filter)?;
         let compiler = match self.int("Compiler")? {
             1 => Compiler::Gfortran,
             2 => Compiler::Ifort,
@@ -432,6 +336,142 @@ impl<'a> Deck<'a> {
             compiler,
             precision,
         })
+    }
+
+    /// The restart option.
+    fn restart_mode(&mut self) -> Result<RestartMode> {
+        let restart = match self.option(
+            "Restart option",
+            &[
+                (0, "new run"),
+                (1, "restart"),
+                (2, "new run with checkpointing"),
+                (3, "restart with checkpointing"),
+            ],
+        )? {
+            0 => RestartMode::New,
+            1 => RestartMode::Restart,
+            2 => RestartMode::NewCheckpointing,
+            _ => RestartMode::RestartCheckpointing,
+        };
+        Ok(restart)
+    }
+
+    /// The kernel.
+    fn kernel(&mut self) -> Result<Kernel> {
+        let kernel = match self.option(
+            "Kernel",
+            &[
+                (1, "Gaussian"),
+                (2, "quadratic"),
+                (3, "cubic spline"),
+                (5, "Wendland"),
+                (6, "quintic spline"),
+            ],
+        )? {
+            1 => Kernel::Gaussian,
+            2 => Kernel::Quadratic,
+            3 => Kernel::CubicSpline,
+            5 => Kernel::Wendland,
+            _ => Kernel::QuinticSpline,
+        };
+        Ok(kernel)
+    }
+
+    /// The time-stepping algorithm (with the Verlet interval).
+    fn algorithm(&mut self) -> Result<Algorithm> {
+        let algorithm = match self.option(
+            "Time-stepping algorithm",
+            &[
+                (1, "predictor-corrector"),
+                (2, "Verlet"),
+                (3, "symplectic"),
+                (4, "Beeman"),
+            ],
+        )? {
+            1 => Algorithm::PredictorCorrector,
+            2 => Algorithm::Verlet {
+                ndt_verlet_perform: self
+                    .int("Verlet corrective step interval ndt_VerletPerform")?,
+            },
+            3 => Algorithm::Symplectic,
+            _ => Algorithm::Beeman,
+        };
+        Ok(algorithm)
+    }
+
+    /// The viscosity treatment (its number and its coefficient).
+    fn viscosity(&mut self) -> Result<(i32, Viscosity)> {
+        let i_viscos = self.option(
+            "Viscosity treatment",
+            &[(1, "artificial"), (2, "laminar"), (3, "laminar + SPS")],
+        )?;
+        let viscosity = match i_viscos {
+            1 => Viscosity::Artificial {
+                alpha: self.real("Artificial viscosity alpha")?,
+            },
+            2 => Viscosity::Laminar {
+                nu: self.real("Kinematic viscosity nu")?,
+            },
+            _ => Viscosity::LaminarSps {
+                nu: self.real("Kinematic viscosity nu")?,
+            },
+        };
+        Ok((i_viscos, viscosity))
+    }
+
+    /// The boundary type (its number and its parameter).
+    fn boundary(&mut self, algorithm: &Algorithm) -> Result<(i32, BoundaryKind)> {
+        let ibc = self.option(
+            "Boundary type",
+            &[(1, "repulsive force"), (2, "Dalrymple dynamic")],
+        )?;
+        let boundary = if ibc == 1 {
+            BoundaryKind::Repulsive {
+                visc_wall: self.real("Wall viscosity")?,
+            }
+        } else {
+            let (mut n, rec) = self.int_rec("Dynamic boundary interval ndt_DBCPerform")?;
+            if n == 0 {
+                n = 1;
+            }
+            if matches!(algorithm, Algorithm::Verlet { .. }) && n != 1 {
+                return Err(self.refuse(&rec, 0, "0 or 1 with the Verlet algorithm"));
+            }
+            BoundaryKind::Dynamic { ndt_dbc_perform: n }
+        };
+        Ok((ibc, boundary))
+    }
+
+    /// The Riemann solver (refused with artificial viscosity; it switches the density filter off).
+    fn riemann(
+        &mut self,
+        i_viscos: i32,
+        density_filter: &mut DensityFilter,
+    ) -> Result<RiemannSolver> {
+        let (i_riemann, rec) = self.int_rec("Riemann solver")?;
+        let valid = [(0, "none"), (1, "conservative"), (2, "non-conservative")];
+        if !valid.iter().any(|(o, _)| *o == i_riemann) {
+            return Err(self.refuse(&rec, 0, describe_options(&valid)));
+        }
+        let riemann = if i_riemann > 0 {
+            if i_viscos == 1 {
+                return Err(self.refuse(&rec, 0, "0 (none) with artificial viscosity"));
+            }
+            // The generator switches the filter off here (and INDAT records that), but keeps
+            // ndt_FilterPerform as it was answered.
+            *density_filter = DensityFilter::None;
+            let rec = self.rec("TVD switch, limiter beta_lim", &[Ty::Int, Ty::Real])?;
+            let (i_tvd, beta_lim) = (rec.int(0), rec.real(1));
+            if i_riemann == 1 {
+                RiemannSolver::Conservative { i_tvd, beta_lim }
+            } else {
+                RiemannSolver::NonConservative { i_tvd, beta_lim }
+            }
+        } else {
+            RiemannSolver::None
+        };
+        Ok(riemann)
     }
 
     fn periodicity(&mut self, beach: bool) -> Result<[i32; 3]> {

@@ -15,6 +15,7 @@ use super::run_folder::{
 };
 use crate::chart::{self, FONT};
 use anyhow::{anyhow, bail, Context};
+use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::{DerivedColorMap, ViridisRGB};
@@ -389,7 +390,6 @@ fn line_chart(
         .margin_right(35)
         .x_label_area_size(55)
         .y_label_area_size(105);
-    let series_style = |l: &Line| l.colour.stroke_width(2);
     let tspan = tr.1 - tr.0;
     let tfmt = move |v: &f64| tick_label(*v, tspan);
     if log_y {
@@ -403,31 +403,7 @@ fn line_chart(
             .build_cartesian_2d(tr.0..tr.1, (yr.0..yr.1).log_scale())
             .map_err(plot_err)?;
         let yfmt = |v: &f64| format!("{v:.0e}");
-        c.configure_mesh()
-            .x_desc("time (s)")
-            .y_desc(y_desc)
-            .x_label_formatter(&tfmt)
-            .y_label_formatter(&yfmt)
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 19))
-            .light_line_style(RGBColor(238, 238, 238))
-            .draw()
-            .map_err(plot_err)?;
-        for l in lines {
-            let pts: Vec<(f64, f64)> = l.points.iter().copied().filter(|p| p.1 > 0.0).collect();
-            let colour = l.colour;
-            c.draw_series(LineSeries::new(pts.clone(), series_style(l)))
-                .map_err(plot_err)?
-                .label(&l.label)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
-                });
-            if pts.len() <= 60 {
-                c.draw_series(pts.iter().map(|&p| Circle::new(p, 3, colour.filled())))
-                    .map_err(plot_err)?;
-            }
-        }
-        legend(&mut c)?;
+        draw_time_series(&mut c, lines, y_desc, (&tfmt, &yfmt), |p| p.1 > 0.0)?;
     } else {
         let yr = widen(yr);
         let pad = 0.05 * (yr.1 - yr.0);
@@ -437,32 +413,49 @@ fn line_chart(
             .map_err(plot_err)?;
         let yspan = yr.1 - yr.0;
         let yfmt = move |v: &f64| tick_label(*v, yspan);
-        c.configure_mesh()
-            .x_desc("time (s)")
-            .y_desc(y_desc)
-            .x_label_formatter(&tfmt)
-            .y_label_formatter(&yfmt)
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 19))
-            .light_line_style(RGBColor(238, 238, 238))
-            .draw()
-            .map_err(plot_err)?;
-        for l in lines {
-            let colour = l.colour;
-            c.draw_series(LineSeries::new(l.points.clone(), series_style(l)))
-                .map_err(plot_err)?
-                .label(&l.label)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
-                });
-            if l.points.len() <= 60 {
-                c.draw_series(l.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))
-                    .map_err(plot_err)?;
-            }
-        }
-        legend(&mut c)?;
+        draw_time_series(&mut c, lines, y_desc, (&tfmt, &yfmt), |_| true)?;
     }
     Ok(())
+}
+
+/// The mesh, the series (each with dots when it has 60 points or fewer) and the legend of a
+/// chart over time; `keep` filters the points (a log axis drops those not above 0).
+fn draw_time_series<'a, X, Y>(
+    c: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
+    lines: &[Line],
+    y_desc: &str,
+    fmt: (&dyn Fn(&f64) -> String, &dyn Fn(&f64) -> String),
+    keep: fn(&(f64, f64)) -> bool,
+) -> anyhow::Result<()>
+where
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    c.configure_mesh()
+        .x_desc("time (s)")
+        .y_desc(y_desc)
+        .x_label_formatter(fmt.0)
+        .y_label_formatter(fmt.1)
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 19))
+        .light_line_style(RGBColor(238, 238, 238))
+        .draw()
+        .map_err(plot_err)?;
+    for l in lines {
+        let pts: Vec<(f64, f64)> = l.points.iter().copied().filter(keep).collect();
+        let colour = l.colour;
+        c.draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+            .map_err(plot_err)?
+            .label(&l.label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
+            });
+        if pts.len() <= 60 {
+            c.draw_series(pts.iter().map(|&p| Circle::new(p, 3, colour.filled())))
+                .map_err(plot_err)?;
+        }
+    }
+    legend(c)
 }
 
 fn legend<'a, X, Y>(

@@ -20,16 +20,8 @@ use sphysics::solver::{run_with_stats, RunOptions, RunStats};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-const INPUTS: &[&str] = &[
-    "INDAT",
-    "IPART",
-    "matlabin",
-    "gate",
-    "obstacle",
-    "wavemaker",
-    "Floating_Bodies.txt",
-    "Tsunami_Landslide.txt",
-];
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn scratch(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("sphysics-bfast-{tag}-{}", std::process::id()));
@@ -40,15 +32,7 @@ fn scratch(tag: &str) -> PathBuf {
 
 fn prepare(src: &Path, tag: &str) -> PathBuf {
     let d = scratch(tag);
-    for f in INPUTS
-        .iter()
-        .map(|s| s.to_string())
-        .chain(["Case1.txt".into()])
-    {
-        if src.join(&f).exists() {
-            std::fs::copy(src.join(&f), d.join(&f)).unwrap();
-        }
-    }
+    common::copy_run_inputs(src, &d, "Case1");
     d
 }
 

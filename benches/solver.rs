@@ -14,33 +14,14 @@ use sphysics::solver::{run_with_stats, RunOptions};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-const INPUTS: &[&str] = &[
-    "INDAT",
-    "IPART",
-    "matlabin",
-    "gate",
-    "obstacle",
-    "wavemaker",
-    "Floating_Bodies.txt",
-    "Tsunami_Landslide.txt",
-    "NORMALS.init",
-    "Benchmark_4_run30.txt",
-    "FocusWavePaddle.dat",
-];
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn prepare(src: &Path, tag: &str, case: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("sphysics-bench-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
-    for f in INPUTS
-        .iter()
-        .map(|s| s.to_string())
-        .chain([format!("{case}.txt")])
-    {
-        if src.join(&f).exists() {
-            std::fs::copy(src.join(&f), d.join(&f)).unwrap();
-        }
-    }
+    common::copy_run_inputs(src, &d, case);
     d
 }
 

@@ -4,25 +4,17 @@
 
 use sphysics::analysis::{compare, front, surface, table::Table};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+mod common;
+
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("analysis")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::target_scratch("analysis", name)
 }
 
 fn sphysics(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env("SPHYSICS_NO_PROGRESS", "1")
-        .output()
-        .expect("start sphysics")
+    common::sphysics(Path::new("."), args)
 }
 
 fn ok(o: Output) -> String {

@@ -22,20 +22,6 @@ use std::path::{Path, PathBuf};
 
 mod common;
 
-const INPUTS: &[&str] = &[
-    "INDAT",
-    "IPART",
-    "matlabin",
-    "gate",
-    "obstacle",
-    "wavemaker",
-    "Floating_Bodies.txt",
-    "Tsunami_Landslide.txt",
-    "NORMALS.init",
-    "FocusWavePaddle.dat",
-    "Benchmark_4_run30.txt",
-];
-
 const OUTPUTS: &[&str] = &[
     "PART_0001",
     "PART_0002",
@@ -53,15 +39,7 @@ fn prepared(case: &str, tag: &str) -> Option<PathBuf> {
     let d = std::env::temp_dir().join(format!("sphysics-fast-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
-    for f in INPUTS
-        .iter()
-        .map(|s| s.to_string())
-        .chain([format!("{case}.txt")])
-    {
-        if g.join(&f).exists() {
-            std::fs::copy(g.join(&f), d.join(&f)).unwrap();
-        }
-    }
+    common::copy_run_inputs(&g, &d, case);
     Some(d)
 }
 

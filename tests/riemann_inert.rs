@@ -63,12 +63,7 @@ fn table(tag: &str) -> Vec<(String, String)> {
 }
 
 fn scratch(tag: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("riemann_inert")
-        .join(tag);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::target_scratch("riemann_inert", tag)
 }
 
 /// Generates and runs the derived deck with the `sphysics` command; compares every file.

@@ -21,12 +21,7 @@ mod common;
 const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("robust")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::target_scratch("robust", name)
 }
 
 fn sphysics(cwd: &Path, args: &[&str]) -> Output {

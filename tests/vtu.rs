@@ -15,24 +15,13 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("vtu")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::target_scratch("vtu", name)
 }
 
 fn sphysics(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env("SPHYSICS_NO_PROGRESS", "1")
-        .stdin(Stdio::null())
-        .output()
-        .expect("start sphysics")
+    common::sphysics(Path::new("."), args)
 }
 
 fn ok(o: &Output, what: &str) {

@@ -26,6 +26,13 @@ pub const GENERATED: [&str; 8] = [
     "Tsunami_Landslide.txt",
 ];
 
+/// The side files some decks name (read by the solver besides [`GENERATED`]).
+pub const SIDE_FILES: [&str; 3] = [
+    "NORMALS.init",
+    "FocusWavePaddle.dat",
+    "Benchmark_4_run30.txt",
+];
+
 /// The run outputs of a golden short folder (4 PART files).
 pub const SHORT_OUTPUTS: [&str; 10] = [
     "PART_0001",
@@ -80,6 +87,16 @@ pub fn matlab_routines() -> PathBuf {
     dir
 }
 
+/// A fresh, empty folder `<target tmp>/<suite>/<name>` (kept after the run for a look).
+pub fn target_scratch(suite: &str, name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(suite)
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
 /// A fresh folder under the system temp dir, removed on drop unless the test failed or
 /// `SPHYSICS_KEEP_TMP` is set (then its path is printed).
 pub struct TempDir(PathBuf);
@@ -130,6 +147,14 @@ pub fn copy_present<S: AsRef<str>>(from: &Path, to: &Path, names: &[S]) {
             std::fs::set_permissions(&dst, perm).unwrap();
         }
     }
+}
+
+/// Copies the run inputs of `from` ([`GENERATED`], [`SIDE_FILES`] and the deck `{case}.txt`)
+/// that exist into `to`.
+pub fn copy_run_inputs(from: &Path, to: &Path, case: &str) {
+    copy_present(from, to, &GENERATED);
+    copy_present(from, to, &SIDE_FILES);
+    copy_present(from, to, &[format!("{case}.txt")]);
 }
 
 /// The command `sphysics ARGS` in `cwd`, stdin empty, no progress lines.

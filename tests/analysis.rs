@@ -8,7 +8,6 @@ use std::process::Output;
 
 mod common;
 
-
 fn scratch(name: &str) -> PathBuf {
     common::target_scratch("analysis", name)
 }

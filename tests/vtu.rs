@@ -15,7 +15,6 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-
 fn scratch(name: &str) -> PathBuf {
     common::target_scratch("vtu", name)
 }

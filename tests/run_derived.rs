@@ -212,6 +212,21 @@ riemann_kc_test!(
     "1",
     "1"
 );
+derived_test!(
+    /// non-conservative solver with floating bodies on Monaghan's boundary
+    /// (celij/self_BC_Monaghan_FloatingBodies_RiemannNonConservative_2D), laminar viscosity
+    case8_riemann_nc_monaghan_floating,
+    8,
+    [
+        Set(7, "2"),
+        Set(8, "1.0e-6"),
+        Set(13, "1"),
+        Set(14, "1.0e-5"),
+        Set(56, "0.02,0.005"),
+        Set(62, "2"),
+        InsertAfter(62, TVD_LINE),
+    ]
+);
 riemann_kc_test!(
     /// conservative solver with KGC (the correction matrices before the conservative ac_main)
     case1_riemann_c_kgc,

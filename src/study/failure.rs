@@ -118,7 +118,8 @@ pub fn classify(message: &str) -> Failure {
 /// The first DT line whose new time step is below `fraction` of `dt0`.
 pub fn dt_collapse(dir: &Path, dt0: f64, fraction: f64) -> Option<Failure> {
     let text = std::fs::read_to_string(dir.join("DT")).ok()?;
-    for l in text.lines().skip(1) {
+    let steps = output_steps(dir);
+    for (k, l) in text.lines().skip(1).enumerate() {
         let v: Vec<f64> = l
             .split_whitespace()
             .filter_map(|t| t.parse().ok())
@@ -127,7 +128,7 @@ pub fn dt_collapse(dir: &Path, dt0: f64, fraction: f64) -> Option<Failure> {
             return Some(Failure {
                 kind: Kind::DtCollapsed,
                 time: Some(v[0]),
-                step: None,
+                step: steps.get(k).copied(),
                 particle: None,
                 cause: format!(
                     "the time step fell to {:e} s, below {fraction} of its first value {dt0:e} s",
@@ -137,6 +138,18 @@ pub fn dt_collapse(dir: &Path, dt0: f64, fraction: f64) -> Option<Failure> {
         }
     }
     None
+}
+
+/// The step of each output record, from the solver's log: `poute` writes one DT line per
+/// output and logs `In poute_2D, itime = N` with it, so the k-th DT line is step `steps[k]`.
+fn output_steps(dir: &Path) -> Vec<u64> {
+    let Ok(text) = std::fs::read_to_string(dir.join("sph.out")) else {
+        return Vec::new();
+    };
+    text.lines()
+        .filter_map(|l| l.trim().strip_prefix("In poute_2D, itime ="))
+        .filter_map(|n| n.trim().parse().ok())
+        .collect()
 }
 
 /// Particles that left the tank, from the solver's log (`Particle out of limits: ...`).
@@ -240,5 +253,24 @@ mod tests {
         for k in [Kind::NonFinite, Kind::CutMaxWall, Kind::Error] {
             assert_eq!(Kind::from_name(k.name()), Some(k));
         }
+    }
+
+    #[test]
+    fn a_collapsed_time_step_names_its_step() {
+        let d = std::env::temp_dir().join(format!("sphysics-dt-collapse-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let dt = " time dt1 dt2 dt_new\n   2.0E-02   3.2E-02   8.4E-04   1.7E-04\n   4.0E-02   4.6E-02   8.5E-06   1.7E-09\n";
+        std::fs::write(d.join("DT"), dt).unwrap();
+        let log = " In step:   time =    0.00000000      itime =            0\n In poute_2D, itime =          121\n\n In poute_2D, itime =          239\n";
+        std::fs::write(d.join("sph.out"), log).unwrap();
+        let f = dt_collapse(&d, 1e-4, 1e-3).expect("dt fell below 1e-7 s");
+        assert_eq!(
+            (f.kind, f.time, f.step),
+            (Kind::DtCollapsed, Some(0.04), Some(239))
+        );
+        std::fs::remove_file(d.join("sph.out")).unwrap();
+        assert_eq!(dt_collapse(&d, 1e-4, 1e-3).unwrap().step, None);
+        assert!(dt_collapse(&d, 1e-4, 1e-6).is_none());
+        std::fs::remove_dir_all(&d).unwrap();
     }
 }

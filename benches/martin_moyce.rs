@@ -1,13 +1,14 @@
 //! Accuracy of the project's Martin & Moyce deck (`inputs/martin_moyce.txt`, a water column of
 //! width a = 0.1 m and height 2a): generates and runs it, takes the front (largest x of any
 //! fluid particle, non-dimensional Z = x/a at T = t·sqrt(2g/a)) and prints its RMS relative
-//! error against Martin & Moyce (1952) Table 2 over the table's T = 0.41–3.33, with the cost of
-//! the run (wall time, steps, particles). Target: an RMS error of at most 2 %.
+//! error against Martin & Moyce (1952) Table 2 over the table's T = 0.41–3.33, without and after
+//! the best time shift (the experiment's clock starts as its gate clears the water, the model's
+//! at t = 0), with the cost of the run (wall time, steps, particles). Target: at most 2 %.
 //!
 //! Environment: `SPHYSICS_VALIDATION` names the folder of the validation tables (default
 //! `../shared/validation`); without the table the benchmark says so and stops.
 
-use sphysics::analysis::compare::{compare_fronts, fronts_csv};
+use sphysics::analysis::compare::{compare_fronts, fronts_csv, CompareOptions};
 use sphysics::analysis::front::{self, fronts, FrontOptions, Fronts};
 use sphysics::analysis::table::Table;
 use sphysics::solver::{run_with_stats, RunOptions};
@@ -53,16 +54,22 @@ fn main() -> anyhow::Result<()> {
         rows: fronts(&dir, &opts)?,
     };
     let reference = front::from_table(&Table::read(&table)?)?;
-    let c = compare_fronts(&result, &reference, &Default::default())?;
+    let shifted = CompareOptions {
+        shift_time: true,
+        ..Default::default()
+    };
+    let c = compare_fronts(&result, &reference, &shifted)?;
     print!("{}", fronts_csv(&c));
     println!(
-        "martin_moyce: {} particles, {} steps, {:.1} s on {} threads; front RMS error {:.2} % over {} times (target <= 2 %)",
+        "martin_moyce: {} particles, {} steps, {:.1} s on {} threads; front RMS error {:.2} % over {} times without a time shift, {:.2} % after the best shift of {:+.3} in T (target <= 2 %)",
         stats.np,
         stats.steps,
         secs,
         rayon::current_num_threads(),
         100.0 * c.rms,
-        c.rows.len()
+        c.rows.len(),
+        100.0 * c.rms_shifted.unwrap_or(f64::NAN),
+        c.shift
     );
     let _ = std::fs::remove_dir_all(&dir);
     Ok(())

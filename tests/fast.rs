@@ -22,16 +22,16 @@ use std::path::{Path, PathBuf};
 
 mod common;
 
-const OUTPUTS: &[&str] = &[
-    "PART_0001",
-    "PART_0002",
-    "PART_0003",
-    "PART_0004",
-    "EPART",
-    "DT",
-    "ENERGY",
-    "RESTART",
-];
+/// Every output of the two runs `a` and `b` is the same bytes (`what` names the difference).
+fn assert_same_outputs(a: &Path, b: &Path, what: &str) {
+    for f in common::SHORT_OUTPUTS {
+        let (x, y) = (
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+        );
+        assert!(x == y, "{f}: {what}");
+    }
+}
 
 /// A scratch folder holding the short inputs of `case`.
 fn prepared(case: &str, tag: &str) -> Option<PathBuf> {
@@ -156,13 +156,7 @@ fn fast_is_the_same_bytes_on_one_and_two_threads() {
     };
     on_threads(1, || run(&a, &opts(Engine::Fast))).unwrap();
     on_threads(2, || run(&b, &opts(Engine::Fast))).unwrap();
-    for f in OUTPUTS {
-        let (x, y) = (
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-        );
-        assert!(x == y, "{f} differs between 1 and 2 threads");
-    }
+    assert_same_outputs(&a, &b, "differs between 1 and 2 threads");
     let _ = std::fs::remove_dir_all(&a);
     let _ = std::fs::remove_dir_all(&b);
 }
@@ -184,16 +178,7 @@ fn fast_resume_continues_bit_identically() {
         ..opts(Engine::Fast)
     };
     run(&b, &resume).unwrap();
-    for f in OUTPUTS {
-        let (x, y) = (
-            std::fs::read(a.join(f)).unwrap(),
-            std::fs::read(b.join(f)).unwrap(),
-        );
-        assert!(
-            x == y,
-            "{f}: the resumed fast run differs from the whole one"
-        );
-    }
+    assert_same_outputs(&a, &b, "the resumed fast run differs from the whole one");
     let _ = std::fs::remove_dir_all(&a);
     let _ = std::fs::remove_dir_all(&b);
 }

@@ -42,6 +42,8 @@ THE PLAN (TOML)
   \"dx, dz\" = [\"0.01,0.01\", \"0.0025,0.0025\"]
   \"CFL number\" = [0.2, 0.4]
   engine = [\"parity\", \"fast\"]       # engine may be varied too
+  \"dx, dz + Fill region x range\" = [[\"0.01,0.01\", \"0.01,0.104\"], [\"0.0025,0.0025\", \"0.0025,0.1115\"]]
+                                    # answers joined by + vary together: a list per value
   [score]                           # optional: what to score against, and when
   front = \"martin_moyce.csv\"        # a front CSV (T,Z or time,front, as `sphysics front`
                                     # writes), or surface = \"FILE\" (a `sphysics surface` CSV),

@@ -418,13 +418,16 @@ fn line_chart(
     Ok(())
 }
 
+/// A tick-label formatter of a chart axis.
+type TickFormat<'f> = &'f dyn Fn(&f64) -> String;
+
 /// The mesh, the series (each with dots when it has 60 points or fewer) and the legend of a
 /// chart over time; `keep` filters the points (a log axis drops those not above 0).
 fn draw_time_series<'a, X, Y>(
     c: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
     lines: &[Line],
     y_desc: &str,
-    fmt: (&dyn Fn(&f64) -> String, &dyn Fn(&f64) -> String),
+    fmt: (TickFormat, TickFormat),
     keep: fn(&(f64, f64)) -> bool,
 ) -> anyhow::Result<()>
 where

@@ -146,7 +146,7 @@ impl Options {
         let riemann = self.riemann != RiemannSolver::None;
         if riemann && matches!(self.algorithm, Algorithm::Verlet { .. } | Algorithm::Beeman) {
             bail!(
-                "INDAT:{}: i_algorithm = {} with iRiemannSolver = {} is refused: SPHYSICSgen_2D stops on Verlet or Beeman with the conservative solver, and with the non-conservative one and repulsive walls SPHYSICS_2D's Verlet run stops at its first step with NaN in the Riemann solver",
+                "INDAT:{}: i_algorithm = {} with iRiemannSolver = {} is refused: SPHYSICSgen_2D stops on Verlet or Beeman with the conservative solver; with the non-conservative one and repulsive walls SPHYSICS_2D's Verlet run stops at its first step with NaN in the Riemann solver and its Beeman run never advances time (still t = 0 after 10,000 steps)",
                 line::I_ALGORITHM,
                 self.algorithm_number(),
                 self.riemann_number()

@@ -360,7 +360,7 @@ fn read_particles<K: Real>(
     eos: &Eos,
 ) -> anyhow::Result<Vec<Particle<K>>> {
     // particles; the pressure column is recomputed by the EoS
-    let text = read(dir, &name_ini)?;
+    let text = read(dir, name_ini)?;
     let held = text.lines().count();
     if held < np {
         bail!(
@@ -368,7 +368,7 @@ fn read_particles<K: Real>(
             crate::validate::indat_line::NP
         );
     }
-    let recs = legacy_format::part::parse::<K>(&name_ini, &text, np)?;
+    let recs = legacy_format::part::parse::<K>(name_ini, &text, np)?;
     let particles = recs
         .iter()
         .map(|r| {
@@ -436,7 +436,7 @@ fn read_normals<K: Real>(
         on: ind.i_periodic_obs[0] == 1,
         ..Default::default()
     };
-    update_normals(&mut normals, &particles, 0..nb, &per0, 0, h);
+    update_normals(&mut normals, particles, 0..nb, &per0, 0, h);
     Ok(normals)
 }
 

@@ -94,9 +94,15 @@ pub struct Score {
 pub enum Target {
     /// a deck answer: its prompt, line and number of values
     Answer(Answer),
+    /// several deck answers varied together (a key `"A + B"`): each value holds one answer
+    /// per name, joined by [`JOINT`] in [`Varied::values`]
+    Answers(Vec<Answer>),
     /// the `--engine` of the run
     Engine,
 }
+
+/// What joins the answers of one value of a joint key (`"dx, dz + XXmin, XXmax"`).
+pub const JOINT: &str = " + ";
 
 /// One `[vary]` key with its values, as text.
 #[derive(Debug, Clone, PartialEq)]
@@ -342,6 +348,19 @@ pub fn replace_answer(text: &str, a: &Answer, value: &str) -> String {
     out
 }
 
+/// A value `s` of `[vary]` key `key` gives answer `a` at least the values its deck line takes.
+fn check_count(loc: &str, key: &str, a: &Answer, s: &str) -> anyhow::Result<()> {
+    if split_values(s).0.len() < a.values {
+        bail!(
+            "{loc}: [vary] {key:?} answers {:?} (deck line {}), which takes {} value(s), found {s:?}",
+            a.label,
+            a.line,
+            a.values
+        );
+    }
+    Ok(())
+}
+
 impl Plan {
     /// Reads and checks a plan: the base deck, every key and every combination's deck.
     pub fn load(path: &Path) -> anyhow::Result<Plan> {
@@ -387,16 +406,45 @@ impl Plan {
                 toml::Value::Array(a) if !a.is_empty() => a,
                 _ => bail!("{loc}: [vary] {key:?} expects a non-empty list of values, found {v}"),
             };
+            let names: Vec<&str> = key.split(JOINT.trim()).map(str::trim).collect();
             let mut values = Vec::new();
             for it in items {
-                match value_text(it) {
+                let text = if names.len() > 1 {
+                    // one list per value, an answer per name
+                    match it {
+                        toml::Value::Array(a) if a.len() == names.len() => {
+                            a.iter().map(value_text).collect::<Option<Vec<_>>>()
+                        }
+                        _ => None,
+                    }
+                    .map(|v| v.join(JOINT))
+                } else {
+                    value_text(it)
+                };
+                match text {
                     Some(s) => values.push(s),
+                    None if names.len() > 1 => bail!(
+                        "{loc}: [vary] {key:?} varies {} answers together and expects lists of {} numbers or strings, found {it}",
+                        names.len(),
+                        names.len()
+                    ),
                     None => bail!(
                         "{loc}: [vary] {key:?} expects numbers or strings as on the deck line, found {it}"
                     ),
                 }
             }
-            let target = if key == "engine" {
+            let target = if names.len() > 1 {
+                let mut all = Vec::new();
+                for (k, name) in names.iter().enumerate() {
+                    let a = resolve(name, &answers).with_context(|| format!("{loc}: [vary]"))?;
+                    for s in &values {
+                        let part = s.split(JOINT).nth(k).unwrap_or("");
+                        check_count(&loc, name, &a, part)?;
+                    }
+                    all.push(a);
+                }
+                Target::Answers(all)
+            } else if key == "engine" {
                 for e in &values {
                     check_engine(e, loc.clone())?;
                 }
@@ -404,15 +452,7 @@ impl Plan {
             } else {
                 let a = resolve(key, &answers).with_context(|| format!("{loc}: [vary]"))?;
                 for s in &values {
-                    let n = split_values(s).0.len();
-                    if n < a.values {
-                        bail!(
-                            "{loc}: [vary] {key:?} answers {:?} (deck line {}), which takes {} value(s), found {s:?}",
-                            a.label,
-                            a.line,
-                            a.values
-                        );
-                    }
+                    check_count(&loc, key, &a, s)?;
                 }
                 Target::Answer(a)
             };
@@ -507,6 +547,11 @@ impl Plan {
                 match &v.target {
                     Target::Engine => eng = val.clone(),
                     Target::Answer(a) => text = replace_answer(&text, a, val),
+                    Target::Answers(all) => {
+                        for (a, part) in all.iter().zip(val.split(JOINT)) {
+                            text = replace_answer(&text, a, part);
+                        }
+                    }
                 }
             }
             let label = format!("run {} of {plan_name} ({})", k + 1, self.describe(&values));
@@ -578,5 +623,44 @@ mod tests {
             replace_answer("0.2\n", &Answer { values: 1, ..sp }, "2.5"),
             "2.5\n"
         );
+    }
+
+    #[test]
+    fn answers_joined_by_plus_vary_together() {
+        let inputs = concat!(env!("CARGO_MANIFEST_DIR"), "/inputs");
+        let d = std::env::temp_dir().join(format!("sphysics-plan-joint-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::copy(format!("{inputs}/dambreak_tiny.txt"), d.join("tiny.txt")).unwrap();
+        let plan = d.join("plan.toml");
+        let head = "deck = \"tiny.txt\"\n[vary]\nkernel = [3, 6]\n";
+        std::fs::write(
+            &plan,
+            format!(
+                "{head}\"dx, dz + CFL number\" = [[\"0.02,0.02\", 0.1], [\"0.01,0.01\", 0.3]]\n"
+            ),
+        )
+        .unwrap();
+        let p = Plan::load(&plan).unwrap();
+        // 2 kernels x 2 joint values, not 2 x 2 x 2
+        assert_eq!(p.runs.len(), 4);
+        let r = &p.runs[1];
+        assert_eq!(r.values, ["3", "0.01,0.01 + 0.3"]);
+        let line = |k: usize, n: usize| p.runs[k].deck_text.lines().nth(n - 1).unwrap().to_string();
+        assert!(line(1, 17).starts_with("0.01,0.01 "), "{}", line(1, 17));
+        assert_eq!(r.case.cfl_number, 0.3);
+        assert!(line(2, 17).starts_with("0.02,0.02 "), "{}", line(2, 17));
+        assert_eq!(p.runs[2].case.cfl_number, 0.1);
+        // a value that is not a list of one answer per name
+        std::fs::write(
+            &plan,
+            format!("{head}\"dx, dz + CFL number\" = [\"0.02,0.02\"]\n"),
+        )
+        .unwrap();
+        let e = format!("{:#}", Plan::load(&plan).unwrap_err());
+        assert!(
+            e.contains("plan.toml:4:") && e.contains("lists of 2"),
+            "{e}"
+        );
+        std::fs::remove_dir_all(&d).unwrap();
     }
 }

@@ -205,7 +205,11 @@ fn finest_runs(plan: &Plan, out: &Path, rows: &[Row]) -> HashMap<usize, usize> {
     let spacing: Vec<bool> = plan
         .vary
         .iter()
-        .map(|v| matches!(&v.target, Target::Answer(a) if a.label == "Spacing dx,dz"))
+        .map(|v| match &v.target {
+            Target::Answer(a) => a.label == "Spacing dx,dz",
+            Target::Answers(all) => all.iter().any(|a| a.label == "Spacing dx,dz"),
+            Target::Engine => false,
+        })
         .collect();
     let others = |r: &Row| -> Vec<String> {
         r.rec

@@ -578,12 +578,13 @@ impl SweepBalance {
 /// `visc_dt` is a maximum.
 pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     g: &Grid,
+    balance: &SweepBalance,
     p: &[Particle<K>],
     per: &Periodic,
     ctx: &mut AcCtx,
 ) {
     let reach2 = ctx.c.kc.reach2;
-    let Some((band, t, weights)) = g.balance.bands(g, p.len()) else {
+    let Some((band, t, weights)) = balance.bands(g, p.len()) else {
         let mut op = AcOp::<Kern, Visc, Bc> {
             ctx,
             _m: PhantomData,
@@ -676,7 +677,7 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     if deferred {
         ctx.fb.apply_logs(terms);
     }
-    g.balance.update(band, &weights, &secs);
+    balance.update(band, &weights, &secs);
 }
 
 /// A parallel sweep's private copies of what its threads write.
@@ -815,6 +816,7 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> PairOp<K>
 #[allow(clippy::too_many_arguments)]
 pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     g: &Grid,
+    balance: &SweepBalance,
     p: &mut [Particle<K>],
     acc: &mut [Acc],
     rates: &mut [Rates],
@@ -847,7 +849,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         primary: true,
         fail_at: 0,
     };
-    ac_sweep::<K, Kern, Visc, Bc>(g, p, per, &mut ctx);
+    ac_sweep::<K, Kern, Visc, Bc>(g, balance, p, per, &mut ctx);
     let visc_dt = ctx.visc_dt;
     ac_end(p, ctx.acc, rates, c, nstart, eps);
     (visc_dt, ctx.pairs)
@@ -874,22 +876,12 @@ pub fn ac_begin<K: Real, Kern: Kernel>(
     for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
         q.pr = q.p / (q.rho * q.rho);
         q.one_over_rho = 1.0 / q.rho;
-        a.ax = 0.0;
-        a.az = 0.0;
-        a.ar = 0.0;
-        a.ux = 0.0;
-        a.wx = 0.0;
-        a.ate = 0.0;
+        a.clear_sums();
     }
     for (q, a) in p[nstart..].iter_mut().zip(&mut acc[nstart..]) {
         q.pr = q.p / (q.rho * q.rho);
         q.one_over_rho = 1.0 / q.rho;
-        a.ax = 0.0;
-        a.az = 0.0;
-        a.ar = 0.0;
-        a.ux = 0.0;
-        a.wx = 0.0;
-        a.ate = 0.0;
+        a.clear_sums();
         a.grad_o = a.grad;
         a.grad = [0.0; 8];
         a.sum_wab = 0.0;

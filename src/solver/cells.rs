@@ -43,8 +43,6 @@ pub struct Grid {
     /// `lists[kind][cell]`
     pub lists: [Vec<Vec<u32>>; 2],
     pub keep_nc: Vec<usize>,
-    /// the parallel pair sweep's measured cost per column (where its bands are cut)
-    pub balance: super::ac::SweepBalance,
 }
 
 /// Why the run must stop.

@@ -128,6 +128,7 @@ impl<K: Real> Sim<K> {
         let vort = self.ipoute && self.cfg.ind.i_vort == 1;
         let (visc_dt, pairs) = ac_main::<K, Kern, Visc, Bc>(
             &self.grid,
+            &self.balance,
             &mut self.st.p,
             &mut self.st.acc,
             &mut self.st.rates,
@@ -249,7 +250,7 @@ impl<K: Real> Sim<K> {
             primary: true,
             fail_at: 0,
         };
-        ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &st.p, &self.per, &mut ctx);
+        ac_sweep::<K, Kern, Visc, Bc>(&self.grid, &self.balance, &st.p, &self.per, &mut ctx);
         self.visc_dt = ctx.visc_dt;
         self.pairs += ctx.pairs;
         if let Some((i, j)) = ctx.riemann_fail {

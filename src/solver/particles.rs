@@ -93,6 +93,19 @@ pub struct Acc {
     pub kgc_l: [f32; 4],
 }
 
+impl Acc {
+    /// Zeroes the sums every `ac` starts from: accelerations, density rate, XSPH, energy rate.
+    #[inline(always)]
+    pub fn clear_sums(&mut self) {
+        self.ax = 0.0;
+        self.az = 0.0;
+        self.ar = 0.0;
+        self.ux = 0.0;
+        self.wx = 0.0;
+        self.ate = 0.0;
+    }
+}
+
 /// The conserved variables of the conservative (Riemann) formulation, and their values at the
 /// start of the step.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

@@ -24,6 +24,8 @@ pub struct Sim<K> {
     pub cfg: Config,
     pub st: State<K>,
     pub grid: Grid,
+    /// where the parallel pair sweep cuts its bands: its measured cost per cell column
+    pub balance: super::ac::SweepBalance,
     pub container: Container,
     pub per: Periodic,
     pub pc: PairConsts,
@@ -143,6 +145,7 @@ impl<K: Real> Sim<K> {
         let mut sim = Sim {
             st: State::new(ld.particles),
             grid: ld.grid,
+            balance: Default::default(),
             container: ld.container,
             per,
             pc,

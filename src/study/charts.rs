@@ -390,53 +390,9 @@ fn short(kind: &str) -> &str {
 /// `stability.png` / `.svg`: the first varied answer across, the second up (one row when the
 /// plan varies one answer). Several runs in one cell (more answers varied) share it side by side.
 pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
-    let xs: Vec<String> = plan
-        .vary
-        .first()
-        .map(|v| v.values.clone())
-        .unwrap_or_default();
-    let ys: Vec<String> = plan
-        .vary
-        .get(1)
-        .map(|v| v.values.clone())
-        .unwrap_or_else(|| vec![String::new()]);
-    let xname = plan
-        .vary
-        .first()
-        .map(|v| axis_title(&v.key))
-        .unwrap_or_default();
-    let yname = plan
-        .vary
-        .get(1)
-        .map(|v| axis_title(&v.key))
-        .unwrap_or_default();
-    // tick labels: the values, kernels with their names
-    let xs_named: Vec<String> = match plan.vary.first() {
-        Some(v) => xs.iter().map(|x| value_name(&v.key, x)).collect(),
-        None => xs.clone(),
-    };
-    let ys_named: Vec<String> = match plan.vary.get(1) {
-        Some(v) => ys.iter().map(|y| value_name(&v.key, y)).collect(),
-        None => ys.clone(),
-    };
-    let nx = xs.len().max(1);
-    let ny = ys.len().max(1);
-    // cell -> runs in it
-    let mut cells: Vec<Vec<&Row>> = vec![Vec::new(); nx * ny];
-    for r in rows {
-        let xi = xs
-            .iter()
-            .position(|x| r.rec.values.first() == Some(x))
-            .unwrap_or(0);
-        let yi = if plan.vary.len() > 1 {
-            ys.iter()
-                .position(|y| r.rec.values.get(1) == Some(y))
-                .unwrap_or(0)
-        } else {
-            0
-        };
-        cells[yi * nx + xi].push(r);
-    }
+    let ax = GridAxes::of(plan);
+    let (nx, ny) = (ax.xs.len().max(1), ax.ys.len().max(1));
+    let cells = ax.cells(plan, rows);
     let failed = rows.iter().filter(|r| r.rec.failed()).count();
     let title = format!(
         "Stability: {} ({} of {} runs failed)",
@@ -452,131 +408,194 @@ pub fn stability(plan: &Plan, rows: &[Row], dir: &Path) -> anyhow::Result<()> {
         top.draw(&Text::new(title.clone(), (20, 12), (FONT, 22).into_font()))
             .map_err(e)?;
         let (grid, legend) = rest.split_vertically(h - 44 - 70);
-        // labels at the cell centres (the ticks halfway between are left blank), the varied
-        // values; the y label area is as wide as the widest value plus the rotated title and a
-        // gap between them
-        let mut ch = ChartBuilder::on(&grid)
-            .margin(12)
-            .x_label_area_size(X_AREA)
-            .y_label_area_size(y_area_for(widest(&grid, &ys_named)))
-            .build_cartesian_2d(0f64..nx as f64, 0f64..ny as f64)
-            .map_err(e)?;
-        let (xl, yl) = (xs_named.clone(), ys_named.clone());
-        let centre = |l: &[String], v: f64| {
-            let k = v.floor() as usize;
-            if (v - k as f64 - 0.5).abs() < 1e-6 {
-                l.get(k).cloned().unwrap_or_default()
-            } else {
-                String::new()
-            }
-        };
-        ch.configure_mesh()
-            .disable_mesh()
-            .x_labels(nx * 2 + 1)
-            .y_labels(ny * 2 + 1)
-            .x_label_formatter(&|v| centre(&xl, *v))
-            .y_label_formatter(&|v| centre(&yl, *v))
-            .x_desc(xname.clone())
-            .y_desc(yname.clone())
-            .label_style((FONT, TICK_FONT))
-            .axis_desc_style((FONT, DESC_FONT))
-            .draw()
-            .map_err(e)?;
-        for yi in 0..ny {
-            for xi in 0..nx {
-                let runs = &cells[yi * nx + xi];
-                let n = runs.len().max(1) as f64;
-                for (k, r) in runs.iter().enumerate() {
-                    let x0 = xi as f64 + 0.05 + 0.9 * k as f64 / n;
-                    let x1 = xi as f64 + 0.05 + 0.9 * (k + 1) as f64 / n;
-                    let (y0, y1) = (yi as f64 + 0.08, yi as f64 + 0.92);
-                    let (colour, text) = if r.rec.failed() {
-                        let reached = r.rec.fail_time.unwrap_or(r.rec.time_reached);
-                        let frac = if r.rec.tmax > 0.0 {
-                            reached / r.rec.tmax
-                        } else {
-                            0.0
-                        };
-                        (
-                            fail_colour(frac),
-                            format!("{} t={:.3}s", short(&r.rec.failure), reached),
-                        )
-                    } else if !r.flag.is_empty() {
-                        (RGBColor(120, 170, 230), "completed, flagged".to_string())
-                    } else {
-                        (RGBColor(90, 180, 90), "completed".to_string())
-                    };
-                    ch.draw_series(std::iter::once(Rectangle::new(
-                        [(x0, y0), (x1, y1)],
-                        colour.filled(),
-                    )))
-                    .map_err(e)?;
-                    ch.draw_series(std::iter::once(Text::new(
-                        format!("run {}", r.rec.run),
-                        (x0 + 0.02, y1 - 0.12),
-                        (FONT, 14).into_font(),
-                    )))
-                    .map_err(e)?;
-                    ch.draw_series(std::iter::once(Text::new(
-                        text,
-                        (x0 + 0.02, (y0 + y1) / 2.0),
-                        (FONT, 13).into_font(),
-                    )))
-                    .map_err(e)?;
-                }
-            }
-        }
-        // legend: completed, flagged, and the failure colour scale
-        let f = (FONT, 15).into_font();
-        let mut x = 20;
-        for (c, t) in [
-            (RGBColor(90, 180, 90), "completed"),
-            (RGBColor(120, 170, 230), "completed, flagged (crawling)"),
-        ] {
-            legend
-                .draw(&Rectangle::new([(x, 20), (x + 24, 40)], c.filled()))
-                .map_err(e)?;
-            legend
-                .draw(&Text::new(t, (x + 30, 22), f.clone()))
-                .map_err(e)?;
-            x += 30
-                + legend
-                    .estimate_text_size(t, &TextStyle::from(f.clone()))
-                    .map_err(e)?
-                    .0 as i32
-                + 30;
-        }
-        let failed_text = "failed, at fraction of tmax:";
-        legend
-            .draw(&Text::new(failed_text, (x, 22), f.clone()))
-            .map_err(e)?;
-        x += legend
-            .estimate_text_size(failed_text, &TextStyle::from(f.clone()))
-            .map_err(e)?
-            .0 as i32
-            + 12;
-        for k in 0..=4 {
-            let frac = k as f64 / 4.0;
-            legend
-                .draw(&Rectangle::new(
-                    [(x, 20), (x + 40, 40)],
-                    fail_colour(frac).filled(),
-                ))
-                .map_err(e)?;
-            legend
-                .draw(&Text::new(
-                    format!("{frac:.2}"),
-                    (x + 4, 44),
-                    (FONT, 13).into_font(),
-                ))
-                .map_err(e)?;
-            x += 44;
-        }
-        Ok(())
+        stability_grid(&grid, &ax, &cells)?;
+        stability_legend(&legend)
     })
 }
 
-/// The points of a Pareto front (lower error at higher cost), by cost ascending.
+/// The stability chart's axes: the first two varied answers, their values as written and as
+/// labelled (kernels with their names), and the axis titles.
+struct GridAxes {
+    xs: Vec<String>,
+    ys: Vec<String>,
+    xs_named: Vec<String>,
+    ys_named: Vec<String>,
+    xname: String,
+    yname: String,
+}
+
+impl GridAxes {
+    fn of(plan: &Plan) -> Self {
+        let axis = |k: usize, empty: Vec<String>| match plan.vary.get(k) {
+            Some(v) => (
+                v.values.clone(),
+                v.values.iter().map(|x| value_name(&v.key, x)).collect(),
+                axis_title(&v.key),
+            ),
+            None => (empty.clone(), empty, String::new()),
+        };
+        let (xs, xs_named, xname) = axis(0, Vec::new());
+        let (ys, ys_named, yname) = axis(1, vec![String::new()]);
+        GridAxes {
+            xs,
+            ys,
+            xs_named,
+            ys_named,
+            xname,
+            yname,
+        }
+    }
+
+    /// The runs of every grid cell (row-major, x fastest).
+    fn cells<'a>(&self, plan: &Plan, rows: &'a [Row]) -> Vec<Vec<&'a Row>> {
+        let nx = self.xs.len().max(1);
+        let mut cells: Vec<Vec<&Row>> = vec![Vec::new(); nx * self.ys.len().max(1)];
+        for r in rows {
+            let at = |vals: &[String], k: usize| {
+                vals.iter()
+                    .position(|v| r.rec.values.get(k) == Some(v))
+                    .unwrap_or(0)
+            };
+            let xi = at(&self.xs, 0);
+            let yi = if plan.vary.len() > 1 {
+                at(&self.ys, 1)
+            } else {
+                0
+            };
+            cells[yi * nx + xi].push(r);
+        }
+        cells
+    }
+}
+
+/// The colour of a run's box and its text: green when completed, blue when completed but
+/// flagged, failed runs by the fraction of tmax they reached, with their failure class.
+fn run_box(r: &Row) -> (RGBColor, String) {
+    if r.rec.failed() {
+        let reached = r.rec.fail_time.unwrap_or(r.rec.time_reached);
+        let frac = if r.rec.tmax > 0.0 {
+            reached / r.rec.tmax
+        } else {
+            0.0
+        };
+        (
+            fail_colour(frac),
+            format!("{} t={:.3}s", short(&r.rec.failure), reached),
+        )
+    } else if !r.flag.is_empty() {
+        (RGBColor(120, 170, 230), "completed, flagged".to_string())
+    } else {
+        (RGBColor(90, 180, 90), "completed".to_string())
+    }
+}
+
+/// The grid of runs: one box per run in its cell, labelled with its run number and outcome;
+/// the varied values label the cell centres (the ticks halfway between are left blank).
+fn stability_grid<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    ax: &GridAxes,
+    cells: &[Vec<&Row>],
+) -> Result<(), String> {
+    let (nx, ny) = (ax.xs.len().max(1), ax.ys.len().max(1));
+    // the y label area is as wide as the widest value plus the rotated title and a gap
+    let mut ch = ChartBuilder::on(area)
+        .margin(12)
+        .x_label_area_size(X_AREA)
+        .y_label_area_size(y_area_for(widest(area, &ax.ys_named)))
+        .build_cartesian_2d(0f64..nx as f64, 0f64..ny as f64)
+        .map_err(e)?;
+    let centre = |l: &[String], v: f64| {
+        let k = v.floor() as usize;
+        if (v - k as f64 - 0.5).abs() < 1e-6 {
+            l.get(k).cloned().unwrap_or_default()
+        } else {
+            String::new()
+        }
+    };
+    ch.configure_mesh()
+        .disable_mesh()
+        .x_labels(nx * 2 + 1)
+        .y_labels(ny * 2 + 1)
+        .x_label_formatter(&|v| centre(&ax.xs_named, *v))
+        .y_label_formatter(&|v| centre(&ax.ys_named, *v))
+        .x_desc(ax.xname.clone())
+        .y_desc(ax.yname.clone())
+        .label_style((FONT, TICK_FONT))
+        .axis_desc_style((FONT, DESC_FONT))
+        .draw()
+        .map_err(e)?;
+    for (c, runs) in cells.iter().enumerate() {
+        let (xi, yi) = (c % nx, c / nx);
+        let n = runs.len().max(1) as f64;
+        for (k, r) in runs.iter().enumerate() {
+            let x0 = xi as f64 + 0.05 + 0.9 * k as f64 / n;
+            let x1 = xi as f64 + 0.05 + 0.9 * (k + 1) as f64 / n;
+            let (y0, y1) = (yi as f64 + 0.08, yi as f64 + 0.92);
+            let (colour, text) = run_box(r);
+            let boxed = Rectangle::new([(x0, y0), (x1, y1)], colour.filled());
+            ch.draw_series(std::iter::once(boxed)).map_err(e)?;
+            let label = format!("run {}", r.rec.run);
+            let f14 = (FONT, 14).into_font();
+            ch.draw_series(std::iter::once(Text::new(
+                label,
+                (x0 + 0.02, y1 - 0.12),
+                f14,
+            )))
+            .map_err(e)?;
+            let f13 = (FONT, 13).into_font();
+            ch.draw_series(std::iter::once(Text::new(
+                text,
+                (x0 + 0.02, (y0 + y1) / 2.0),
+                f13,
+            )))
+            .map_err(e)?;
+        }
+    }
+    Ok(())
+}
+
+/// The legend strip: completed, flagged, and the colour scale of the failed runs.
+fn stability_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>) -> Result<(), String> {
+    let f = (FONT, 15).into_font();
+    let width = |t: &str| -> Result<i32, String> {
+        Ok(legend
+            .estimate_text_size(t, &TextStyle::from(f.clone()))
+            .map_err(e)?
+            .0 as i32)
+    };
+    let mut x = 20;
+    for (c, t) in [
+        (RGBColor(90, 180, 90), "completed"),
+        (RGBColor(120, 170, 230), "completed, flagged (crawling)"),
+    ] {
+        legend
+            .draw(&Rectangle::new([(x, 20), (x + 24, 40)], c.filled()))
+            .map_err(e)?;
+        legend
+            .draw(&Text::new(t, (x + 30, 22), f.clone()))
+            .map_err(e)?;
+        x += 30 + width(t)? + 30;
+    }
+    let failed_text = "failed, at fraction of tmax:";
+    legend
+        .draw(&Text::new(failed_text, (x, 22), f.clone()))
+        .map_err(e)?;
+    x += width(failed_text)? + 12;
+    for k in 0..=4 {
+        let frac = k as f64 / 4.0;
+        legend
+            .draw(&Rectangle::new(
+                [(x, 20), (x + 40, 40)],
+                fail_colour(frac).filled(),
+            ))
+            .map_err(e)?;
+        let label = Text::new(format!("{frac:.2}"), (x + 4, 44), (FONT, 13).into_font());
+        legend.draw(&label).map_err(e)?;
+        x += 44;
+    }
+    Ok(())
+}
+
 pub fn pareto(points: &[(f64, f64)]) -> Vec<usize> {
     let mut idx: Vec<usize> = (0..points.len()).collect();
     idx.sort_by(|&a, &b| {

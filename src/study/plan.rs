@@ -36,6 +36,45 @@ struct ScoreFile {
     scale: Option<f64>,
 }
 
+impl ScoreFile {
+    /// The `[score]` table checked: one reference (a file beside the plan, or "finest"),
+    /// scored times >= 0, and a scale only for a non-dimensional front file.
+    fn checked(self, dir: &Path, loc: &str) -> anyhow::Result<Score> {
+        let reference = match (self.front, self.surface) {
+            (Some(f), None) if f == "finest" => Reference::Finest { front: true },
+            (Some(f), None) => Reference::Front(dir.join(f)),
+            (None, Some(f)) if f == "finest" => Reference::Finest { front: false },
+            (None, Some(f)) => Reference::Surface(dir.join(f)),
+            _ => bail!("{loc}: [score] expects one of front = \"FILE\" or surface = \"FILE\" (or \"finest\")"),
+        };
+        if self.times.is_empty() {
+            bail!("{loc}: [score] expects times = [t1, t2, ...] (s), found none");
+        }
+        if let Some(t) = self.times.iter().find(|t| !t.is_finite() || **t < 0.0) {
+            bail!("{loc}: [score] expects times >= 0 (s), found {t}");
+        }
+        match (self.scale, &reference) {
+            (Some(a), _) if !(a.is_finite() && a > 0.0) => {
+                bail!("{loc}: [score] expects scale = a > 0 (the column width, m), found {a}")
+            }
+            (Some(_), Reference::Surface(_) | Reference::Finest { .. }) => bail!(
+                "{loc}: [score] scale is for a non-dimensional front file (T,Z), found it with {}",
+                if matches!(reference, Reference::Surface(_)) {
+                    "a surface file"
+                } else {
+                    "\"finest\""
+                }
+            ),
+            _ => {}
+        }
+        Ok(Score {
+            reference,
+            times: self.times,
+            scale: self.scale,
+        })
+    }
+}
+
 /// What turns a run into a failure or a flag (the `[limits]` table), with its defaults.
 #[derive(Deserialize, Debug, Clone, PartialEq)]
 #[serde(deny_unknown_fields, default)]
@@ -464,37 +503,7 @@ impl Plan {
         }
         let score = match pf.score {
             None => None,
-            Some(s) => {
-                let loc = at("[score]", "");
-                let reference = match (s.front, s.surface) {
-                    (Some(f), None) if f == "finest" => Reference::Finest { front: true },
-                    (Some(f), None) => Reference::Front(dir.join(f)),
-                    (None, Some(f)) if f == "finest" => Reference::Finest { front: false },
-                    (None, Some(f)) => Reference::Surface(dir.join(f)),
-                    _ => bail!("{loc}: [score] expects one of front = \"FILE\" or surface = \"FILE\" (or \"finest\")"),
-                };
-                if s.times.is_empty() {
-                    bail!("{loc}: [score] expects times = [t1, t2, ...] (s), found none");
-                }
-                if let Some(t) = s.times.iter().find(|t| !t.is_finite() || **t < 0.0) {
-                    bail!("{loc}: [score] expects times >= 0 (s), found {t}");
-                }
-                match (s.scale, &reference) {
-                    (Some(a), _) if !(a.is_finite() && a > 0.0) => {
-                        bail!("{loc}: [score] expects scale = a > 0 (the column width, m), found {a}")
-                    }
-                    (Some(_), Reference::Surface(_) | Reference::Finest { .. }) => bail!(
-                        "{loc}: [score] scale is for a non-dimensional front file (T,Z), found it with {}",
-                        if matches!(reference, Reference::Surface(_)) { "a surface file" } else { "\"finest\"" }
-                    ),
-                    _ => {}
-                }
-                Some(Score {
-                    reference,
-                    times: s.times,
-                    scale: s.scale,
-                })
-            }
+            Some(sf) => Some(sf.checked(dir, &at("[score]", ""))?),
         };
         let deck_name = deck_path
             .file_name()

@@ -8,14 +8,10 @@ mod prepare;
 pub mod study;
 
 use anyhow::{bail, Context};
-use legacy_format::deck::{Case, Geometry, PaddleType};
 pub use sphysics::solver::fast::Engine;
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-
-/// The data file the solver reads for a sliding wedge.
-const WEDGE_DATA: &str = "Benchmark_4_run30.txt";
 
 /// Prints `sphysics: <msg>` on one line of stderr and returns `code`.
 pub fn fail(msg: &str, code: u8) -> ExitCode {
@@ -280,27 +276,6 @@ fn log_name(deck: &Path) -> String {
     }
 }
 
-/// Data files the deck names that the solver reads from its folder.
-fn data_files(case: &Case) -> Vec<String> {
-    let (objects, wedge) = match &case.geometry {
-        Geometry::Box(b) => (&b.objects, false),
-        Geometry::Beach(b) => (&b.objects, b.wedge.is_some()),
-        Geometry::External => return Vec::new(),
-    };
-    let mut v: Vec<String> = objects
-        .wavemakers
-        .iter()
-        .filter_map(|w| match &w.paddle {
-            PaddleType::File { file_name, .. } => Some(file_name.clone()),
-            _ => None,
-        })
-        .collect();
-    if wedge {
-        v.push(WEDGE_DATA.to_string());
-    }
-    v
-}
-
 fn same_folder(a: &Path, b: &Path) -> bool {
     match (a.canonicalize(), b.canonicalize()) {
         (Ok(x), Ok(y)) => x == y,
@@ -339,7 +314,7 @@ pub fn case(
     if !same_folder(&run_dir, &deck.dir) {
         let name = deck_path.file_name().unwrap_or_default();
         let mut copies = vec![(deck_path.to_path_buf(), run_dir.join(name))];
-        for f in data_files(&case) {
+        for f in case.data_files() {
             let from = deck.dir.join(&f);
             if from.is_file() {
                 copies.push((from, run_dir.join(&f)));

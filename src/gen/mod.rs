@@ -124,23 +124,8 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
                 ext.dx, ext.dz, ext.lattice
             ));
             ext_spacing = Some((ext.dx, ext.dz, ext.lattice));
-            let c = Consts {
-                g: d.g,
-                pi: d.pi,
-                rho0: d.rho0,
-                gamma: d.gamma,
-                expont: d.expont,
-                b: d.b,
-                ibc: d.ibc,
-                dx: ext.dx,
-                dz: ext.dz,
-                lattice: ext.lattice,
-                vnorm_mass: if ext.lattice == 1 { 1.0 } else { 0.5 },
-                h_swl: case.h_swl,
-                periodic: [0; 3],
-                geometry: 3,
-                vlx1: 0.0,
-            };
+            let spacing = (ext.dx, ext.dz, ext.lattice);
+            let c = consts(&d, case.h_swl, spacing, [0; 3], 3, 0.0);
             st.external_pressures(&c);
             (0.0, 0.0, [0; 3], &no_objects, 0)
         }
@@ -383,11 +368,12 @@ fn check_periodic(p: [i32; 3], beach: bool) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The generator's constants for a geometry: spacing `(dx, dz, lattice)`, periodicity, the
+/// geometry's number (1 box, 2 beach, 3 external) and the beach's flat length.
 fn consts(
     d: &Derived,
-    case: &Case,
-    dx: f64,
-    dz: f64,
+    h_swl: f32,
+    (dx, dz, lattice): (f64, f64, i32),
     periodic: [i32; 3],
     geometry: i32,
     vlx1: f32,
@@ -402,9 +388,9 @@ fn consts(
         ibc: d.ibc,
         dx,
         dz,
-        lattice: case.lattice,
-        vnorm_mass: if case.lattice == 1 { 1.0 } else { 0.5 },
-        h_swl: case.h_swl,
+        lattice,
+        vnorm_mass: if lattice == 1 { 1.0 } else { 0.5 },
+        h_swl,
         periodic,
         geometry,
         vlx1,
@@ -451,7 +437,14 @@ fn gen_box(
 ) -> anyhow::Result<()> {
     check_spacing(bx.vlx, bx.vlz, bx.dx, bx.dz)?;
     check_periodic(bx.periodic, false)?;
-    let c = consts(d, case, bx.dx, bx.dz, bx.periodic, 1, 0.0);
+    let c = consts(
+        d,
+        case.h_swl,
+        (bx.dx, bx.dz, case.lattice),
+        bx.periodic,
+        1,
+        0.0,
+    );
     let beta = (bx.beta_deg * d.pi) / 180.0;
     let n = nint(bx.vlx as f64 / bx.dx);
     let l = nint(bx.vlz as f64 / bx.dz);
@@ -529,7 +522,14 @@ fn gen_beach(
 ) -> anyhow::Result<()> {
     check_spacing(be.vlx, be.vlz, be.dx, be.dz)?;
     check_periodic(be.periodic, true)?;
-    let c = consts(d, case, be.dx, be.dz, be.periodic, 2, be.vlx1);
+    let c = consts(
+        d,
+        case.h_swl,
+        (be.dx, be.dz, case.lattice),
+        be.periodic,
+        2,
+        be.vlx1,
+    );
     let beta = (be.beta_deg * d.pi) / 180.0;
     let vlx2 = be.vlx - be.vlx1;
     let n = nint(be.vlx as f64 / be.dx);

@@ -530,7 +530,7 @@ fn read_wedge<K: Real>(
         "-- Opening Raichlen Wedge Input Files --",
     )]));
     log.blank_both();
-    let name = "Benchmark_4_run30.txt";
+    let name = legacy_format::deck::WEDGE_DATA;
     let text = read(dir, name)?;
     let mut r = legacy_format::listread::ListReader::new(name, &text);
     let n = r.int("the number of time measurements expects an integer")?;

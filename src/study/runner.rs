@@ -9,7 +9,7 @@ use super::failure::{self, Failure, Kind};
 use super::plan::{Plan, RunSpec};
 use super::status::{self, STATUS_ENV};
 use anyhow::Context;
-use legacy_format::deck::{Geometry, PaddleType};
+use legacy_format::deck::Geometry;
 use serde::{Deserialize, Serialize};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -110,25 +110,13 @@ fn prepare(plan: &Plan, out: &Path, spec: &RunSpec) -> anyhow::Result<PathBuf> {
     Ok(deck)
 }
 
-/// Files beside the deck that the run reads (paddle motion files, the wedge's data).
+/// Files beside the deck that the run reads: the solver's data files (paddle motion files, the
+/// wedge's data) and, for an external geometry, the generator's `INI_POS_VEL`.
 fn data_files(spec: &RunSpec) -> Vec<String> {
-    let (objects, wedge) = match &spec.case.geometry {
-        Geometry::Box(b) => (&b.objects, false),
-        Geometry::Beach(b) => (&b.objects, b.wedge.is_some()),
-        Geometry::External => return vec!["INI_POS_VEL".to_string()],
-    };
-    let mut v: Vec<String> = objects
-        .wavemakers
-        .iter()
-        .filter_map(|w| match &w.paddle {
-            PaddleType::File { file_name, .. } => Some(file_name.clone()),
-            _ => None,
-        })
-        .collect();
-    if wedge {
-        v.push("Benchmark_4_run30.txt".to_string());
+    match spec.case.geometry {
+        Geometry::External => vec!["INI_POS_VEL".to_string()],
+        _ => spec.case.data_files(),
     }
-    v
 }
 
 fn spawn(plan: &Plan, out: &Path, spec: &RunSpec, threads: usize) -> anyhow::Result<Child> {

@@ -419,3 +419,30 @@ pub struct Case {
     pub compiler: Compiler,
     pub precision: Precision,
 }
+
+/// The sliding wedge's measured motion, read by the solver from the run folder.
+pub const WEDGE_DATA: &str = "Benchmark_4_run30.txt";
+
+impl Case {
+    /// The data files the deck names that the solver reads from its run folder: the motion
+    /// files of the file-driven paddles and the wedge's [`WEDGE_DATA`].
+    pub fn data_files(&self) -> Vec<String> {
+        let (objects, wedge) = match &self.geometry {
+            Geometry::Box(b) => (&b.objects, false),
+            Geometry::Beach(b) => (&b.objects, b.wedge.is_some()),
+            Geometry::External => return Vec::new(),
+        };
+        let mut v: Vec<String> = objects
+            .wavemakers
+            .iter()
+            .filter_map(|w| match &w.paddle {
+                PaddleType::File { file_name, .. } => Some(file_name.clone()),
+                _ => None,
+            })
+            .collect();
+        if wedge {
+            v.push(WEDGE_DATA.to_string());
+        }
+        v
+    }
+}

@@ -4,7 +4,7 @@
 //! - `stability`: for the first two varied answers, a grid of the runs, completed ones in green,
 //!   failed ones coloured by the fraction of tmax they reached, each with its failure class.
 
-use super::plan::{norm, Plan};
+use super::plan::{norm, Plan, Reference};
 use super::results::Row;
 use crate::chart::{self, ticks, FONT};
 use anyhow::Context;
@@ -44,6 +44,13 @@ macro_rules! png_and_svg {
             .with_context(|| format!("{}: cannot write", svg_path.display()))?;
         Ok(())
     }};
+}
+
+/// The file name of a reference, as the chart names it.
+fn file_name(p: &Path) -> String {
+    p.file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_else(|| p.display().to_string())
 }
 
 /// Runs a drawing body whose `?` stops at its first plotters error.
@@ -269,20 +276,22 @@ pub fn accuracy_cost(
         pts.len(),
         rows.len()
     );
-    let times = plan
-        .score
-        .as_ref()
-        .map(|s| {
-            s.times
-                .iter()
-                .map(|t| format!("{t}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        })
-        .unwrap_or_default();
-    let subtitle = format!(
-        "error: mean over t = {times} s against the plan's reference; numbers beside the markers: run (results.csv); failed and unscored runs not shown"
-    );
+    let subtitle = match &plan.score {
+        Some(sc) => {
+            let times: Vec<String> = sc.times.iter().map(|t| format!("{t}")).collect();
+            let against = match &sc.reference {
+                Reference::Front(f) => format!("the front of {}", file_name(f)),
+                Reference::Surface(f) => format!("the surface of {}", file_name(f)),
+                Reference::Finest { front: true } => "the finest run's front".to_string(),
+                Reference::Finest { front: false } => "the finest run's surface".to_string(),
+            };
+            format!(
+                "error: mean over t = {} s against {against}; numbers beside the markers: run (results.csv); failed and unscored runs not shown",
+                times.join(", ")
+            )
+        }
+        None => "the plan has no [score] table, so no run has an error".to_string(),
+    };
     let no_score = if plan.score.is_some() {
         "no run was scored (see the study's warnings): \"finest\" needs a finer run with the same other settings"
     } else {

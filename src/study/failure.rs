@@ -201,6 +201,8 @@ pub fn density_out_of_band(
 ) -> Option<Failure> {
     const RHO0: f64 = 1000.0;
     let (lo, hi) = (limits.density_band[0] * RHO0, limits.density_band[1] * RHO0);
+    // poute logs PART_n's step as the n-th `In poute_2D, itime = N` line
+    let steps = output_steps(dir);
     for n in 1.. {
         let name = format!("PART_{n:04}");
         let Ok(text) = std::fs::read_to_string(dir.join(&name)) else {
@@ -217,7 +219,7 @@ pub fn density_out_of_band(
             return Some(Failure {
                 kind: Kind::DensityBand,
                 time: Some(trec_ini + n as f64 * out),
-                step: None,
+                step: steps.get(n - 1).copied(),
                 particle: Some(i as u64 + 1),
                 cause: format!(
                     "particle {} has density {} kg/m3 in {name}, outside {lo}..{hi}",
@@ -271,6 +273,32 @@ mod tests {
         std::fs::remove_file(d.join("sph.out")).unwrap();
         assert_eq!(dt_collapse(&d, 1e-4, 1e-3).unwrap().step, None);
         assert!(dt_collapse(&d, 1e-4, 1e-6).is_none());
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn a_density_out_of_band_names_its_part_file_and_step() {
+        use legacy_format::part::{to_text, PartRecord};
+        let d = std::env::temp_dir().join(format!("sphysics-density-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let rec = |rho: f32| PartRecord::<f64> {
+            x: 0.1,
+            z: 0.1,
+            u: 0.0,
+            w: 0.0,
+            rho,
+            p: 0.0,
+            m: 0.01,
+        };
+        std::fs::write(d.join("PART_0001"), to_text(&[rec(1000.0), rec(1010.0)])).unwrap();
+        std::fs::write(d.join("PART_0002"), to_text(&[rec(1000.0), rec(420.0)])).unwrap();
+        let log = " PART_0001\n In poute_2D, itime =          231\n PART_0002\n In poute_2D, itime =          580\n In poute_2D, itime =          600\n";
+        std::fs::write(d.join("sph.out"), log).unwrap();
+        let f = density_out_of_band(&d, 2, &Limits::default(), 0.05, 0.0).expect("420 < 500");
+        assert_eq!(
+            (f.kind, f.time, f.step, f.particle),
+            (Kind::DensityBand, Some(0.1), Some(580), Some(2))
+        );
         std::fs::remove_dir_all(&d).unwrap();
     }
 }

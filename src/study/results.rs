@@ -287,16 +287,11 @@ pub fn summary(plan: &Plan, rows: &[Row], target: Option<f64>) -> String {
     for r in rows.iter().filter(|r| r.rec.failed()) {
         let _ = writeln!(
             s,
-            "run {} ({}) failed: {} at t = {} s, step {}{}: {}",
+            "run {} ({}) failed: {} {}: {}",
             r.rec.run,
             plan.describe(&r.rec.values),
             r.rec.failure,
-            opt(r.rec.fail_time),
-            opt(r.rec.fail_step),
-            r.rec
-                .fail_particle
-                .map(|p| format!(", particle {p}"))
-                .unwrap_or_default(),
+            r.rec.failure_place(),
             r.rec.cause
         );
     }

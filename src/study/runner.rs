@@ -53,6 +53,22 @@ impl Record {
     pub fn failed(&self) -> bool {
         self.outcome != "completed"
     }
+
+    /// Where a failed run failed, as far as it is known: `at t = T s, step N, particle P`
+    /// (what is unknown is left out; the time is always named, `?` when unknown).
+    pub fn failure_place(&self) -> String {
+        let mut s = match self.fail_time {
+            Some(t) => format!("at t = {} s", t as f32),
+            None => "at t = ? s".to_string(),
+        };
+        if let Some(n) = self.fail_step {
+            s.push_str(&format!(", step {n}"));
+        }
+        if let Some(p) = self.fail_particle {
+            s.push_str(&format!(", particle {p}"));
+        }
+        s
+    }
 }
 
 /// The folder of run `k`.
@@ -318,13 +334,10 @@ fn report(plan: &Plan, rec: &Record, total: usize) {
     let what = plan.describe(&rec.values);
     let line = if rec.failed() {
         format!(
-            "run {}/{total} ({what}): failed ({}) at t = {} s, step {}: {}",
+            "run {}/{total} ({what}): failed ({}) {}: {}",
             rec.run,
             rec.failure,
-            rec.fail_time
-                .map(|t| format!("{t:.4}"))
-                .unwrap_or("?".into()),
-            rec.fail_step.map(|s| s.to_string()).unwrap_or("?".into()),
+            rec.failure_place(),
             rec.cause
         )
     } else {

@@ -135,11 +135,22 @@ fn data_files(spec: &RunSpec) -> Vec<String> {
     }
 }
 
+/// The binary every run of the study starts: this process's own image. On Linux that is
+/// `/proc/self/exe`, which still runs the binary the study started with when the file was
+/// rebuilt or removed meanwhile (its path would name a file that no longer exists, or a newer
+/// build), so all the runs of a study use the same code.
+fn own_binary() -> anyhow::Result<PathBuf> {
+    let proc_exe = Path::new("/proc/self/exe");
+    if proc_exe.exists() {
+        return Ok(proc_exe.to_path_buf());
+    }
+    std::env::current_exe().context("cannot find the sphysics binary to run a case")
+}
+
 fn spawn(plan: &Plan, out: &Path, spec: &RunSpec, threads: usize) -> anyhow::Result<Child> {
     let deck = prepare(plan, out, spec)?;
     let dir = run_dir(out, spec.index);
-    let exe = std::env::current_exe().context("cannot find the sphysics binary to run a case")?;
-    let mut cmd = Command::new(exe);
+    let mut cmd = Command::new(own_binary()?);
     cmd.arg("case").arg(&deck).arg("--dir").arg(&dir);
     if spec.engine != "parity" {
         cmd.arg("--engine").arg(&spec.engine);

@@ -4,7 +4,7 @@
 //! - `stability`: for the first two varied answers, a grid of the runs, completed ones in green,
 //!   failed ones coloured by the fraction of tmax they reached, each with its failure class.
 
-use super::plan::{norm, Plan, Reference};
+use super::plan::{norm, Plan, Reference, JOINT};
 use super::results::Row;
 use crate::chart::{self, ticks, FONT};
 use anyhow::Context;
@@ -344,6 +344,13 @@ fn plan_name(plan: &Plan) -> String {
 /// The title of an axis of varied values: the plan's key, with the unit of the answers whose
 /// unit is known (names compared as the plan compares them).
 fn axis_title(key: &str) -> String {
+    // answers varied together: the first names the axis, the others are counted
+    let names: Vec<&str> = key.split(JOINT).collect();
+    if names.len() > 1 {
+        let more = names.len() - 1;
+        let s = if more == 1 { "" } else { "s" };
+        return format!("{} + {more} answer{s} varied with it", axis_title(names[0]));
+    }
     let base = key.split('[').next().unwrap_or(key);
     let unit = match norm(base).as_str() {
         "dxdz" | "spacingdxdz" | "vlxvlz" | "h_swl" | "xxminxxmax" | "zzminzzmax" => "m",
@@ -357,8 +364,13 @@ fn axis_title(key: &str) -> String {
     format!("{key} ({unit})")
 }
 
-/// A varied value as a tick or legend label: a kernel number with its name.
+/// A varied value as a tick or legend label: a kernel number with its name; of answers varied
+/// together, the first.
 fn value_name(key: &str, value: &str) -> String {
+    // answers varied together: the first answer's value stands for the set
+    if let (Some((k, _)), Some((v, _))) = (key.split_once(JOINT), value.split_once(JOINT)) {
+        return value_name(k, v);
+    }
     if !matches!(norm(key).as_str(), "kernel" | "smoothingkernel") {
         return value.to_string();
     }

@@ -68,31 +68,7 @@ enum Cmd {
         engine: String,
     },
     #[command(about = cli::study::ABOUT, long_about = cli::study::LONG, after_long_help = cli::study::AFTER)]
-    Study {
-        /// The study plan (TOML; see --help for its format)
-        plan: PathBuf,
-        /// Folder of the study [default: the plan's name without .toml]
-        #[arg(long, value_name = "DIR")]
-        out: Option<PathBuf>,
-        /// Error bound for summary.txt's cheapest run
-        #[arg(long, value_name = "ERROR")]
-        target: Option<f64>,
-        /// Cut a run after this many wall seconds (recorded as cut_max_wall)
-        #[arg(long, value_name = "SECONDS")]
-        max_wall: Option<f64>,
-        /// Runs at once [default: the number of cores]
-        #[arg(long, value_name = "N")]
-        jobs: Option<usize>,
-        /// Print one command line per run (`... --only K`) instead of running
-        #[arg(long)]
-        emit_jobs: bool,
-        /// Run only run K (1-based), keep its record for --collect
-        #[arg(long, value_name = "K")]
-        only: Option<usize>,
-        /// Gather the run folders into results.csv, the charts and summary.txt
-        #[arg(long)]
-        collect: bool,
-    },
+    Study(cli::study::StudyArgs),
     #[command(about = cli::analysis::SURFACE_ABOUT, long_about = cli::analysis::SURFACE_LONG)]
     Surface(cli::analysis::SurfaceArgs),
     #[command(about = cli::analysis::FRONT_ABOUT, long_about = cli::analysis::FRONT_LONG)]
@@ -126,25 +102,7 @@ fn main() -> ExitCode {
             dir,
             max_particles,
         }) => cli::gen(deck.as_deref(), dir.as_deref(), max_particles),
-        Some(Cmd::Study {
-            plan,
-            out,
-            target,
-            max_wall,
-            jobs,
-            emit_jobs,
-            only,
-            collect,
-        }) => cli::study::study(
-            &plan,
-            out.as_deref(),
-            target,
-            max_wall,
-            jobs,
-            emit_jobs,
-            only,
-            collect,
-        ),
+        Some(Cmd::Study(a)) => cli::study::study(&a),
         Some(Cmd::Surface(a)) => cli::analysis::surface(&a),
         Some(Cmd::Front(a)) => cli::analysis::front(&a),
         Some(Cmd::Compare(a)) => cli::analysis::compare(&a),

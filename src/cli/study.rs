@@ -1,6 +1,6 @@
 //! `sphysics study PLAN [--out DIR] ...`: the command line of [`sphysics::study`].
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 pub const ABOUT: &str =
     "Run a study: one deck with answers varied, then results.csv, charts and a summary";
@@ -106,26 +106,45 @@ Examples:
   sphysics study plan.toml --out s --emit-jobs | parallel     # then:
   sphysics study plan.toml --out s --collect";
 
-/// `sphysics study`.
-#[allow(clippy::too_many_arguments)]
-pub fn study(
-    plan: &Path,
-    out: Option<&Path>,
+/// Options of `sphysics study`.
+#[derive(clap::Args)]
+pub struct StudyArgs {
+    /// The study plan (TOML; see --help for its format)
+    plan: PathBuf,
+    /// Folder of the study [default: the plan's name without .toml]
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Error bound for summary.txt's cheapest run
+    #[arg(long, value_name = "ERROR")]
     target: Option<f64>,
+    /// Cut a run after this many wall seconds (recorded as cut_max_wall)
+    #[arg(long, value_name = "SECONDS")]
     max_wall: Option<f64>,
+    /// Runs at once [default: the number of cores]
+    #[arg(long, value_name = "N")]
     jobs: Option<usize>,
+    /// Print one command line per run (`... --only K`) instead of running
+    #[arg(long)]
     emit_jobs: bool,
+    /// Run only run K (1-based), keep its record for --collect
+    #[arg(long, value_name = "K")]
     only: Option<usize>,
+    /// Gather the run folders into results.csv, the charts and summary.txt
+    #[arg(long)]
     collect: bool,
-) -> anyhow::Result<()> {
-    let out = out.map(Path::to_path_buf).unwrap_or_else(|| {
+}
+
+/// `sphysics study`.
+pub fn study(a: &StudyArgs) -> anyhow::Result<()> {
+    let plan = a.plan.as_path();
+    let out = a.out.clone().unwrap_or_else(|| {
         PathBuf::from(
             plan.file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "study".into()),
         )
     });
-    if [emit_jobs, only.is_some(), collect]
+    if [a.emit_jobs, a.only.is_some(), a.collect]
         .iter()
         .filter(|b| **b)
         .count()
@@ -135,12 +154,12 @@ pub fn study(
     }
     let opts = sphysics::study::StudyOptions {
         out,
-        target,
-        max_wall,
-        jobs,
-        emit_jobs,
-        only,
-        collect,
+        target: a.target,
+        max_wall: a.max_wall,
+        jobs: a.jobs,
+        emit_jobs: a.emit_jobs,
+        only: a.only,
+        collect: a.collect,
     };
     sphysics::study::study(plan, &opts)
 }

@@ -210,6 +210,18 @@ impl<'a> Deck<'a> {
         }
     }
 
+    /// An [`option`](Self::option) whose answers each stand for a value: `valid` pairs every
+    /// accepted number with its description and that value.
+    fn choice<T: Copy>(&mut self, label: &'static str, valid: &[(i32, &str, T)]) -> Result<T> {
+        let options: Vec<(i32, &str)> = valid.iter().map(|&(o, d, _)| (o, d)).collect();
+        let v = self.option(label, &options)?;
+        Ok(valid
+            .iter()
+            .find(|(o, _, _)| *o == v)
+            .expect("an accepted option")
+            .2)
+    }
+
     /// A count of repeated items, `0..=max`.
     fn count(&mut self, label: &'static str, max: i32) -> Result<usize> {
         let (v, rec) = self.int_rec(label)?;
@@ -229,29 +241,27 @@ impl<'a> Deck<'a> {
         let restart = self.restart_mode()?;
         let kernel = self.kernel()?;
         let algorithm = self.algorithm()?;
-        let mut density_filter =
-            match self.option("Density filter", &[(0, "none"), (1, "Shepard"), (2, "MLS")])? {
-                0 => DensityFilter::None,
-                1 => DensityFilter::Shepard,
-                _ => DensityFilter::Mls,
-            };
+        let mut density_filter = self.choice(
+            "Density filter",
+            &[
+                (0, "none", DensityFilter::None),
+                (1, "Shepard", DensityFilter::Shepard),
+                (2, "MLS", DensityFilter::Mls),
+            ],
+        )?;
         let ndt_filter_perform = if density_filter != DensityFilter::None {
             self.int("Filter interval ndt_FilterPerform")?
         } else {
             0
         };
-        let kernel_correction = match self.option(
+        let kernel_correction = self.choice(
             "Kernel correction",
             &[
-                (0, "none"),
-                (1, "kernel correction"),
-                (2, "gradient kernel correction"),
+                (0, "none", KernelCorrection::None),
+                (1, "kernel correction", KernelCorrection::Kernel),
+                (2, "gradient kernel correction", KernelCorrection::Gradient),
             ],
-        )? {
-            0 => KernelCorrection::None,
-            1 => KernelCorrection::Kernel,
-            _ => KernelCorrection::Gradient,
-        };
+        )?;
         let (i_viscos, viscosity) = self.viscosity()?;
         let i_vort = self.int("Vorticity output")?;
         let i_eos = self.option(
@@ -259,16 +269,15 @@ impl<'a> Deck<'a> {
             &[(1, "Tait"), (2, "ideal gas"), (3, "Morris")],
         )?;
         let h_swl = self.real("Still water depth h_SWL")?;
+        let coef = self.real(if i_eos == 2 {
+            "Initial thermal energy TE0"
+        } else {
+            "Sound speed coefficient"
+        })?;
         let eos = match i_eos {
-            1 => EquationOfState::Tait {
-                coef: self.real("Sound speed coefficient")?,
-            },
-            2 => EquationOfState::IdealGas {
-                te0: self.real("Initial thermal energy TE0")?,
-            },
-            _ => EquationOfState::Morris {
-                coef: self.real("Sound speed coefficient")?,
-            },
+            1 => EquationOfState::Tait { coef },
+            2 => EquationOfState::IdealGas { te0: coef },
+            _ => EquationOfState::Morris { coef },
         };
         let (ibc, boundary) = self.boundary(&algorithm)?;
         let i_geometry = self.option(
@@ -304,10 +313,13 @@ impl<'a> Deck<'a> {
             3 => Compiler::WindowsIfort,
             n => Compiler::Ftn95(n),
         };
-        let precision = match self.option("Precision", &[(1, "single"), (2, "double")])? {
-            1 => Precision::Single,
-            _ => Precision::Double,
-        };
+        let precision = self.choice(
+            "Precision",
+            &[
+                (1, "single", Precision::Single),
+                (2, "double", Precision::Double),
+            ],
+        )?;
         Ok(Case {
             restart,
             kernel,
@@ -340,42 +352,37 @@ impl<'a> Deck<'a> {
 
     /// The restart option.
     fn restart_mode(&mut self) -> Result<RestartMode> {
-        let restart = match self.option(
+        self.choice(
             "Restart option",
             &[
-                (0, "new run"),
-                (1, "restart"),
-                (2, "new run with checkpointing"),
-                (3, "restart with checkpointing"),
+                (0, "new run", RestartMode::New),
+                (1, "restart", RestartMode::Restart),
+                (
+                    2,
+                    "new run with checkpointing",
+                    RestartMode::NewCheckpointing,
+                ),
+                (
+                    3,
+                    "restart with checkpointing",
+                    RestartMode::RestartCheckpointing,
+                ),
             ],
-        )? {
-            0 => RestartMode::New,
-            1 => RestartMode::Restart,
-            2 => RestartMode::NewCheckpointing,
-            _ => RestartMode::RestartCheckpointing,
-        };
-        Ok(restart)
+        )
     }
 
     /// The kernel.
     fn kernel(&mut self) -> Result<Kernel> {
-        let kernel = match self.option(
+        self.choice(
             "Kernel",
             &[
-                (1, "Gaussian"),
-                (2, "quadratic"),
-                (3, "cubic spline"),
-                (5, "Wendland"),
-                (6, "quintic spline"),
+                (1, "Gaussian", Kernel::Gaussian),
+                (2, "quadratic", Kernel::Quadratic),
+                (3, "cubic spline", Kernel::CubicSpline),
+                (5, "Wendland", Kernel::Wendland),
+                (6, "quintic spline", Kernel::QuinticSpline),
             ],
-        )? {
-            1 => Kernel::Gaussian,
-            2 => Kernel::Quadratic,
-            3 => Kernel::CubicSpline,
-            5 => Kernel::Wendland,
-            _ => Kernel::QuinticSpline,
-        };
-        Ok(kernel)
+        )
     }
 
     /// The time-stepping algorithm (with the Verlet interval).
@@ -406,16 +413,15 @@ impl<'a> Deck<'a> {
             "Viscosity treatment",
             &[(1, "artificial"), (2, "laminar"), (3, "laminar + SPS")],
         )?;
+        let nu = self.real(if i_viscos == 1 {
+            "Artificial viscosity alpha"
+        } else {
+            "Kinematic viscosity nu"
+        })?;
         let viscosity = match i_viscos {
-            1 => Viscosity::Artificial {
-                alpha: self.real("Artificial viscosity alpha")?,
-            },
-            2 => Viscosity::Laminar {
-                nu: self.real("Kinematic viscosity nu")?,
-            },
-            _ => Viscosity::LaminarSps {
-                nu: self.real("Kinematic viscosity nu")?,
-            },
+            1 => Viscosity::Artificial { alpha: nu },
+            2 => Viscosity::Laminar { nu },
+            _ => Viscosity::LaminarSps { nu },
         };
         Ok((i_viscos, viscosity))
     }
@@ -508,13 +514,7 @@ impl<'a> Deck<'a> {
         let mut objects = Objects::default();
         self.obstacles(ibc, &mut objects)?;
         objects.wavemaker_answer = self.int("Add wavemaker")?;
-        let mut more = objects.wavemaker_answer;
-        while more == 1 {
-            let w = self.wavemaker()?;
-            objects.wavemakers.push(w);
-            more = self.int("Add another wavemaker")?;
-        }
-        objects.wavemaker_last_answer = more;
+        self.wavemakers(&mut objects)?;
         self.gates(&mut objects)?;
         self.floating_bodies(&mut objects)?;
         let fluid = self.box_fluid()?;
@@ -531,6 +531,19 @@ impl<'a> Deck<'a> {
         })
     }
 
+    /// The wavemakers after the first answer (`objects.wavemaker_answer`): one more for every
+    /// answer of 1, the last answer kept in `objects.wavemaker_last_answer`.
+    fn wavemakers(&mut self, objects: &mut Objects) -> Result<()> {
+        let mut more = objects.wavemaker_answer;
+        while more == 1 {
+            let w = self.wavemaker()?;
+            objects.wavemakers.push(w);
+            more = self.int("Add another wavemaker")?;
+        }
+        objects.wavemaker_last_answer = more;
+        Ok(())
+    }
+
     fn beach_geometry(&mut self, ibc: i32) -> Result<BeachGeometry> {
         let (vlx, vlz) = self.real2("Tank size vlx,vlz")?;
         let (dx, dz) = self.real2("Spacing dx,dz")?;
@@ -542,13 +555,7 @@ impl<'a> Deck<'a> {
             ..Objects::default()
         };
         self.obstacles(ibc, &mut objects)?;
-        let mut more = objects.wavemaker_answer;
-        while more == 1 {
-            let w = self.wavemaker()?;
-            objects.wavemakers.push(w);
-            more = self.int("Add another wavemaker")?;
-        }
-        objects.wavemaker_last_answer = more;
+        self.wavemakers(&mut objects)?;
         self.gates(&mut objects)?;
         let (wedge_answer, rec) = self.int_rec("Add sliding wedge")?;
         let wedge = if wedge_answer == 1 {

@@ -47,8 +47,13 @@ use std::marker::PhantomData;
 /// The floating bodies' friction sums live in `sim.rigid`, the wall normals in `sim.normals`,
 /// the pair constants in `sim.pc`; an engine reads them there.
 pub trait Forces<K: Real> {
-    /// Flags the lost particles and rebuilds the neighbour structure.
-    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()>;
+    /// Flags the lost particles and rebuilds the neighbour structure (both engines use the
+    /// parity engine's cell grid).
+    #[inline]
+    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.check_limits_step()?;
+        sim.divide_grid()
+    }
     /// `ac` + `correct` (plain, Dalrymple and non-conservative Riemann formulations).
     fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()>;
     /// `ac` + `correct` of the conservative Riemann formulation.
@@ -70,11 +75,6 @@ impl<Kern, Visc, Bc> Default for Parity<Kern, Visc, Bc> {
 impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> Forces<K>
     for Parity<Kern, Visc, Bc>
 {
-    #[inline]
-    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
-        sim.check_limits_step()?;
-        sim.divide_grid()
-    }
     #[inline]
     fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
         sim.ac_correct::<Kern, Visc, Bc>();
@@ -103,11 +103,6 @@ impl<Kern, Visc> Default for Fast<Kern, Visc> {
 }
 
 impl<K: Real, Kern: Kernel, Visc: Viscosity> Forces<K> for Fast<Kern, Visc> {
-    #[inline]
-    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
-        sim.check_limits_step()?;
-        sim.divide_grid()
-    }
     #[inline]
     fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
         sim.ac_correct_fast::<Kern, Visc>()

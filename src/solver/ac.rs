@@ -125,21 +125,33 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
         }
     }
 
-    /// `celij(j1, j2, kind_p1, ini_kind_p2, lx2)`, cells 0-based.
-    fn celij(&mut self, j1: usize, j2: usize, k1: usize, ini2: usize, lx2: usize) {
-        let g = self.g;
-        let p = self.p;
+    /// Counts the cell pair `j1`, `j2` in the sweep and tells the op where it stands; false when
+    /// a parallel sweep leaves it to another thread (neither cell is in this band). A pair is
+    /// the thread's own (`home`) when `j1` is in its band.
+    #[inline(always)]
+    fn enter(&mut self, j1: usize, j2: usize) -> bool {
+        let ncx = self.g.ncx;
         self.seq += 1;
         match self.own {
             None => self.op.at(self.seq, true),
             Some((band, me)) => {
-                let home = band[j1 % g.ncx] == me;
-                if !home && band[j2 % g.ncx] != me {
-                    return;
+                let home = band[j1 % ncx] == me;
+                if !home && band[j2 % ncx] != me {
+                    return false;
                 }
                 self.op.at(self.seq, home);
             }
         }
+        true
+    }
+
+    /// `celij(j1, j2, kind_p1, ini_kind_p2, lx2)`, cells 0-based.
+    fn celij(&mut self, j1: usize, j2: usize, k1: usize, ini2: usize, lx2: usize) {
+        if !self.enter(j1, j2) {
+            return;
+        }
+        let g = self.g;
+        let p = self.p;
         for k2 in ini2..2 {
             let l2 = &g.lists[k2][j2];
             if l2.is_empty() {
@@ -161,18 +173,11 @@ impl<K: Real, O: PairOp<K>> Sweep<'_, K, O> {
 
     /// `self(j1, kind_p1, ini_kind_p2)`: pairs within one cell.
     fn self_cell(&mut self, j1: usize, k1: usize, ini2: usize) {
+        if !self.enter(j1, j1) {
+            return;
+        }
         let g = self.g;
         let p = self.p;
-        self.seq += 1;
-        match self.own {
-            None => self.op.at(self.seq, true),
-            Some((band, me)) => {
-                if band[j1 % g.ncx] != me {
-                    return;
-                }
-                self.op.at(self.seq, true);
-            }
-        }
         for k2 in ini2..2 {
             if k1 > k2 {
                 continue;

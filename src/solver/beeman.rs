@@ -166,12 +166,10 @@ impl<K: Real> Sim<K> {
                 q.u = o.u + (((5.0 * r.udot + 8.0 * bh.udoto[i]) - bh.udotm1[i]) * dt) / 12.0;
                 q.w = o.w + (((5.0 * r.wdot + 8.0 * bh.wdoto[i]) - bh.wdotm1[i]) * dt) / 12.0;
             }
-            let corr = |q: &mut super::particles::Particle<K>,
-                        o: &Old<K>,
-                        r: &super::particles::Rates,
-                        ro: f32,
-                        rm1: f32,
-                        clamp: bool| {
+            let np = st.p.len();
+            let mut corr = |i: usize, clamp: bool| {
+                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+                let (ro, rm1) = (bh.rdoto[i], bh.rdotm1[i]);
                 q.rho = o.rho + (((5.0 * r.rdot + 8.0 * ro) - rm1) * dt) / 12.0;
                 if clamp && q.rho < rho0 {
                     q.rho = rho0;
@@ -180,26 +178,12 @@ impl<K: Real> Sim<K> {
                 (q.p, q.cs) = eos.eval(q.rho, q.te);
                 q.te = o.te + dt2 * r.tedot;
             };
-            for i in nb..st.p.len() {
-                corr(
-                    &mut st.p[i],
-                    &st.old[i],
-                    &st.rates[i],
-                    bh.rdoto[i],
-                    bh.rdotm1[i],
-                    false,
-                );
+            for i in nb..np {
+                corr(i, false);
             }
             if idbc {
                 for i in 0..nb {
-                    corr(
-                        &mut st.p[i],
-                        &st.old[i],
-                        &st.rates[i],
-                        bh.rdoto[i],
-                        bh.rdotm1[i],
-                        true,
-                    );
+                    corr(i, true);
                 }
             }
         }

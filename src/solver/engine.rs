@@ -286,29 +286,17 @@ impl<K: Real> Sim<K> {
 
     /// The density filter after a step.
     fn density_filter<Kern: Kernel>(&mut self) -> anyhow::Result<()> {
-        let eos = self.cfg.eos;
-        let nb = self.cfg.nb;
+        let (eos, nb) = (self.cfg.eos, self.cfg.nb);
+        let (g, p, per, kc) = (&self.grid, &mut self.st.p, &self.per, &self.cfg.kc);
         match self.filter {
             Filter::None => {}
-            Filter::Shepard => super::filter::shepard::<K, Kern>(
-                &self.grid,
-                &mut self.st.p,
-                &self.per,
-                &self.cfg.kc,
-                &eos,
-                nb,
-                &mut self.fwork,
-            ),
+            Filter::Shepard => {
+                super::filter::shepard::<K, Kern>(g, p, per, kc, &eos, nb, &mut self.fwork)
+            }
             Filter::Mls => {
-                if let Err(i) = super::filter::mls::<K, Kern>(
-                    &self.grid,
-                    &mut self.st.p,
-                    &self.per,
-                    &self.cfg.kc,
-                    &eos,
-                    nb,
-                    &mut self.fwork,
-                ) {
+                if let Err(i) =
+                    super::filter::mls::<K, Kern>(g, p, per, kc, &eos, nb, &mut self.fwork)
+                {
                     self.out
                         .log
                         .sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));

@@ -18,6 +18,29 @@ struct Emit {
     omega: f32,
 }
 
+impl Emit {
+    /// Points of body `fb` rotated by the angle of `(cos, sin)` about `(xc, zc)`, moving with
+    /// the body's velocity about its centre of gravity `(gx, gz)`.
+    fn new(
+        fb: &FloatingBody,
+        (xc, zc): (f32, f32),
+        (cos, sin): (f32, f32),
+        (gx, gz): (f32, f32),
+    ) -> Self {
+        Emit {
+            xc,
+            zc,
+            cos,
+            sin,
+            gx,
+            gz,
+            u: fb.u,
+            w: fb.w,
+            omega: fb.omega,
+        }
+    }
+}
+
 /// `v + d` in double precision, rounded back to REAL (the generator's coordinate steps).
 fn add(v: f32, d: f64) -> f32 {
     (v as f64 + d) as f32
@@ -141,17 +164,7 @@ impl State {
         let l_start = nint(z_cyl_min as f64 / c.dz) + 1;
         let l_finish = nint((z_cyl_min + zd) as f64 / c.dz) + 1;
         let start = self.nn() + 1;
-        let e = Emit {
-            xc,
-            zc,
-            cos: angle.cos(),
-            sin: angle.sin(),
-            gx: xc,
-            gz: zc,
-            u: fb.u,
-            w: fb.w,
-            omega: fb.omega,
-        };
+        let e = Emit::new(fb, (xc, zc), (angle.cos(), angle.sin()), (xc, zc));
         let ibc1 = c.ibc == 1;
         let x = ((n_start - 1) as f64 * c.dx) as f32;
         let mut z = ((l_start - 1) as f64 * c.dz) as f32;
@@ -237,17 +250,7 @@ impl State {
         inertia += mass * (fb.x_diff * fb.x_diff + fb.z_diff * fb.z_diff);
 
         let start = self.nn() + 1;
-        let e = Emit {
-            xc: x_cyl_min,
-            zc: z_cyl_min,
-            cos: ca,
-            sin: sa,
-            gx: xc,
-            gz: zc,
-            u: fb.u,
-            w: fb.w,
-            omega: fb.omega,
-        };
+        let e = Emit::new(fb, (x_cyl_min, z_cyl_min), (ca, sa), (xc, zc));
         let ibc1 = c.ibc == 1;
         let step = (x_ratio * bottom) / ((l_finish - l_start) as f32);
         let x = (n_start_bottom as f64 * c.dx - step as f64) as f32;

@@ -132,56 +132,48 @@ impl State {
         let [(xt1, zt1), (xt2, zt2), (xt3, zt3), (xt4, zt4)] = *corners;
         let ibc1 = c.ibc == 1;
         // x1, z1 persist from face to face, as the Fortran locals do
-        let mut x1 = 0.0f64;
-        let mut z1 = 0.0f64;
-
+        let mut last = (0.0f64, 0.0f64);
         // face 1: up-slope
-        let n_start = nint(xt1 as f64 / c.dx);
-        let n_finish = nint(xt2 as f64 / c.dx);
         let s1 = (zt2 - zt1) / (xt2 - xt1);
-        let mut ntemp = self.nn();
-        for i in n_start..=n_finish {
-            x1 = i as f64 * c.dx;
-            z1 = zt1 as f64 + (x1 - xt1 as f64) * s1 as f64;
-            self.trap_point(c, x1, z1, ibc1, i == n_start, i == n_finish);
-        }
-        let z_last = z1 as f32;
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-        }
-
+        let up = |x1: f64| zt1 as f64 + (x1 - xt1 as f64) * s1 as f64;
+        self.trap_face(c, (xt1, xt2), ibc1, &mut last, up);
+        let z_last = last.1 as f32;
         // face 2: flat top
-        let n_start = nint(xt2 as f64 / c.dx);
-        let n_finish = nint(xt3 as f64 / c.dx);
-        z1 = z_last as f64;
-        ntemp = self.nn();
-        for i in n_start..=n_finish {
-            x1 = i as f64 * c.dx;
-            self.trap_point(c, x1, z1, ibc1, i == n_start, i == n_finish);
-        }
-        let x_top_finish = x1 as f32;
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-        }
-
+        self.trap_face(c, (xt2, xt3), ibc1, &mut last, |_| z_last as f64);
+        let x_top_finish = last.0 as f32;
         // face 3: down-slope
-        let n_start = nint(xt3 as f64 / c.dx);
-        let n_finish = nint(xt4 as f64 / c.dx);
         let s3 = (zt4 - zt3) / (xt4 - xt3);
-        ntemp = self.nn();
-        for i in n_start..=n_finish {
-            x1 = i as f64 * c.dx;
-            z1 = z_last as f64 + (x1 - x_top_finish as f64) * s3 as f64;
-            self.trap_point(c, x1, z1, ibc1, i == n_start, i == n_finish);
-        }
-        if ibc1 {
-            self.ptr_face_ends(ntemp);
-        }
+        let down = |x1: f64| z_last as f64 + (x1 - x_top_finish as f64) * s3 as f64;
+        self.trap_face(c, (xt3, xt4), ibc1, &mut last, down);
         let end = self.nn();
         self.logln(format!(
             "  trapezoid {} from x = {xt1} to {xt4}: particles {start}..{end}",
             self.trapezoids.len()
         ));
+    }
+
+    /// One face of a trapezoid: a point at `x1 = i dx` and `z1 = z(x1)` for `i` from
+    /// `nint(xa/dx)` to `nint(xb/dx)`, then the face's end pointers (IBC 1). `last` is the
+    /// Fortran's `(x1, z1)`, left at the face's last point (as it was when the face has none).
+    fn trap_face(
+        &mut self,
+        c: &Consts,
+        (xa, xb): (f32, f32),
+        ibc1: bool,
+        last: &mut (f64, f64),
+        z: impl Fn(f64) -> f64,
+    ) {
+        let n_start = nint(xa as f64 / c.dx);
+        let n_finish = nint(xb as f64 / c.dx);
+        let ntemp = self.nn();
+        for i in n_start..=n_finish {
+            let x1 = i as f64 * c.dx;
+            *last = (x1, z(x1));
+            self.trap_point(c, x1, last.1, ibc1, i == n_start, i == n_finish);
+        }
+        if ibc1 {
+            self.ptr_face_ends(ntemp);
+        }
     }
 
     fn trap_point(&mut self, c: &Consts, x1: f64, z1: f64, ibc1: bool, first: bool, last: bool) {

@@ -107,22 +107,21 @@ pub struct CompareArgs {
     max_shift: Option<f64>,
 }
 
-fn positive(name: &str, v: Option<f64>) -> Result<()> {
+/// `v`, refused unless it is left out or a positive length.
+fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>> {
     match v {
         Some(x) if !(x > 0.0 && x.is_finite()) => {
             bail!("{name} expects a positive length, found {x}")
         }
-        _ => Ok(()),
+        _ => Ok(v),
     }
 }
 
 /// `sphysics surface DIR`.
 pub fn surface(a: &SurfaceArgs) -> Result<()> {
-    positive("--bin", a.bin)?;
-    positive("--link", a.link)?;
     let opts = surface::SurfaceOptions {
-        bin: a.bin,
-        link: a.link,
+        bin: positive("--bin", a.bin)?,
+        link: positive("--link", a.link)?,
         min_neighbours: a.min_neighbours,
     };
     let p = surface::profiles(&a.dir, &opts)?;
@@ -131,12 +130,10 @@ pub fn surface(a: &SurfaceArgs) -> Result<()> {
 
 /// `sphysics front DIR`.
 pub fn front(a: &FrontArgs) -> Result<()> {
-    positive("--scale", a.scale)?;
-    positive("--link", a.link)?;
     let opts = front::FrontOptions {
-        scale: a.scale,
+        scale: positive("--scale", a.scale)?,
         any_particle: a.any_particle,
-        link: a.link,
+        link: positive("--link", a.link)?,
     };
     let rows = front::fronts(&a.dir, &opts)?;
     table::emit(a.out.as_deref(), &front::to_csv(&rows, a.scale.is_some()))

@@ -41,37 +41,89 @@ pub trait Viscosity: Copy + Send + Sync + 'static {
     ) -> (f32, f32);
 }
 
-/// 1: artificial (Monaghan), alpha = viscos_val.
+/// A viscosity model by its `i_viscos`.
 #[derive(Debug, Clone, Copy)]
-pub struct Artificial;
-impl Viscosity for Artificial {
-    const ID: i32 = 1;
-    const SPS: bool = false;
+pub struct Visc<const I_VISCOS: i32>;
+
+/// 1: artificial (Monaghan), alpha = viscos_val.
+pub type Artificial = Visc<1>;
+/// 2: laminar (Lo & Shao), nu = viscos_val.
+pub type Laminar = Visc<2>;
+/// 3: laminar + SPS turbulence (the τ of the previous `ac`).
+pub type LaminarSps = Visc<3>;
+
+impl<const I_VISCOS: i32> Viscosity for Visc<I_VISCOS> {
+    const ID: i32 = I_VISCOS;
+    const SPS: bool = I_VISCOS == 3;
     #[inline(always)]
     fn pair<K: Real>(
         c: &PairConsts,
         t: &PairTerms<K>,
         ai: &mut Acc,
         aj: &mut Acc,
-        _tau_i: &[f32; 3],
-        _tau_j: &[f32; 3],
+        tau_i: &[f32; 3],
+        tau_j: &[f32; 3],
     ) -> (f32, f32) {
-        let pi_visc = if t.dot <= 0.0 {
-            let amubar = (c.h * t.dot) / (t.rr2 + c.eta2);
-            -(((c.viscos_val * t.cbar) * amubar) / t.robar)
+        if I_VISCOS == 1 {
+            return artificial(c, t, ai, aj);
+        }
+        let sps = if Self::SPS {
+            Some(sps(t, ai, aj, tau_i, tau_j))
         } else {
-            0.0
+            None
         };
-        ai.ax -= (t.pmj * pi_visc) * t.frxi;
-        ai.az -= (t.pmj * pi_visc) * t.frzi;
-        aj.ax += (t.pmi * pi_visc) * t.frxj;
-        aj.az += (t.pmi * pi_visc) * t.frzj;
-        let term2i = (0.5 * pi_visc) * (t.frxi * t.dux + t.frzi * t.duz);
-        let term2j = (0.5 * pi_visc) * (t.frxj * t.dux + t.frzj * t.duz);
-        (term2i, term2j)
+        let (tempi, tempj) = laminar(c, t, ai, aj);
+        let s = t.dux * t.dux + t.duz * t.duz;
+        let ti = -((0.5 * tempi) * s);
+        let tj = -((0.5 * tempj) * s);
+        match sps {
+            None => (ti, tj),
+            Some((si, sj)) => (ti - 0.5 * si, tj - 0.5 * sj),
+        }
     }
 }
 
+/// The SPS stresses' accelerations (the τ of the previous `ac`), added before the laminar
+/// ones; returns their velocity products for the energy terms.
+#[inline(always)]
+fn sps<K: Real>(
+    t: &PairTerms<K>,
+    ai: &mut Acc,
+    aj: &mut Acc,
+    tau_i: &[f32; 3],
+    tau_j: &[f32; 3],
+) -> (f32, f32) {
+    let txx = tau_i[0] + tau_j[0];
+    let txz = tau_i[1] + tau_j[1];
+    let tzz = tau_i[2] + tau_j[2];
+    ai.ax += t.pmj * (txx * t.frxi + txz * t.frzi);
+    ai.az += t.pmj * (txz * t.frxi + tzz * t.frzi);
+    aj.ax -= t.pmi * (txx * t.frxj + txz * t.frzj);
+    aj.az -= t.pmi * (txz * t.frxj + tzz * t.frzj);
+    let si = t.dux * (txx * t.frxi + txz * t.frzi) + t.duz * (txz * t.frxi + tzz * t.frzi);
+    let sj = t.dux * (txx * t.frxj + txz * t.frzj) + t.duz * (txz * t.frxj + tzz * t.frzj);
+    (si, sj)
+}
+
+/// Monaghan's artificial viscosity, alpha = viscos_val.
+#[inline(always)]
+fn artificial<K: Real>(c: &PairConsts, t: &PairTerms<K>, ai: &mut Acc, aj: &mut Acc) -> (f32, f32) {
+    let pi_visc = if t.dot <= 0.0 {
+        let amubar = (c.h * t.dot) / (t.rr2 + c.eta2);
+        -(((c.viscos_val * t.cbar) * amubar) / t.robar)
+    } else {
+        0.0
+    };
+    ai.ax -= (t.pmj * pi_visc) * t.frxi;
+    ai.az -= (t.pmj * pi_visc) * t.frzi;
+    aj.ax += (t.pmi * pi_visc) * t.frxj;
+    aj.az += (t.pmi * pi_visc) * t.frzj;
+    let term2i = (0.5 * pi_visc) * (t.frxi * t.dux + t.frzi * t.duz);
+    let term2j = (0.5 * pi_visc) * (t.frxj * t.dux + t.frzj * t.duz);
+    (term2i, term2j)
+}
+
+/// The laminar (Lo & Shao) accelerations, nu = viscos_val; returns `(tempi, tempj)`.
 #[inline(always)]
 fn laminar<K: Real>(c: &PairConsts, t: &PairTerms<K>, ai: &mut Acc, aj: &mut Acc) -> (f32, f32) {
     let k = (2.0 * c.viscos_val) * t.one_over_rhobar;
@@ -87,57 +139,4 @@ fn laminar<K: Real>(c: &PairConsts, t: &PairTerms<K>, ai: &mut Acc, aj: &mut Acc
     aj.ax -= (t.pmi * tempj) * t.dux;
     aj.az -= (t.pmi * tempj) * t.duz;
     (tempi, tempj)
-}
-
-/// 2: laminar (Lo & Shao), nu = viscos_val.
-#[derive(Debug, Clone, Copy)]
-pub struct Laminar;
-impl Viscosity for Laminar {
-    const ID: i32 = 2;
-    const SPS: bool = false;
-    #[inline(always)]
-    fn pair<K: Real>(
-        c: &PairConsts,
-        t: &PairTerms<K>,
-        ai: &mut Acc,
-        aj: &mut Acc,
-        _tau_i: &[f32; 3],
-        _tau_j: &[f32; 3],
-    ) -> (f32, f32) {
-        let (tempi, tempj) = laminar(c, t, ai, aj);
-        let s = t.dux * t.dux + t.duz * t.duz;
-        (-((0.5 * tempi) * s), -((0.5 * tempj) * s))
-    }
-}
-
-/// 3: laminar + SPS turbulence (the τ of the previous `ac`).
-#[derive(Debug, Clone, Copy)]
-pub struct LaminarSps;
-impl Viscosity for LaminarSps {
-    const ID: i32 = 3;
-    const SPS: bool = true;
-    #[inline(always)]
-    fn pair<K: Real>(
-        c: &PairConsts,
-        t: &PairTerms<K>,
-        ai: &mut Acc,
-        aj: &mut Acc,
-        tau_i: &[f32; 3],
-        tau_j: &[f32; 3],
-    ) -> (f32, f32) {
-        let txx = tau_i[0] + tau_j[0];
-        let txz = tau_i[1] + tau_j[1];
-        let tzz = tau_i[2] + tau_j[2];
-        ai.ax += t.pmj * (txx * t.frxi + txz * t.frzi);
-        ai.az += t.pmj * (txz * t.frxi + tzz * t.frzi);
-        aj.ax -= t.pmi * (txx * t.frxj + txz * t.frzj);
-        aj.az -= t.pmi * (txz * t.frxj + tzz * t.frzj);
-        let (tempi, tempj) = laminar(c, t, ai, aj);
-        let s = t.dux * t.dux + t.duz * t.duz;
-        let ti = -((0.5 * tempi) * s)
-            - 0.5 * (t.dux * (txx * t.frxi + txz * t.frzi) + t.duz * (txz * t.frxi + tzz * t.frzi));
-        let tj = -((0.5 * tempj) * s)
-            - 0.5 * (t.dux * (txx * t.frxj + txz * t.frzj) + t.duz * (txz * t.frxj + tzz * t.frzj));
-        (ti, tj)
-    }
 }

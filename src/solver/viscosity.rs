@@ -25,12 +25,15 @@ pub struct PairTerms<K> {
     pub pmj: f32,
 }
 
-/// A viscosity model.
+/// A viscosity model: `pair` is the artificial viscosity for `ID` 1, the laminar one
+/// otherwise (with the SPS stresses when `SPS`).
 pub trait Viscosity: Copy + Send + Sync + 'static {
     /// `i_viscos`
     const ID: i32;
     /// true if `correct` must compute the SPS stresses from the CSPH gradients
     const SPS: bool;
+    /// The pair's viscous accelerations (into `ai`, `aj`) and energy terms `(term2i, term2j)`.
+    #[inline(always)]
     fn pair<K: Real>(
         c: &PairConsts,
         t: &PairTerms<K>,
@@ -38,7 +41,24 @@ pub trait Viscosity: Copy + Send + Sync + 'static {
         aj: &mut Acc,
         tau_i: &[f32; 3],
         tau_j: &[f32; 3],
-    ) -> (f32, f32);
+    ) -> (f32, f32) {
+        if Self::ID == 1 {
+            return artificial(c, t, ai, aj);
+        }
+        let sps = if Self::SPS {
+            Some(sps(t, ai, aj, [tau_i, tau_j]))
+        } else {
+            None
+        };
+        let (tempi, tempj) = laminar(c, t, ai, aj);
+        let s = t.dux * t.dux + t.duz * t.duz;
+        let ti = -((0.5 * tempi) * s);
+        let tj = -((0.5 * tempj) * s);
+        match sps {
+            None => (ti, tj),
+            Some((si, sj)) => (ti - 0.5 * si, tj - 0.5 * sj),
+        }
+    }
 }
 
 /// A viscosity model by its `i_viscos`.
@@ -55,44 +75,13 @@ pub type LaminarSps = Visc<3>;
 impl<const I_VISCOS: i32> Viscosity for Visc<I_VISCOS> {
     const ID: i32 = I_VISCOS;
     const SPS: bool = I_VISCOS == 3;
-    #[inline(always)]
-    fn pair<K: Real>(
-        c: &PairConsts,
-        t: &PairTerms<K>,
-        ai: &mut Acc,
-        aj: &mut Acc,
-        tau_i: &[f32; 3],
-        tau_j: &[f32; 3],
-    ) -> (f32, f32) {
-        if I_VISCOS == 1 {
-            return artificial(c, t, ai, aj);
-        }
-        let sps = if Self::SPS {
-            Some(sps(t, ai, aj, tau_i, tau_j))
-        } else {
-            None
-        };
-        let (tempi, tempj) = laminar(c, t, ai, aj);
-        let s = t.dux * t.dux + t.duz * t.duz;
-        let ti = -((0.5 * tempi) * s);
-        let tj = -((0.5 * tempj) * s);
-        match sps {
-            None => (ti, tj),
-            Some((si, sj)) => (ti - 0.5 * si, tj - 0.5 * sj),
-        }
-    }
 }
 
 /// The SPS stresses' accelerations (the τ of the previous `ac`), added before the laminar
 /// ones; returns their velocity products for the energy terms.
 #[inline(always)]
-fn sps<K: Real>(
-    t: &PairTerms<K>,
-    ai: &mut Acc,
-    aj: &mut Acc,
-    tau_i: &[f32; 3],
-    tau_j: &[f32; 3],
-) -> (f32, f32) {
+fn sps<K: Real>(t: &PairTerms<K>, ai: &mut Acc, aj: &mut Acc, tau: [&[f32; 3]; 2]) -> (f32, f32) {
+    let [tau_i, tau_j] = tau;
     let txx = tau_i[0] + tau_j[0];
     let txz = tau_i[1] + tau_j[1];
     let tzz = tau_i[2] + tau_j[2];

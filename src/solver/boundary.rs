@@ -36,18 +36,14 @@ pub(crate) struct Prelude<K> {
     pub p_v: f32,
 }
 
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn prelude<K: Real, Kern: Kernel>(
     ctx: &mut AcCtx,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
-    i: usize,
-    j: usize,
-    drx: K,
-    drz: K,
-    rr2: f32,
+    p: &[Particle<K>],
+    q: Pair<K>,
 ) -> Prelude<K> {
+    let (i, j, drx, drz, rr2) = q.parts();
+    let (pi, pj) = (&p[i], &p[j]);
     let c = ctx.c;
     let acc = &mut *ctx.acc;
     let (pre, vd) = prelude_of::<K, Kern>(c, pi, pj, drx, drz, rr2, |wab, frx, frz| {
@@ -126,16 +122,15 @@ pub(crate) fn prelude_of<K: Real, Kern: Kernel>(
 
 /// Pressure, CSPH gradients, viscosity, energy, continuity, XSPH and vorticity of a pair
 /// (the whole Dalrymple interaction, and Monaghan's fluid–fluid one).
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn full_pair<K: Real, V: Viscosity, const FB: bool>(
     ctx: &mut AcCtx,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
+    p: &[Particle<K>],
     i: usize,
     j: usize,
     pre: &Prelude<K>,
 ) {
+    let (pi, pj) = (&p[i], &p[j]);
     let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
     let (tau_i, tau_j) = (&ctx.tau[i], &ctx.tau[j]);
     pair_sums::<K, V, FB>(ctx.c, ctx.vort, pi, pj, i, j, pre, ai, aj, tau_i, tau_j);
@@ -203,35 +198,24 @@ pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
     xsph_vorticity(ai, aj, t, pre.wab, pmi, pi.rho, pj.rho, vort);
 }
 
-/// 2: Dalrymple (dynamic boundary particles), non-floating version.
+/// 2: Dalrymple (dynamic boundary particles); with floating bodies (`FB`,
+/// `celij/self_BC_Dalrymple_FloatingBodies_2D.f`) boundary–boundary pairs interact too, and
+/// the pressure force on a body particle is a force.
 #[derive(Debug, Clone, Copy)]
-pub struct Dalrymple;
+pub struct DalrympleBc<const FB: bool>;
 
-impl BoundaryTreatment for Dalrymple {
+/// 2, non-floating version.
+pub type Dalrymple = DalrympleBc<false>;
+/// 2 with floating bodies.
+pub type DalrympleFloating = DalrympleBc<true>;
+
+impl<const FB: bool> BoundaryTreatment for DalrympleBc<FB> {
     const IBC: i32 = 2;
+    const BOUNDARY_PAIRS: bool = FB;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
-        full_pair::<K, V, false>(ctx, pi, pj, i, j, &pre);
-    }
-}
-
-/// 2 with floating bodies (`celij/self_BC_Dalrymple_FloatingBodies_2D.f`): boundary–boundary
-/// pairs interact too, and the pressure force on a body particle is a force.
-#[derive(Debug, Clone, Copy)]
-pub struct DalrympleFloating;
-
-impl BoundaryTreatment for DalrympleFloating {
-    const IBC: i32 = 2;
-    const BOUNDARY_PAIRS: bool = true;
-    #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
-        full_pair::<K, V, true>(ctx, pi, pj, i, j, &pre);
+        let pre = prelude::<K, Kern>(ctx, p, q);
+        full_pair::<K, V, FB>(ctx, p, q.i, q.j, &pre);
     }
 }
 
@@ -457,13 +441,13 @@ impl BoundaryTreatment for Monaghan {
     const IBC: i32 = 1;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        let pre = prelude::<K, Kern>(ctx, p, q);
         let (i, j, drx, drz, rr2) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
         let t = &pre.t;
         if i >= nb && j >= nb {
-            full_pair::<K, V, false>(ctx, pi, pj, i, j, &pre);
+            full_pair::<K, V, false>(ctx, p, i, j, &pre);
         } else if i >= nb {
             let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
             let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);

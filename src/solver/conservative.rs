@@ -25,13 +25,13 @@ impl BoundaryTreatment for MonaghanConservative {
     const IBC: i32 = 1;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
+        let pre = prelude::<K, Kern>(ctx, p, q);
+        let (i, j, drx, drz, _) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
         let t = &pre.t;
         if i >= nb && j >= nb {
-            riemann_pair::<K, V>(ctx, pi, pj, i, j, drx, drz, rr2, &pre);
+            riemann_pair::<K, V>(ctx, p, q, &pre);
         } else if i >= nb {
             let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
             let a = &mut ctx.acc[i];
@@ -47,19 +47,15 @@ impl BoundaryTreatment for MonaghanConservative {
 }
 
 /// The fluid–fluid interaction through the Riemann solver.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
     ctx: &mut AcCtx,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
-    i: usize,
-    j: usize,
-    drx: K,
-    drz: K,
-    rr2: f32,
+    p: &[Particle<K>],
+    q: Pair<K>,
     pre: &super::boundary::Prelude<K>,
 ) {
+    let (i, j, drx, drz, rr2) = q.parts();
+    let (pi, pj) = (&p[i], &p[j]);
     let c = ctx.c;
     let t = &pre.t;
     let (ci, cj) = (&ctx.cons[i], &ctx.cons[j]);
@@ -385,14 +381,14 @@ impl BoundaryTreatment for MonaghanFloatingConservative {
     const BOUNDARY_PAIRS: bool = true;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
+        let pre = prelude::<K, Kern>(ctx, p, q);
+        let (i, j, drx, drz, _) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
-        let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
         let nb = ctx.c.nb;
         let nbfm = ctx.c.nbfm;
         let (dux, duz) = (pre.t.dux, pre.t.duz);
         if i >= nb && j >= nb {
-            riemann_pair::<K, V>(ctx, pi, pj, i, j, drx, drz, rr2, &pre);
+            riemann_pair::<K, V>(ctx, p, q, &pre);
         } else if i >= nb {
             let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
             let vr = ctx.cons[i].vol_rho;

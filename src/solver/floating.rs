@@ -42,12 +42,12 @@ pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
 #[inline(always)]
 fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
     ctx: &mut AcCtx,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
-    i: usize,
-    j: usize,
+    p: &[Particle<K>],
+    q: Pair<K>,
     pre: &Prelude<K>,
 ) {
+    let (i, j) = (q.i, q.j);
+    let (pi, pj) = (&p[i], &p[j]);
     let c = ctx.c;
     let t = &pre.t;
     let p_v = pre.p_v;
@@ -74,24 +74,17 @@ fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
     xsph_vorticity(ai, aj, t, pre.wab, pm_xsph_j, pi.rho, pj.rho, ctx.vort);
 }
 
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
-    i: usize,
-    j: usize,
-    drx: K,
-    drz: K,
-    rr2: f32,
+    q: Pair<K>,
 ) {
-    let (pi, pj) = (&p[i], &p[j]);
-    let pre = prelude::<K, Kern>(ctx, pi, pj, i, j, drx, drz, rr2);
-    let nb = ctx.c.nb;
-    if i >= nb && j >= nb {
-        fluid_pair::<K, V, SELF>(ctx, pi, pj, i, j, &pre);
+    let pre = prelude::<K, Kern>(ctx, p, q);
+    if q.i >= ctx.c.nb && q.j >= ctx.c.nb {
+        fluid_pair::<K, V, SELF>(ctx, p, q, &pre);
     } else {
-        floating_wall_pair::<K, SELF, false>(ctx, p, i, j, drx, drz, rr2, &pre);
+        floating_wall_pair::<K, SELF, false>(ctx, p, q, &pre);
     }
 }
 
@@ -101,18 +94,14 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
 /// a body `j` takes `pVol(j)` where `celij` takes `pVol(i)`; `NC_CELIJ` is the `celij` of the
 /// non-conservative Riemann build, whose opposite wall viscosity on a body `i` takes `pVol(j)`
 /// where the others take `pVol(i)`.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
-    i: usize,
-    j: usize,
-    drx: K,
-    drz: K,
-    rr2: f32,
+    q: Pair<K>,
     pre: &Prelude<K>,
 ) {
+    let (i, j, drx, drz, rr2) = q.parts();
     let (pi, pj) = (&p[i], &p[j]);
     let nb = ctx.c.nb;
     let nbfm = ctx.c.nbfm;
@@ -214,8 +203,7 @@ impl BoundaryTreatment for MonaghanFloating {
     const BOUNDARY_PAIRS: bool = true;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        monaghan_floating_pair::<K, Kern, V, false>(ctx, p, i, j, drx, drz, rr2);
+        monaghan_floating_pair::<K, Kern, V, false>(ctx, p, q);
     }
     #[inline(always)]
     fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
@@ -223,7 +211,6 @@ impl BoundaryTreatment for MonaghanFloating {
         p: &[Particle<K>],
         q: Pair<K>,
     ) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        monaghan_floating_pair::<K, Kern, V, true>(ctx, p, i, j, drx, drz, rr2);
+        monaghan_floating_pair::<K, Kern, V, true>(ctx, p, q);
     }
 }

@@ -417,13 +417,12 @@ impl BoundaryTreatment for MonaghanRiemannNc {
     const IBC: i32 = 1;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
         let nb = ctx.c.nb;
-        if i < nb || j < nb {
+        if q.i < nb || q.j < nb {
             Monaghan::pair::<K, Kern, V>(ctx, p, q);
             return;
         }
-        let pre = prelude::<K, Kern>(ctx, &p[i], &p[j], i, j, drx, drz, rr2);
+        let pre = prelude::<K, Kern>(ctx, p, q);
         nc_fluid_pair::<K, V>(ctx, p, q, &pre);
     }
 }
@@ -459,15 +458,13 @@ fn floating_nc_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>(
     p: &[Particle<K>],
     q: Pair<K>,
 ) {
-    let (i, j, drx, drz, rr2) = q.parts();
-    let pre = prelude::<K, Kern>(ctx, &p[i], &p[j], i, j, drx, drz, rr2);
-    let nb = ctx.c.nb;
-    if i >= nb && j >= nb {
+    let pre = prelude::<K, Kern>(ctx, p, q);
+    if q.i >= ctx.c.nb && q.j >= ctx.c.nb {
         nc_fluid_pair::<K, V>(ctx, p, q, &pre);
     } else if SELF {
-        floating_wall_pair::<K, true, false>(ctx, p, i, j, drx, drz, rr2, &pre);
+        floating_wall_pair::<K, true, false>(ctx, p, q, &pre);
     } else {
-        floating_wall_pair::<K, false, true>(ctx, p, i, j, drx, drz, rr2, &pre);
+        floating_wall_pair::<K, false, true>(ctx, p, q, &pre);
     }
 }
 

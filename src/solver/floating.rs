@@ -14,6 +14,7 @@ use super::moving::RigidBodies;
 use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
 use super::particles::{pair_mut, Acc, Particle};
 use super::real::Real;
+use super::riemann::nc_fluid_pair;
 use super::viscosity::Viscosity;
 
 /// The friction sums of a new sweep (zeroed, as `ac` does) over the bodies' state; empty
@@ -74,15 +75,31 @@ fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
     xsph_vorticity(ai, aj, t, pre.wab, pm_xsph_j, pi.rho, pj.rho, ctx.vort);
 }
 
+/// A pair of a Monaghan floating-body build (`SELF`: from `self`): two fluid particles through
+/// [`fluid_pair`], or the non-conservative Riemann solver ([`nc_fluid_pair`]) with
+/// `RIEMANN_NC`; the others through [`floating_wall_pair`], whose `NC_CELIJ` term is that of
+/// the Riemann build's `celij`.
 #[inline(always)]
-fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>(
+fn monaghan_floating_pair<
+    K: Real,
+    Kern: Kernel,
+    V: Viscosity,
+    const RIEMANN_NC: bool,
+    const SELF: bool,
+>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
     q: Pair<K>,
 ) {
     let pre = prelude::<K, Kern>(ctx, p, q);
     if q.i >= ctx.c.nb && q.j >= ctx.c.nb {
-        fluid_pair::<K, V, SELF>(ctx, p, q, &pre);
+        if RIEMANN_NC {
+            nc_fluid_pair::<K, V>(ctx, p, q, &pre);
+        } else {
+            fluid_pair::<K, V, SELF>(ctx, p, q, &pre);
+        }
+    } else if RIEMANN_NC && !SELF {
+        floating_wall_pair::<K, false, true>(ctx, p, q, &pre);
     } else {
         floating_wall_pair::<K, SELF, false>(ctx, p, q, &pre);
     }
@@ -95,7 +112,7 @@ fn monaghan_floating_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>
 /// non-conservative Riemann build, whose opposite wall viscosity on a body `i` takes `pVol(j)`
 /// where the others take `pVol(i)`.
 #[inline(always)]
-pub(crate) fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
+fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
     q: Pair<K>,
@@ -194,16 +211,21 @@ pub(crate) fn boundary_boundary<K: Real>(
 
 /// 1 with floating bodies (`celij/self_BC_Monaghan_FloatingBodies_2D.f` with
 /// `monaghanBC_FloatingBodies_2D.f`): boundary–boundary pairs push bodies off walls and off
-/// each other (with friction); a body particle collects forces, not accelerations.
+/// each other (with friction); a body particle collects forces, not accelerations. With
+/// `RIEMANN_NC` the non-conservative Riemann build
+/// ([`super::riemann::MonaghanFloatingRiemannNc`]).
 #[derive(Debug, Clone, Copy)]
-pub struct MonaghanFloating;
+pub struct MonaghanFloatingBc<const RIEMANN_NC: bool>;
 
-impl BoundaryTreatment for MonaghanFloating {
+/// 1 with floating bodies, plain build.
+pub type MonaghanFloating = MonaghanFloatingBc<false>;
+
+impl<const RIEMANN_NC: bool> BoundaryTreatment for MonaghanFloatingBc<RIEMANN_NC> {
     const IBC: i32 = 1;
     const BOUNDARY_PAIRS: bool = true;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        monaghan_floating_pair::<K, Kern, V, false>(ctx, p, q);
+        monaghan_floating_pair::<K, Kern, V, RIEMANN_NC, false>(ctx, p, q);
     }
     #[inline(always)]
     fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
@@ -211,6 +233,6 @@ impl BoundaryTreatment for MonaghanFloating {
         p: &[Particle<K>],
         q: Pair<K>,
     ) {
-        monaghan_floating_pair::<K, Kern, V, true>(ctx, p, q);
+        monaghan_floating_pair::<K, Kern, V, RIEMANN_NC, true>(ctx, p, q);
     }
 }

@@ -5,7 +5,6 @@
 use super::ac::{AcCtx, Pair};
 use super::boundary::{prelude, BoundaryTreatment, Monaghan, Prelude};
 use super::eos::Eos;
-use super::floating::floating_wall_pair;
 use super::kernels::Kernel;
 use super::pair::{csph_gradients, xsph_vorticity};
 use super::particles::{pair_mut, Particle};
@@ -432,47 +431,13 @@ impl BoundaryTreatment for MonaghanRiemannNc {
 /// particles. The pairs with a boundary particle in them are those of the plain floating-body
 /// build ([`super::floating::MonaghanFloating`]) but for one term: this `celij` weighs the
 /// opposite wall viscosity on a body particle `i` with `pVol(j)`.
-#[derive(Debug, Clone, Copy)]
-pub struct MonaghanFloatingRiemannNc;
-
-impl BoundaryTreatment for MonaghanFloatingRiemannNc {
-    const IBC: i32 = 1;
-    const BOUNDARY_PAIRS: bool = true;
-    #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        floating_nc_pair::<K, Kern, V, false>(ctx, p, q);
-    }
-    #[inline(always)]
-    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        q: Pair<K>,
-    ) {
-        floating_nc_pair::<K, Kern, V, true>(ctx, p, q);
-    }
-}
-
-#[inline(always)]
-fn floating_nc_pair<K: Real, Kern: Kernel, V: Viscosity, const SELF: bool>(
-    ctx: &mut AcCtx,
-    p: &[Particle<K>],
-    q: Pair<K>,
-) {
-    let pre = prelude::<K, Kern>(ctx, p, q);
-    if q.i >= ctx.c.nb && q.j >= ctx.c.nb {
-        nc_fluid_pair::<K, V>(ctx, p, q, &pre);
-    } else if SELF {
-        floating_wall_pair::<K, true, false>(ctx, p, q, &pre);
-    } else {
-        floating_wall_pair::<K, false, true>(ctx, p, q, &pre);
-    }
-}
+pub type MonaghanFloatingRiemannNc = super::floating::MonaghanFloatingBc<true>;
 
 /// Two fluid particles through the non-conservative solver: the pressure of the Riemann
 /// problem between them in the momentum and energy equations, its velocity in continuity,
 /// the CSPH gradients for the next sweep's reconstruction, the viscosity, XSPH and vorticity.
 #[inline(always)]
-fn nc_fluid_pair<K: Real, V: Viscosity>(
+pub(crate) fn nc_fluid_pair<K: Real, V: Viscosity>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
     q: Pair<K>,

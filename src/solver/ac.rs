@@ -272,39 +272,57 @@ pub fn sweep<K: Real, O: PairOp<K>>(
     sweep_with(g, p, per, reach2, fluid_only, false, op)
 }
 
-/// A pair operation whose only writes are sums into one per-particle array (of `S`).
+/// A pair operation whose only writes are sums into one per-particle array (of `S`); it is
+/// given the pair's kernel `w = (Wab, frx, frz)`.
 pub trait ArrayOp<K: Real>: Sync {
     type S: Copy + Send + Sync;
-    fn pair(&self, data: &mut [Self::S], p: &[Particle<K>], q: Pair<K>);
+    fn pair(&self, data: &mut [Self::S], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32));
 }
 
-/// An [`ArrayOp`] over its array, as a [`PairOp`].
-struct OnArray<'a, O: ArrayOp<K>, K: Real> {
+/// An [`ArrayOp`] over its array with kernel `Kern`, as a [`PairOp`].
+struct OnArray<'a, O: ArrayOp<K>, K: Real, Kern> {
     op: &'a O,
+    kc: &'a KernelConsts,
     data: &'a mut [O::S],
+    _k: PhantomData<Kern>,
 }
 
-impl<K: Real, O: ArrayOp<K>> PairOp<K> for OnArray<'_, O, K> {
+impl<'a, O: ArrayOp<K>, K: Real, Kern> OnArray<'a, O, K, Kern> {
+    fn new(op: &'a O, kc: &'a KernelConsts, data: &'a mut [O::S]) -> Self {
+        OnArray {
+            op,
+            kc,
+            data,
+            _k: PhantomData,
+        }
+    }
+}
+
+impl<K: Real, Kern: Kernel, O: ArrayOp<K>> PairOp<K> for OnArray<'_, O, K, Kern> {
     #[inline(always)]
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
-        self.op.pair(self.data, p, Pair::new(i, j, drx, drz, rr2))
+        let w = Kern::eval(self.kc, rr2, drx, drz);
+        self.op
+            .pair(self.data, p, Pair::new(i, j, drx, drz, rr2), w)
     }
 }
 
 /// [`sweep`] with an [`ArrayOp`] into `data`, on every thread as [`ac_sweep`] does: each
 /// band's thread works on its own copy of `data` and keeps its own particles' entries, so the
 /// sums are bit-identical to the sequential sweep's.
-pub fn sweep_into<K: Real, O: ArrayOp<K>>(
+pub fn sweep_into<K: Real, Kern: Kernel, O: ArrayOp<K>>(
     g: &Grid,
     p: &[Particle<K>],
     per: &Periodic,
-    reach2: f32,
+    kc: &KernelConsts,
     fluid_only: bool,
     data: &mut [O::S],
     op: &O,
 ) {
+    let reach2 = kc.reach2;
     let Some((band, t, _)) = column_bands(g, p.len(), None) else {
-        sweep(g, p, per, reach2, fluid_only, &mut OnArray { op, data });
+        let mut on = OnArray::<O, K, Kern>::new(op, kc, data);
+        sweep(g, p, per, reach2, fluid_only, &mut on);
         return;
     };
     let band = &band[..];
@@ -314,7 +332,7 @@ pub fn sweep_into<K: Real, O: ArrayOp<K>>(
             p,
             per,
             reach2,
-            op: &mut OnArray { op, data },
+            op: &mut OnArray::<O, K, Kern>::new(op, kc, data),
             own: Some((band, me)),
             seq: 0,
         }

@@ -31,17 +31,13 @@ pub struct FilterWork {
 }
 
 /// Shepard's sums per particle: `[Σ V W, Σ m W]`.
-struct ShepardOp<'a, Kern> {
-    kc: &'a KernelConsts,
-    _k: std::marker::PhantomData<Kern>,
-}
+struct ShepardOp;
 
-impl<K: Real, Kern: Kernel> ArrayOp<K> for ShepardOp<'_, Kern> {
+impl<K: Real> ArrayOp<K> for ShepardOp {
     type S = [f32; 2];
     #[inline(always)]
-    fn pair(&self, s: &mut [[f32; 2]], p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
+    fn pair(&self, s: &mut [[f32; 2]], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+        let (i, j, wab) = (q.i, q.j, w.0);
         s[i][0] += wab * p[j].pvol;
         s[i][1] += p[j].pm * wab;
         s[j][0] += wab * p[i].pvol;
@@ -62,11 +58,7 @@ pub fn shepard<K: Real, Kern: Kernel>(
     let np = p.len();
     w.shepard.clear();
     w.shepard.resize(np, [0.0; 2]);
-    let op = ShepardOp::<Kern> {
-        kc,
-        _k: std::marker::PhantomData,
-    };
-    sweep_into(g, p, per, kc.reach2, true, &mut w.shepard, &op);
+    sweep_into::<K, Kern, _>(g, p, per, kc, true, &mut w.shepard, &ShepardOp);
     for i in nb..np {
         let q = &mut p[i];
         let s = w.shepard[i][0] + (kc.adh * q.pm) / q.rho;
@@ -79,58 +71,64 @@ pub fn shepard<K: Real, Kern: Kernel>(
     }
 }
 
-struct MlsOp1<'a, Kern> {
-    kc: &'a KernelConsts,
-    _k: std::marker::PhantomData<Kern>,
-}
+/// The MLS matrix sums per particle (`A_MLS` 11, 12, 13, 22, 23, 33).
+struct MlsOp1;
 
-impl<K: Real, Kern: Kernel> ArrayOp<K> for MlsOp1<'_, Kern> {
+impl<K: Real> ArrayOp<K> for MlsOp1 {
     type S = [f32; 6];
     #[inline(always)]
-    fn pair(&self, a: &mut [[f32; 6]], p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
-        let vj = p[j].pvol;
-        let vi = p[i].pvol;
-        let w = K::from_f32(wab);
-        let add = |a: f32, t: K| (K::from_f32(a) + t).to_f32();
-        let sub = |a: f32, t: K| (K::from_f32(a) - t).to_f32();
-        {
-            let kv = K::from_f32(vj);
-            let ai = &mut a[i];
-            ai[0] += wab * vj;
-            ai[1] = add(ai[1], (drx * w) * kv);
-            ai[2] = add(ai[2], (drz * w) * kv);
-            ai[3] = add(ai[3], ((drx * drx) * w) * kv);
-            ai[4] = add(ai[4], ((drx * drz) * w) * kv);
-            ai[5] = add(ai[5], ((drz * drz) * w) * kv);
-        }
-        {
-            let kv = K::from_f32(vi);
-            let aj = &mut a[j];
-            aj[0] += wab * vi;
-            aj[1] = sub(aj[1], (drx * w) * kv);
-            aj[2] = sub(aj[2], (drz * w) * kv);
-            aj[3] = add(aj[3], ((drx * drx) * w) * kv);
-            aj[4] = add(aj[4], ((drx * drz) * w) * kv);
-            aj[5] = add(aj[5], ((drz * drz) * w) * kv);
-        }
+    fn pair(&self, a: &mut [[f32; 6]], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+        let (i, j, drx, drz, _) = q.parts();
+        // i sees j at +dr, j sees i at -dr: the first moments of j change sign
+        mls_sums(&mut a[i], w.0, p[j].pvol, drx, drz, plus);
+        mls_sums(&mut a[j], w.0, p[i].pvol, drx, drz, minus);
     }
 }
 
-struct MlsOp2<'a, Kern> {
-    kc: &'a KernelConsts,
-    beta: &'a [[f32; 3]],
-    _k: std::marker::PhantomData<Kern>,
+/// `a + t` in the pair's precision, rounded back to REAL.
+#[inline(always)]
+fn plus<K: Real>(a: f32, t: K) -> f32 {
+    (K::from_f32(a) + t).to_f32()
 }
 
-impl<K: Real, Kern: Kernel> ArrayOp<K> for MlsOp2<'_, Kern> {
+/// `a - t` in the pair's precision, rounded back to REAL.
+#[inline(always)]
+fn minus<K: Real>(a: f32, t: K) -> f32 {
+    (K::from_f32(a) - t).to_f32()
+}
+
+/// One particle's `A_MLS` sums from a neighbour of volume `v`: `first` adds (or subtracts)
+/// the first moments, the zeroth and second are added.
+#[inline(always)]
+fn mls_sums<K: Real>(
+    e: &mut [f32; 6],
+    wab: f32,
+    v: f32,
+    drx: K,
+    drz: K,
+    first: impl Fn(f32, K) -> f32,
+) {
+    let w = K::from_f32(wab);
+    let kv = K::from_f32(v);
+    e[0] += wab * v;
+    e[1] = first(e[1], (drx * w) * kv);
+    e[2] = first(e[2], (drz * w) * kv);
+    e[3] = plus(e[3], ((drx * drx) * w) * kv);
+    e[4] = plus(e[4], ((drx * drz) * w) * kv);
+    e[5] = plus(e[5], ((drz * drz) * w) * kv);
+}
+
+/// The MLS-corrected density sums, with each particle's `beta`.
+struct MlsOp2<'a> {
+    beta: &'a [[f32; 3]],
+}
+
+impl<K: Real> ArrayOp<K> for MlsOp2<'_> {
     type S = f32;
     #[inline(always)]
-    fn pair(&self, rs: &mut [f32], p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        let (wab, _, _) = Kern::eval(self.kc, rr2, drx, drz);
-        let w = K::from_f32(wab);
+    fn pair(&self, rs: &mut [f32], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+        let (i, j, drx, drz, _) = q.parts();
+        let w = K::from_f32(w.0);
         let bi = self.beta[i];
         let bj = self.beta[j];
         let wi = ((K::from_f32(bi[0]) + K::from_f32(bi[1]) * drx + K::from_f32(bi[2]) * drz) * w)
@@ -259,11 +257,7 @@ pub fn mls<K: Real, Kern: Kernel>(
     for q in &mut p[nb..] {
         q.pvol = q.pm / q.rho;
     }
-    let op = MlsOp1::<Kern> {
-        kc,
-        _k: std::marker::PhantomData,
-    };
-    sweep_into(g, p, per, kc.reach2, true, &mut w.a, &op);
+    sweep_into::<K, Kern, _>(g, p, per, kc, true, &mut w.a, &MlsOp1);
     for i in nb..np {
         let q = &p[i];
         let e = &mut w.a[i];
@@ -283,12 +277,8 @@ pub fn mls<K: Real, Kern: Kernel>(
             }
         }
     }
-    let op = MlsOp2::<Kern> {
-        kc,
-        beta: &w.beta,
-        _k: std::marker::PhantomData,
-    };
-    sweep_into(g, p, per, kc.reach2, true, &mut w.rhop_sum, &op);
+    let op = MlsOp2 { beta: &w.beta };
+    sweep_into::<K, Kern, _>(g, p, per, kc, true, &mut w.rhop_sum, &op);
     for i in nb..np {
         let q = &mut p[i];
         let r = w.rhop_sum[i] + (w.beta[i][0] * kc.adh) * q.pm;

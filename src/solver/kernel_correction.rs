@@ -92,17 +92,14 @@ pub(crate) fn kc_xsph<K: Real>(
 }
 
 /// `pre_celij`/`pre_self` of KGC: accumulates `M` as `[a11, a12, a21, a22]`.
-struct PreKgc<'a, Kern> {
-    kc: &'a KernelConsts,
-    _k: std::marker::PhantomData<Kern>,
-}
+struct PreKgc;
 
-impl<K: Real, Kern: Kernel> ArrayOp<K> for PreKgc<'_, Kern> {
+impl<K: Real> ArrayOp<K> for PreKgc {
     type S = [f32; 4];
     #[inline(always)]
-    fn pair(&self, m: &mut [[f32; 4]], p: &[Particle<K>], q: Pair<K>) {
-        let (i, j, drx, drz, rr2) = q.parts();
-        let (_, frx, frz) = Kern::eval(self.kc, rr2, drx, drz);
+    fn pair(&self, m: &mut [[f32; 4]], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+        let (i, j, drx, drz, _) = q.parts();
+        let (_, frx, frz) = w;
         let (mi, mj) = pair_mut(m, i, j);
         let sub = |m: &mut [f32; 4], v: f32| {
             let frxh = K::from_f32(v * frx);
@@ -130,11 +127,7 @@ pub(crate) fn kgc_matrices<K: Real, Kern: Kernel>(
     nb: usize,
 ) {
     let mut mm = vec![[0.0f32; 4]; p.len()];
-    let op = PreKgc::<Kern> {
-        kc,
-        _k: std::marker::PhantomData,
-    };
-    sweep_into(g, p, per, kc.reach2, false, &mut mm, &op);
+    sweep_into::<K, Kern, _>(g, p, per, kc, false, &mut mm, &PreKgc);
     for i in nstart..p.len() {
         let m = &mut mm[i];
         let mut l = [1.0, 0.0, 0.0, 1.0];

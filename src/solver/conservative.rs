@@ -212,6 +212,31 @@ impl<K: Real> Sim<K> {
         }
     }
 
+    /// The half-step update from the saved state shared by the predictor and the corrector:
+    /// volumes and `Volrho` of particles `nstart..np`, positions and momenta of the fluid.
+    fn half_step_cons(&mut self, dt2: f32) {
+        let (nb, ns, np) = (self.cfg.nb, self.cfg.nstart, self.cfg.np);
+        let st = &mut self.st;
+        for i in ns..np {
+            let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
+            q.pvol = c.vol_o + dt2 * a.avol;
+            c.vol_rho = c.vol_rho_o + dt2 * a.ar;
+        }
+        for i in nb..np {
+            let (q, c, a, o, r) = (
+                &mut st.p[i],
+                &mut st.cons[i],
+                &st.acc[i],
+                &st.old[i],
+                &st.rates[i],
+            );
+            q.x = o.x + K::from_f32(dt2 * r.xdot);
+            q.z = o.z + K::from_f32(dt2 * r.zdot);
+            c.vol_rhou = c.vol_rhou_o + dt2 * a.ax;
+            c.vol_rhow = c.vol_rhow_o + dt2 * a.az;
+        }
+    }
+
     /// The first half of both conservative steps (`step_symplectic_Conservative_2D.f`,
     /// `step_predictor_corrector_Conservative_2D.f`): lists, ac, correct, the predictor's dt,
     /// the saved state, the half-step update of the conserved variables, the rigid bodies, and
@@ -240,24 +265,16 @@ impl<K: Real> Sim<K> {
                 c.vol_rhow_o = c.vol_rhow;
                 c.vol_total_e_o = c.vol_total_e;
             }
+        }
+        self.half_step_cons(dt2);
+        {
+            let st = &mut self.st;
             for i in ns..np {
-                let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
-                q.pvol = c.vol_o + dt2 * a.avol;
-                c.vol_rho = c.vol_rho_o + dt2 * a.ar;
+                let (q, c) = (&mut st.p[i], &st.cons[i]);
                 q.rho = c.vol_rho / q.pvol;
             }
             for i in nb..np {
-                let (q, c, a, o, r) = (
-                    &mut st.p[i],
-                    &mut st.cons[i],
-                    &st.acc[i],
-                    &st.old[i],
-                    &st.rates[i],
-                );
-                q.x = o.x + K::from_f32(dt2 * r.xdot);
-                q.z = o.z + K::from_f32(dt2 * r.zdot);
-                c.vol_rhou = c.vol_rhou_o + dt2 * a.ax;
-                c.vol_rhow = c.vol_rhow_o + dt2 * a.az;
+                let (q, c) = (&mut st.p[i], &st.cons[i]);
                 q.u = c.vol_rhou / c.vol_rho;
                 q.w = c.vol_rhow / c.vol_rho;
             }
@@ -321,25 +338,11 @@ impl<K: Real> Sim<K> {
         let ns = self.cfg.nstart;
         let np = self.cfg.np;
         let eos = self.cfg.eos;
+        self.half_step_cons(dt2);
         let st = &mut self.st;
         for i in ns..np {
-            let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
-            q.pvol = c.vol_o + dt2 * a.avol;
-            c.vol_rho = c.vol_rho_o + dt2 * a.ar;
+            let (c, a) = (&mut st.cons[i], &st.acc[i]);
             c.vol_total_e = c.vol_total_e_o + dt2 * a.ate;
-        }
-        for i in nb..np {
-            let (q, c, a, o, r) = (
-                &mut st.p[i],
-                &mut st.cons[i],
-                &st.acc[i],
-                &st.old[i],
-                &st.rates[i],
-            );
-            q.x = o.x + K::from_f32(dt2 * r.xdot);
-            q.z = o.z + K::from_f32(dt2 * r.zdot);
-            c.vol_rhou = c.vol_rhou_o + dt2 * a.ax;
-            c.vol_rhow = c.vol_rhow_o + dt2 * a.az;
         }
         for i in ns..np {
             let (q, c) = (&mut st.p[i], &mut st.cons[i]);

@@ -152,6 +152,15 @@ fn at(lines: &DeckLines, label: &str, nth: usize, what: Refusal, found: String) 
     )
 }
 
+/// [`at`] the first line of `label`, as the `map_err` of an answer shown as `found`.
+fn refused<'a>(
+    lines: &'a DeckLines,
+    label: &'a str,
+    found: String,
+) -> impl FnOnce(Refusal) -> FormatError + 'a {
+    move |w| at(lines, label, 0, w, found)
+}
+
 fn warn_at(lines: &DeckLines, label: &str, nth: usize, msg: String) -> String {
     match lines.nth(label, nth) {
         Some(n) => format!("{}:{n}: {msg}", lines.file),
@@ -169,15 +178,11 @@ pub fn deck(case: &Case, lines: &DeckLines) -> Result<Warnings, FormatError> {
             case.density_filter != DensityFilter::None,
             case.ndt_filter_perform,
         )
-        .map_err(|w| {
-            at(
-                lines,
-                "Filter interval ndt_FilterPerform",
-                0,
-                w,
-                case.ndt_filter_perform.to_string(),
-            )
-        })?;
+        .map_err(refused(
+            lines,
+            "Filter interval ndt_FilterPerform",
+            case.ndt_filter_perform.to_string(),
+        ))?;
     }
     let (vlx, vlz, dx, dz, size_label) = match &case.geometry {
         Geometry::Box(b) => (b.vlx, b.vlz, b.dx, b.dz, "Box size vlx,vlz"),
@@ -185,45 +190,35 @@ pub fn deck(case: &Case, lines: &DeckLines) -> Result<Warnings, FormatError> {
         Geometry::External => (0.0, 0.0, 1.0, 1.0, ""),
     };
     if !size_label.is_empty() {
-        container_size(vlx, vlz)
-            .map_err(|w| at(lines, size_label, 0, w, format!("{vlx}, {vlz}")))?;
-        spacing(dx, dz).map_err(|w| at(lines, "Spacing dx,dz", 0, w, format!("{dx}, {dz}")))?;
+        container_size(vlx, vlz).map_err(refused(lines, size_label, format!("{vlx}, {vlz}")))?;
+        spacing(dx, dz).map_err(refused(lines, "Spacing dx,dz", format!("{dx}, {dz}")))?;
         if let Geometry::Beach(b) = &case.geometry {
-            beach_slope(b.beta_deg).map_err(|w| {
-                at(
-                    lines,
-                    "Beach slope beta (deg)",
-                    0,
-                    w,
-                    b.beta_deg.to_string(),
-                )
-            })?;
+            beach_slope(b.beta_deg).map_err(refused(
+                lines,
+                "Beach slope beta (deg)",
+                b.beta_deg.to_string(),
+            ))?;
         }
         fluid(case, lines, vlx as f64, vlz as f64, &mut warnings)?;
     }
     if let Some(w) = output_interval(case.tmax, case.out) {
         warnings.push(warn_at(lines, "End time tmax, output interval out", 0, w));
     }
-    time_step(case.dt, case.ivar_dt).map_err(|w| {
-        at(
-            lines,
-            "Time step dt, variable dt",
-            0,
-            w,
-            format!("{}, {}", case.dt, case.ivar_dt),
-        )
-    })?;
-    cfl_number(case.cfl_number)
-        .map_err(|w| at(lines, "CFL number", 0, w, case.cfl_number.to_string()))?;
-    smoothing(case.coefficient).map_err(|w| {
-        at(
-            lines,
-            "Smoothing length coefficient",
-            0,
-            w,
-            case.coefficient.to_string(),
-        )
-    })?;
+    time_step(case.dt, case.ivar_dt).map_err(refused(
+        lines,
+        "Time step dt, variable dt",
+        format!("{}, {}", case.dt, case.ivar_dt),
+    ))?;
+    cfl_number(case.cfl_number).map_err(refused(
+        lines,
+        "CFL number",
+        case.cfl_number.to_string(),
+    ))?;
+    smoothing(case.coefficient).map_err(refused(
+        lines,
+        "Smoothing length coefficient",
+        case.coefficient.to_string(),
+    ))?;
     let i_riemann = match case.riemann {
         RiemannSolver::None => 0,
         RiemannSolver::Conservative { .. } => 1,

@@ -61,10 +61,12 @@ fn plot_err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("drawing the chart: {e}")
 }
 
-/// Renders `draw` into a PNG of `size` at `out`, through a temporary name and a rename.
+/// Renders `draw` into a PNG of `size` at `out` under the bold `title`, through a temporary
+/// name and a rename; `draw` is given the area below the title.
 fn write_png(
     out: &Path,
     size: Size,
+    title: &str,
     draw: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
     chart::init();
@@ -80,7 +82,10 @@ fn write_png(
     let r = (|| {
         let root = BitMapBackend::new(&tmp, size).into_drawing_area();
         root.fill(&WHITE).map_err(plot_err)?;
-        draw(&root)?;
+        let body = root
+            .titled(title, (FONT, 26).into_font().style(FontStyle::Bold))
+            .map_err(plot_err)?;
+        draw(&body)?;
         root.present().map_err(plot_err)
     })();
     match r.and_then(|_| {
@@ -212,10 +217,7 @@ pub fn frame_png(
         field.key()
     );
     let dx = run.indat.dx.abs().max(run.indat.dz.abs());
-    write_png(out, size, |root| {
-        let body = root
-            .titled(&title, (FONT, 26).into_font().style(FontStyle::Bold))
-            .map_err(plot_err)?;
+    write_png(out, size, &title, |body| {
         let (w, _) = body.dim_in_pixel();
         let (main, bar) = body.split_horizontally(w.saturating_sub(150));
         let (key, main) = main.split_vertically(LEGEND_H);
@@ -574,13 +576,8 @@ pub fn energy_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
             },
         );
     }
-    write_png(out, size, |root| {
-        let body = root
-            .titled(
-                "ENERGY: the fluid particles, per metre of width",
-                (FONT, 26).into_font().style(FontStyle::Bold),
-            )
-            .map_err(plot_err)?;
+    let title = "ENERGY: the fluid particles, per metre of width";
+    write_png(out, size, title, |body| {
         let panels = body.split_evenly((2, 1));
         line_chart(&panels[0], "energy", "energy (J/m)", &absolute, false)?;
         line_chart(
@@ -627,14 +624,9 @@ pub fn dt_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
     if !lines.iter().any(|l| l.points.iter().any(|p| p.1 > 0.0)) {
         bail!("{}: no positive time step to plot", p.display());
     }
-    write_png(out, size, |root| {
-        let body = root
-            .titled(
-                "DT: the variable time step, at each output",
-                (FONT, 26).into_font().style(FontStyle::Bold),
-            )
-            .map_err(plot_err)?;
-        line_chart(&body, "", "time step (s)", &lines, true)
+    let title = "DT: the variable time step, at each output";
+    write_png(out, size, title, |body| {
+        line_chart(body, "", "time step (s)", &lines, true)
     })
 }
 

@@ -9,7 +9,10 @@
 //!   structure of f32 arrays;
 //! - every pair is evaluated once, with a half stencil (the later particles of its own cell,
 //!   the cell East of it, the three cells above it: two contiguous runs of the sorted arrays),
-//!   and its sums are added into both particles;
+//!   and its sums are added into both particles: the candidates of a particle that lie
+//!   inside the reach are listed first (indices only, without a branch), then evaluated
+//!   eight at a time in vector lanes (AVX2 where the CPU has it), the particle's own sums
+//!   kept in the lanes until its last neighbour, the neighbours' added one by one;
 //! - the rows of cells are swept in two phases, the even rows on all threads at once, then the
 //!   odd ones: a home row writes only into itself and the row above, so rows swept together
 //!   never touch the same particle (no atomics, no locks), and every particle receives its
@@ -44,6 +47,10 @@ pub enum Engine {
     Fast,
 }
 
+/// Cells are the kernel's reach divided by this; a particle's candidates are the rest of its
+/// own cell, the `STENCIL` cells East of it and the `2 STENCIL + 1` cells of each of the
+/// `STENCIL` rows above (the smaller the cells, the fewer candidates outside the reach).
+const STENCIL: usize = 1;
 /// Padding particles after the sorted ones.
 const LANES: usize = 8;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
@@ -267,7 +274,7 @@ impl FastEngine {
         vort: bool,
     ) -> (f32, u64) {
         ac_begin::<K, Kern>(g, p, acc, c, per, 0, nstart, vort);
-        self.sort(p, c.nb, c.kc.reach2.sqrt());
+        self.sort(p, c.nb, c.kc.reach2.sqrt() / STENCIL as f32);
         let n = self.idx.len();
         let mut out = std::mem::take(&mut self.out);
         out.clear();
@@ -294,10 +301,10 @@ impl FastEngine {
 }
 
 impl View<'_> {
-    /// Every pair once, scattered into both particles: cell rows are swept in two phases,
-    /// the even rows on all threads at once, then the odd rows. A home row's pairs reach
-    /// only into that row and the one above it, so the rows swept together never write the
-    /// same particle, and a particle receives its sums in an order set by the sorted layout
+    /// Every pair once, scattered into both particles: cell rows are swept in `STENCIL + 1`
+    /// phases (with cells as wide as the reach: the even rows on all threads at once, then
+    /// the odd rows). A home row's pairs reach only into that row and the `STENCIL` above it,
+    /// so the rows swept together never write the same particle, and a particle receives its sums in an order set by the sorted layout
     /// alone (its own row's sweep and the sweep of the row below, in a fixed phase order):
     /// the same bytes on any number of threads. Returns the largest `visc_dt` candidate and
     /// the number of interacting pairs.
@@ -310,13 +317,13 @@ impl View<'_> {
         let (ncx, ncz) = (e.ncx, e.ncz);
         let row_start = |r: usize| e.start[(r * ncx).min(ncx * ncz)] as usize;
         let (mut vd, mut evals) = (f32::MIN, 0u64);
-        for phase in 0..2 {
+        for phase in 0..=STENCIL {
             // the write range of home row r: its own particles and those of row r + 1
             let mut tasks: Vec<(usize, usize, &mut [[f32; 8]])> = Vec::new();
             let mut rest: &mut [[f32; 8]] = out;
             let mut taken = 0usize;
-            for r in (phase..ncz).step_by(2) {
-                let (a, b) = (row_start(r), row_start(r + 2));
+            for r in (phase..ncz).step_by(STENCIL + 1) {
+                let (a, b) = (row_start(r), row_start(r + STENCIL + 1));
                 let (_, tail) = std::mem::take(&mut rest).split_at_mut(a - taken);
                 let (mine, tail) = tail.split_at_mut(b - a);
                 tasks.push((r, a, mine));
@@ -331,7 +338,7 @@ impl View<'_> {
                         // SAFETY: the CPU has AVX2 (checked above)
                         return unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) };
                     }
-                    self.row::<Kern, Visc>(r, off, slice)
+                    self.row::<Kern, Visc>(r, off, slice, false)
                 })
                 .reduce(|| (f32::MIN, 0), |a, b| (a.0.max(b.0), a.1 + b.1));
             vd = vd.max(v);
@@ -348,93 +355,278 @@ impl View<'_> {
         off: usize,
         out: &mut [[f32; 8]],
     ) -> (f32, u64) {
-        self.row::<Kern, Visc>(r, off, out)
+        self.row::<Kern, Visc>(r, off, out, true)
     }
 
     /// The pairs of home row `r`: for every particle, the later particles of its own cell and
     /// those of the cell East of it (one run of the sorted arrays), then the three cells
-    /// above it (another run). `out[k]` holds sorted particle `off + k`.
+    /// above it (another run). The candidates inside the reach are listed first (their
+    /// indices only), then evaluated eight at a time in vector lanes; the home particle's
+    /// sums stay in the lanes until its last neighbour, the neighbours' are added one by one.
+    /// `out[k]` holds sorted particle `off + k`.
     #[inline(always)]
     fn row<Kern: Kernel, Visc: Viscosity>(
         &self,
         r: usize,
         off: usize,
         out: &mut [[f32; 8]],
+        avx2: bool,
     ) -> (f32, u64) {
         let e = self.e;
-        let c = self.c;
-        let reach2 = c.kc.reach2;
+        let reach2 = self.c.kc.reach2;
         let (ncx, ncz) = (e.ncx, e.ncz);
-        let zero_tau = [0.0f32; 3];
-        // the vorticity test of pair_sums reads only whether each index is below nb
-        let side = |b: u32| if b != 0 { 0 } else { c.nb };
+        // the padding particle, far from everything: it fills the lanes after the last neighbour
+        let pad = e.idx.len() as u32;
+        let mut nbr: Vec<u32> = Vec::new();
+        let (xs, zs, bs) = (&e.x[..], &e.z[..], &e.bnd[..]);
+        let cols = e.columns();
         let (mut vd, mut evals) = (f32::MIN, 0u64);
         for cx in 0..ncx {
             let k = r * ncx + cx;
             let (ha, hb) = (e.start[k] as usize, e.start[k + 1] as usize);
-            let east = e.start[(k + 2).min(r * ncx + ncx)] as usize;
-            let above = (r + 1 < ncz).then(|| {
-                let up = (r + 1) * ncx;
-                (
-                    e.start[up + cx.saturating_sub(1)] as usize,
-                    e.start[up + (cx + 2).min(ncx)] as usize,
-                )
-            });
+            let east = e.start[(k + STENCIL + 1).min(r * ncx + ncx)] as usize;
+            let mut runs = [(0usize, 0usize); STENCIL + 1];
+            for (d, run) in runs.iter_mut().enumerate().skip(1) {
+                if r + d < ncz {
+                    let up = (r + d) * ncx;
+                    *run = (
+                        e.start[up + cx.saturating_sub(STENCIL)] as usize,
+                        e.start[up + (cx + STENCIL + 1).min(ncx)] as usize,
+                    );
+                }
+            }
             for i in ha..hb {
-                let pi = e.particle(i);
-                let bi = e.bnd[i];
-                let runs = [(i + 1, east), above.unwrap_or((0, 0))];
-                for (a, b) in runs {
-                    for j in a..b {
-                        let drx = pi.x - e.x[j];
-                        let drz = pi.z - e.z[j];
+                let (xi, zi, bi) = (e.x[i], e.z[i], e.bnd[i]);
+                runs[0] = (i + 1, east);
+                // the neighbours of i: every candidate is written, the count moves on only for
+                // those inside the reach (no branch to mispredict)
+                let cand: usize = runs.iter().map(|&(a, b)| b.saturating_sub(a)).sum();
+                if nbr.len() < cand + LANES {
+                    nbr.resize(cand + LANES, pad);
+                }
+                let mut n = 0usize;
+                for &(a, b) in &runs {
+                    if a >= b {
+                        continue;
+                    }
+                    let cols = xs[a..b].iter().zip(&zs[a..b]).zip(&bs[a..b]);
+                    for (j, ((&xj, &zj), &bj)) in (a as u32..).zip(cols) {
+                        let drx = xi - xj;
+                        let drz = zi - zj;
                         let rr2 = drx * drx + drz * drz;
-                        if !(rr2 < reach2 && rr2 > 1.0e-18 && (bi & e.bnd[j]) == 0) {
-                            continue;
-                        }
-                        let pj = e.particle(j);
-                        let (pre, v) =
-                            prelude_of::<f32, Kern>(c, &pi, &pj, drx, drz, rr2, |_, fx, fz| {
-                                (fx, fz, fx, fz)
-                            });
-                        let mut ai = Acc::default();
-                        let mut aj = Acc::default();
-                        pair_sums::<f32, Visc, false>(
-                            c,
-                            self.vort,
-                            &pi,
-                            &pj,
-                            side(bi),
-                            side(e.bnd[j]),
-                            &pre,
-                            &mut ai,
-                            &mut aj,
-                            &zero_tau,
-                            &zero_tau,
-                        );
-                        add(&mut out[i - off], &ai);
-                        add(&mut out[j - off], &aj);
-                        vd = vd.max(v);
-                        evals += 1;
+                        nbr[n] = j;
+                        n += ((rr2 < reach2) & (rr2 > 1.0e-18) & ((bi & bj) == 0)) as usize;
                     }
                 }
+                nbr[n..n + LANES].fill(pad);
+                if n == 0 {
+                    continue;
+                }
+                let pi = e.particle(i);
+                let mut hs = [[0.0f32; LANES]; 8];
+                let mut lane_vd = [f32::MIN; LANES];
+                for s0 in (0..n).step_by(LANES) {
+                    let idx: &[u32; LANES] = nbr[s0..s0 + LANES].try_into().expect("padded");
+                    let lanes = lanes_of(&cols, idx);
+                    let mut js = [[0.0f32; LANES]; 8];
+                    if avx2 {
+                        #[cfg(target_arch = "x86_64")]
+                        // SAFETY: the CPU has AVX2 (checked by `sweep`)
+                        unsafe {
+                            pairs_avx2::<Kern, Visc>(
+                                self.c,
+                                self.vort,
+                                &pi,
+                                bi,
+                                &lanes,
+                                &mut hs,
+                                &mut js,
+                                &mut lane_vd,
+                            )
+                        };
+                    } else {
+                        pairs::<Kern, Visc>(
+                            self.c,
+                            self.vort,
+                            &pi,
+                            bi,
+                            &lanes,
+                            &mut hs,
+                            &mut js,
+                            &mut lane_vd,
+                        );
+                    }
+                    for (l, &j) in idx[..(n - s0).min(LANES)].iter().enumerate() {
+                        let o = &mut out[j as usize - off];
+                        for q in 0..8 {
+                            o[q] += js[q][l];
+                        }
+                    }
+                }
+                let o = &mut out[i - off];
+                for q in 0..8 {
+                    o[q] += lane_sum(&hs[q]);
+                }
+                vd = lane_vd.iter().fold(vd, |a, &b| a.max(b));
+                evals += n as u64;
             }
         }
         (vd, evals)
     }
 }
 
-/// Adds a pair's sums of one particle into its accumulators.
+/// The eight lanes of a vector summed in a fixed order (pairwise).
 #[inline(always)]
-fn add(o: &mut [f32; 8], a: &Acc) {
-    o[0] += a.ax;
-    o[1] += a.az;
-    o[2] += a.ar;
-    o[3] += a.ux;
-    o[4] += a.wx;
-    o[5] += a.ate;
-    o[6] += a.curl_a;
-    o[7] += a.curl_b;
+fn lane_sum(s: &[f32; LANES]) -> f32 {
+    ((s[0] + s[4]) + (s[2] + s[6])) + ((s[1] + s[5]) + (s[3] + s[7]))
+}
+
+/// Eight neighbours of one home particle, copied into lanes.
+#[derive(Clone, Copy, Default)]
+struct Lanes {
+    x: [f32; LANES],
+    z: [f32; LANES],
+    u: [f32; LANES],
+    w: [f32; LANES],
+    rho: [f32; LANES],
+    p: [f32; LANES],
+    pm: [f32; LANES],
+    cs: [f32; LANES],
+    pr: [f32; LANES],
+    pvol: [f32; LANES],
+    bnd: [u32; LANES],
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn pairs_avx2<Kern: Kernel, Visc: Viscosity>(
+    c: &PairConsts,
+    vort: bool,
+    pi: &Particle<f32>,
+    bi: u32,
+    ln: &Lanes,
+    hs: &mut [[f32; LANES]; 8],
+    js: &mut [[f32; LANES]; 8],
+    vd: &mut [f32; LANES],
+) {
+    pairs::<Kern, Visc>(c, vort, pi, bi, ln, hs, js, vd)
+}
+
+/// The pairs of home particle `pi` with the eight particles of `ln`, one per lane (the
+/// compiler turns the loop into 8-wide instructions). The home particle's sums are added
+/// into `hs`, the neighbours' written into `js` (ax, az, ar, ux, wx, ate, curl_a, curl_b,
+/// sum by sum); a lane outside the reach (the padding) adds zero.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn pairs<Kern: Kernel, Visc: Viscosity>(
+    c: &PairConsts,
+    vort: bool,
+    pi: &Particle<f32>,
+    bi: u32,
+    ln: &Lanes,
+    hs: &mut [[f32; LANES]; 8],
+    js: &mut [[f32; LANES]; 8],
+    vd: &mut [f32; LANES],
+) {
+    // a local copy, so that every constant is known to be readable in every lane
+    let c = *c;
+    let reach2 = c.kc.reach2;
+    let zero_tau = [0.0f32; 3];
+    // the vorticity test of pair_sums reads only whether each index is below nb
+    let side = |b: u32| if b != 0 { 0 } else { c.nb };
+    let side_i = side(bi);
+    for l in 0..LANES {
+        let pj = Particle {
+            x: ln.x[l],
+            z: ln.z[l],
+            u: ln.u[l],
+            w: ln.w[l],
+            rho: ln.rho[l],
+            p: ln.p[l],
+            pm: ln.pm[l],
+            cs: ln.cs[l],
+            te: 0.0,
+            pr: ln.pr[l],
+            pvol: ln.pvol[l],
+            one_over_rho: 0.0,
+            iflag: 1,
+        };
+        let drx = pi.x - pj.x;
+        let drz = pi.z - pj.z;
+        let rr2 = drx * drx + drz * drz;
+        let (pre, v) =
+            prelude_of::<f32, Kern>(&c, pi, &pj, drx, drz, rr2, |_, fx, fz| (fx, fz, fx, fz));
+        let mut ai = Acc::default();
+        let mut aj = Acc::default();
+        pair_sums::<f32, Visc, false>(
+            &c,
+            vort,
+            pi,
+            &pj,
+            side_i,
+            side(ln.bnd[l]),
+            &pre,
+            &mut ai,
+            &mut aj,
+            &zero_tau,
+            &zero_tau,
+        );
+        // the mask applied to the bits (a select, never a conditional store: masked stores
+        // are slow, and a padding lane may hold NaN, which a multiplication by 0 keeps)
+        let keep = 0u32.wrapping_sub((rr2 < reach2) as u32);
+        let pick = |x: f32, or: f32| f32::from_bits((x.to_bits() & keep) | (or.to_bits() & !keep));
+        let si = [
+            ai.ax, ai.az, ai.ar, ai.ux, ai.wx, ai.ate, ai.curl_a, ai.curl_b,
+        ];
+        let sj = [
+            aj.ax, aj.az, aj.ar, aj.ux, aj.wx, aj.ate, aj.curl_a, aj.curl_b,
+        ];
+        for q in 0..8 {
+            hs[q][l] += pick(si[q], 0.0);
+            js[q][l] = pick(sj[q], 0.0);
+        }
+        vd[l] = vd[l].max(pick(v, f32::MIN));
+    }
+}
+
+/// The sorted arrays a lane reads, in the order of [`Lanes`]'s fields (bnd last, as bits).
+type Columns<'a> = [&'a [f32]; 10];
+
+/// The sorted particles `idx` copied into lanes.
+#[inline(always)]
+fn lanes_of(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lanes {
+    let (c, bnd) = cols;
+    let mut ln = Lanes::default();
+    for (l, &j) in idx.iter().enumerate() {
+        let j = j as usize;
+        ln.x[l] = c[0][j];
+        ln.z[l] = c[1][j];
+        ln.u[l] = c[2][j];
+        ln.w[l] = c[3][j];
+        ln.rho[l] = c[4][j];
+        ln.p[l] = c[5][j];
+        ln.pm[l] = c[6][j];
+        ln.cs[l] = c[7][j];
+        ln.pr[l] = c[8][j];
+        ln.pvol[l] = c[9][j];
+        ln.bnd[l] = bnd[j];
+    }
+    ln
+}
+
+impl FastEngine {
+    /// The sorted arrays, for [`lanes_of`].
+    fn columns(&self) -> (Columns<'_>, &[u32]) {
+        (
+            [
+                &self.x, &self.z, &self.u, &self.w, &self.rho, &self.p, &self.pm, &self.cs,
+                &self.pr, &self.pvol,
+            ],
+            &self.bnd,
+        )
+    }
 }
 
 impl FastEngine {

@@ -55,8 +55,12 @@ pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
     let refuse = |what: String| -> anyhow::Result<()> {
         bail!("{what} is not in the fast engine; use the default engine (leave out --engine fast)")
     };
+    // an INDAT option the engine does not evaluate: its line, name and value (and `note`)
+    let option = |line: u32, name: &str, value: i32, note: &str| {
+        refuse(format!("INDAT line {line}: {name} = {value}{note}"))
+    };
     if !matches!(ind.i_kernel, 1 | 2 | 3 | 5 | 6) {
-        return refuse(format!("INDAT line 1: kernel i_kernel = {}", ind.i_kernel));
+        return option(1, "kernel i_kernel", ind.i_kernel, "");
     }
     if !matches!(ind.i_algorithm, 1 | 3) {
         let name = match ind.i_algorithm {
@@ -64,37 +68,26 @@ pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
             4 => "Beeman",
             _ => "unknown",
         };
-        return refuse(format!(
-            "INDAT line 2: time stepping i_algorithm = {} ({name})",
-            ind.i_algorithm
-        ));
+        let note = format!(" ({name})");
+        return option(2, "time stepping i_algorithm", ind.i_algorithm, &note);
     }
     if !matches!(ind.i_viscos, 1 | 2) {
-        return refuse(format!(
-            "INDAT line 4: viscosity i_viscos = {} (laminar + SPS)",
-            ind.i_viscos
-        ));
+        return option(4, "viscosity i_viscos", ind.i_viscos, " (laminar + SPS)");
     }
     if ind.ibc != 2 {
-        return refuse(format!(
-            "INDAT line 5: boundary IBC = {} (Monaghan's repulsive boundary)",
-            ind.ibc
-        ));
+        let note = " (Monaghan's repulsive boundary)";
+        return option(5, "boundary IBC", ind.ibc, note);
     }
     if cfg.periodic_x {
         return refuse("INDAT line 6: x-periodic boundaries (i_periodicOBs(1) = 1)".into());
     }
     if ind.i_kernel_correction != 0 {
-        return refuse(format!(
-            "INDAT line 38: kernel correction i_kernelcorrection = {}",
-            ind.i_kernel_correction
-        ));
+        let k = ind.i_kernel_correction;
+        return option(38, "kernel correction i_kernelcorrection", k, "");
     }
     if ind.i_riemann_solver != 0 {
-        return refuse(format!(
-            "INDAT line 39: Riemann solver iRiemannSolver = {}",
-            ind.i_riemann_solver
-        ));
+        let r = ind.i_riemann_solver;
+        return option(39, "Riemann solver iRiemannSolver", r, "");
     }
     if floating_bodies {
         return refuse("Floating_Bodies.txt: floating bodies".into());

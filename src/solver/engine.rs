@@ -203,21 +203,13 @@ impl<K: Real> Sim<K> {
         }
         let st = &mut self.st;
         for a in &mut st.acc[nbfm..nb] {
-            a.ax = 0.0;
-            a.az = 0.0;
-            a.ar = 0.0;
+            a.clear_rates();
             a.avol = 0.0;
-            a.ate = 0.0;
         }
         for i in ns..st.p.len() {
             let a = &mut st.acc[i];
-            a.ax = 0.0;
-            a.az = 0.0;
-            a.ar = 0.0;
+            a.clear_sums();
             a.avol = 0.0;
-            a.ate = 0.0;
-            a.ux = 0.0;
-            a.wx = 0.0;
             a.grad = [0.0; 8];
             a.sum_wab = 0.0;
             st.cgrad_o[i] = st.cgrad[i];

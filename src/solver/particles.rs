@@ -97,11 +97,18 @@ impl Acc {
     /// Zeroes the sums every `ac` starts from: accelerations, density rate, XSPH, energy rate.
     #[inline(always)]
     pub fn clear_sums(&mut self) {
+        self.clear_rates();
+        self.ux = 0.0;
+        self.wx = 0.0;
+    }
+
+    /// Zeroes the accelerations, the density rate and the energy rate (what the conservative
+    /// `ac` zeroes of a body particle's sums, with its volume rate: not the XSPH sums).
+    #[inline(always)]
+    pub fn clear_rates(&mut self) {
         self.ax = 0.0;
         self.az = 0.0;
         self.ar = 0.0;
-        self.ux = 0.0;
-        self.wx = 0.0;
         self.ate = 0.0;
     }
 }

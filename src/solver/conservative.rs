@@ -17,7 +17,8 @@ use super::riemann::solve;
 use super::simulate::Sim;
 use super::viscosity::Viscosity;
 
-/// Monaghan's repulsive boundary with the conservative Riemann fluid–fluid interaction.
+/// Monaghan's repulsive boundary with the conservative Riemann fluid–fluid interaction
+/// (`celij/self_BC_Monaghan_RiemannConservative_2D.f`).
 #[derive(Debug, Clone, Copy)]
 pub struct MonaghanConservative;
 
@@ -25,24 +26,64 @@ impl BoundaryTreatment for MonaghanConservative {
     const IBC: i32 = 1;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let pre = prelude::<K, Kern>(ctx, p, q);
-        let (i, j, drx, drz, _) = q.parts();
-        let (pi, pj) = (&p[i], &p[j]);
-        let nb = ctx.c.nb;
-        let t = &pre.t;
-        if i >= nb && j >= nb {
-            riemann_pair::<K, V>(ctx, p, q, &pre);
-        } else if i >= nb {
-            let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
-            let a = &mut ctx.acc[i];
-            a.ax += fx * pi.rho;
-            a.az += fz * pi.rho;
-        } else if j >= nb {
-            let (fx, fz) = monaghan_bc(ctx, p, j, i, -drx, -drz, -t.dux, -t.duz);
-            let a = &mut ctx.acc[j];
-            a.ax += fx * pj.rho;
-            a.az += fz * pj.rho;
-        }
+        monaghan_conservative_pair::<K, Kern, V, false>(ctx, p, q);
+    }
+}
+
+/// One pair of the conservative formulation with Monaghan's boundary: two fluid particles
+/// through the Riemann solver, a fluid particle pushed off a boundary one; `FLOATING` is the
+/// floating-body build (`monaghanBC_FloatingBodies_2D.f`), where a body is pushed back and
+/// two boundary particles interact.
+#[inline(always)]
+fn monaghan_conservative_pair<K: Real, Kern: Kernel, V: Viscosity, const FLOATING: bool>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    q: Pair<K>,
+) {
+    let pre = prelude::<K, Kern>(ctx, p, q);
+    let (i, j, drx, drz, _) = q.parts();
+    let nb = ctx.c.nb;
+    let (dux, duz) = (pre.t.dux, pre.t.duz);
+    if i >= nb && j >= nb {
+        riemann_pair::<K, V>(ctx, p, q, &pre);
+    } else if i >= nb {
+        wall_pair::<K, FLOATING>(ctx, p, i, j, drx, drz, dux, duz);
+    } else if j >= nb {
+        wall_pair::<K, FLOATING>(ctx, p, j, i, -drx, -drz, -dux, -duz);
+    } else if FLOATING {
+        boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
+    }
+}
+
+/// Fluid particle `fp` pushed off boundary particle `bp` (`monaghanBC`, force times the fluid
+/// density); with `FLOATING`, a body particle `bp` is pushed back, times `Volrho` of `fp`.
+/// `drx = x_fp - x_bp`, `dux`, `duz` likewise.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn wall_pair<K: Real, const FLOATING: bool>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    fp: usize,
+    bp: usize,
+    drx: K,
+    drz: K,
+    dux: f32,
+    duz: f32,
+) {
+    let (fx, fz) = if FLOATING {
+        monaghan_bc_fb(ctx, p, fp, bp, drx, drz, dux, duz)
+    } else {
+        monaghan_bc(ctx, p, fp, bp, drx, drz, dux, duz)
+    };
+    let rho = p[fp].rho;
+    let a = &mut ctx.acc[fp];
+    a.ax += fx * rho;
+    a.az += fz * rho;
+    if FLOATING && bp >= ctx.c.nbfm {
+        let vr = ctx.cons[fp].vol_rho;
+        let b = &mut ctx.acc[bp];
+        b.ax -= fx * vr;
+        b.az -= fz * vr;
     }
 }
 
@@ -384,34 +425,6 @@ impl BoundaryTreatment for MonaghanFloatingConservative {
     const BOUNDARY_PAIRS: bool = true;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let pre = prelude::<K, Kern>(ctx, p, q);
-        let (i, j, drx, drz, _) = q.parts();
-        let (pi, pj) = (&p[i], &p[j]);
-        let nb = ctx.c.nb;
-        let nbfm = ctx.c.nbfm;
-        let (dux, duz) = (pre.t.dux, pre.t.duz);
-        if i >= nb && j >= nb {
-            riemann_pair::<K, V>(ctx, p, q, &pre);
-        } else if i >= nb {
-            let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
-            let vr = ctx.cons[i].vol_rho;
-            ctx.acc[i].ax += fx * pi.rho;
-            ctx.acc[i].az += fz * pi.rho;
-            if j >= nbfm {
-                ctx.acc[j].ax -= fx * vr;
-                ctx.acc[j].az -= fz * vr;
-            }
-        } else if j >= nb {
-            let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
-            let vr = ctx.cons[j].vol_rho;
-            ctx.acc[j].ax += fx * pj.rho;
-            ctx.acc[j].az += fz * pj.rho;
-            if i >= nbfm {
-                ctx.acc[i].ax -= fx * vr;
-                ctx.acc[i].az -= fz * vr;
-            }
-        } else {
-            boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
-        }
+        monaghan_conservative_pair::<K, Kern, V, true>(ctx, p, q);
     }
 }

@@ -111,6 +111,23 @@ pub fn limiter(beta_lim: f32, di: f32, dj: f32, d_ij: f32) -> (f32, f32) {
     }
 }
 
+/// One particle of the pair as the reconstruction reads it: its state, its gradients of the
+/// previous sweep and its energy (total in the conservative formulation, thermal in the
+/// non-conservative one).
+#[derive(Clone, Copy)]
+struct Side<'a, K> {
+    p: &'a Particle<K>,
+    grad_o: &'a [f32; 8],
+    e: f32,
+}
+
+impl<'a, K> Side<'a, K> {
+    #[inline(always)]
+    fn new(p: &'a Particle<K>, grad_o: &'a [f32; 8], e: f32) -> Self {
+        Side { p, grad_o, e }
+    }
+}
+
 /// The reconstructed (or first-order) states either side of the interface, before rotation:
 /// velocities, densities and energies (total energies in the conservative formulation, thermal
 /// ones in the non-conservative).
@@ -126,6 +143,52 @@ struct Faces {
 }
 
 impl Faces {
+    /// The face states of either formulation: first order, or (`iTVD`) the MUSCL
+    /// reconstruction of u, w, the energy and rho from their limited increments `(i side,
+    /// j side)`: `k[v]` is the index of variable v's x gradient in the previous sweep's
+    /// gradients, `jump[v]` its jump as the limiter is given it. The conservative formulation
+    /// (`nonconservative` false) limits the momenta rho u, rho w: their increments are divided
+    /// by the face densities.
+    #[inline(always)]
+    fn of<K: Real>(
+        c: &RiemannConsts,
+        nonconservative: bool,
+        i: Side<K>,
+        j: Side<K>,
+        k: [usize; 4],
+        jump: [f32; 4],
+    ) -> Faces {
+        let (pi, pj, e_i, e_j) = (i.p, j.p, i.e, j.e);
+        if !c.tvd {
+            return Faces::first_order(pi, pj, e_i, e_j);
+        }
+        let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
+        let mut lim = [(0.0, 0.0); 4];
+        for v in 0..4 {
+            let di = slope(i.grad_o, k[v], dx_i, dz_i);
+            let dj = slope(j.grad_o, k[v], dx_j, dz_j);
+            lim[v] = limiter(c.beta_lim, di, dj, jump[v]);
+        }
+        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] = lim;
+        let rho_ij = pi.rho + lr_i;
+        let rho_ji = pj.rho - lr_j;
+        let (lu_i, lw_i, lu_j, lw_j) = if nonconservative {
+            (lu_i, lw_i, lu_j, lw_j)
+        } else {
+            (lu_i / rho_ij, lw_i / rho_ij, lu_j / rho_ji, lw_j / rho_ji)
+        };
+        Faces {
+            rho_ij,
+            rho_ji,
+            u_ij: pi.u + lu_i,
+            w_ij: pi.w + lw_i,
+            u_ji: pj.u - lu_j,
+            w_ji: pj.w - lw_j,
+            e_ij: e_i + le_i,
+            e_ji: e_j - le_j,
+        }
+    }
+
     /// First order: the particles' own states, with energies `e_i`, `e_j`.
     #[inline(always)]
     fn first_order<K: Real>(pi: &Particle<K>, pj: &Particle<K>, e_i: f32, e_j: f32) -> Faces {
@@ -140,29 +203,6 @@ impl Faces {
             e_ji: e_j,
         }
     }
-}
-
-/// The limited MUSCL increments `(i side, j side)` of four reconstructed variables: `k[v]` is
-/// the index of variable v's x gradient in the previous sweep's gradients, `jump[v]` its jump
-/// as the limiter is given it.
-#[inline(always)]
-fn limited<K: Real>(
-    c: &RiemannConsts,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
-    grad_oi: &[f32; 8],
-    grad_oj: &[f32; 8],
-    k: [usize; 4],
-    jump: [f32; 4],
-) -> [(f32, f32); 4] {
-    let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
-    let mut out = [(0.0, 0.0); 4];
-    for v in 0..4 {
-        let di = slope(grad_oi, k[v], dx_i, dz_i);
-        let dj = slope(grad_oj, k[v], dx_j, dz_j);
-        out[v] = limiter(c.beta_lim, di, dj, jump[v]);
-    }
-    out
 }
 
 /// The MUSCL half-distances `(dx_i, dz_i, dx_j, dz_j)` to the pair's mid-point.
@@ -201,25 +241,9 @@ pub fn solve<K: Real>(
     drhow: f32,
     dtotal_e: f32,
 ) -> Option<Star> {
-    let f = if !c.tvd {
-        Faces::first_order(pi, pj, e_i, e_j)
-    } else {
-        let jumps = [-drhou, -drhow, -dtotal_e, -drho];
-        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] =
-            limited(c, pi, pj, grad_oi, grad_oj, [2, 4, 6, 0], jumps);
-        let rho_ij = pi.rho + lr_i;
-        let rho_ji = pj.rho - lr_j;
-        Faces {
-            rho_ij,
-            rho_ji,
-            u_ij: pi.u + lu_i / rho_ij,
-            w_ij: pi.w + lw_i / rho_ij,
-            u_ji: pj.u - lu_j / rho_ji,
-            w_ji: pj.w - lw_j / rho_ji,
-            e_ij: e_i + le_i,
-            e_ji: e_j - le_j,
-        }
-    };
+    let (si, sj) = (Side::new(pi, grad_oi, e_i), Side::new(pj, grad_oj, e_j));
+    let jumps = [-drhou, -drhow, -dtotal_e, -drho];
+    let f = Faces::of(c, false, si, sj, [2, 4, 6, 0], jumps);
     hllc(c, false, &f, drx, drz, rr2)
 }
 
@@ -239,23 +263,9 @@ pub fn solve_nonconservative<K: Real>(
     drz: K,
     rr2: f32,
 ) -> Option<Star> {
-    let f = if !c.tvd {
-        Faces::first_order(pi, pj, pi.te, pj.te)
-    } else {
-        let jumps = [pj.u - pi.u, pj.w - pi.w, pj.te - pi.te, pj.rho - pi.rho];
-        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] =
-            limited(c, pi, pj, grad_oi, grad_oj, [0, 2, 6, 4], jumps);
-        Faces {
-            rho_ij: pi.rho + lr_i,
-            rho_ji: pj.rho - lr_j,
-            u_ij: pi.u + lu_i,
-            w_ij: pi.w + lw_i,
-            u_ji: pj.u - lu_j,
-            w_ji: pj.w - lw_j,
-            e_ij: pi.te + le_i,
-            e_ji: pj.te - le_j,
-        }
-    };
+    let (si, sj) = (Side::new(pi, grad_oi, pi.te), Side::new(pj, grad_oj, pj.te));
+    let jumps = [pj.u - pi.u, pj.w - pi.w, pj.te - pi.te, pj.rho - pi.rho];
+    let f = Faces::of(c, true, si, sj, [0, 2, 6, 4], jumps);
     hllc(c, true, &f, drx, drz, rr2)
 }
 

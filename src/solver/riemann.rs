@@ -84,30 +84,23 @@ fn max2(a: f32, b: f32) -> f32 {
 #[inline(always)]
 pub fn limiter(beta_lim: f32, di: f32, dj: f32, d_ij: f32) -> (f32, f32) {
     let diff_factor: f32 = 0.5;
-    if dj > 0.0 {
+    // the limited slope, whether it exceeds the jump, and whether i's side is the steeper
+    let (lim, over, i_steeper) = if dj > 0.0 {
         let lim = max3(0.0, min2(beta_lim * di, dj), min2(di, beta_lim * dj));
-        if lim > d_ij && lim.abs() > 0.0 {
-            let (fi, fj) = if di > dj {
-                (diff_factor, 0.0)
-            } else {
-                (0.0, diff_factor)
-            };
-            (d_ij * fi, d_ij * fj)
-        } else {
-            (lim, lim)
-        }
+        (lim, lim > d_ij, di > dj)
     } else {
         let lim = min3(0.0, max2(beta_lim * di, dj), max2(di, beta_lim * dj));
-        if lim < d_ij && lim.abs() > 0.0 {
-            let (fi, fj) = if di < dj {
-                (diff_factor, 0.0)
-            } else {
-                (0.0, diff_factor)
-            };
-            (d_ij * fi, d_ij * fj)
+        (lim, lim < d_ij, di < dj)
+    };
+    if over && lim.abs() > 0.0 {
+        let (fi, fj) = if i_steeper {
+            (diff_factor, 0.0)
         } else {
-            (lim, lim)
-        }
+            (0.0, diff_factor)
+        };
+        (d_ij * fi, d_ij * fj)
+    } else {
+        (lim, lim)
     }
 }
 
@@ -367,36 +360,17 @@ fn hllc<K: Real>(
     let s_r = u_r + cs_r * q_r;
     let s_star = u_star;
     let x_over_t = u_0_r;
-    let (rho_h, u_h, w_h, e_h);
-    if s_l > x_over_t {
-        rho_h = rho_l;
-        u_h = u_l;
-        w_h = w_l;
-        e_h = e_l;
+    let (rho_h, u_h, w_h, e_h) = if s_l > x_over_t {
+        (rho_l, u_l, w_l, e_l)
     } else if s_star >= x_over_t {
-        let qf = rho_l * ((s_l - u_l) / (s_l - s_star));
-        rho_h = qf;
-        let rho_u = s_star * qf;
-        let rho_w = w_l * qf;
-        e_h = qf * ((e_l / rho_l) + (s_star - u_l) * (s_star + p_l / (rho_l * (s_l - u_l))));
-        u_h = rho_u / rho_h;
-        w_h = rho_w / rho_h;
+        star_side(rho_l, u_l, w_l, e_l, p_l, s_l, s_star)
     } else if s_r >= x_over_t {
-        let qf = rho_r * ((s_r - u_r) / (s_r - s_star));
-        rho_h = qf;
-        let rho_u = s_star * qf;
-        let rho_w = w_r * qf;
-        e_h = qf * ((e_r / rho_r) + (s_star - u_r) * (s_star + p_r / (rho_r * (s_r - u_r))));
-        u_h = rho_u / rho_h;
-        w_h = rho_w / rho_h;
+        star_side(rho_r, u_r, w_r, e_r, p_r, s_r, s_star)
     } else if s_r < x_over_t {
-        rho_h = rho_r;
-        u_h = u_r;
-        w_h = w_r;
-        e_h = e_r;
+        (rho_r, u_r, w_r, e_r)
     } else {
         return None;
-    }
+    };
     let rho_a = rho_h;
     let u_a = u_h * cos_theta - w_h * sin_theta;
     let w_a = u_h * sin_theta + w_h * cos_theta;
@@ -412,6 +386,25 @@ fn hllc<K: Real>(
         u_0,
         w_0,
     })
+}
+
+/// The HLLC star state `(rho, u, w, E)` of one side of the contact, from that side's state
+/// and wave speed `s` (`s_star`: the contact's).
+#[inline(always)]
+fn star_side(
+    rho: f32,
+    u: f32,
+    w: f32,
+    e: f32,
+    p: f32,
+    s: f32,
+    s_star: f32,
+) -> (f32, f32, f32, f32) {
+    let qf = rho * ((s - u) / (s - s_star));
+    let rho_u = s_star * qf;
+    let rho_w = w * qf;
+    let e_h = qf * ((e / rho) + (s_star - u) * (s_star + p / (rho * (s - u))));
+    (qf, rho_u / qf, rho_w / qf, e_h)
 }
 
 /// `celij/self_BC_Monaghan_RiemannNonConservative_2D.f`: Monaghan's repulsive boundary with the

@@ -84,30 +84,40 @@ fn max2(a: f32, b: f32) -> f32 {
 #[inline(always)]
 pub fn limiter(beta_lim: f32, di: f32, dj: f32, d_ij: f32) -> (f32, f32) {
     let diff_factor: f32 = 0.5;
-    if dj > 0.0 {
+    // the limited slope, whether it exceeds the jump, and whether i's side is the steeper
+    let (lim, over, i_steeper) = if dj > 0.0 {
         let lim = max3(0.0, min2(beta_lim * di, dj), min2(di, beta_lim * dj));
-        if lim > d_ij && lim.abs() > 0.0 {
-            let (fi, fj) = if di > dj {
-                (diff_factor, 0.0)
-            } else {
-                (0.0, diff_factor)
-            };
-            (d_ij * fi, d_ij * fj)
-        } else {
-            (lim, lim)
-        }
+        (lim, lim > d_ij, di > dj)
     } else {
         let lim = min3(0.0, max2(beta_lim * di, dj), max2(di, beta_lim * dj));
-        if lim < d_ij && lim.abs() > 0.0 {
-            let (fi, fj) = if di < dj {
-                (diff_factor, 0.0)
-            } else {
-                (0.0, diff_factor)
-            };
-            (d_ij * fi, d_ij * fj)
+        (lim, lim < d_ij, di < dj)
+    };
+    if over && lim.abs() > 0.0 {
+        let (fi, fj) = if i_steeper {
+            (diff_factor, 0.0)
         } else {
-            (lim, lim)
-        }
+            (0.0, diff_factor)
+        };
+        (d_ij * fi, d_ij * fj)
+    } else {
+        (lim, lim)
+    }
+}
+
+/// One particle of the pair as the reconstruction reads it: its state, its gradients of the
+/// previous sweep and its energy (total in the conservative formulation, thermal in the
+/// non-conservative one).
+#[derive(Clone, Copy)]
+struct Side<'a, K> {
+    p: &'a Particle<K>,
+    grad_o: &'a [f32; 8],
+    e: f32,
+}
+
+impl<'a, K> Side<'a, K> {
+    #[inline(always)]
+    fn new(p: &'a Particle<K>, grad_o: &'a [f32; 8], e: f32) -> Self {
+        Side { p, grad_o, e }
     }
 }
 
@@ -126,6 +136,52 @@ struct Faces {
 }
 
 impl Faces {
+    /// The face states of either formulation: first order, or (`iTVD`) the MUSCL
+    /// reconstruction of u, w, the energy and rho from their limited increments `(i side,
+    /// j side)`: `k[v]` is the index of variable v's x gradient in the previous sweep's
+    /// gradients, `jump[v]` its jump as the limiter is given it. The conservative formulation
+    /// (`nonconservative` false) limits the momenta rho u, rho w: their increments are divided
+    /// by the face densities.
+    #[inline(always)]
+    fn of<K: Real>(
+        c: &RiemannConsts,
+        nonconservative: bool,
+        i: Side<K>,
+        j: Side<K>,
+        k: [usize; 4],
+        jump: [f32; 4],
+    ) -> Faces {
+        let (pi, pj, e_i, e_j) = (i.p, j.p, i.e, j.e);
+        if !c.tvd {
+            return Faces::first_order(pi, pj, e_i, e_j);
+        }
+        let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
+        let mut lim = [(0.0, 0.0); 4];
+        for v in 0..4 {
+            let di = slope(i.grad_o, k[v], dx_i, dz_i);
+            let dj = slope(j.grad_o, k[v], dx_j, dz_j);
+            lim[v] = limiter(c.beta_lim, di, dj, jump[v]);
+        }
+        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] = lim;
+        let rho_ij = pi.rho + lr_i;
+        let rho_ji = pj.rho - lr_j;
+        let (lu_i, lw_i, lu_j, lw_j) = if nonconservative {
+            (lu_i, lw_i, lu_j, lw_j)
+        } else {
+            (lu_i / rho_ij, lw_i / rho_ij, lu_j / rho_ji, lw_j / rho_ji)
+        };
+        Faces {
+            rho_ij,
+            rho_ji,
+            u_ij: pi.u + lu_i,
+            w_ij: pi.w + lw_i,
+            u_ji: pj.u - lu_j,
+            w_ji: pj.w - lw_j,
+            e_ij: e_i + le_i,
+            e_ji: e_j - le_j,
+        }
+    }
+
     /// First order: the particles' own states, with energies `e_i`, `e_j`.
     #[inline(always)]
     fn first_order<K: Real>(pi: &Particle<K>, pj: &Particle<K>, e_i: f32, e_j: f32) -> Faces {
@@ -140,29 +196,6 @@ impl Faces {
             e_ji: e_j,
         }
     }
-}
-
-/// The limited MUSCL increments `(i side, j side)` of four reconstructed variables: `k[v]` is
-/// the index of variable v's x gradient in the previous sweep's gradients, `jump[v]` its jump
-/// as the limiter is given it.
-#[inline(always)]
-fn limited<K: Real>(
-    c: &RiemannConsts,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
-    grad_oi: &[f32; 8],
-    grad_oj: &[f32; 8],
-    k: [usize; 4],
-    jump: [f32; 4],
-) -> [(f32, f32); 4] {
-    let (dx_i, dz_i, dx_j, dz_j) = half_distances(pi, pj);
-    let mut out = [(0.0, 0.0); 4];
-    for v in 0..4 {
-        let di = slope(grad_oi, k[v], dx_i, dz_i);
-        let dj = slope(grad_oj, k[v], dx_j, dz_j);
-        out[v] = limiter(c.beta_lim, di, dj, jump[v]);
-    }
-    out
 }
 
 /// The MUSCL half-distances `(dx_i, dz_i, dx_j, dz_j)` to the pair's mid-point.
@@ -201,25 +234,9 @@ pub fn solve<K: Real>(
     drhow: f32,
     dtotal_e: f32,
 ) -> Option<Star> {
-    let f = if !c.tvd {
-        Faces::first_order(pi, pj, e_i, e_j)
-    } else {
-        let jumps = [-drhou, -drhow, -dtotal_e, -drho];
-        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] =
-            limited(c, pi, pj, grad_oi, grad_oj, [2, 4, 6, 0], jumps);
-        let rho_ij = pi.rho + lr_i;
-        let rho_ji = pj.rho - lr_j;
-        Faces {
-            rho_ij,
-            rho_ji,
-            u_ij: pi.u + lu_i / rho_ij,
-            w_ij: pi.w + lw_i / rho_ij,
-            u_ji: pj.u - lu_j / rho_ji,
-            w_ji: pj.w - lw_j / rho_ji,
-            e_ij: e_i + le_i,
-            e_ji: e_j - le_j,
-        }
-    };
+    let (si, sj) = (Side::new(pi, grad_oi, e_i), Side::new(pj, grad_oj, e_j));
+    let jumps = [-drhou, -drhow, -dtotal_e, -drho];
+    let f = Faces::of(c, false, si, sj, [2, 4, 6, 0], jumps);
     hllc(c, false, &f, drx, drz, rr2)
 }
 
@@ -239,23 +256,9 @@ pub fn solve_nonconservative<K: Real>(
     drz: K,
     rr2: f32,
 ) -> Option<Star> {
-    let f = if !c.tvd {
-        Faces::first_order(pi, pj, pi.te, pj.te)
-    } else {
-        let jumps = [pj.u - pi.u, pj.w - pi.w, pj.te - pi.te, pj.rho - pi.rho];
-        let [(lu_i, lu_j), (lw_i, lw_j), (le_i, le_j), (lr_i, lr_j)] =
-            limited(c, pi, pj, grad_oi, grad_oj, [0, 2, 6, 4], jumps);
-        Faces {
-            rho_ij: pi.rho + lr_i,
-            rho_ji: pj.rho - lr_j,
-            u_ij: pi.u + lu_i,
-            w_ij: pi.w + lw_i,
-            u_ji: pj.u - lu_j,
-            w_ji: pj.w - lw_j,
-            e_ij: pi.te + le_i,
-            e_ji: pj.te - le_j,
-        }
-    };
+    let (si, sj) = (Side::new(pi, grad_oi, pi.te), Side::new(pj, grad_oj, pj.te));
+    let jumps = [pj.u - pi.u, pj.w - pi.w, pj.te - pi.te, pj.rho - pi.rho];
+    let f = Faces::of(c, true, si, sj, [0, 2, 6, 4], jumps);
     hllc(c, true, &f, drx, drz, rr2)
 }
 
@@ -357,36 +360,17 @@ fn hllc<K: Real>(
     let s_r = u_r + cs_r * q_r;
     let s_star = u_star;
     let x_over_t = u_0_r;
-    let (rho_h, u_h, w_h, e_h);
-    if s_l > x_over_t {
-        rho_h = rho_l;
-        u_h = u_l;
-        w_h = w_l;
-        e_h = e_l;
+    let (rho_h, u_h, w_h, e_h) = if s_l > x_over_t {
+        (rho_l, u_l, w_l, e_l)
     } else if s_star >= x_over_t {
-        let qf = rho_l * ((s_l - u_l) / (s_l - s_star));
-        rho_h = qf;
-        let rho_u = s_star * qf;
-        let rho_w = w_l * qf;
-        e_h = qf * ((e_l / rho_l) + (s_star - u_l) * (s_star + p_l / (rho_l * (s_l - u_l))));
-        u_h = rho_u / rho_h;
-        w_h = rho_w / rho_h;
+        star_side(rho_l, u_l, w_l, e_l, p_l, s_l, s_star)
     } else if s_r >= x_over_t {
-        let qf = rho_r * ((s_r - u_r) / (s_r - s_star));
-        rho_h = qf;
-        let rho_u = s_star * qf;
-        let rho_w = w_r * qf;
-        e_h = qf * ((e_r / rho_r) + (s_star - u_r) * (s_star + p_r / (rho_r * (s_r - u_r))));
-        u_h = rho_u / rho_h;
-        w_h = rho_w / rho_h;
+        star_side(rho_r, u_r, w_r, e_r, p_r, s_r, s_star)
     } else if s_r < x_over_t {
-        rho_h = rho_r;
-        u_h = u_r;
-        w_h = w_r;
-        e_h = e_r;
+        (rho_r, u_r, w_r, e_r)
     } else {
         return None;
-    }
+    };
     let rho_a = rho_h;
     let u_a = u_h * cos_theta - w_h * sin_theta;
     let w_a = u_h * sin_theta + w_h * cos_theta;
@@ -402,6 +386,25 @@ fn hllc<K: Real>(
         u_0,
         w_0,
     })
+}
+
+/// The HLLC star state `(rho, u, w, E)` of one side of the contact, from that side's state
+/// and wave speed `s` (`s_star`: the contact's).
+#[inline(always)]
+fn star_side(
+    rho: f32,
+    u: f32,
+    w: f32,
+    e: f32,
+    p: f32,
+    s: f32,
+    s_star: f32,
+) -> (f32, f32, f32, f32) {
+    let qf = rho * ((s - u) / (s - s_star));
+    let rho_u = s_star * qf;
+    let rho_w = w * qf;
+    let e_h = qf * ((e / rho) + (s_star - u) * (s_star + p / (rho * (s - u))));
+    (qf, rho_u / qf, rho_w / qf, e_h)
 }
 
 /// `celij/self_BC_Monaghan_RiemannNonConservative_2D.f`: Monaghan's repulsive boundary with the

@@ -420,6 +420,15 @@ impl View<'_> {
                 let mut lane_vd = [f32::MIN; LANES];
                 for s0 in (0..n).step_by(LANES) {
                     let idx: &[u32; LANES] = nbr[s0..s0 + LANES].try_into().expect("padded");
+                    #[cfg(target_arch = "x86_64")]
+                    // SAFETY: AVX2 is checked by `sweep`; the indices are sorted particles or
+                    // the padding particle, all inside every padded column
+                    let lanes = if avx2 {
+                        unsafe { lanes_of_avx2(&cols, idx) }
+                    } else {
+                        lanes_of(&cols, idx)
+                    };
+                    #[cfg(not(target_arch = "x86_64"))]
                     let lanes = lanes_of(&cols, idx);
                     let mut js = [[0.0f32; LANES]; 8];
                     if avx2 {
@@ -607,6 +616,63 @@ fn lanes_of(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lanes {
         ln.bnd[l] = bnd[j];
     }
     ln
+}
+
+/// [`lanes_of`] with AVX2 gathers (one instruction per field).
+///
+/// # Safety
+/// The CPU has AVX2, and every index of `idx` is below the length of every column.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn lanes_of_avx2(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lanes {
+    use std::arch::x86_64::{__m256i, _mm256_loadu_si256};
+    let (c, bnd) = cols;
+    let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
+    Lanes {
+        x: gather8(c[0], vi),
+        z: gather8(c[1], vi),
+        u: gather8(c[2], vi),
+        w: gather8(c[3], vi),
+        rho: gather8(c[4], vi),
+        p: gather8(c[5], vi),
+        pm: gather8(c[6], vi),
+        cs: gather8(c[7], vi),
+        pr: gather8(c[8], vi),
+        pvol: gather8(c[9], vi),
+        bnd: gather8_u32(bnd, vi),
+    }
+}
+
+/// `v[vi[l]]` for the eight lanes.
+///
+/// # Safety
+/// The CPU has AVX2 and every lane of `vi` indexes `v`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn gather8(v: &[f32], vi: std::arch::x86_64::__m256i) -> [f32; LANES] {
+    use std::arch::x86_64::{_mm256_i32gather_ps, _mm256_storeu_ps};
+    let mut o = [0.0f32; LANES];
+    _mm256_storeu_ps(o.as_mut_ptr(), _mm256_i32gather_ps::<4>(v.as_ptr(), vi));
+    o
+}
+
+/// [`gather8`] of a `u32` column.
+///
+/// # Safety
+/// As [`gather8`].
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn gather8_u32(v: &[u32], vi: std::arch::x86_64::__m256i) -> [u32; LANES] {
+    use std::arch::x86_64::{__m256i, _mm256_i32gather_epi32, _mm256_storeu_si256};
+    let mut o = [0u32; LANES];
+    _mm256_storeu_si256(
+        o.as_mut_ptr() as *mut __m256i,
+        _mm256_i32gather_epi32::<4>(v.as_ptr() as *const i32, vi),
+    );
+    o
 }
 
 impl FastEngine {

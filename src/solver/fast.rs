@@ -394,12 +394,21 @@ impl View<'_> {
                 // the neighbours of i: every candidate is written, the count moves on only for
                 // those inside the reach (no branch to mispredict)
                 let cand: usize = runs.iter().map(|&(a, b)| b.saturating_sub(a)).sum();
-                if nbr.len() < cand + LANES {
-                    nbr.resize(cand + LANES, pad);
+                if nbr.len() < cand + 2 * LANES {
+                    nbr.resize(cand + 2 * LANES, pad);
                 }
                 let mut n = 0usize;
                 for &(a, b) in &runs {
                     if a >= b {
+                        continue;
+                    }
+                    #[cfg(target_arch = "x86_64")]
+                    if avx2 {
+                        // SAFETY: AVX2 is checked by `sweep`; the columns are padded by LANES
+                        // and `nbr` has room for LANES past the last candidate
+                        n = unsafe {
+                            list_avx2(xs, zs, bs, a, b, (xi, zi, bi), reach2, &mut nbr, n)
+                        };
                         continue;
                     }
                     let cols = xs[a..b].iter().zip(&zs[a..b]).zip(&bs[a..b]);
@@ -616,6 +625,80 @@ fn lanes_of(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lanes {
         ln.bnd[l] = bnd[j];
     }
     ln
+}
+
+/// For every mask of eight lanes, the lanes that are set, in order, then zeros: the
+/// permutation that packs the set lanes at the front.
+const PACK: [[u32; LANES]; 256] = {
+    let mut t = [[0u32; LANES]; 256];
+    let mut m = 0;
+    while m < 256 {
+        let (mut k, mut l) = (0, 0);
+        while l < LANES {
+            if m & (1 << l) != 0 {
+                t[m][k] = l as u32;
+                k += 1;
+            }
+            l += 1;
+        }
+        m += 1;
+    }
+    t
+};
+
+/// The listing of [`View::row`] over candidates `a..b` in AVX2, eight at a time: the same
+/// distance test (`f32` differences, squares and sum), the indices of those inside the reach
+/// packed into `nbr` from `n` on. Returns the new count.
+///
+/// # Safety
+/// The CPU has AVX2; the columns hold `b + LANES` particles or more; `nbr` holds
+/// `n + (b - a) + LANES` indices or more.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn list_avx2(
+    xs: &[f32],
+    zs: &[f32],
+    bs: &[u32],
+    a: usize,
+    b: usize,
+    (xi, zi, bi): (f32, f32, u32),
+    reach2: f32,
+    nbr: &mut [u32],
+    mut n: usize,
+) -> usize {
+    use std::arch::x86_64::*;
+    debug_assert!(b + LANES <= xs.len() && b + LANES <= zs.len() && b + LANES <= bs.len());
+    debug_assert!(n + (b - a) + LANES <= nbr.len());
+    let (vx, vz) = (_mm256_set1_ps(xi), _mm256_set1_ps(zi));
+    let (vr, vtiny) = (_mm256_set1_ps(reach2), _mm256_set1_ps(1.0e-18));
+    let vb = _mm256_set1_epi32(bi as i32);
+    let iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let mut j = a;
+    while j < b {
+        let drx = _mm256_sub_ps(vx, _mm256_loadu_ps(xs.as_ptr().add(j)));
+        let drz = _mm256_sub_ps(vz, _mm256_loadu_ps(zs.as_ptr().add(j)));
+        let rr2 = _mm256_add_ps(_mm256_mul_ps(drx, drx), _mm256_mul_ps(drz, drz));
+        let inside = _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_LT_OQ>(rr2, vr),
+            _mm256_cmp_ps::<_CMP_GT_OQ>(rr2, vtiny),
+        );
+        let bj = _mm256_loadu_si256(bs.as_ptr().add(j) as *const __m256i);
+        let both = _mm256_cmpeq_epi32(_mm256_and_si256(vb, bj), _mm256_setzero_si256());
+        let mut m = _mm256_movemask_ps(_mm256_and_ps(inside, _mm256_castsi256_ps(both))) as u32;
+        if b - j < LANES {
+            m &= (1u32 << (b - j)) - 1;
+        }
+        let perm = _mm256_loadu_si256(PACK[m as usize].as_ptr() as *const __m256i);
+        let idx = _mm256_add_epi32(_mm256_set1_epi32(j as i32), iota);
+        _mm256_storeu_si256(
+            nbr.as_mut_ptr().add(n) as *mut __m256i,
+            _mm256_permutevar8x32_epi32(idx, perm),
+        );
+        n += m.count_ones() as usize;
+        j += LANES;
+    }
+    n
 }
 
 /// [`lanes_of`] with AVX2 gathers (one instruction per field).

@@ -424,9 +424,17 @@ impl View<'_> {
                 if n == 0 {
                     continue;
                 }
-                let pi = e.particle(i);
-                let mut hs = [[0.0f32; LANES]; 8];
-                let mut lane_vd = [f32::MIN; LANES];
+                let home = Home {
+                    c: self.c,
+                    vort: self.vort,
+                    pi: e.particle(i),
+                    bi,
+                };
+                let mut sums = LaneSums {
+                    home: [[0.0; LANES]; 8],
+                    nbr: [[0.0; LANES]; 8],
+                    vd: [f32::MIN; LANES],
+                };
                 for s0 in (0..n).step_by(LANES) {
                     let idx: &[u32; LANES] = nbr[s0..s0 + LANES].try_into().expect("padded");
                     #[cfg(target_arch = "x86_64")]
@@ -439,46 +447,25 @@ impl View<'_> {
                     };
                     #[cfg(not(target_arch = "x86_64"))]
                     let lanes = lanes_of(&cols, idx);
-                    let mut js = [[0.0f32; LANES]; 8];
                     if avx2 {
                         #[cfg(target_arch = "x86_64")]
                         // SAFETY: the CPU has AVX2 (checked by `sweep`)
                         unsafe {
-                            pairs_avx2::<Kern, Visc>(
-                                self.c,
-                                self.vort,
-                                &pi,
-                                bi,
-                                &lanes,
-                                &mut hs,
-                                &mut js,
-                                &mut lane_vd,
-                            )
+                            pairs_avx2::<Kern, Visc>(&home, &lanes, &mut sums)
                         };
                     } else {
-                        pairs::<Kern, Visc>(
-                            self.c,
-                            self.vort,
-                            &pi,
-                            bi,
-                            &lanes,
-                            &mut hs,
-                            &mut js,
-                            &mut lane_vd,
-                        );
+                        pairs::<Kern, Visc>(&home, &lanes, &mut sums);
                     }
                     for (l, &j) in idx[..(n - s0).min(LANES)].iter().enumerate() {
-                        let o = &mut out[j as usize - off];
-                        for q in 0..8 {
-                            o[q] += js[q][l];
+                        for (o, s) in out[j as usize - off].iter_mut().zip(&sums.nbr) {
+                            *o += s[l];
                         }
                     }
                 }
-                let o = &mut out[i - off];
-                for q in 0..8 {
-                    o[q] += lane_sum(&hs[q]);
+                for (o, s) in out[i - off].iter_mut().zip(&sums.home) {
+                    *o += lane_sum(s);
                 }
-                vd = lane_vd.iter().fold(vd, |a, &b| a.max(b));
+                vd = sums.vd.iter().fold(vd, |a, &b| a.max(b));
                 evals += n as u64;
             }
         }
@@ -495,75 +482,53 @@ fn lane_sum(s: &[f32; LANES]) -> f32 {
 /// Eight neighbours of one home particle, copied into lanes.
 #[derive(Clone, Copy, Default)]
 struct Lanes {
-    x: [f32; LANES],
-    z: [f32; LANES],
-    u: [f32; LANES],
-    w: [f32; LANES],
-    rho: [f32; LANES],
-    p: [f32; LANES],
-    pm: [f32; LANES],
-    cs: [f32; LANES],
-    pr: [f32; LANES],
-    pvol: [f32; LANES],
+    /// the columns of [`Columns`], lane by lane
+    c: [[f32; LANES]; NCOL],
     bnd: [u32; LANES],
+}
+
+/// The home particle of [`pairs`], with what its pairs read besides the lanes.
+struct Home<'a> {
+    c: &'a PairConsts,
+    vort: bool,
+    pi: Particle<f32>,
+    /// 1 for a boundary particle
+    bi: u32,
+}
+
+/// What [`pairs`] adds into: the home particle's sums lane by lane, the neighbours' sums of
+/// the latest chunk (ax, az, ar, ux, wx, ate, curl_a, curl_b, sum by sum, so the lanes
+/// vectorise), and the largest `visc_dt` candidate per lane.
+struct LaneSums {
+    home: [[f32; LANES]; 8],
+    nbr: [[f32; LANES]; 8],
+    vd: [f32; LANES],
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline(never)]
-#[allow(clippy::too_many_arguments)]
-unsafe fn pairs_avx2<Kern: Kernel, Visc: Viscosity>(
-    c: &PairConsts,
-    vort: bool,
-    pi: &Particle<f32>,
-    bi: u32,
-    ln: &Lanes,
-    hs: &mut [[f32; LANES]; 8],
-    js: &mut [[f32; LANES]; 8],
-    vd: &mut [f32; LANES],
-) {
-    pairs::<Kern, Visc>(c, vort, pi, bi, ln, hs, js, vd)
+unsafe fn pairs_avx2<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut LaneSums) {
+    pairs::<Kern, Visc>(h, ln, sums)
 }
 
-/// The pairs of home particle `pi` with the eight particles of `ln`, one per lane (the
+/// The pairs of the home particle with the eight particles of `ln`, one per lane (the
 /// compiler turns the loop into 8-wide instructions). The home particle's sums are added
-/// into `hs`, the neighbours' written into `js` (ax, az, ar, ux, wx, ate, curl_a, curl_b,
-/// sum by sum); a lane outside the reach (the padding) adds zero.
+/// into `sums.home`, the neighbours' written into `sums.nbr`; a lane outside the reach (the
+/// padding) adds zero.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn pairs<Kern: Kernel, Visc: Viscosity>(
-    c: &PairConsts,
-    vort: bool,
-    pi: &Particle<f32>,
-    bi: u32,
-    ln: &Lanes,
-    hs: &mut [[f32; LANES]; 8],
-    js: &mut [[f32; LANES]; 8],
-    vd: &mut [f32; LANES],
-) {
+fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut LaneSums) {
+    let (pi, bi, vort) = (&h.pi, h.bi, h.vort);
+    let (hs, js, vd) = (&mut sums.home, &mut sums.nbr, &mut sums.vd);
     // a local copy, so that every constant is known to be readable in every lane
-    let c = *c;
+    let c = *h.c;
     let reach2 = c.kc.reach2;
     let zero_tau = [0.0f32; 3];
     // the vorticity test of pair_sums reads only whether each index is below nb
     let side = |b: u32| if b != 0 { 0 } else { c.nb };
     let side_i = side(bi);
     for l in 0..LANES {
-        let pj = Particle {
-            x: ln.x[l],
-            z: ln.z[l],
-            u: ln.u[l],
-            w: ln.w[l],
-            rho: ln.rho[l],
-            p: ln.p[l],
-            pm: ln.pm[l],
-            cs: ln.cs[l],
-            te: 0.0,
-            pr: ln.pr[l],
-            pvol: ln.pvol[l],
-            one_over_rho: 0.0,
-            iflag: 1,
-        };
+        let pj = sorted_particle(std::array::from_fn(|k| ln.c[k][l]));
         let drx = pi.x - pj.x;
         let drz = pi.z - pj.z;
         let rr2 = drx * drx + drz * drz;
@@ -602,8 +567,31 @@ fn pairs<Kern: Kernel, Visc: Viscosity>(
     }
 }
 
-/// The sorted arrays a lane reads, in the order of [`Lanes`]'s fields (bnd last, as bits).
-type Columns<'a> = [&'a [f32]; 10];
+/// The number of f32 columns of a sorted particle.
+const NCOL: usize = 10;
+
+/// The sorted f32 arrays, in the order x, z, u, w, rho, p, pm, cs, pr, pvol.
+type Columns<'a> = [&'a [f32]; NCOL];
+
+/// A sorted particle as the pair formulas read it, from its columns (in [`Columns`]' order).
+#[inline(always)]
+fn sorted_particle([x, z, u, w, rho, p, pm, cs, pr, pvol]: [f32; NCOL]) -> Particle<f32> {
+    Particle {
+        x,
+        z,
+        u,
+        w,
+        rho,
+        p,
+        pm,
+        cs,
+        te: 0.0,
+        pr,
+        pvol,
+        one_over_rho: 0.0,
+        iflag: 1,
+    }
+}
 
 /// The sorted particles `idx` copied into lanes.
 #[inline(always)]
@@ -612,16 +600,9 @@ fn lanes_of(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lanes {
     let mut ln = Lanes::default();
     for (l, &j) in idx.iter().enumerate() {
         let j = j as usize;
-        ln.x[l] = c[0][j];
-        ln.z[l] = c[1][j];
-        ln.u[l] = c[2][j];
-        ln.w[l] = c[3][j];
-        ln.rho[l] = c[4][j];
-        ln.p[l] = c[5][j];
-        ln.pm[l] = c[6][j];
-        ln.cs[l] = c[7][j];
-        ln.pr[l] = c[8][j];
-        ln.pvol[l] = c[9][j];
+        for (lane, col) in ln.c.iter_mut().zip(c) {
+            lane[l] = col[j];
+        }
         ln.bnd[l] = bnd[j];
     }
     ln
@@ -712,19 +693,12 @@ unsafe fn lanes_of_avx2(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lan
     use std::arch::x86_64::{__m256i, _mm256_loadu_si256};
     let (c, bnd) = cols;
     let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
-    Lanes {
-        x: gather8(c[0], vi),
-        z: gather8(c[1], vi),
-        u: gather8(c[2], vi),
-        w: gather8(c[3], vi),
-        rho: gather8(c[4], vi),
-        p: gather8(c[5], vi),
-        pm: gather8(c[6], vi),
-        cs: gather8(c[7], vi),
-        pr: gather8(c[8], vi),
-        pvol: gather8(c[9], vi),
-        bnd: gather8_u32(bnd, vi),
+    let mut ln = Lanes::default();
+    for (lane, col) in ln.c.iter_mut().zip(c) {
+        *lane = gather8(col, vi);
     }
+    ln.bnd = gather8_u32(bnd, vi);
+    ln
 }
 
 /// `v[vi[l]]` for the eight lanes.
@@ -775,20 +749,6 @@ impl FastEngine {
     /// Sorted particle `s` as the pair formulas read it.
     #[inline(always)]
     fn particle(&self, s: usize) -> Particle<f32> {
-        Particle {
-            x: self.x[s],
-            z: self.z[s],
-            u: self.u[s],
-            w: self.w[s],
-            rho: self.rho[s],
-            p: self.p[s],
-            pm: self.pm[s],
-            cs: self.cs[s],
-            te: 0.0,
-            pr: self.pr[s],
-            pvol: self.pvol[s],
-            one_over_rho: 0.0,
-            iflag: 1,
-        }
+        sorted_particle(self.columns().0.map(|c| c[s]))
     }
 }

@@ -13,8 +13,9 @@
 //!   engines differ by rounding only, which leaves the energy well inside 2 % before impact),
 //!   the record times within 1e-4 relative (the variable time step follows the forces).
 //!
-//! And: the same bytes on 1 and 2 threads; `--resume` bit-identical to an uninterrupted fast
-//! run; options the engine lacks refused before any file is written.
+//! And: the same bytes on 1 and 2 threads, and from the scalar code as from the vector code;
+//! `--resume` bit-identical to an uninterrupted fast run; options the engine lacks refused
+//! before any file is written.
 
 use sphysics::solver::fast::Engine;
 use sphysics::solver::{run, RunOptions};
@@ -157,6 +158,24 @@ fn fast_is_the_same_bytes_on_one_and_two_threads() {
     on_threads(1, || run(&a, &opts(Engine::Fast))).unwrap();
     on_threads(2, || run(&b, &opts(Engine::Fast))).unwrap();
     assert_same_outputs(&a, &b, "differs between 1 and 2 threads");
+    let _ = std::fs::remove_dir_all(&a);
+    let _ = std::fs::remove_dir_all(&b);
+}
+
+#[test]
+fn fast_scalar_code_is_the_same_bytes_as_the_vector_code() {
+    // the scalar path is what a CPU without AVX2 runs; where the CPU has AVX2 the default run
+    // takes the vector path, and both evaluate the same f32 operations in the same order
+    let (Some(a), Some(b)) = (prepared("Case1", "vector"), prepared("Case1", "scalar")) else {
+        return;
+    };
+    run(&a, &opts(Engine::Fast)).unwrap();
+    let scalar = RunOptions {
+        fast_scalar: true,
+        ..opts(Engine::Fast)
+    };
+    run(&b, &scalar).unwrap();
+    assert_same_outputs(&a, &b, "the scalar fast engine differs from the vector one");
     let _ = std::fs::remove_dir_all(&a);
     let _ = std::fs::remove_dir_all(&b);
 }

@@ -127,6 +127,8 @@ pub struct FastEngine {
     ncz: usize,
     /// the sums of every sorted particle: ax, az, ar, ux, wx, ate, curl_a, curl_b
     out: Vec<[f32; 8]>,
+    /// scalar code even where the CPU has AVX2 (`RunOptions::fast_scalar`)
+    scalar: bool,
 }
 
 /// What the sweep reads: the sorted particles and the pair constants.
@@ -137,6 +139,14 @@ struct View<'a> {
 }
 
 impl FastEngine {
+    /// An empty layout; `scalar`: never the AVX2 code.
+    pub fn new(scalar: bool) -> Self {
+        FastEngine {
+            scalar,
+            ..Default::default()
+        }
+    }
+
     /// Bytes held per particle (capacities of the arrays).
     pub fn bytes(&self) -> usize {
         let f = |v: &Vec<f32>| v.capacity() * 4;
@@ -303,7 +313,7 @@ impl View<'_> {
     /// the number of interacting pairs.
     fn sweep<Kern: Kernel, Visc: Viscosity>(&self, out: &mut [[f32; 8]]) -> (f32, u64) {
         #[cfg(target_arch = "x86_64")]
-        let avx2 = std::is_x86_feature_detected!("avx2");
+        let avx2 = !self.e.scalar && std::is_x86_feature_detected!("avx2");
         #[cfg(not(target_arch = "x86_64"))]
         let avx2 = false;
         let e = self.e;

@@ -78,6 +78,9 @@ pub struct RunOptions {
     pub on_output: Option<OutputHook>,
     /// the parity engine (default) or the fast one
     pub engine: fast::Engine,
+    /// the fast engine in scalar code on any CPU (what it runs where the CPU has no AVX2), so
+    /// that tests can compare it with the vector code
+    pub fast_scalar: bool,
 }
 
 /// A callback told the name and simulation time of each particle file once it is written.
@@ -105,6 +108,7 @@ impl Default for RunOptions {
             quiet: false,
             on_output: None,
             engine: fast::Engine::Parity,
+            fast_scalar: false,
         }
     }
 }
@@ -221,7 +225,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
     let mut sim = Sim::<K>::start(dir, opts)?;
     if opts.engine == fast::Engine::Fast {
         fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
-        sim.fast = Some(Box::default());
+        sim.fast = Some(Box::new(fast::FastEngine::new(opts.fast_scalar)));
     }
     if opts.resume {
         let p = dir.join(checkpoint::CKPT_NAME);

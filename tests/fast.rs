@@ -150,56 +150,65 @@ fn case1_fast_matches_parity_before_impact() {
     let _ = std::fs::remove_dir_all(&b);
 }
 
-#[test]
-fn fast_is_the_same_bytes_on_one_and_two_threads() {
-    let (Some(a), Some(b)) = (prepared("Case1", "t1"), prepared("Case1", "t2")) else {
+/// Case1 short run twice, `first` in one scratch folder and `second` in another (tags
+/// `tags`); every output must be the same bytes (`what` names the difference).
+fn same_bytes(tags: [&str; 2], first: impl FnOnce(&Path), second: impl FnOnce(&Path), what: &str) {
+    let (Some(a), Some(b)) = (prepared("Case1", tags[0]), prepared("Case1", tags[1])) else {
         return;
     };
-    on_threads(1, || run(&a, &opts(Engine::Fast))).unwrap();
-    on_threads(2, || run(&b, &opts(Engine::Fast))).unwrap();
-    assert_same_outputs(&a, &b, "differs between 1 and 2 threads");
+    first(&a);
+    second(&b);
+    assert_same_outputs(&a, &b, what);
     let _ = std::fs::remove_dir_all(&a);
     let _ = std::fs::remove_dir_all(&b);
+}
+
+#[test]
+fn fast_is_the_same_bytes_on_one_and_two_threads() {
+    same_bytes(
+        ["t1", "t2"],
+        |a| on_threads(1, || run(a, &opts(Engine::Fast))).unwrap(),
+        |b| on_threads(2, || run(b, &opts(Engine::Fast))).unwrap(),
+        "differs between 1 and 2 threads",
+    );
 }
 
 #[test]
 fn fast_scalar_code_is_the_same_bytes_as_the_vector_code() {
     // the scalar path is what a CPU without AVX2 runs; where the CPU has AVX2 the default run
     // takes the vector path, and both evaluate the same f32 operations in the same order
-    let (Some(a), Some(b)) = (prepared("Case1", "vector"), prepared("Case1", "scalar")) else {
-        return;
-    };
-    run(&a, &opts(Engine::Fast)).unwrap();
     let scalar = RunOptions {
         fast_scalar: true,
         ..opts(Engine::Fast)
     };
-    run(&b, &scalar).unwrap();
-    assert_same_outputs(&a, &b, "the scalar fast engine differs from the vector one");
-    let _ = std::fs::remove_dir_all(&a);
-    let _ = std::fs::remove_dir_all(&b);
+    same_bytes(
+        ["vector", "scalar"],
+        |a| run(a, &opts(Engine::Fast)).unwrap(),
+        |b| run(b, &scalar).unwrap(),
+        "the scalar fast engine differs from the vector one",
+    );
 }
 
 #[test]
 fn fast_resume_continues_bit_identically() {
-    let (Some(a), Some(b)) = (prepared("Case1", "whole"), prepared("Case1", "resumed")) else {
-        return;
-    };
-    run(&a, &opts(Engine::Fast)).unwrap();
     let stop = RunOptions {
         stop_after_part: Some(2),
         ..opts(Engine::Fast)
     };
-    run(&b, &stop).unwrap();
-    assert!(!b.join("PART_0003").exists());
     let resume = RunOptions {
         resume: true,
         ..opts(Engine::Fast)
     };
-    run(&b, &resume).unwrap();
-    assert_same_outputs(&a, &b, "the resumed fast run differs from the whole one");
-    let _ = std::fs::remove_dir_all(&a);
-    let _ = std::fs::remove_dir_all(&b);
+    same_bytes(
+        ["whole", "resumed"],
+        |a| run(a, &opts(Engine::Fast)).unwrap(),
+        |b| {
+            run(b, &stop).unwrap();
+            assert!(!b.join("PART_0003").exists());
+            run(b, &resume).unwrap();
+        },
+        "the resumed fast run differs from the whole one",
+    );
 }
 
 /// Case7 uses Monaghan's repulsive boundary (IBC = 1): refused by name, nothing written.

@@ -47,10 +47,6 @@ pub enum Engine {
     Fast,
 }
 
-/// Cells are the kernel's reach divided by this; a particle's candidates are the rest of its
-/// own cell, the `STENCIL` cells East of it and the `2 STENCIL + 1` cells of each of the
-/// `STENCIL` rows above (the smaller the cells, the fewer candidates outside the reach).
-const STENCIL: usize = 1;
 /// Padding particles after the sorted ones.
 const LANES: usize = 8;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
@@ -277,7 +273,7 @@ impl FastEngine {
         vort: bool,
     ) -> (f32, u64) {
         ac_begin::<K, Kern>(g, p, acc, c, per, 0, nstart, vort);
-        self.sort(p, c.nb, c.kc.reach2.sqrt() / STENCIL as f32);
+        self.sort(p, c.nb, c.kc.reach2.sqrt());
         let n = self.idx.len();
         let mut out = std::mem::take(&mut self.out);
         out.clear();
@@ -304,10 +300,10 @@ impl FastEngine {
 }
 
 impl View<'_> {
-    /// Every pair once, scattered into both particles: cell rows are swept in `STENCIL + 1`
-    /// phases (with cells as wide as the reach: the even rows on all threads at once, then
-    /// the odd rows). A home row's pairs reach only into that row and the `STENCIL` above it,
-    /// so the rows swept together never write the same particle, and a particle receives its sums in an order set by the sorted layout
+    /// Every pair once, scattered into both particles: cell rows are swept in two phases,
+    /// the even rows on all threads at once, then the odd rows. A home row's pairs reach
+    /// only into that row and the one above it, so the rows swept together never write the
+    /// same particle, and a particle receives its sums in an order set by the sorted layout
     /// alone (its own row's sweep and the sweep of the row below, in a fixed phase order):
     /// the same bytes on any number of threads. Returns the largest `visc_dt` candidate and
     /// the number of interacting pairs.
@@ -320,13 +316,13 @@ impl View<'_> {
         let (ncx, ncz) = (e.ncx, e.ncz);
         let row_start = |r: usize| e.start[(r * ncx).min(ncx * ncz)] as usize;
         let (mut vd, mut evals) = (f32::MIN, 0u64);
-        for phase in 0..=STENCIL {
+        for phase in 0..2 {
             // the write range of home row r: its own particles and those of row r + 1
             let mut tasks: Vec<(usize, usize, &mut [[f32; 8]])> = Vec::new();
             let mut rest: &mut [[f32; 8]] = out;
             let mut taken = 0usize;
-            for r in (phase..ncz).step_by(STENCIL + 1) {
-                let (a, b) = (row_start(r), row_start(r + STENCIL + 1));
+            for r in (phase..ncz).step_by(2) {
+                let (a, b) = (row_start(r), row_start(r + 2));
                 let (_, tail) = std::mem::take(&mut rest).split_at_mut(a - taken);
                 let (mine, tail) = tail.split_at_mut(b - a);
                 tasks.push((r, a, mine));
@@ -387,20 +383,19 @@ impl View<'_> {
         for cx in 0..ncx {
             let k = r * ncx + cx;
             let (ha, hb) = (e.start[k] as usize, e.start[k + 1] as usize);
-            let east = e.start[(k + STENCIL + 1).min(r * ncx + ncx)] as usize;
-            let mut runs = [(0usize, 0usize); STENCIL + 1];
-            for (d, run) in runs.iter_mut().enumerate().skip(1) {
-                if r + d < ncz {
-                    let up = (r + d) * ncx;
-                    *run = (
-                        e.start[up + cx.saturating_sub(STENCIL)] as usize,
-                        e.start[up + (cx + STENCIL + 1).min(ncx)] as usize,
-                    );
-                }
-            }
+            let east = e.start[(k + 2).min(r * ncx + ncx)] as usize;
+            let above = if r + 1 < ncz {
+                let up = (r + 1) * ncx;
+                (
+                    e.start[up + cx.saturating_sub(1)] as usize,
+                    e.start[up + (cx + 2).min(ncx)] as usize,
+                )
+            } else {
+                (0, 0)
+            };
             for i in ha..hb {
                 let (xi, zi, bi) = (e.x[i], e.z[i], e.bnd[i]);
-                runs[0] = (i + 1, east);
+                let runs = [(i + 1, east), above];
                 // the neighbours of i: every candidate is written, the count moves on only for
                 // those inside the reach (no branch to mispredict)
                 let cand: usize = runs.iter().map(|&(a, b)| b.saturating_sub(a)).sum();
@@ -437,7 +432,7 @@ impl View<'_> {
                 let home = Home {
                     c: self.c,
                     vort: self.vort,
-                    pi: e.particle(i),
+                    pi: sorted_particle(cols.0.map(|c| c[i])),
                     bi,
                 };
                 let mut sums = LaneSums {
@@ -752,13 +747,5 @@ impl FastEngine {
             ],
             &self.bnd,
         )
-    }
-}
-
-impl FastEngine {
-    /// Sorted particle `s` as the pair formulas read it.
-    #[inline(always)]
-    fn particle(&self, s: usize) -> Particle<f32> {
-        sorted_particle(self.columns().0.map(|c| c[s]))
     }
 }

@@ -5,14 +5,16 @@
 //! EoS, density filters, moving boundaries, outputs, checkpoint) is the parity engine's code.
 //! At every force evaluation (`ac`):
 //! - the active particles are sorted by cell (a counting sort over a grid of cells as wide as
-//!   the kernel's support, stable, so the order depends only on the positions) into a
-//!   structure of f32 arrays;
+//!   the kernel's support, stable, so the order depends only on the positions) into f32
+//!   columns of x, z and the boundary flag, and one aligned 32-byte record per particle of
+//!   the rest (u, w, rho, p, pm, cs, pr, pvol);
 //! - every pair is evaluated once, with a half stencil (the later particles of its own cell,
 //!   the cell East of it, the three cells above it: two contiguous runs of the sorted arrays),
 //!   and its sums are added into both particles: the candidates of a particle that lie
 //!   inside the reach are listed first (indices only, without a branch), then evaluated
-//!   eight at a time in vector lanes (AVX2 where the CPU has it), the particle's own sums
-//!   kept in the lanes until its last neighbour, the neighbours' added one by one;
+//!   eight at a time in vector lanes (AVX2 where the CPU has it: x, z and the flag gathered,
+//!   the records loaded and transposed), the particle's own sums kept in the lanes until its
+//!   last neighbour, the neighbours' sums transposed back and added one vector each;
 //! - the rows of cells are swept in two phases, the even rows on all threads at once, then the
 //!   odd ones: a home row writes only into itself and the row above, so rows swept together
 //!   never touch the same particle (no atomics, no locks), and every particle receives its
@@ -103,14 +105,8 @@ pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
 pub struct FastEngine {
     x: Vec<f32>,
     z: Vec<f32>,
-    u: Vec<f32>,
-    w: Vec<f32>,
-    rho: Vec<f32>,
-    p: Vec<f32>,
-    pm: Vec<f32>,
-    cs: Vec<f32>,
-    pr: Vec<f32>,
-    pvol: Vec<f32>,
+    /// the rest of every sorted particle, one record each (see [`Rec`])
+    rec: Vec<Rec>,
     /// 1 for a boundary particle
     bnd: Vec<u32>,
     /// the particle's index in the run's arrays
@@ -148,14 +144,7 @@ impl FastEngine {
         let f = |v: &Vec<f32>| v.capacity() * 4;
         f(&self.x)
             + f(&self.z)
-            + f(&self.u)
-            + f(&self.w)
-            + f(&self.rho)
-            + f(&self.p)
-            + f(&self.pm)
-            + f(&self.cs)
-            + f(&self.pr)
-            + f(&self.pvol)
+            + self.rec.capacity() * std::mem::size_of::<Rec>()
             + self.bnd.capacity() * 4
             + self.idx.capacity() * 4
             + self.cell.capacity() * 4
@@ -211,25 +200,18 @@ impl FastEngine {
         }
         let n = self.start[ncell] as usize;
         let m = n + LANES;
-        for v in [
-            &mut self.x,
-            &mut self.z,
-            &mut self.u,
-            &mut self.w,
-            &mut self.rho,
-            &mut self.p,
-            &mut self.pm,
-            &mut self.cs,
-            &mut self.pr,
-            &mut self.pvol,
-        ] {
+        for v in [&mut self.x, &mut self.z] {
             v.clear();
             v.resize(m, 0.0);
         }
+        self.rec.clear();
+        self.rec.resize(m, Rec::default());
         // far away from everything, so that padding lanes never pass the distance test
         self.x[n..].fill(f32::MAX);
         self.z[n..].fill(f32::MAX);
-        self.rho[n..].fill(1.0);
+        for r in &mut self.rec[n..] {
+            r.0[REC_RHO] = 1.0;
+        }
         self.bnd.clear();
         self.bnd.resize(m, 0);
         self.idx.clear();
@@ -243,14 +225,7 @@ impl FastEngine {
             next[k as usize] += 1;
             self.x[s] = q.x.to_f32();
             self.z[s] = q.z.to_f32();
-            self.u[s] = q.u;
-            self.w[s] = q.w;
-            self.rho[s] = q.rho;
-            self.p[s] = q.p;
-            self.pm[s] = q.pm;
-            self.cs[s] = q.cs;
-            self.pr[s] = q.pr;
-            self.pvol[s] = q.pvol;
+            self.rec[s] = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
             self.bnd[s] = (i < nb) as u32;
             self.idx[s] = i as u32;
         }
@@ -432,7 +407,7 @@ impl View<'_> {
                 let home = Home {
                     c: self.c,
                     vort: self.vort,
-                    pi: sorted_particle(cols.0.map(|c| c[i])),
+                    pi: sorted_particle(cols.particle(i)),
                     bi,
                 };
                 let mut sums = LaneSums {
@@ -461,7 +436,15 @@ impl View<'_> {
                     } else {
                         pairs::<Kern, Visc>(&home, &lanes, &mut sums);
                     }
-                    for (l, &j) in idx[..(n - s0).min(LANES)].iter().enumerate() {
+                    let live = &idx[..(n - s0).min(LANES)];
+                    #[cfg(target_arch = "x86_64")]
+                    if avx2 {
+                        // SAFETY: AVX2 is checked by `sweep`; every live index is a sorted
+                        // particle of this row's write range
+                        unsafe { scatter_avx2(&sums.nbr, live, off, out) };
+                        continue;
+                    }
+                    for (l, &j) in live.iter().enumerate() {
                         for (o, s) in out[j as usize - off].iter_mut().zip(&sums.nbr) {
                             *o += s[l];
                         }
@@ -572,11 +555,39 @@ fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut Lan
     }
 }
 
-/// The number of f32 columns of a sorted particle.
+/// The number of f32 values of a sorted particle: x, z and its [`Rec`].
 const NCOL: usize = 10;
 
-/// The sorted f32 arrays, in the order x, z, u, w, rho, p, pm, cs, pr, pvol.
-type Columns<'a> = [&'a [f32]; NCOL];
+/// A sorted particle's u, w, rho, p, pm, cs, pr and pvol in one aligned 32-byte record, so
+/// that eight neighbours fill their lanes with eight vector loads and a transposition
+/// (x, z and the boundary flag stay in columns: the listing reads them eight at a time).
+#[derive(Debug, Clone, Copy, Default)]
+#[repr(C, align(32))]
+struct Rec([f32; 8]);
+
+/// Where rho is in a [`Rec`].
+const REC_RHO: usize = 2;
+
+/// The sorted arrays.
+#[derive(Clone, Copy)]
+struct Columns<'a> {
+    x: &'a [f32],
+    z: &'a [f32],
+    rec: &'a [Rec],
+    /// 1 for a boundary particle
+    bnd: &'a [u32],
+}
+
+impl Columns<'_> {
+    /// Sorted particle `i` in the order of [`sorted_particle`].
+    #[inline(always)]
+    fn particle(&self, i: usize) -> [f32; NCOL] {
+        let r = &self.rec[i].0;
+        [
+            self.x[i], self.z[i], r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7],
+        ]
+    }
+}
 
 /// A sorted particle as the pair formulas read it, from its columns (in [`Columns`]' order).
 #[inline(always)]
@@ -600,15 +611,14 @@ fn sorted_particle([x, z, u, w, rho, p, pm, cs, pr, pvol]: [f32; NCOL]) -> Parti
 
 /// The sorted particles `idx` copied into lanes.
 #[inline(always)]
-fn lanes_of(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lanes {
-    let (c, bnd) = cols;
+fn lanes_of(cols: &Columns<'_>, idx: &[u32; LANES]) -> Lanes {
     let mut ln = Lanes::default();
     for (l, &j) in idx.iter().enumerate() {
         let j = j as usize;
-        for (lane, col) in ln.c.iter_mut().zip(c) {
-            lane[l] = col[j];
+        for (lane, v) in ln.c.iter_mut().zip(cols.particle(j)) {
+            lane[l] = v;
         }
-        ln.bnd[l] = bnd[j];
+        ln.bnd[l] = cols.bnd[j];
     }
     ln
 }
@@ -687,23 +697,89 @@ unsafe fn list_avx2(
     n
 }
 
-/// [`lanes_of`] with AVX2 gathers (one instruction per field).
+/// The neighbours' sums of one chunk added into their rows of `out`: `nbr[q][l]` into
+/// `out[live[l] - off][q]`. The 8 x 8 block is transposed in registers so that each
+/// neighbour's eight sums are added with one vector addition; every element receives the
+/// same single addition as in the scalar loop, so the bytes are the same.
+///
+/// # Safety
+/// The CPU has AVX2; `live` holds at most [`LANES`] indices, each `off` or more and below
+/// `off + out.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn scatter_avx2(nbr: &[[f32; LANES]; 8], live: &[u32], off: usize, out: &mut [[f32; 8]]) {
+    use std::arch::x86_64::*;
+    let rows: [__m256; 8] = std::array::from_fn(|q| _mm256_loadu_ps(nbr[q].as_ptr()));
+    // column l of the block: the eight sums of neighbour l
+    let col = transpose8(rows);
+    debug_assert!(live.len() <= LANES);
+    for (c, &j) in col.iter().zip(live) {
+        let o = out[j as usize - off].as_mut_ptr();
+        _mm256_storeu_ps(o, _mm256_add_ps(_mm256_loadu_ps(o), *c));
+    }
+}
+
+/// [`lanes_of`] in AVX2: x, z and the boundary flag gathered (one instruction each), the
+/// eight records loaded and transposed into the other eight lanes.
 ///
 /// # Safety
 /// The CPU has AVX2, and every index of `idx` is below the length of every column.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn lanes_of_avx2(cols: &(Columns<'_>, &[u32]), idx: &[u32; LANES]) -> Lanes {
-    use std::arch::x86_64::{__m256i, _mm256_loadu_si256};
-    let (c, bnd) = cols;
+unsafe fn lanes_of_avx2(cols: &Columns<'_>, idx: &[u32; LANES]) -> Lanes {
+    use std::arch::x86_64::*;
+    debug_assert!(idx.iter().all(|&j| (j as usize) < cols.rec.len()));
     let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
     let mut ln = Lanes::default();
-    for (lane, col) in ln.c.iter_mut().zip(c) {
-        *lane = gather8(col, vi);
+    ln.c[0] = gather8(cols.x, vi);
+    ln.c[1] = gather8(cols.z, vi);
+    ln.bnd = gather8_u32(cols.bnd, vi);
+    let rec = cols.rec.as_ptr();
+    let rows: [__m256; 8] =
+        std::array::from_fn(|l| _mm256_load_ps((*rec.add(idx[l] as usize)).0.as_ptr()));
+    for (lane, v) in ln.c[2..].iter_mut().zip(transpose8(rows)) {
+        _mm256_storeu_ps(lane.as_mut_ptr(), v);
     }
-    ln.bnd = gather8_u32(bnd, vi);
     ln
+}
+
+/// The 8 x 8 transposition of `r` (row q, lane l into row l, lane q).
+///
+/// # Safety
+/// The CPU has AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn transpose8(r: [std::arch::x86_64::__m256; 8]) -> [std::arch::x86_64::__m256; 8] {
+    use std::arch::x86_64::*;
+    let t0 = _mm256_unpacklo_ps(r[0], r[1]);
+    let t1 = _mm256_unpackhi_ps(r[0], r[1]);
+    let t2 = _mm256_unpacklo_ps(r[2], r[3]);
+    let t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    let t4 = _mm256_unpacklo_ps(r[4], r[5]);
+    let t5 = _mm256_unpackhi_ps(r[4], r[5]);
+    let t6 = _mm256_unpacklo_ps(r[6], r[7]);
+    let t7 = _mm256_unpackhi_ps(r[6], r[7]);
+    let s0 = _mm256_shuffle_ps::<0x44>(t0, t2);
+    let s1 = _mm256_shuffle_ps::<0xEE>(t0, t2);
+    let s2 = _mm256_shuffle_ps::<0x44>(t1, t3);
+    let s3 = _mm256_shuffle_ps::<0xEE>(t1, t3);
+    let s4 = _mm256_shuffle_ps::<0x44>(t4, t6);
+    let s5 = _mm256_shuffle_ps::<0xEE>(t4, t6);
+    let s6 = _mm256_shuffle_ps::<0x44>(t5, t7);
+    let s7 = _mm256_shuffle_ps::<0xEE>(t5, t7);
+    [
+        _mm256_permute2f128_ps::<0x20>(s0, s4),
+        _mm256_permute2f128_ps::<0x20>(s1, s5),
+        _mm256_permute2f128_ps::<0x20>(s2, s6),
+        _mm256_permute2f128_ps::<0x20>(s3, s7),
+        _mm256_permute2f128_ps::<0x31>(s0, s4),
+        _mm256_permute2f128_ps::<0x31>(s1, s5),
+        _mm256_permute2f128_ps::<0x31>(s2, s6),
+        _mm256_permute2f128_ps::<0x31>(s3, s7),
+    ]
 }
 
 /// `v[vi[l]]` for the eight lanes.
@@ -739,13 +815,12 @@ unsafe fn gather8_u32(v: &[u32], vi: std::arch::x86_64::__m256i) -> [u32; LANES]
 
 impl FastEngine {
     /// The sorted arrays, for [`lanes_of`].
-    fn columns(&self) -> (Columns<'_>, &[u32]) {
-        (
-            [
-                &self.x, &self.z, &self.u, &self.w, &self.rho, &self.p, &self.pm, &self.cs,
-                &self.pr, &self.pvol,
-            ],
-            &self.bnd,
-        )
+    fn columns(&self) -> Columns<'_> {
+        Columns {
+            x: &self.x,
+            z: &self.z,
+            rec: &self.rec,
+            bnd: &self.bnd,
+        }
     }
 }

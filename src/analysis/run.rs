@@ -40,6 +40,53 @@ pub fn decimal(v: f32) -> f64 {
     format!("{v}").parse().unwrap_or(v as f64)
 }
 
+/// The box the wall particles span: a fluid particle outside it is a lost particle. The
+/// solver (`check_limits`) takes a particle that leaves the container out of the run and parks
+/// it at x = 2·xmax, z = 0, where it stays in every later PART file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WallBox {
+    x0: f64,
+    x1: f64,
+    z0: f64,
+}
+
+impl WallBox {
+    /// The box of these wall positions; `None` without any.
+    pub fn of(walls: impl Iterator<Item = [f64; 2]>) -> Option<WallBox> {
+        walls.fold(None, |b, [x, z]| {
+            let b = b.unwrap_or(WallBox {
+                x0: x,
+                x1: x,
+                z0: z,
+            });
+            Some(WallBox {
+                x0: b.x0.min(x),
+                x1: b.x1.max(x),
+                z0: b.z0.min(z),
+            })
+        })
+    }
+
+    /// Whether a fluid particle at `[x, z]` is still in the tank: no further than one spacing
+    /// `dx` beyond the walls' leftmost or rightmost x, nor below their lowest z.
+    pub fn holds(&self, [x, z]: [f64; 2], dx: f64) -> bool {
+        x >= self.x0 - dx && x <= self.x1 + dx && z >= self.z0 - dx
+    }
+}
+
+/// The fluid particles that are still in the tank ([`WallBox::holds`]); without wall
+/// particles, all of them.
+pub fn inside_walls(
+    boundary: &[[f64; 2]],
+    fluid: impl Iterator<Item = [f64; 2]>,
+    dx: f64,
+) -> Vec<[f64; 2]> {
+    match WallBox::of(boundary.iter().copied()) {
+        Some(b) => fluid.filter(|&q| b.holds(q, dx)).collect(),
+        None => fluid.collect(),
+    }
+}
+
 impl RunDir {
     /// Reads `DIR/INDAT`.
     pub fn open(dir: &Path) -> Result<RunDir> {
@@ -124,10 +171,12 @@ impl RunDir {
         let nb = self.indat.nb as usize;
         let recs = legacy_format::part::parse::<f64>(&name, &text, np)?;
         let pos = |r: &legacy_format::part::PartRecord<f64>| [r.x, r.z];
+        let boundary: Vec<[f64; 2]> = recs[..nb].iter().map(pos).collect();
+        let fluid = inside_walls(&boundary, recs[nb..].iter().map(pos), self.dx());
         Ok(Snapshot {
             time: f.time,
-            boundary: recs[..nb].iter().map(pos).collect(),
-            fluid: recs[nb..].iter().map(pos).collect(),
+            boundary,
+            fluid,
         })
     }
 
@@ -147,5 +196,29 @@ impl RunDir {
             .par_iter()
             .map(|fr| self.read(fr).and_then(|s| f(&s)))
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::inside_walls;
+
+    #[test]
+    fn a_parked_lost_particle_is_not_fluid() {
+        // walls of a 1 m x 0.5 m tank; a lost particle parked at x = 2 xmax, z = 0
+        let walls = [[0.0, 0.0], [1.0, 0.0], [0.0, 0.5], [1.0, 0.5]];
+        let fluid = [
+            [0.5, 0.1],
+            [1.005, 0.2],
+            [2.0, 0.0],
+            [0.3, -0.5],
+            [-0.2, 0.1],
+        ];
+        let kept = inside_walls(&walls, fluid.into_iter(), 0.01);
+        assert_eq!(kept, vec![[0.5, 0.1], [1.005, 0.2]]);
+        assert_eq!(
+            inside_walls(&[], fluid.into_iter(), 0.01).len(),
+            fluid.len()
+        );
     }
 }

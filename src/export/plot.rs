@@ -13,6 +13,7 @@
 use super::run_folder::{
     dt_rows, Frame, RunFolder, KIND_FIXED, KIND_FLOATING, KIND_FLUID, KIND_MOVING,
 };
+use crate::analysis::run::WallBox;
 use crate::chart::{self, FONT};
 use anyhow::{anyhow, bail, Context};
 use plotters::coord::ranged1d::ValueFormatter;
@@ -180,11 +181,20 @@ pub fn frame_png(
 ) -> anyhow::Result<()> {
     let parts = run.particles(&frame.name)?;
     let values = field_values(run, frame, field)?;
-    let fluid = |i: usize| run.kinds[i] == KIND_FLUID;
-    let Some(xr) = finite_range(parts.x.iter().copied()) else {
+    let dx = run.indat.dx.abs().max(run.indat.dz.abs());
+    // lost particles (parked outside the tank by the solver) are neither drawn nor framed
+    let walls = WallBox::of(
+        (0..run.np)
+            .filter(|&i| run.kinds[i] != KIND_FLUID)
+            .map(|i| [parts.x[i], parts.z[i]]),
+    );
+    let shown = |i: usize| walls.is_none_or(|b| b.holds([parts.x[i], parts.z[i]], dx));
+    let fluid = |i: usize| run.kinds[i] == KIND_FLUID && shown(i);
+    let framed = |i: usize| run.kinds[i] != KIND_FLUID || fluid(i);
+    let Some(xr) = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts.x[i])) else {
         bail!("{}: no finite position", run.path(&frame.name).display());
     };
-    let zr = finite_range(parts.z.iter().copied()).unwrap_or(xr);
+    let zr = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts.z[i])).unwrap_or(xr);
     let range = finite_range((0..run.np).filter(|&i| fluid(i)).map(|i| values[i]));
     let (vmin, vmax) = match (field, range) {
         (_, None) => (0.0, 1.0),
@@ -216,7 +226,6 @@ pub fn frame_png(
         time_text(frame.time),
         field.key()
     );
-    let dx = run.indat.dx.abs().max(run.indat.dz.abs());
     write_png(out, size, &title, |body| {
         let (w, _) = body.dim_in_pixel();
         let (main, bar) = body.split_horizontally(w.saturating_sub(150));

@@ -111,7 +111,8 @@ pub struct FastEngine {
     bnd: Vec<u32>,
     /// the particle's index in the run's arrays
     idx: Vec<u32>,
-    /// cell of every run particle (scratch of the sort)
+    /// cell of every run particle while sorting, then its sorted position (`u32::MAX`:
+    /// inactive)
     cell: Vec<u32>,
     /// first sorted particle of every cell, and one past the last
     start: Vec<u32>,
@@ -153,18 +154,29 @@ impl FastEngine {
     }
 
     /// Counting sort of the active particles by cell, into the arrays (padded by `LANES`
-    /// far-away particles so that a lane group never reads past the end).
+    /// far-away particles so that a lane group never reads past the end). The bounds, the
+    /// cells and the copy into the sorted arrays run on all threads; the counting and the
+    /// stable placement of the indices are one serial pass each. Afterwards `cell` holds
+    /// every run particle's sorted position (`u32::MAX` for an inactive one).
     fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
-        let (mut x0, mut z0, mut x1, mut z1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
-        for q in p.iter().filter(|q| q.iflag != 0) {
+        const MIN_LEN: usize = 4096;
+        let bounds = |(x0, z0, x1, z1): (f32, f32, f32, f32), q: &Particle<K>| {
             let (x, z) = (q.x.to_f32(), q.z.to_f32());
-            if x.is_finite() && z.is_finite() {
-                x0 = x0.min(x);
-                x1 = x1.max(x);
-                z0 = z0.min(z);
-                z1 = z1.max(z);
+            if q.iflag != 0 && x.is_finite() && z.is_finite() {
+                (x0.min(x), z0.min(z), x1.max(x), z1.max(z))
+            } else {
+                (x0, z0, x1, z1)
             }
-        }
+        };
+        let none = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
+        let (mut x0, mut z0, mut x1, mut z1) = p
+            .par_iter()
+            .with_min_len(MIN_LEN)
+            .fold(|| none, bounds)
+            .reduce(
+                || none,
+                |a, b| (a.0.min(b.0), a.1.min(b.1), a.2.max(b.2), a.3.max(b.3)),
+            );
         if x0 > x1 {
             (x0, x1, z0, z1) = (0.0, 0.0, 0.0, 0.0);
         }
@@ -181,54 +193,67 @@ impl FastEngine {
         self.ncx = ncx;
         self.ncz = ncz;
         let ncell = ncx * ncz;
-        self.cell.clear();
+        p.par_iter()
+            .with_min_len(MIN_LEN)
+            .map(|q| {
+                if q.iflag == 0 {
+                    return u32::MAX;
+                }
+                let cx = (((q.x.to_f64() - x0) * inv) as usize).min(ncx - 1);
+                let cz = (((q.z.to_f64() - z0) * inv) as usize).min(ncz - 1);
+                (cz * ncx + cx) as u32
+            })
+            .collect_into_vec(&mut self.cell);
         self.start.clear();
         self.start.resize(ncell + 1, 0);
-        for q in p {
-            if q.iflag == 0 {
-                self.cell.push(u32::MAX);
-                continue;
-            }
-            let cx = (((q.x.to_f64() - x0) * inv) as usize).min(ncx - 1);
-            let cz = (((q.z.to_f64() - z0) * inv) as usize).min(ncz - 1);
-            let k = cz * ncx + cx;
-            self.cell.push(k as u32);
-            self.start[k + 1] += 1;
+        for &k in self.cell.iter().filter(|&&k| k != u32::MAX) {
+            self.start[k as usize + 1] += 1;
         }
         for k in 0..ncell {
             self.start[k + 1] += self.start[k];
         }
         let n = self.start[ncell] as usize;
         let m = n + LANES;
+        self.idx.clear();
+        self.idx.resize(n, 0);
+        let mut next: Vec<u32> = self.start[..ncell].to_vec();
+        for (i, k) in self.cell.iter_mut().enumerate() {
+            if *k == u32::MAX {
+                continue;
+            }
+            let s = next[*k as usize];
+            next[*k as usize] += 1;
+            self.idx[s as usize] = i as u32;
+            *k = s;
+        }
         for v in [&mut self.x, &mut self.z] {
             v.clear();
             v.resize(m, 0.0);
         }
         self.rec.clear();
         self.rec.resize(m, Rec::default());
+        self.bnd.clear();
+        self.bnd.resize(m, 0);
         // far away from everything, so that padding lanes never pass the distance test
         self.x[n..].fill(f32::MAX);
         self.z[n..].fill(f32::MAX);
         for r in &mut self.rec[n..] {
             r.0[REC_RHO] = 1.0;
         }
-        self.bnd.clear();
-        self.bnd.resize(m, 0);
-        self.idx.clear();
-        self.idx.resize(n, 0);
-        let mut next: Vec<u32> = self.start[..ncell].to_vec();
-        for (i, (q, &k)) in p.iter().zip(&self.cell).enumerate() {
-            if k == u32::MAX {
-                continue;
-            }
-            let s = next[k as usize] as usize;
-            next[k as usize] += 1;
-            self.x[s] = q.x.to_f32();
-            self.z[s] = q.z.to_f32();
-            self.rec[s] = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
-            self.bnd[s] = (i < nb) as u32;
-            self.idx[s] = i as u32;
-        }
+        self.x[..n]
+            .par_iter_mut()
+            .zip(&mut self.z[..n])
+            .zip(&mut self.rec[..n])
+            .zip(&mut self.bnd[..n])
+            .zip(&self.idx)
+            .with_min_len(MIN_LEN)
+            .for_each(|((((x, z), r), b), &i)| {
+                let q = &p[i as usize];
+                *x = q.x.to_f32();
+                *z = q.z.to_f32();
+                *r = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
+                *b = ((i as usize) < nb) as u32;
+            });
     }
 
     /// `ac_main` in the fast layout: the same start and end, the pair sums of the two-phase sweep. Returns
@@ -255,19 +280,24 @@ impl FastEngine {
         out.resize(n, [0.0; 8]);
         let view = View { e: self, c, vort };
         let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
-        for (s, o) in out.iter().enumerate() {
-            let a = &mut acc[self.idx[s] as usize];
-            a.ax = o[0];
-            a.az = o[1];
-            a.ar = o[2];
-            a.ux = o[3];
-            a.wx = o[4];
-            a.ate = o[5];
-            if vort {
-                a.curl_a = o[6];
-                a.curl_b = o[7];
-            }
-        }
+        // back into the run's order, on all threads (`cell` now holds the sorted positions)
+        acc.par_iter_mut()
+            .zip(&self.cell)
+            .with_min_len(4096)
+            .filter(|(_, &s)| s != u32::MAX)
+            .for_each(|(a, &s)| {
+                let o = &out[s as usize];
+                a.ax = o[0];
+                a.az = o[1];
+                a.ar = o[2];
+                a.ux = o[3];
+                a.wx = o[4];
+                a.ate = o[5];
+                if vort {
+                    a.curl_a = o[6];
+                    a.curl_b = o[7];
+                }
+            });
         self.out = out;
         ac_end(p, acc, rates, c, nstart, eps);
         (if vd > visc_dt { vd } else { visc_dt }, evals)

@@ -208,6 +208,27 @@ fn shipped_decks_pass() {
     assert!(checked >= 2);
 }
 
+/// Every study plan of `inputs/` parses, and so does the deck of every run it makes
+/// (`--emit-jobs` checks them all and runs nothing).
+#[test]
+fn shipped_plans_pass() {
+    let inputs = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs");
+    let d = scratch("plans");
+    let mut checked = 0;
+    for e in std::fs::read_dir(&inputs).unwrap().flatten() {
+        let p = e.path();
+        if p.extension().is_none_or(|x| x != "toml") {
+            continue;
+        }
+        let plan = p.display().to_string();
+        let out = d.join(format!("study{checked}")).display().to_string();
+        let o = sphysics(&d, &["study", &plan, "--out", &out, "--emit-jobs"]);
+        assert!(o.status.success(), "{plan}: {}", err(&o));
+        checked += 1;
+    }
+    assert!(checked >= 3, "only {checked} plans found");
+}
+
 fn generated(tag: &str, deck: &str) -> PathBuf {
     let d = scratch(tag);
     std::fs::write(d.join("deck.txt"), deck).unwrap();

@@ -1,22 +1,27 @@
 //! The fast engine (`--engine fast`) against the parity engine on golden Case1 (short: the dam
-//! break to 0.1 s, four PART outputs and EPART, all before the surge reaches the far wall).
+//! break to 0.1 s, four PART outputs and EPART, all before the surge reaches the far wall) and,
+//! on the Cruchaga dam break at 0.0025 m to 0.05 s (see its test for why not later).
 //!
 //! f32 sums in another order diverge chaotically after impacts, so the comparison is of what a
 //! user reads, with these tolerances:
 //! - the surge front (the largest fluid x) within one particle spacing `dx` of the parity
 //!   run's at every output: the front is made of particles, so one spacing is the resolution
 //!   of the quantity itself;
-//! - the RMSE of the free surface (highest fluid z in columns `dx` wide) below `dx/2`: half
-//!   the resolution of the surface, so a systematic lag of a whole particle layer fails;
+//! - the RMSE of the free surface (`sphysics surface`: the highest fluid particle with two
+//!   fluid neighbours in bins `dx` wide, so that lone droplets do not count) below `dx/2`:
+//!   half the resolution of the surface, so a systematic lag of a whole particle layer fails;
 //! - the total fluid mass exactly equal (masses are copied, never computed);
 //! - the fluid kinetic energy of every ENERGY record within 2 % of the parity run's (the
 //!   engines differ by rounding only, which leaves the energy well inside 2 % before impact),
-//!   the record times within 1e-4 relative (the variable time step follows the forces).
+//!   the record times within one time step (a record is written at the first step past its
+//!   instant, and the variable time step follows the forces).
 //!
 //! And: the same bytes on 1 and 2 threads, and from the scalar code as from the vector code;
 //! `--resume` bit-identical to an uninterrupted fast run; options the engine lacks refused
 //! before any file is written.
 
+use sphysics::analysis::run::{Frame, RunDir};
+use sphysics::analysis::surface::{self, SurfaceOptions};
 use sphysics::solver::fast::Engine;
 use sphysics::solver::{run, RunOptions};
 use std::path::{Path, PathBuf};
@@ -76,19 +81,6 @@ fn nb_dx(dir: &Path) -> (usize, f64) {
     (l[26].parse().unwrap(), l[21].parse().unwrap())
 }
 
-/// The highest fluid particle in every column `dx` wide (by column number).
-fn surface(fluid: &[&Vec<f64>], dx: f64) -> std::collections::BTreeMap<i64, f64> {
-    let mut s = std::collections::BTreeMap::new();
-    for r in fluid {
-        let k = (r[0] / dx).floor() as i64;
-        let e = s.entry(k).or_insert(f64::MIN);
-        if r[1] > *e {
-            *e = r[1];
-        }
-    }
-    s
-}
-
 #[test]
 fn case1_fast_matches_parity_before_impact() {
     let (Some(a), Some(b)) = (prepared("Case1", "parity"), prepared("Case1", "fast")) else {
@@ -96,14 +88,71 @@ fn case1_fast_matches_parity_before_impact() {
     };
     run(&a, &opts(Engine::Parity)).unwrap();
     run(&b, &opts(Engine::Fast)).unwrap();
-    let (nb, dx) = nb_dx(&a);
-    for f in ["PART_0001", "PART_0002", "PART_0003", "PART_0004", "EPART"] {
+    assert_matches_before_impact(&a, &b, f64::INFINITY);
+    let _ = std::fs::remove_dir_all(&a);
+    let _ = std::fs::remove_dir_all(&b);
+}
+
+/// The Cruchaga dam break at 0.0025 m (`inputs/cruchaga_dx0.0025.txt`, 5,379 particles, the
+/// cubic spline, laminar viscosity, a gate lifted at 0.86 m/s) to t = 0.05 s. Here the first
+/// impact is the water jetting out under the rising gate, from about 0.03 s: from then on
+/// rounding differences grow tenfold every 0.01 s, and the parity engine itself, run with
+/// double instead of single positions (both precisions of SPHysics), has its front 2.6 mm
+/// (one spacing) away at 0.06 s and a surface RMSE of 1.4 mm (over dx/2) at 0.07 s. So the
+/// comparison stops at 0.05 s, the last output the tolerances can tell a fault from rounding.
+#[test]
+fn cruchaga_fast_matches_parity_before_impact() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let deck = root.join("inputs/cruchaga_dx0.0025.txt");
+    let text = std::fs::read_to_string(&deck).unwrap();
+    let text = text.replacen("\n0.5,0.01 ", "\n0.05,0.01 ", 1);
+    assert!(text.contains("\n0.05,0.01 "), "the deck's time line moved");
+    let case = sphysics::legacy_format::deck::parse_deck("cruchaga", &text).unwrap();
+    let dirs = ["parity", "fast"].map(|tag| {
+        let d =
+            std::env::temp_dir().join(format!("sphysics-fast-cru-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        sphysics::gen::generate(&case, &root.join("inputs"), &d, &mut std::io::sink()).unwrap();
+        d
+    });
+    run(&dirs[0], &opts(Engine::Parity)).unwrap();
+    run(&dirs[1], &opts(Engine::Fast)).unwrap();
+    assert_matches_before_impact(&dirs[0], &dirs[1], 0.42 - 0.05);
+    for d in dirs {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+/// The tolerances of this file's header, between the parity run `a` and the fast run `b`, at
+/// every PART file and EPART and every ENERGY record; every parity front must stay below
+/// `x_wall` (the comparison is of the flow before impact).
+fn assert_matches_before_impact(a: &Path, b: &Path, x_wall: f64) {
+    let (nb, dx) = nb_dx(a);
+    let mut frames: Vec<String> = (1..)
+        .map(|k| format!("PART_{k:04}"))
+        .take_while(|f| a.join(f).is_file())
+        .collect();
+    frames.push("EPART".into());
+    assert!(frames.len() >= 2, "{}: no PART file", a.display());
+    let profile = |d: &Path, f: &str| {
+        let run = RunDir::open(d).unwrap();
+        let frame = Frame {
+            index: 0,
+            time: 0.0,
+            path: d.join(f),
+        };
+        let s = run.read(&frame).unwrap();
+        surface::profile(&s, run.dx(), &SurfaceOptions::default())
+    };
+    for f in &frames {
         let (ra, rb) = (rows(&a.join(f)), rows(&b.join(f)));
         assert_eq!(ra.len(), rb.len(), "{f}: particle count");
         let fa: Vec<_> = ra[nb..].iter().collect();
         let fb: Vec<_> = rb[nb..].iter().collect();
         let front = |v: &[&Vec<f64>]| v.iter().map(|r| r[0]).fold(f64::MIN, f64::max);
         let (xa, xb) = (front(&fa), front(&fb));
+        assert!(xa < x_wall, "{f}: the parity front {xa} reached {x_wall}");
         assert!(
             (xa - xb).abs() <= dx,
             "{f}: fronts {xa} (parity) and {xb} (fast) more than dx = {dx} apart"
@@ -111,11 +160,12 @@ fn case1_fast_matches_parity_before_impact() {
         let ma: f64 = fa.iter().map(|r| r[6]).sum();
         let mb: f64 = fb.iter().map(|r| r[6]).sum();
         assert_eq!(ma, mb, "{f}: fluid mass");
-        let (sa, sb) = (surface(&fa, dx), surface(&fb, dx));
-        let d: Vec<f64> = sa
-            .iter()
-            .filter_map(|(k, za)| sb.get(k).map(|zb| (za - zb).powi(2)))
-            .collect();
+        let (sa, sb) = (profile(a, f), profile(b, f));
+        let d: Vec<f64> =
+            sa.x.iter()
+                .zip(&sa.h)
+                .filter_map(|(&x, ha)| sb.at(x).map(|hb| (ha - hb).powi(2)))
+                .collect();
         let rmse = (d.iter().sum::<f64>() / d.len() as f64).sqrt();
         assert!(
             rmse < 0.5 * dx,
@@ -124,13 +174,21 @@ fn case1_fast_matches_parity_before_impact() {
         );
         eprintln!("{f}: front parity {xa:.5} fast {xb:.5}, surface RMSE {rmse:.2e} m (dx {dx})");
     }
+    // an ENERGY record is written at the first step past its output instant, and the variable
+    // time step follows the forces, so rounding may move a record by up to one step: the
+    // largest step of the parity run (DT's dt_new column, one row per output)
+    let dt_max = std::fs::read_to_string(a.join("DT"))
+        .unwrap()
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(3)?.parse::<f64>().ok())
+        .fold(0.0, f64::max);
+    assert!(dt_max > 0.0, "{}: no time step in DT", a.display());
     let (ea, eb) = (rows(&a.join("ENERGY")), rows(&b.join("ENERGY")));
     assert_eq!(ea.len(), eb.len(), "ENERGY records");
     for (x, y) in ea.iter().zip(&eb) {
-        // the variable time step follows the forces, so the record instants move by rounding
         assert!(
-            (x[0] - y[0]).abs() <= 1e-4 * x[0].abs().max(1e-3),
-            "ENERGY times {} and {}",
+            (x[0] - y[0]).abs() <= 1.01 * dt_max,
+            "ENERGY times {} and {}: more than one step ({dt_max} s) apart",
             x[0],
             y[0]
         );
@@ -146,8 +204,6 @@ fn case1_fast_matches_parity_before_impact() {
             );
         }
     }
-    let _ = std::fs::remove_dir_all(&a);
-    let _ = std::fs::remove_dir_all(&b);
 }
 
 /// Case1 short run twice, `first` in one scratch folder and `second` in another (tags

@@ -51,6 +51,9 @@ pub enum Engine {
 
 /// Padding particles after the sorted ones.
 const LANES: usize = 8;
+/// The fewest particles a thread takes of the sort's and the copy's parallel loops (below
+/// it, handing work to another thread costs more than it saves).
+const PAR_MIN: usize = 4096;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
 const MAX_CELLS: usize = 1 << 22;
 
@@ -159,7 +162,6 @@ impl FastEngine {
     /// stable placement of the indices are one serial pass each. Afterwards `cell` holds
     /// every run particle's sorted position (`u32::MAX` for an inactive one).
     fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
-        const MIN_LEN: usize = 4096;
         let bounds = |(x0, z0, x1, z1): (f32, f32, f32, f32), q: &Particle<K>| {
             let (x, z) = (q.x.to_f32(), q.z.to_f32());
             if q.iflag != 0 && x.is_finite() && z.is_finite() {
@@ -171,7 +173,7 @@ impl FastEngine {
         let none = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
         let (mut x0, mut z0, mut x1, mut z1) = p
             .par_iter()
-            .with_min_len(MIN_LEN)
+            .with_min_len(PAR_MIN)
             .fold(|| none, bounds)
             .reduce(
                 || none,
@@ -194,7 +196,7 @@ impl FastEngine {
         self.ncz = ncz;
         let ncell = ncx * ncz;
         p.par_iter()
-            .with_min_len(MIN_LEN)
+            .with_min_len(PAR_MIN)
             .map(|q| {
                 if q.iflag == 0 {
                     return u32::MAX;
@@ -246,7 +248,7 @@ impl FastEngine {
             .zip(&mut self.rec[..n])
             .zip(&mut self.bnd[..n])
             .zip(&self.idx)
-            .with_min_len(MIN_LEN)
+            .with_min_len(PAR_MIN)
             .for_each(|((((x, z), r), b), &i)| {
                 let q = &p[i as usize];
                 *x = q.x.to_f32();
@@ -283,7 +285,7 @@ impl FastEngine {
         // back into the run's order, on all threads (`cell` now holds the sorted positions)
         acc.par_iter_mut()
             .zip(&self.cell)
-            .with_min_len(4096)
+            .with_min_len(PAR_MIN)
             .filter(|(_, &s)| s != u32::MAX)
             .for_each(|(a, &s)| {
                 let o = &out[s as usize];

@@ -242,3 +242,47 @@ fn a_bad_plan_is_one_line_with_its_file_and_line() {
         .unwrap();
     assert_eq!(o.status.code(), Some(1));
 }
+
+#[test]
+fn a_limit_that_means_nothing_is_refused_at_its_line() {
+    let d = setup("limits");
+    let base = "deck = \"dambreak_tiny.txt\"\n[vary]\nalpha = [0.1]\n[limits]\n";
+    for (limit, key) in [
+        ("dt_fraction = 2.0", "dt_fraction"),
+        ("density_band = [1.5, 0.5]", "density_band"),
+        ("max_wall = -3.0", "max_wall"),
+        ("crawl = 0.0", "crawl"),
+        ("max_lost = 1.5", "max_lost"),
+    ] {
+        std::fs::write(d.join("plan.toml"), format!("{base}{limit}\n")).unwrap();
+        let o = Command::new(BIN)
+            .args(["study", "plan.toml", "--out", "out", "--emit-jobs"])
+            .current_dir(&d)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(1), "{limit}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.starts_with("sphysics: plan.toml:5:"), "{limit}: {e}");
+        assert!(
+            e.contains(&format!("[limits] {key} expects")),
+            "{limit}: {e}"
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
+    }
+    std::fs::write(d.join("plan.toml"), base).unwrap();
+    for (flag, v) in [
+        ("--max-wall", "-5"),
+        ("--target", "-0.1"),
+        ("--max-wall", "nan"),
+    ] {
+        let o = Command::new(BIN)
+            .args(["study", "plan.toml", "--out", "out", flag, v])
+            .current_dir(&d)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(1), "{flag} {v}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(&format!("{flag} expects")), "{flag} {v}: {e}");
+    }
+    assert!(!d.join("out").exists(), "a refused study wrote its folder");
+}

@@ -60,10 +60,10 @@ pub struct SurfaceArgs {
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Bin width in m [default: the particle spacing dx]
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     bin: Option<f64>,
     /// Neighbour radius in m [default: 1.5 dx]
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     link: Option<f64>,
     /// Fewest fluid neighbours within --link for a particle to count as water
     #[arg(long, value_name = "N", default_value_t = 2)]
@@ -79,13 +79,13 @@ pub struct FrontArgs {
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Non-dimensional output with the column width a in m (header T,Z,H)
-    #[arg(long, value_name = "A")]
+    #[arg(long, value_name = "A", allow_negative_numbers = true)]
     scale: Option<f64>,
     /// The front is the largest x of any fluid particle, connected or not
     #[arg(long)]
     any_particle: bool,
     /// Link radius of the connected fluid in m [default: 1.5 dx]
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     link: Option<f64>,
 }
 
@@ -103,7 +103,7 @@ pub struct CompareArgs {
     #[arg(long)]
     shift_time: bool,
     /// Largest time shift tried [default: half the reference's time span]
-    #[arg(long, value_name = "T")]
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
     max_shift: Option<f64>,
 }
 

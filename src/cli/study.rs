@@ -115,10 +115,10 @@ pub struct StudyArgs {
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Error bound for summary.txt's cheapest run
-    #[arg(long, value_name = "ERROR")]
+    #[arg(long, value_name = "ERROR", allow_negative_numbers = true)]
     target: Option<f64>,
     /// Cut a run after this many wall seconds (recorded as cut_max_wall)
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     max_wall: Option<f64>,
     /// Runs at once [default: the number of cores]
     #[arg(long, value_name = "N")]
@@ -151,6 +151,12 @@ pub fn study(a: &StudyArgs) -> anyhow::Result<()> {
         > 1
     {
         anyhow::bail!("--emit-jobs, --only and --collect exclude each other: give one");
+    }
+    if let Some(t) = a.target.filter(|t| !(*t >= 0.0 && t.is_finite())) {
+        anyhow::bail!("--target expects an error >= 0, found {t}");
+    }
+    if let Some(w) = a.max_wall.filter(|w| !(*w > 0.0 && w.is_finite())) {
+        anyhow::bail!("--max-wall expects a positive number of seconds, found {w}");
     }
     let opts = sphysics::study::StudyOptions {
         out,

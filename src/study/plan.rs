@@ -107,6 +107,39 @@ impl Default for Limits {
     }
 }
 
+impl Limits {
+    /// Refuses a limit that cannot mean anything (`at(key)` names the plan's line).
+    fn check(&self, at: &dyn Fn(&str) -> String) -> anyhow::Result<()> {
+        let l = self;
+        let bad = |key: &str, expected: &str, found: String| {
+            Err(anyhow::anyhow!(
+                "{}: [limits] {key} expects {expected}, found {found}",
+                at(key)
+            ))
+        };
+        if let Some(w) = l.max_wall.filter(|w| !(*w > 0.0 && w.is_finite())) {
+            return bad("max_wall", "a positive number of seconds", w.to_string());
+        }
+        if !(l.dt_fraction > 0.0 && l.dt_fraction < 1.0) {
+            let f = l.dt_fraction.to_string();
+            return bad("dt_fraction", "a fraction between 0 and 1", f);
+        }
+        let [lo, hi] = l.density_band;
+        if !(lo >= 0.0 && hi > lo && hi.is_finite()) {
+            let b = format!("[{lo}, {hi}]");
+            return bad("density_band", "[low, high] with 0 <= low < high", b);
+        }
+        if !(l.crawl > 0.0 && l.crawl.is_finite()) {
+            return bad("crawl", "a positive factor", l.crawl.to_string());
+        }
+        if !(0.0..=1.0).contains(&l.max_lost) {
+            let m = l.max_lost.to_string();
+            return bad("max_lost", "a fraction between 0 and 1", m);
+        }
+        Ok(())
+    }
+}
+
 /// What the runs are scored against.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Reference {
@@ -519,6 +552,7 @@ impl Plan {
             runs: Vec::new(),
         };
         plan.runs = plan.combinations(&deck_text, &engine, &name)?;
+        plan.limits.check(&|key| at(key, "[limits]"))?;
         if let Some(b) = plan.limits.baseline {
             if b < 1 || b > plan.runs.len() {
                 bail!(

@@ -527,7 +527,7 @@ struct LaneSums {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-#[inline(never)]
+#[inline]
 unsafe fn pairs_avx2<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut LaneSums) {
     pairs::<Kern, Visc>(h, ln, sums)
 }

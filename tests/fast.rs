@@ -1,5 +1,5 @@
 //! The fast engine (`--engine fast`) against the parity engine on golden Case1 (short: the dam
-//! break to 0.1 s, four PART outputs and EPART, all before the surge reaches the far wall) and,
+//! break to 0.1 s, four PART outputs and EPART, all before the surge reaches the far wall) and
 //! on the Cruchaga dam break at 0.0025 m to 0.05 s (see its test for why not later).
 //!
 //! f32 sums in another order diverge chaotically after impacts, so the comparison is of what a

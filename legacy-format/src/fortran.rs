@@ -6,6 +6,9 @@
 //! The rules are those of gfortran 12's run-time library (libgfortran, `write_float`), checked
 //! against strings it wrote (the tests below).
 
+use std::fmt::LowerExp;
+use std::str::FromStr;
+
 fn rjust(s: &str, w: usize) -> String {
     if s.len() >= w {
         s.to_string()
@@ -15,17 +18,20 @@ fn rjust(s: &str, w: usize) -> String {
 }
 
 /// `n` significant digits (ties-to-even on the exact value) and the decimal exponent of the
-/// d.ddd form; `x` finite and nonzero.
-fn sig_f32(x: f32, n: usize) -> (String, i32) {
-    let s = format!("{:.*e}", n - 1, x.abs());
-    let (m, e) = s.split_once('e').unwrap();
+/// d.ddd form of |x|, in `x`'s own precision; `x` finite and nonzero.
+fn sig(x: impl LowerExp, n: usize) -> (String, i32) {
+    let s = format!("{:.*e}", n - 1, x);
+    let (m, e) = s.trim_start_matches('-').split_once('e').unwrap();
     (m.replace('.', ""), e.parse().unwrap())
 }
 
-fn sig_f64(x: f64, n: usize) -> (String, i32) {
-    let s = format!("{:.*e}", n - 1, x.abs());
-    let (m, e) = s.split_once('e').unwrap();
-    (m.replace('.', ""), e.parse().unwrap())
+/// The digits and exponent of [`sig`], or no digits and 0 for a zero.
+fn sig_or_zero<T: Into<f64> + LowerExp + Copy>(x: T, n: usize) -> (String, i32) {
+    if x.into() == 0.0 {
+        (String::new(), 0)
+    } else {
+        sig(x, n)
+    }
 }
 
 fn exp_str(e: i32, digits: usize, force_e: bool) -> String {
@@ -67,43 +73,29 @@ fn non_finite(x: f64, w: usize) -> String {
     rjust(s, w)
 }
 
+/// `Ew.d` of a REAL(4) or a DOUBLE PRECISION.
+fn e_w_d<T: Into<f64> + LowerExp + Copy>(x: T, w: usize, d: usize) -> String {
+    let xf: f64 = x.into();
+    if !xf.is_finite() {
+        return non_finite(xf, w);
+    }
+    let (m, e) = sig_or_zero(x, d);
+    e_edit(xf.is_sign_negative(), m, e, xf == 0.0, w, d)
+}
+
 /// `E16.8` of a REAL(4).
 pub fn e16_8_f32(x: f32) -> String {
-    if !x.is_finite() {
-        return non_finite(x as f64, 16);
-    }
-    let (m, e) = if x == 0.0 {
-        (String::new(), 0)
-    } else {
-        sig_f32(x, 8)
-    };
-    e_edit(x.is_sign_negative(), m, e, x == 0.0, 16, 8)
+    e_w_d(x, 16, 8)
 }
 
 /// `E16.8` of a DOUBLE PRECISION.
 pub fn e16_8_f64(x: f64) -> String {
-    if !x.is_finite() {
-        return non_finite(x, 16);
-    }
-    let (m, e) = if x == 0.0 {
-        (String::new(), 0)
-    } else {
-        sig_f64(x, 8)
-    };
-    e_edit(x.is_sign_negative(), m, e, x == 0.0, 16, 8)
+    e_w_d(x, 16, 8)
 }
 
 /// `E18.10` of a DOUBLE PRECISION.
 pub fn e18_10_f64(x: f64) -> String {
-    if !x.is_finite() {
-        return non_finite(x, 18);
-    }
-    let (m, e) = if x == 0.0 {
-        (String::new(), 0)
-    } else {
-        sig_f64(x, 10)
-    };
-    e_edit(x.is_sign_negative(), m, e, x == 0.0, 18, 10)
+    e_w_d(x, 18, 10)
 }
 
 /// `ES13.7` (INDAT's dx, dy, dz). Pass `f64::from(f32)` for a REAL(4): the exact value is the same.
@@ -114,7 +106,7 @@ pub fn es13_7(x: f64) -> String {
     let (m, e) = if x == 0.0 {
         ("0".repeat(8), 0)
     } else {
-        sig_f64(x, 8)
+        sig(x, 8)
     };
     let body = format!(
         "{}{}.{}{}",
@@ -150,30 +142,25 @@ fn list_g(neg: bool, zero: bool, m: String, e: i32, d: usize, ew: usize) -> Stri
     }
 }
 
+/// A list-directed REAL item field of `d` significant digits and an `ew`-digit exponent
+/// (`d + 5 + ew` characters, without the separator blank).
+fn list_real<T: Into<f64> + LowerExp + Copy>(x: T, d: usize, ew: usize) -> String {
+    let xf: f64 = x.into();
+    if !xf.is_finite() {
+        return non_finite(xf, d + 5 + ew);
+    }
+    let (m, e) = sig_or_zero(x, d);
+    list_g(xf.is_sign_negative(), xf == 0.0, m, e, d, ew)
+}
+
 /// List-directed REAL(4) item field (16 characters, without the separator blank).
 pub fn list_r4(x: f32) -> String {
-    if !x.is_finite() {
-        return non_finite(x as f64, 16);
-    }
-    let (m, e) = if x == 0.0 {
-        (String::new(), 0)
-    } else {
-        sig_f32(x, 9)
-    };
-    list_g(x.is_sign_negative(), x == 0.0, m, e, 9, 2)
+    x.list_item()
 }
 
 /// List-directed REAL(8) item field (25 characters, without the separator blank).
 pub fn list_r8(x: f64) -> String {
-    if !x.is_finite() {
-        return non_finite(x, 25);
-    }
-    let (m, e) = if x == 0.0 {
-        (String::new(), 0)
-    } else {
-        sig_f64(x, 17)
-    };
-    list_g(x.is_sign_negative(), x == 0.0, m, e, 17, 3)
+    x.list_item()
 }
 
 /// List-directed INTEGER(4) item field (11 characters, without the separator blank).
@@ -276,44 +263,42 @@ pub fn char_n(s: &str, n: usize) -> String {
 }
 
 /// A REAL kind as the legacy files see it: REAL(4) or REAL(8).
-pub trait FortranReal: Copy + Send + Sync + 'static + std::fmt::Debug + PartialEq {
+pub trait FortranReal:
+    Copy + Send + Sync + 'static + std::fmt::Debug + PartialEq + Into<f64> + LowerExp + FromStr
+{
+    /// Significant digits of a list-directed item field.
+    const LIST_DIGITS: usize;
+    /// Exponent digits of a list-directed item field.
+    const LIST_EXP_DIGITS: usize;
     /// `E16.8` field.
-    fn e16_8(self) -> String;
+    fn e16_8(self) -> String {
+        e_w_d(self, 16, 8)
+    }
     /// List-directed item field.
-    fn list_item(self) -> String;
+    fn list_item(self) -> String {
+        list_real(self, Self::LIST_DIGITS, Self::LIST_EXP_DIGITS)
+    }
     /// As a list-directed [`Item`].
     fn item<'a>(self) -> Item<'a>;
     /// Correctly rounded conversion of a decimal text field.
-    fn parse_field(s: &str) -> Option<Self>;
+    fn parse_field(s: &str) -> Option<Self> {
+        crate::listread::parse_real_f64_text(s).and_then(|t| t.parse::<Self>().ok())
+    }
 }
 
 impl FortranReal for f32 {
-    fn e16_8(self) -> String {
-        e16_8_f32(self)
-    }
-    fn list_item(self) -> String {
-        list_r4(self)
-    }
+    const LIST_DIGITS: usize = 9;
+    const LIST_EXP_DIGITS: usize = 2;
     fn item<'a>(self) -> Item<'a> {
         Item::R4(self)
-    }
-    fn parse_field(s: &str) -> Option<Self> {
-        crate::listread::parse_real_f64_text(s).and_then(|t| t.parse::<f32>().ok())
     }
 }
 
 impl FortranReal for f64 {
-    fn e16_8(self) -> String {
-        e16_8_f64(self)
-    }
-    fn list_item(self) -> String {
-        list_r8(self)
-    }
+    const LIST_DIGITS: usize = 17;
+    const LIST_EXP_DIGITS: usize = 3;
     fn item<'a>(self) -> Item<'a> {
         Item::R8(self)
-    }
-    fn parse_field(s: &str) -> Option<Self> {
-        crate::listread::parse_real_f64_text(s).and_then(|t| t.parse::<f64>().ok())
     }
 }
 

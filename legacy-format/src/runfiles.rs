@@ -90,6 +90,12 @@ impl CkptWriter {
     pub fn f32(&mut self, v: f32) {
         self.buf.write_u32::<LittleEndian>(v.to_bits()).unwrap();
     }
+    /// Several f32 in order, bit for bit.
+    pub fn f32s(&mut self, v: &[f32]) {
+        for &x in v {
+            self.f32(x);
+        }
+    }
     pub fn f64(&mut self, v: f64) {
         self.buf.write_u64::<LittleEndian>(v.to_bits()).unwrap();
     }
@@ -129,6 +135,26 @@ impl<'a> CkptReader<'a> {
     }
     pub fn f32(&mut self) -> io::Result<f32> {
         Ok(f32::from_bits(self.r.read_u32::<LittleEndian>()?))
+    }
+    /// `N` f32 in order (what [`CkptWriter::f32s`] wrote).
+    pub fn f32_array<const N: usize>(&mut self) -> io::Result<[f32; N]> {
+        let mut v = [0f32; N];
+        self.fill_f32(&mut v)?;
+        Ok(v)
+    }
+    /// Overwrites the fields `dst` with f32 read in order.
+    pub fn f32s_into<const N: usize>(&mut self, dst: [&mut f32; N]) -> io::Result<()> {
+        for e in dst {
+            *e = self.f32()?;
+        }
+        Ok(())
+    }
+    /// Overwrites `v` with as many f32 read in order.
+    pub fn fill_f32(&mut self, v: &mut [f32]) -> io::Result<()> {
+        for e in v {
+            *e = self.f32()?;
+        }
+        Ok(())
     }
     pub fn f64(&mut self) -> io::Result<f64> {
         Ok(f64::from_bits(self.r.read_u64::<LittleEndian>()?))

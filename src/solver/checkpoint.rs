@@ -10,7 +10,7 @@
 //! side files are read again), the fixed boundary cell lists, and the grid, which each step's
 //! check_limits recomputes.
 
-use super::particles::{Acc, Old, Particle, Rates};
+use super::particles::{Acc, Particle};
 use super::real::Real;
 use super::simulate::Sim;
 use anyhow::{bail, Context};
@@ -34,7 +34,7 @@ impl<K: Real> Sim<K> {
         w.i32(VERSION);
         w.u8(K::KIND);
         w.u64(self.cfg.np as u64);
-        for v in [
+        w.f32s(&[
             self.time,
             self.dt,
             self.grab_p,
@@ -44,9 +44,7 @@ impl<K: Real> Sim<K> {
             self.dt_1,
             self.dt_2,
             self.dt_new,
-        ] {
-            w.f32(v);
-        }
+        ]);
         for v in [self.itime, self.ngrab, self.ngrabdet, self.nstep_dbc] {
             w.i32(v);
         }
@@ -55,7 +53,7 @@ impl<K: Real> Sim<K> {
         for q in &self.st.p {
             w_k(&mut w, q.x);
             w_k(&mut w, q.z);
-            for v in [
+            w.f32s(&[
                 q.u,
                 q.w,
                 q.rho,
@@ -66,43 +64,31 @@ impl<K: Real> Sim<K> {
                 q.pr,
                 q.pvol,
                 q.one_over_rho,
-            ] {
-                w.f32(v);
-            }
+            ]);
             w.i32(q.iflag);
         }
         for o in &self.st.old {
             w_k(&mut w, o.x);
             w_k(&mut w, o.z);
-            for v in [o.u, o.w, o.p, o.rho, o.te] {
-                w.f32(v);
-            }
+            w.f32s(&[o.u, o.w, o.p, o.rho, o.te]);
         }
         for r in &self.st.rates {
-            for v in [
+            w.f32s(&[
                 r.udot, r.wdot, r.rdot, r.tedot, r.xcor, r.zcor, r.xdot, r.zdot,
-            ] {
-                w.f32(v);
-            }
+            ]);
         }
         for a in &self.st.acc {
-            for v in [a.ax, a.az, a.ar, a.ux, a.wx, a.ate, a.curl_a, a.curl_b] {
-                w.f32(v);
-            }
-            for v in a.grad {
-                w.f32(v);
-            }
+            w.f32s(&[a.ax, a.az, a.ar, a.ux, a.wx, a.ate, a.curl_a, a.curl_b]);
+            w.f32s(&a.grad);
         }
         for t in &self.st.tau {
-            for v in t {
-                w.f32(*v);
-            }
+            w.f32s(t);
         }
         for a in &self.st.acc {
             w.f32(a.avol);
         }
         for c in &self.st.cons {
-            for v in [
+            w.f32s(&[
                 c.vol_rho,
                 c.vol_rhou,
                 c.vol_rhow,
@@ -113,14 +99,10 @@ impl<K: Real> Sim<K> {
                 c.vol_rhou_o,
                 c.vol_rhow_o,
                 c.vol_total_e_o,
-            ] {
-                w.f32(v);
-            }
+            ]);
         }
         for g in self.st.cgrad.iter().chain(&self.st.cgrad_o) {
-            for v in g {
-                w.f32(*v);
-            }
+            w.f32s(g);
         }
         w.str(&self.rigid.file.to_text());
         for (x, z) in self.rigid.xr.iter().zip(&self.rigid.zr) {
@@ -168,9 +150,7 @@ impl<K: Real> Sim<K> {
         w.f32(self.beeman.ddt_c);
         for a in self.beeman.arrays() {
             w.u64(a.len() as u64);
-            for v in a {
-                w.f32(*v);
-            }
+            w.f32s(a);
         }
         w.buf
     }
@@ -201,15 +181,17 @@ impl<K: Real> Sim<K> {
                 self.cfg.np
             );
         }
-        self.time = r.f32()?;
-        self.dt = r.f32()?;
-        self.grab_p = r.f32()?;
-        self.grab_e = r.f32()?;
-        self.tdetail = r.f32()?;
-        self.visc_dt = r.f32()?;
-        self.dt_1 = r.f32()?;
-        self.dt_2 = r.f32()?;
-        self.dt_new = r.f32()?;
+        r.f32s_into([
+            &mut self.time,
+            &mut self.dt,
+            &mut self.grab_p,
+            &mut self.grab_e,
+            &mut self.tdetail,
+            &mut self.visc_dt,
+            &mut self.dt_1,
+            &mut self.dt_2,
+            &mut self.dt_new,
+        ])?;
         self.itime = r.i32()?;
         self.ngrab = r.i32()?;
         self.ngrabdet = r.i32()?;
@@ -276,10 +258,7 @@ impl<K: Real> Sim<K> {
         for q in &mut self.st.p {
             let x = r_k(r)?;
             let z = r_k(r)?;
-            let mut v = [0f32; 10];
-            for e in &mut v {
-                *e = r.f32()?;
-            }
+            let v: [f32; 10] = r.f32_array()?;
             *q = Particle {
                 x,
                 z,
@@ -297,39 +276,25 @@ impl<K: Real> Sim<K> {
             };
         }
         for o in &mut self.st.old {
-            let x = r_k(r)?;
-            let z = r_k(r)?;
-            *o = Old {
-                x,
-                z,
-                u: r.f32()?,
-                w: r.f32()?,
-                p: r.f32()?,
-                rho: r.f32()?,
-                te: r.f32()?,
-            };
+            o.x = r_k(r)?;
+            o.z = r_k(r)?;
+            r.f32s_into([&mut o.u, &mut o.w, &mut o.p, &mut o.rho, &mut o.te])?;
         }
         for q in &mut self.st.rates {
-            *q = Rates {
-                udot: r.f32()?,
-                wdot: r.f32()?,
-                rdot: r.f32()?,
-                tedot: r.f32()?,
-                xcor: r.f32()?,
-                zcor: r.f32()?,
-                xdot: r.f32()?,
-                zdot: r.f32()?,
-            };
+            r.f32s_into([
+                &mut q.udot,
+                &mut q.wdot,
+                &mut q.rdot,
+                &mut q.tedot,
+                &mut q.xcor,
+                &mut q.zcor,
+                &mut q.xdot,
+                &mut q.zdot,
+            ])?;
         }
         for a in &mut self.st.acc {
-            let mut v = [0f32; 8];
-            for e in &mut v {
-                *e = r.f32()?;
-            }
-            let mut grad = [0f32; 8];
-            for e in &mut grad {
-                *e = r.f32()?;
-            }
+            let v: [f32; 8] = r.f32_array()?;
+            let grad = r.f32_array()?;
             *a = Acc {
                 avol: 0.0,
                 sum_wab: 0.0,
@@ -348,18 +313,13 @@ impl<K: Real> Sim<K> {
             };
         }
         for t in &mut self.st.tau {
-            for e in t.iter_mut() {
-                *e = r.f32()?;
-            }
+            r.fill_f32(t)?;
         }
         for a in &mut self.st.acc {
             a.avol = r.f32()?;
         }
         for c in &mut self.st.cons {
-            let mut v = [0f32; 10];
-            for e in &mut v {
-                *e = r.f32()?;
-            }
+            let v: [f32; 10] = r.f32_array()?;
             *c = super::particles::Cons {
                 vol_rho: v[0],
                 vol_rhou: v[1],
@@ -374,9 +334,7 @@ impl<K: Real> Sim<K> {
             };
         }
         for g in self.st.cgrad.iter_mut().chain(self.st.cgrad_o.iter_mut()) {
-            for e in g.iter_mut() {
-                *e = r.f32()?;
-            }
+            r.fill_f32(g)?;
         }
         Ok(())
     }

@@ -404,25 +404,56 @@ fn taper(c: &super::ac::PairConsts, g: &WallGeometry) -> f32 {
     0.5 * (1.0 + ((c.pi * g.xpp.abs()) / g.deltappt).cos())
 }
 
-/// `monaghanBC(W, P, drx, drz, dux, duz)`: the repulsive force of boundary particle `bp` on
-/// fluid particle `fp`; `drx = x_W - x_P`.
-#[allow(clippy::too_many_arguments)]
+/// A particle `on` against boundary particle `wall`: the arguments of `monaghanBC(W, P, drx,
+/// drz, dux, duz)`, with `drx, drz` and `dux, duz` the pair's differences as `on` sees them
+/// (`x_on - x_wall`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Contact<K> {
+    pub on: usize,
+    pub wall: usize,
+    pub drx: K,
+    pub drz: K,
+    pub dux: f32,
+    pub duz: f32,
+}
+
+impl<K: Real> Contact<K> {
+    /// Particle `i` of the pair against particle `j`.
+    #[inline(always)]
+    pub fn of(q: Pair<K>, t: &PairTerms<K>) -> Self {
+        Contact {
+            on: q.i,
+            wall: q.j,
+            drx: q.drx,
+            drz: q.drz,
+            dux: t.dux,
+            duz: t.duz,
+        }
+    }
+
+    /// The same pair the other way round: `wall` against `on`, the differences negated.
+    #[inline(always)]
+    pub fn reversed(self) -> Self {
+        Contact {
+            on: self.wall,
+            wall: self.on,
+            drx: -self.drx,
+            drz: -self.drz,
+            dux: -self.dux,
+            duz: -self.duz,
+        }
+    }
+}
+
+/// `monaghanBC`: the repulsive force of boundary particle `k.wall` on fluid particle `k.on`.
 #[inline(always)]
-pub(crate) fn monaghan_bc<K: Real>(
-    ctx: &AcCtx,
-    p: &[Particle<K>],
-    fp: usize,
-    bp: usize,
-    drx: K,
-    drz: K,
-    duxp: f32,
-    duzp: f32,
-) -> (f32, f32) {
+pub(crate) fn monaghan_bc<K: Real>(ctx: &AcCtx, p: &[Particle<K>], k: Contact<K>) -> (f32, f32) {
+    let (fp, bp) = (k.on, k.wall);
     let c = ctx.c;
-    let g = wall_geometry(c, ctx.normals, bp, drx, drz);
+    let g = wall_geometry(c, ctx.normals, bp, k.drx, k.drz);
     let (q, pdot3) = (g.q, g.pdot3);
     if q < 1.0 && pdot3 > 0.0 && g.xpp.abs() < g.deltappt {
-        let u_normal = duxp * g.xnb + duzp * g.znb;
+        let u_normal = k.dux * g.xnb + k.duz * g.znb;
         let app = fluid_app(c, p[fp].cs, u_normal);
         let eps_z = fluid_eps_z(c, &p[bp], p[fp].z, dyn_head(c, &p[bp]));
         let appc = app * (eps_z + eps_dyn(c, u_normal));
@@ -446,10 +477,11 @@ impl BoundaryTreatment for Monaghan {
         let (pi, pj) = (&p[i], &p[j]);
         let nb = ctx.c.nb;
         let t = &pre.t;
+        let k = Contact::of(q, t);
         if i >= nb && j >= nb {
             full_pair::<K, V, false>(ctx, p, i, j, &pre);
         } else if i >= nb {
-            let (fx, fz) = monaghan_bc(ctx, p, i, j, drx, drz, t.dux, t.duz);
+            let (fx, fz) = monaghan_bc(ctx, p, k);
             let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
             let a = &mut ctx.acc[i];
             a.ax += fx;
@@ -457,7 +489,7 @@ impl BoundaryTreatment for Monaghan {
             a.ax += temp * t.dux;
             a.az += temp * t.duz;
         } else if j >= nb {
-            let (fx, fz) = monaghan_bc(ctx, p, j, i, -drx, -drz, -t.dux, -t.duz);
+            let (fx, fz) = monaghan_bc(ctx, p, k.reversed());
             let temp = wall_visc(ctx.c, pj.pvol, drx, drz, t.frxj, t.frzj, rr2);
             let a = &mut ctx.acc[j];
             a.ax += fx;
@@ -551,25 +583,20 @@ impl FbSweep<'_> {
     }
 }
 
-/// `monaghanBC` of `monaghanBC_FloatingBodies_2D.f`: the repulsive force on `iip` (a fluid
-/// particle, or a body particle) from boundary particle `jjp`, with the friction between
+/// `monaghanBC` of `monaghanBC_FloatingBodies_2D.f`: the repulsive force on `k.on` (a fluid
+/// particle, or a body particle) from boundary particle `k.wall`, with the friction between
 /// sliding body faces.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn monaghan_bc_fb<K: Real>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
-    iip: usize,
-    jjp: usize,
-    drx: K,
-    drz: K,
-    duxp: f32,
-    duzp: f32,
+    k: Contact<K>,
 ) -> (f32, f32) {
+    let (iip, jjp) = (k.on, k.wall);
     let c = ctx.c;
     let n = ctx.normals;
     let nb = c.nb;
-    let g = wall_geometry(c, n, jjp, drx, drz);
+    let g = wall_geometry(c, n, jjp, k.drx, k.drz);
     let (xnb, znb, xpp, deltappt) = (g.xnb, g.znb, g.xpp, g.deltappt);
     let prx = xpp.abs() / deltappt;
     let mut q = g.q;
@@ -578,7 +605,7 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
     if !active {
         return (0.0, 0.0);
     }
-    let u_normal = duxp * xnb + duzp * znb;
+    let u_normal = k.dux * xnb + k.duz * znb;
     let app;
     if iip >= nb {
         app = fluid_app(c, p[iip].cs, u_normal);
@@ -632,7 +659,7 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
         } else {
             facp_f = fmax;
         }
-        let u_parallel = duxp * xtb_r + duzp * ztb_r;
+        let u_parallel = k.dux * xtb_r + k.duz * ztb_r;
         let sign_u = if u_parallel > 0.0 {
             1.0
         } else if u_parallel < 0.0 {

@@ -6,7 +6,7 @@
 //! hold `Volrho` in column 7.
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment};
+use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment, Contact};
 use super::engine::Forces;
 use super::floating::boundary_boundary;
 use super::kernels::Kernel;
@@ -41,39 +41,30 @@ fn monaghan_conservative_pair<K: Real, Kern: Kernel, V: Viscosity, const FLOATIN
     q: Pair<K>,
 ) {
     let pre = prelude::<K, Kern>(ctx, p, q);
-    let (i, j, drx, drz, _) = q.parts();
+    let (i, j) = (q.i, q.j);
     let nb = ctx.c.nb;
-    let (dux, duz) = (pre.t.dux, pre.t.duz);
+    let k = Contact::of(q, &pre.t);
     if i >= nb && j >= nb {
         riemann_pair::<K, V>(ctx, p, q, &pre);
     } else if i >= nb {
-        wall_pair::<K, FLOATING>(ctx, p, i, j, drx, drz, dux, duz);
+        wall_pair::<K, FLOATING>(ctx, p, k);
     } else if j >= nb {
-        wall_pair::<K, FLOATING>(ctx, p, j, i, -drx, -drz, -dux, -duz);
+        wall_pair::<K, FLOATING>(ctx, p, k.reversed());
     } else if FLOATING {
-        boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
+        boundary_boundary(ctx, p, k);
     }
 }
 
-/// Fluid particle `fp` pushed off boundary particle `bp` (`monaghanBC`, force times the fluid
-/// density); with `FLOATING`, a body particle `bp` is pushed back, times `Volrho` of `fp`.
-/// `drx = x_fp - x_bp`, `dux`, `duz` likewise.
-#[allow(clippy::too_many_arguments)]
+/// Fluid particle `k.on` pushed off boundary particle `k.wall` (`monaghanBC`, force times the
+/// fluid density); with `FLOATING`, a body particle `k.wall` is pushed back, times `Volrho` of
+/// `k.on`.
 #[inline(always)]
-fn wall_pair<K: Real, const FLOATING: bool>(
-    ctx: &mut AcCtx,
-    p: &[Particle<K>],
-    fp: usize,
-    bp: usize,
-    drx: K,
-    drz: K,
-    dux: f32,
-    duz: f32,
-) {
+fn wall_pair<K: Real, const FLOATING: bool>(ctx: &mut AcCtx, p: &[Particle<K>], k: Contact<K>) {
+    let (fp, bp) = (k.on, k.wall);
     let (fx, fz) = if FLOATING {
-        monaghan_bc_fb(ctx, p, fp, bp, drx, drz, dux, duz)
+        monaghan_bc_fb(ctx, p, k)
     } else {
-        monaghan_bc(ctx, p, fp, bp, drx, drz, dux, duz)
+        monaghan_bc(ctx, p, k)
     };
     let rho = p[fp].rho;
     let a = &mut ctx.acc[fp];

@@ -8,7 +8,7 @@
 //! [`super::conservative::MonaghanFloatingConservative`].
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{monaghan_bc_fb, prelude, BoundaryTreatment, FbSweep, Prelude};
+use super::boundary::{monaghan_bc_fb, prelude, BoundaryTreatment, Contact, FbSweep, Prelude};
 use super::kernels::Kernel;
 use super::moving::RigidBodies;
 use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
@@ -124,8 +124,9 @@ fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
     let nbfm = ctx.c.nbfm;
     let t = pre.t;
     let (dux, duz) = (t.dux, t.duz);
+    let k = Contact::of(q, &t);
     if i >= nb {
-        let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+        let (fx, fz) = monaghan_bc_fb(ctx, p, k);
         let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
         {
             let a = &mut ctx.acc[i];
@@ -145,7 +146,7 @@ fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
             a.az -= (temp * duz) * pi.pm;
         }
     } else if j >= nb {
-        let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+        let (fx, fz) = monaghan_bc_fb(ctx, p, k.reversed());
         let temp = wall_visc(ctx.c, pj.pvol, drx, drz, t.frxj, t.frzj, rr2);
         {
             let a = &mut ctx.acc[j];
@@ -164,31 +165,23 @@ fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
             a.az += (temp * duz) * pj.pm;
         }
     } else {
-        boundary_boundary(ctx, p, i, j, drx, drz, dux, duz);
+        boundary_boundary(ctx, p, k);
     }
 }
 
 /// Two boundary particles: a body particle is pushed off a fixed one, or off a particle of
-/// another body (only with several bodies); forces times the other particle's mass.
-#[allow(clippy::too_many_arguments)]
+/// another body (only with several bodies); forces times the other particle's mass. `k` is
+/// `i` against `j`.
 #[inline(always)]
-pub(crate) fn boundary_boundary<K: Real>(
-    ctx: &mut AcCtx,
-    p: &[Particle<K>],
-    i: usize,
-    j: usize,
-    drx: K,
-    drz: K,
-    dux: f32,
-    duz: f32,
-) {
+pub(crate) fn boundary_boundary<K: Real>(ctx: &mut AcCtx, p: &[Particle<K>], k: Contact<K>) {
+    let (i, j) = (k.on, k.wall);
     let nbfm = ctx.c.nbfm;
     let (pmi, pmj) = (p[i].pm, p[j].pm);
     if i >= nbfm {
         if j >= nbfm {
             let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
             if ctx.fb.x_friction.len() > 1 && bi != bj {
-                let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+                let (fx, fz) = monaghan_bc_fb(ctx, p, k);
                 let (ai, aj) = pair_mut(ctx.acc, i, j);
                 ai.ax += fx * pmj;
                 ai.az += fz * pmj;
@@ -196,13 +189,13 @@ pub(crate) fn boundary_boundary<K: Real>(
                 aj.az -= fz * pmj;
             }
         } else {
-            let (fx, fz) = monaghan_bc_fb(ctx, p, i, j, drx, drz, dux, duz);
+            let (fx, fz) = monaghan_bc_fb(ctx, p, k);
             let a = &mut ctx.acc[i];
             a.ax += fx * pmj;
             a.az += fz * pmj;
         }
     } else if j >= nbfm {
-        let (fx, fz) = monaghan_bc_fb(ctx, p, j, i, -drx, -drz, -dux, -duz);
+        let (fx, fz) = monaghan_bc_fb(ctx, p, k.reversed());
         let a = &mut ctx.acc[j];
         a.ax += fx * pmi;
         a.az += fz * pmi;

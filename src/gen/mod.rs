@@ -106,7 +106,9 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
                 "BOX {} x {}, dx = {}, dz = {}",
                 bx.vlx, bx.vlz, bx.dx, bx.dz
             ));
-            gen_box(st, &d, case, bx, deck_dir)?;
+            let size = (bx.vlx, bx.vlz, bx.dx, bx.dz);
+            let c = tank_consts(&d, case, size, bx.periodic, None)?;
+            gen_box(st, &c, bx, deck_dir)?;
             (bx.vlx, bx.vlz, bx.periodic, &bx.objects, 0)
         }
         Geometry::Beach(be) => {
@@ -114,7 +116,9 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
                 "BEACH {} x {}, flat bed {}, slope {} deg, dx = {}, dz = {}",
                 be.vlx, be.vlz, be.vlx1, be.beta_deg, be.dx, be.dz
             ));
-            gen_beach(st, &d, case, be, deck_dir)?;
+            let size = (be.vlx, be.vlz, be.dx, be.dz);
+            let c = tank_consts(&d, case, size, be.periodic, Some(be.vlx1))?;
+            gen_beach(st, &c, be, deck_dir)?;
             (be.vlx, be.vlz, be.periodic, &be.objects, be.wedge_answer)
         }
         Geometry::External => {
@@ -428,41 +432,45 @@ fn obstacles(st: &mut State, c: &Consts, o: &Objects, beta: f32) -> anyhow::Resu
     Ok(())
 }
 
-fn gen_box(
-    st: &mut State,
+/// The checks of a BOX tank (`beach` None) or a BEACH one (`Some(vlx1)`, its flat length) of
+/// `size` `(vlx, vlz, dx, dz)`, and the generator's constants for it.
+fn tank_consts(
     d: &Derived,
     case: &Case,
-    bx: &BoxGeometry,
-    deck_dir: &Path,
-) -> anyhow::Result<()> {
-    check_spacing(bx.vlx, bx.vlz, bx.dx, bx.dz)?;
-    check_periodic(bx.periodic, false)?;
-    let c = consts(
-        d,
-        case.h_swl,
-        (bx.dx, bx.dz, case.lattice),
-        bx.periodic,
-        1,
-        0.0,
-    );
-    let beta = (bx.beta_deg * d.pi) / 180.0;
+    (vlx, vlz, dx, dz): (f32, f32, f64, f64),
+    periodic: [i32; 3],
+    beach: Option<f32>,
+) -> anyhow::Result<Consts> {
+    check_spacing(vlx, vlz, dx, dz)?;
+    check_periodic(periodic, beach.is_some())?;
+    let (geometry, vlx1) = match beach {
+        None => (1, 0.0),
+        Some(vlx1) => (2, vlx1),
+    };
+    let spacing = (dx, dz, case.lattice);
+    Ok(consts(d, case.h_swl, spacing, periodic, geometry, vlx1))
+}
+
+/// The BOX geometry (`i_geometry` 1), with the constants of [`tank_consts`].
+fn gen_box(st: &mut State, c: &Consts, bx: &BoxGeometry, deck_dir: &Path) -> anyhow::Result<()> {
+    let beta = (bx.beta_deg * c.pi) / 180.0;
     let n = nint(bx.vlx as f64 / bx.dx);
     let l = nint(bx.vlz as f64 / bx.dz);
     st.logln(format!("  N = {n}, L = {l}"));
     if bx.periodic[0] != 1 {
-        st.boundaries_left(&c, 0, l, beta);
-        st.boundaries_right(&c, 0, n, l, beta);
+        st.boundaries_left(c, 0, l, beta);
+        st.boundaries_right(c, 0, n, l, beta);
     }
     if bx.periodic[2] != 1 {
-        st.boundaries_bottom(&c, 0, n, beta);
+        st.boundaries_bottom(c, 0, n, beta);
     }
     for w in &bx.walls {
-        st.wall(&c, w.x_wall, w.z_wall, beta);
+        st.wall(c, w.x_wall, w.z_wall, beta);
     }
-    obstacles(st, &c, &bx.objects, beta)?;
+    obstacles(st, c, &bx.objects, beta)?;
     st.nbf = st.nn();
     for w in &bx.objects.wavemakers {
-        st.wavemaker(&c, w, deck_dir)?;
+        st.wavemaker(c, w, deck_dir)?;
     }
     // the last "another wavemaker?" answer overwrites iopt_wavemaker in a BOX
     st.iopt_wavemaker = if bx.objects.wavemakers.is_empty() {
@@ -471,17 +479,17 @@ fn gen_box(
         bx.objects.wavemaker_last_answer
     };
     for g in &bx.objects.gates {
-        st.gate(&c, g);
+        st.gate(c, g);
     }
     st.nbfm = st.nn();
     for fb in &bx.objects.floating_bodies {
-        st.floating_body(&c, fb);
+        st.floating_body(c, fb);
     }
     st.nb = st.nn();
     let mut region = Region::default();
     let correct = match &bx.fluid {
         BoxFluid::Set(ps) => {
-            st.set_particles(&c, ps);
+            st.set_particles(c, ps);
             false
         }
         BoxFluid::Fill {
@@ -489,7 +497,7 @@ fn gen_box(
             regions,
         } => {
             for r in regions {
-                st.fill_part(&c, r, beta, &mut region);
+                st.fill_part(c, r, beta, &mut region);
             }
             *i_correct_pb == 1
         }
@@ -500,37 +508,27 @@ fn gen_box(
             u,
             w,
         } => {
-            st.drop_fluid(&c, *x_cen, *z_cen, *radius, *u, *w);
+            st.drop_fluid(c, *x_cen, *z_cen, *radius, *u, *w);
             false
         }
     };
     st.np = st.nn();
     if correct {
-        st.correct_p_boundaries(&c, &region);
+        st.correct_p_boundaries(c, &region);
     } else {
-        st.p_boundaries(&c);
+        st.p_boundaries(c);
     }
     Ok(())
 }
 
+/// The BEACH geometry (`i_geometry` 2), with the constants of [`tank_consts`].
 fn gen_beach(
     st: &mut State,
-    d: &Derived,
-    case: &Case,
+    c: &Consts,
     be: &BeachGeometry,
     deck_dir: &Path,
 ) -> anyhow::Result<()> {
-    check_spacing(be.vlx, be.vlz, be.dx, be.dz)?;
-    check_periodic(be.periodic, true)?;
-    let c = consts(
-        d,
-        case.h_swl,
-        (be.dx, be.dz, case.lattice),
-        be.periodic,
-        2,
-        be.vlx1,
-    );
-    let beta = (be.beta_deg * d.pi) / 180.0;
+    let beta = (be.beta_deg * c.pi) / 180.0;
     let vlx2 = be.vlx - be.vlx1;
     let n = nint(be.vlx as f64 / be.dx);
     let n1 = nint(be.vlx1 as f64 / be.dx);
@@ -543,47 +541,47 @@ fn gen_beach(
     }
     if be.periodic[0] != 1 {
         if st.iopt_wavemaker != 1 {
-            st.boundaries_left(&c, 0, l, 0.0);
+            st.boundaries_left(c, 0, l, 0.0);
         }
-        st.boundaries_right(&c, n1, n, l, beta);
+        st.boundaries_right(c, n1, n, l, beta);
     }
     if be.periodic[2] != 1 {
-        st.boundaries_bottom(&c, 0, n1, 0.0);
+        st.boundaries_bottom(c, 0, n1, 0.0);
         if beta > 0.0 {
-            st.boundaries_bottom(&c, n1, n, beta);
+            st.boundaries_bottom(c, n1, n, beta);
         }
     }
-    obstacles(st, &c, &be.objects, beta)?;
+    obstacles(st, c, &be.objects, beta)?;
     st.nbf = st.nn();
     if st.iopt_wavemaker == 1 {
         for w in &be.objects.wavemakers {
-            st.wavemaker(&c, w, deck_dir)?;
+            st.wavemaker(c, w, deck_dir)?;
         }
     }
     for g in &be.objects.gates {
-        st.gate(&c, g);
+        st.gate(c, g);
     }
     if be.wedge_answer == 1 {
         if let Some(w) = &be.wedge {
-            st.raichlen_wedge(&c, w, beta);
+            st.raichlen_wedge(c, w, beta);
         }
     }
     st.nbfm = st.nn();
     for fb in &be.objects.floating_bodies {
-        st.floating_body(&c, fb);
+        st.floating_body(c, fb);
     }
     st.nb = st.nn();
     let mut region = Region::default();
     if let Some(f) = &be.water_flat {
-        st.fill_part(&c, f, 0.0, &mut region);
+        st.fill_part(c, f, 0.0, &mut region);
     }
     if let Some(f) = &be.water_slope {
-        st.fill_part(&c, f, beta, &mut region);
+        st.fill_part(c, f, beta, &mut region);
     }
     if let Some(w) = &be.wave {
-        st.wave(&c, w, &mut region);
+        st.wave(c, w, &mut region);
     }
     st.np = st.nn();
-    st.correct_p_boundaries(&c, &region);
+    st.correct_p_boundaries(c, &region);
     Ok(())
 }

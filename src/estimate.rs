@@ -84,16 +84,15 @@ fn objects_count(o: &Objects, dx: f64, dz: f64, per_cell: f64) -> f64 {
     let mut n = 0.0;
     for ob in &o.obstacles {
         n += match ob {
-            Obstacle::Rectangle {
-                ndens,
-                xx_min,
-                xx_max,
-                zz_min,
-                zz_max,
-                ..
-            } => {
-                let d = (*ndens as f64).abs().max(1.0);
-                2.0 * lattice(xx_max - xx_min, zz_max - zz_min, dx / d, dz / d, 1.0)
+            Obstacle::Rectangle(r) => {
+                let d = (r.ndens as f64).abs().max(1.0);
+                2.0 * lattice(
+                    r.xx_max - r.xx_min,
+                    r.zz_max - r.zz_min,
+                    dx / d,
+                    dz / d,
+                    1.0,
+                )
             }
             Obstacle::Trapezoid { corners } => {
                 let xs = corners.iter().map(|c| c.0 as f64);

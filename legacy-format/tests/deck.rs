@@ -145,7 +145,7 @@ fn golden_spot_checks() {
     assert_eq!((b.vlx, b.dx), (4.0, 0.03));
     assert_eq!(
         b.objects.obstacles,
-        vec![Obstacle::Rectangle {
+        vec![Obstacle::Rectangle(RectObstacle {
             kind: ObstacleKind::Hollow,
             ndens: 2,
             xx_min: 1.0,
@@ -153,7 +153,7 @@ fn golden_spot_checks() {
             zz_min: 0.03,
             zz_max: 2.0,
             slope_deg: 90.0
-        }]
+        })]
     );
     assert_eq!(b.objects.floating_bodies.len(), 2);
     assert_eq!(c.precision, Precision::Single);
@@ -395,11 +395,11 @@ fn box_walls_obstacles_gates() {
     );
     assert!(matches!(
         o.obstacles[2],
-        Obstacle::Rectangle {
+        Obstacle::Rectangle(RectObstacle {
             kind: ObstacleKind::Solid,
             ndens: 3,
             ..
-        }
+        })
     ));
     assert_eq!(o.gates.len(), 2);
     assert_eq!(

@@ -405,27 +405,7 @@ fn obstacles(st: &mut State, c: &Consts, o: &Objects, beta: f32) -> anyhow::Resu
     for ob in &o.obstacles {
         st.i_obstacle_shape = 0;
         match ob {
-            Obstacle::Rectangle {
-                kind,
-                ndens,
-                xx_min,
-                xx_max,
-                zz_min,
-                zz_max,
-                slope_deg,
-            } => st.obstacle(
-                c,
-                &obstacles::Rect {
-                    kind: *kind,
-                    ndens: *ndens,
-                    xx_min: *xx_min,
-                    xx_max: *xx_max,
-                    zz_min: *zz_min,
-                    zz_max: *zz_max,
-                    slope_deg: *slope_deg,
-                },
-                beta,
-            )?,
+            Obstacle::Rectangle(r) => st.obstacle(c, r, beta)?,
             Obstacle::Trapezoid { corners } => st.trapezoid(c, corners),
         }
     }

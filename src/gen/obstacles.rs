@@ -2,21 +2,10 @@
 
 use super::output::ObstacleRec;
 use super::state::{nint, r4, Consts, State};
-use legacy_format::deck::ObstacleKind;
-
-/// The answers of one rectangular obstacle.
-pub(crate) struct Rect {
-    pub kind: ObstacleKind,
-    pub ndens: i32,
-    pub xx_min: f64,
-    pub xx_max: f64,
-    pub zz_min: f64,
-    pub zz_max: f64,
-    pub slope_deg: f32,
-}
+use legacy_format::deck::{ObstacleKind, RectObstacle};
 
 impl State {
-    pub fn obstacle(&mut self, c: &Consts, o: &Rect, beta: f32) -> anyhow::Result<()> {
+    pub fn obstacle(&mut self, c: &Consts, o: &RectObstacle, beta: f32) -> anyhow::Result<()> {
         if c.ibc == 1 && o.kind == ObstacleKind::Solid {
             anyhow::bail!(
                 "a solid rectangular obstacle (kind 1) is not available with repulsive boundaries (IBC = 1); use kind 2"

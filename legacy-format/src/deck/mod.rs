@@ -162,21 +162,27 @@ pub enum ObstacleKind {
     Hollow = 2,
 }
 
+/// The answers of one rectangular obstacle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RectObstacle {
+    pub kind: ObstacleKind,
+    pub ndens: i32,
+    pub xx_min: f64,
+    pub xx_max: f64,
+    pub zz_min: f64,
+    pub zz_max: f64,
+    /// degrees, as read
+    pub slope_deg: f32,
+}
+
 /// An obstacle, in deck order.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Obstacle {
-    Rectangle {
-        kind: ObstacleKind,
-        ndens: i32,
-        xx_min: f64,
-        xx_max: f64,
-        zz_min: f64,
-        zz_max: f64,
-        /// degrees, as read
-        slope_deg: f32,
-    },
+    Rectangle(RectObstacle),
     /// four (x, z) corners: start, start of top, end of top, end
-    Trapezoid { corners: [(f32, f32); 4] },
+    Trapezoid {
+        corners: [(f32, f32); 4],
+    },
 }
 
 /// Wavemaker paddle type and its type-specific answers.

@@ -663,7 +663,7 @@ impl<'a> Deck<'a> {
                     let (xx_min, xx_max) = self.real2("Obstacle x range")?;
                     let (zz_min, zz_max) = self.real2("Obstacle z range")?;
                     let slope_deg = self.real("Obstacle slope (deg)")?;
-                    objects.obstacles.push(Obstacle::Rectangle {
+                    objects.obstacles.push(Obstacle::Rectangle(RectObstacle {
                         kind,
                         ndens,
                         xx_min,
@@ -671,7 +671,7 @@ impl<'a> Deck<'a> {
                         zz_min,
                         zz_max,
                         slope_deg,
-                    });
+                    }));
                 }
                 2 if trapezoids >= MAX_TRAPEZOIDS => {
                     return Err(self.refuse(

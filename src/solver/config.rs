@@ -40,6 +40,12 @@ pub struct Options {
     pub floating_bodies: bool,
 }
 
+/// The kernels `i_kernel` may name.
+const KERNELS: &str =
+    "i_kernel 1 (Gaussian), 2 (quadratic), 3 (cubic spline), 5 (Wendland) or 6 (quintic spline)";
+/// The equations of state `i_EoS` may name.
+const EQUATIONS_OF_STATE: &str = "i_EoS 1 (Tait), 2 (ideal gas) or 3 (Morris)";
+
 /// `INDAT:line: what was expected, what was found`.
 fn refuse<T>(line: usize, expected: &str, found: impl std::fmt::Display) -> anyhow::Result<T> {
     bail!("INDAT:{line}: expected {expected}, found {found}")
@@ -54,13 +60,7 @@ impl Options {
             3 => Kernel::CubicSpline,
             5 => Kernel::Wendland,
             6 => Kernel::QuinticSpline,
-            n => {
-                return refuse(
-                    line::I_KERNEL,
-                    "i_kernel 1 (Gaussian), 2 (quadratic), 3 (cubic spline), 5 (Wendland) or 6 (quintic spline)",
-                    n,
-                )
-            }
+            n => return refuse(line::I_KERNEL, KERNELS, n),
         };
         let algorithm = match ind.i_algorithm {
             1 => Algorithm::PredictorCorrector,
@@ -105,13 +105,7 @@ impl Options {
             1 => EquationOfState::Tait { coef: ind.coef },
             2 => EquationOfState::IdealGas { te0: ind.te0 },
             3 => EquationOfState::Morris { coef: ind.coef },
-            n => {
-                return refuse(
-                    line::I_EOS,
-                    "i_EoS 1 (Tait), 2 (ideal gas) or 3 (Morris)",
-                    n,
-                )
-            }
+            n => return refuse(line::I_EOS, EQUATIONS_OF_STATE, n),
         };
         let kernel_correction = match ind.i_kernel_correction {
             0 => KernelCorrection::None,

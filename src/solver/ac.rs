@@ -7,7 +7,7 @@
 use super::boundary::{BoundaryTreatment, FbSweep, FrictionTerm, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
-use super::particles::{Acc, Cons, Particle, Rates};
+use super::particles::{Acc, Cons, Corr, Particle, Rates};
 use super::real::Real;
 use super::riemann::RiemannConsts;
 use super::viscosity::Viscosity;
@@ -421,6 +421,8 @@ pub struct PairConsts {
 /// The mutable side of `ac`: accumulators and the running `visc_dt`.
 pub struct AcCtx<'a> {
     pub acc: &'a mut [Acc],
+    /// the corrections' sums (gradients, volume rate, Shepard sum, KGC matrices)
+    pub corr: &'a mut [Corr],
     pub tau: &'a [[f32; 3]],
     pub c: &'a PairConsts,
     pub normals: &'a Normals,
@@ -681,6 +683,9 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
         secs.push(band_secs);
         for i in owned(g, band, me) {
             ctx.acc[i] = o.acc[i];
+            if !o.corr.is_empty() {
+                ctx.corr[i] = o.corr[i];
+            }
             if !o.cgrad.is_empty() {
                 ctx.cgrad[i] = o.cgrad[i];
             }
@@ -706,6 +711,7 @@ pub fn ac_sweep<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
 /// A parallel sweep's private copies of what its threads write.
 struct Private {
     acc: Vec<Acc>,
+    corr: Vec<Corr>,
     cgrad: Vec<[f32; 8]>,
     xf: Vec<f32>,
     zf: Vec<f32>,
@@ -717,6 +723,7 @@ impl Private {
     fn of(ctx: &AcCtx) -> Self {
         Private {
             acc: ctx.acc.to_vec(),
+            corr: ctx.corr.to_vec(),
             cgrad: ctx.cgrad.to_vec(),
             xf: ctx.fb.x_friction.to_vec(),
             zf: ctx.fb.z_friction.to_vec(),
@@ -780,6 +787,7 @@ impl<'a> Shared<'a> {
     {
         AcCtx {
             acc: &mut o.acc,
+            corr: &mut o.corr,
             tau: self.tau,
             c: self.c,
             normals: self.normals,
@@ -842,6 +850,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     balance: &SweepBalance,
     p: &mut [Particle<K>],
     acc: &mut [Acc],
+    corr: &mut [Corr],
     rates: &mut [Rates],
     tau: &[[f32; 3]],
     c: &PairConsts,
@@ -854,9 +863,10 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     vort: bool,
     fb: super::boundary::FbSweep<'_>,
 ) -> (f32, u64) {
-    ac_begin::<K, Kern>(g, p, acc, c, per, nbfm, nstart, vort);
+    ac_begin::<K, Kern>(g, p, acc, corr, c, per, nbfm, nstart, vort);
     let mut ctx = AcCtx {
         acc,
+        corr,
         tau,
         c,
         normals,
@@ -874,7 +884,7 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     };
     ac_sweep::<K, Kern, Visc, Bc>(g, balance, p, per, &mut ctx);
     let visc_dt = ctx.visc_dt;
-    ac_end(p, ctx.acc, rates, c, nstart, eps);
+    ac_end(p, ctx.acc, ctx.corr, rates, c, nstart, eps);
     (visc_dt, ctx.pairs)
 }
 
@@ -885,6 +895,7 @@ pub fn ac_begin<K: Real, Kern: Kernel>(
     g: &Grid,
     p: &mut [Particle<K>],
     acc: &mut [Acc],
+    corr: &mut [Corr],
     c: &PairConsts,
     per: &Periodic,
     nbfm: usize,
@@ -894,7 +905,7 @@ pub fn ac_begin<K: Real, Kern: Kernel>(
     let nb = c.nb;
     use super::kernel_correction::{kgc_matrices, KernelCorrection};
     if c.kcorr == KernelCorrection::Kgc {
-        kgc_matrices::<K, Kern>(g, p, per, &c.kc, acc, nstart, nb);
+        kgc_matrices::<K, Kern>(g, p, per, &c.kc, corr, nstart, nb);
     }
     for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
         q.pr = q.p / (q.rho * q.rho);
@@ -905,13 +916,14 @@ pub fn ac_begin<K: Real, Kern: Kernel>(
         q.pr = q.p / (q.rho * q.rho);
         q.one_over_rho = 1.0 / q.rho;
         a.clear_sums();
-        a.grad_o = a.grad;
-        a.grad = [0.0; 8];
-        a.sum_wab = 0.0;
         if vort {
             a.curl_a = 0.0;
             a.curl_b = 0.0;
         }
+    }
+    // empty in the fast engine
+    for k in corr.iter_mut().skip(nstart) {
+        k.begin_sweep();
     }
 }
 
@@ -919,7 +931,8 @@ pub fn ac_begin<K: Real, Kern: Kernel>(
 /// correction's XSPH.
 pub fn ac_end<K: Real>(
     p: &[Particle<K>],
-    acc: &mut [Acc],
+    acc: &[Acc],
+    corr: &mut [Corr],
     rates: &mut [Rates],
     c: &PairConsts,
     nstart: usize,
@@ -935,7 +948,7 @@ pub fn ac_end<K: Real>(
         r.tedot = a.ate;
     }
     if c.kcorr == KernelCorrection::Kc {
-        kc_xsph(p, acc, rates, c.nb, c.kc.adh, eps);
+        kc_xsph(p, acc, corr, rates, c.nb, c.kc.adh, eps);
     }
 }
 

@@ -45,10 +45,10 @@ pub(crate) fn prelude<K: Real, Kern: Kernel>(
     let (i, j, drx, drz, rr2) = q.parts();
     let (pi, pj) = (&p[i], &p[j]);
     let c = ctx.c;
-    let acc = &mut *ctx.acc;
+    let corr = &mut *ctx.corr;
     let (pre, vd) = prelude_of::<K, Kern>(c, pi, pj, drx, drz, rr2, |wab, frx, frz| {
         super::kernel_correction::kernel_correction(
-            c.kcorr, acc, i, j, c.nb, wab, frx, frz, pi.pvol, pj.pvol,
+            c.kcorr, corr, i, j, c.nb, wab, frx, frz, pi.pvol, pj.pvol,
         )
     });
     if vd > ctx.visc_dt {
@@ -133,11 +133,20 @@ fn full_pair<K: Real, V: Viscosity, const FB: bool>(
     let (pi, pj) = (&p[i], &p[j]);
     let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
     let (tau_i, tau_j) = (&ctx.tau[i], &ctx.tau[j]);
-    pair_sums::<K, V, FB>(ctx.c, ctx.vort, pi, pj, i, j, pre, ai, aj, tau_i, tau_j);
+    let grads = if V::SPS {
+        let (ci, cj) = pair_mut(ctx.corr, i, j);
+        Some((&mut ci.grad, &mut cj.grad))
+    } else {
+        None
+    };
+    pair_sums::<K, V, FB>(
+        ctx.c, ctx.vort, pi, pj, i, j, pre, ai, aj, grads, tau_i, tau_j,
+    );
 }
 
 /// [`full_pair`] as a pure function of the pair: the sums of i go into `ai`, those of j into
-/// `aj` (the fast engine's gather passes a scratch `aj`).
+/// `aj` (the fast engine's gather passes a scratch `aj`); `grads`, the CSPH gradients of i and
+/// j, are written by the SPS viscosity only (`None` otherwise).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
@@ -150,6 +159,7 @@ pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
     pre: &Prelude<K>,
     ai: &mut Acc,
     aj: &mut Acc,
+    grads: Option<(&mut [f32; 8], &mut [f32; 8])>,
     tau_i: &[f32; 3],
     tau_j: &[f32; 3],
 ) {
@@ -181,11 +191,11 @@ pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
             aj.az += ((pmi * p_v) * frzj) * pmj;
         }
     }
-    if V::SPS {
+    if let (true, Some((gi, gj))) = (V::SPS, grads) {
         // gradients_calc (basic): the CSPH velocity gradients feed correct_SPS; the
         // density and energy gradients are only read by the Riemann variants.
         let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
-        csph_gradients(&mut ai.grad, &mut aj.grad, t, pi.pvol, pj.pvol, d);
+        csph_gradients(gi, gj, t, pi.pvol, pj.pvol, d);
     }
     let (term2i, term2j) = V::pair(c, t, ai, aj, tau_i, tau_j);
     let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);

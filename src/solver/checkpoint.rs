@@ -10,7 +10,7 @@
 //! side files are read again), the fixed boundary cell lists, and the grid, which each step's
 //! check_limits recomputes.
 
-use super::particles::{Acc, Particle};
+use super::particles::{Acc, Corr, Particle};
 use super::real::Real;
 use super::simulate::Sim;
 use anyhow::{bail, Context};
@@ -77,15 +77,18 @@ impl<K: Real> Sim<K> {
                 r.udot, r.wdot, r.rdot, r.tedot, r.xcor, r.zcor, r.xdot, r.zdot,
             ]);
         }
-        for a in &self.st.acc {
+        // the corrections' sums and the SPS stresses are zero where the engine holds none
+        // (the fast engine), so that both engines write the same layout
+        let corr = |i: usize| self.st.corr.get(i).copied().unwrap_or_default();
+        for (i, a) in self.st.acc.iter().enumerate() {
             w.f32s(&[a.ax, a.az, a.ar, a.ux, a.wx, a.ate, a.curl_a, a.curl_b]);
-            w.f32s(&a.grad);
+            w.f32s(&corr(i).grad);
         }
-        for t in &self.st.tau {
-            w.f32s(t);
+        for i in 0..self.st.acc.len() {
+            w.f32s(self.st.tau.get(i).unwrap_or(&[0.0; 3]));
         }
-        for a in &self.st.acc {
-            w.f32(a.avol);
+        for i in 0..self.st.acc.len() {
+            w.f32(corr(i).avol);
         }
         for c in &self.st.cons {
             w.f32s(&[
@@ -292,13 +295,17 @@ impl<K: Real> Sim<K> {
                 &mut q.zdot,
             ])?;
         }
-        for a in &mut self.st.acc {
+        for (i, a) in self.st.acc.iter_mut().enumerate() {
             let v: [f32; 8] = r.f32_array()?;
             let grad = r.f32_array()?;
+            if let Some(k) = self.st.corr.get_mut(i) {
+                *k = Corr {
+                    grad,
+                    // overwritten from `grad` by the next sweep before anything reads it
+                    ..Corr::default()
+                };
+            }
             *a = Acc {
-                avol: 0.0,
-                sum_wab: 0.0,
-                kgc_l: [0.0; 4],
                 ax: v[0],
                 az: v[1],
                 ar: v[2],
@@ -307,16 +314,20 @@ impl<K: Real> Sim<K> {
                 ate: v[5],
                 curl_a: v[6],
                 curl_b: v[7],
-                grad,
-                // overwritten from `grad` by the next sweep before anything reads it
-                grad_o: [0.0; 8],
             };
         }
-        for t in &mut self.st.tau {
-            r.fill_f32(t)?;
+        for i in 0..self.st.acc.len() {
+            let mut t = [0.0; 3];
+            r.fill_f32(&mut t)?;
+            if let Some(s) = self.st.tau.get_mut(i) {
+                *s = t;
+            }
         }
-        for a in &mut self.st.acc {
-            a.avol = r.f32()?;
+        for i in 0..self.st.acc.len() {
+            let avol = r.f32()?;
+            if let Some(k) = self.st.corr.get_mut(i) {
+                k.avol = avol;
+            }
         }
         for c in &mut self.st.cons {
             let v: [f32; 10] = r.f32_array()?;

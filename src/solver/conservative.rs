@@ -139,8 +139,9 @@ pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
     let (dux, duz) = (t.dux, t.duz);
     let dot2i = dux * frxi + duz * frzi;
     let dot2j = dux * frxj + duz * frzj;
-    ai.avol -= dot2i * pj.pvol;
-    aj.avol -= dot2j * pi.pvol;
+    let (ki, kj) = pair_mut(ctx.corr, i, j);
+    ki.avol -= dot2i * pj.pvol;
+    kj.avol -= dot2j * pi.pvol;
     ai.ate -= s.e_a * dot2aj + s.p_a * (s.u_a * frx_tmpj + s.w_a * frz_tmpj);
     aj.ate += s.e_a * dot2ai + s.p_a * (s.u_a * frx_tmpi + s.w_a * frz_tmpi);
     let vort = ctx.vort && i >= c.nb && j >= c.nb;
@@ -251,7 +252,7 @@ impl<K: Real> Sim<K> {
         let st = &mut self.st;
         for i in ns..np {
             let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
-            q.pvol = c.vol_o + dt2 * a.avol;
+            q.pvol = c.vol_o + dt2 * st.corr[i].avol;
             c.vol_rho = c.vol_rho_o + dt2 * a.ar;
         }
         for i in nb..np {
@@ -331,7 +332,7 @@ impl<K: Real> Sim<K> {
             let st = &mut self.st;
             for i in ns..np {
                 let (q, c, a) = (&mut st.p[i], &mut st.cons[i], &st.acc[i]);
-                let e = a.avol / q.pvol;
+                let e = st.corr[i].avol / q.pvol;
                 q.pvol = (c.vol_o * (2.0 + e * dt)) / (2.0 - e * dt);
                 c.vol_rho =
                     (c.vol_rho_o * (2.0 * c.vol_rho + a.ar * dt)) / (2.0 * c.vol_rho - a.ar * dt);

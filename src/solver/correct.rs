@@ -1,6 +1,6 @@
 //! `correct_2D.f` (gravity and XSPH velocities) and `correct_SPS_2D.f` (the SPS stresses).
 
-use super::particles::{Acc, Particle, Rates};
+use super::particles::{Corr, Particle, Rates};
 use super::real::Real;
 
 /// Gravity on every fluid particle still inside (`grz*iflag`), then `xdot = up + xcor`.
@@ -28,7 +28,7 @@ pub struct SpsConsts {
 pub fn correct_sps<K: Real>(
     p: &[Particle<K>],
     rates: &mut [Rates],
-    acc: &[Acc],
+    corr: &[Corr],
     tau: &mut [[f32; 3]],
     nb: usize,
     grx: f32,
@@ -37,7 +37,7 @@ pub fn correct_sps<K: Real>(
 ) {
     correct(p, rates, nb, grx, grz);
     for i in nb..p.len() {
-        let g = &acc[i].grad;
+        let g = &corr[i].grad;
         let (dudx, dudz, dwdx, dwdz) = (g[0], g[1], g[2], g[3]);
         let prr = 2.0 * (dudx * dudx + dwdz * dwdz) + (dudz + dwdx) * (dudz + dwdx);
         let visc_sps = s.smag * prr.sqrt();

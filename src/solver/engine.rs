@@ -47,8 +47,8 @@ use std::marker::PhantomData;
 /// The floating bodies' friction sums live in `sim.rigid`, the wall normals in `sim.normals`,
 /// the pair constants in `sim.pc`; an engine reads them there.
 pub trait Forces<K: Real> {
-    /// Flags the lost particles and rebuilds the neighbour structure (both engines use the
-    /// parity engine's cell grid).
+    /// Flags the lost particles and rebuilds the neighbour structure (the parity engine's
+    /// cell grid).
     #[inline]
     fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
         sim.check_limits_step()?;
@@ -90,8 +90,8 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> Forces<K>
     }
 }
 
-/// The fast engine (`--engine fast`, [`super::fast`]): the parity engine's cell lists and
-/// density filter, its own cell-sorted layout and gathered pair sums for `ac`. It evaluates
+/// The fast engine (`--engine fast`, [`super::fast`]): its own cell-sorted layout and
+/// gathered pair sums for `ac`; the parity engine's density filter, on its cell lists. It evaluates
 /// the plain formulation with Dalrymple boundaries only ([`super::fast::check`] refuses the
 /// rest before any file is written).
 pub struct Fast<Kern, Visc>(PhantomData<(Kern, Visc)>);
@@ -107,11 +107,19 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity> Forces<K> for Fast<Kern, Visc> {
     fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
         sim.ac_correct_fast::<Kern, Visc>()
     }
+    /// Flags the lost particles only: the fast engine sorts its own layout at every `ac`, and
+    /// builds the parity engine's cell lists only for the density filter.
+    #[inline]
+    fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.check_limits_step()
+    }
     fn evaluate_conservative(&mut self, _sim: &mut Sim<K>) -> anyhow::Result<()> {
         anyhow::bail!("the conservative Riemann formulation is not in the fast engine")
     }
+    /// The parity engine's filter, on cell lists built from the positions it filters.
     #[inline]
     fn density_filter(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
+        sim.divide_grid()?;
         sim.density_filter::<Kern>()
     }
 }
@@ -126,6 +134,7 @@ impl<K: Real> Sim<K> {
             &self.balance,
             &mut self.st.p,
             &mut self.st.acc,
+            &mut self.st.corr,
             &mut self.st.rates,
             &self.st.tau,
             &self.pc,
@@ -173,7 +182,7 @@ impl<K: Real> Sim<K> {
             correct_sps(
                 &self.st.p,
                 &mut self.st.rates,
-                &self.st.acc,
+                &self.st.corr,
                 &mut self.st.tau,
                 nb,
                 self.grx,
@@ -199,19 +208,19 @@ impl<K: Real> Sim<K> {
         let ns = self.cfg.nstart;
         if self.pc.kcorr == KernelCorrection::Kgc {
             let (g, p, per, kc) = (&self.grid, &self.st.p, &self.per, &self.pc.kc);
-            kgc_matrices::<K, Kern>(g, p, per, kc, &mut self.st.acc, ns, nb);
+            kgc_matrices::<K, Kern>(g, p, per, kc, &mut self.st.corr, ns, nb);
         }
         let st = &mut self.st;
-        for a in &mut st.acc[nbfm..nb] {
+        for (a, k) in st.acc[nbfm..nb].iter_mut().zip(&mut st.corr[nbfm..nb]) {
             a.clear_rates();
-            a.avol = 0.0;
+            k.avol = 0.0;
         }
         for i in ns..st.p.len() {
-            let a = &mut st.acc[i];
+            let (a, k) = (&mut st.acc[i], &mut st.corr[i]);
             a.clear_sums();
-            a.avol = 0.0;
-            a.grad = [0.0; 8];
-            a.sum_wab = 0.0;
+            k.avol = 0.0;
+            k.grad = [0.0; 8];
+            k.sum_wab = 0.0;
             st.cgrad_o[i] = st.cgrad[i];
             st.cgrad[i] = [0.0; 8];
             if vort {
@@ -222,6 +231,7 @@ impl<K: Real> Sim<K> {
         let fb = super::floating::fb_sweep(&mut self.rigid, self.cfg.vnorm_mass);
         let mut ctx = AcCtx {
             acc: &mut st.acc,
+            corr: &mut st.corr,
             tau: &st.tau,
             c: &self.pc,
             normals: &self.normals,
@@ -254,14 +264,22 @@ impl<K: Real> Sim<K> {
             st.rates[i].zcor = eps * st.acc[i].wx;
         }
         if self.pc.kcorr == KernelCorrection::Kc {
-            kc_xsph(&st.p, &mut st.acc, &mut st.rates, nb, self.pc.kc.adh, eps);
+            kc_xsph(
+                &st.p,
+                &st.acc,
+                &mut st.corr,
+                &mut st.rates,
+                nb,
+                self.pc.kc.adh,
+                eps,
+            );
         }
         // correct (conservative)
         let (grx, grz) = (self.grx, self.grz);
         for i in nb..st.p.len() {
             let (q, a, c) = (&st.p[i], &mut st.acc[i], &st.cons[i]);
             let fl = q.iflag as f32;
-            a.avol *= q.pvol;
+            st.corr[i].avol *= q.pvol;
             a.ar *= q.pvol;
             a.ax = q.pvol * a.ax + (c.vol_rho * grx) * fl;
             a.az = q.pvol * a.az + (c.vol_rho * grz) * fl;

@@ -274,7 +274,8 @@ impl FastEngine {
         visc_dt: f32,
         vort: bool,
     ) -> (f32, u64) {
-        ac_begin::<K, Kern>(g, p, acc, c, per, 0, nstart, vort);
+        // no corrections' sums: `check` refuses every option that reads them
+        ac_begin::<K, Kern>(g, p, acc, &mut [], c, per, 0, nstart, vort);
         self.sort(p, c.nb, c.kc.reach2.sqrt());
         let n = self.idx.len();
         let mut out = std::mem::take(&mut self.out);
@@ -301,7 +302,7 @@ impl FastEngine {
                 }
             });
         self.out = out;
-        ac_end(p, acc, rates, c, nstart, eps);
+        ac_end(p, acc, &mut [], rates, c, nstart, eps);
         (if vd > visc_dt { vd } else { visc_dt }, evals)
     }
 }
@@ -566,6 +567,7 @@ fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut Lan
             &pre,
             &mut ai,
             &mut aj,
+            None,
             &zero_tau,
             &zero_tau,
         );

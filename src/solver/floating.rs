@@ -62,7 +62,8 @@ fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
     aj.az += (pmi * p_v) * frzj;
     if V::SPS {
         let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
-        csph_gradients(&mut ai.grad, &mut aj.grad, t, pi.pvol, pj.pvol, d);
+        let (ci, cj) = pair_mut(ctx.corr, i, j);
+        csph_gradients(&mut ci.grad, &mut cj.grad, t, pi.pvol, pj.pvol, d);
     }
     let (term2i, term2j) = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
     ai.ar += pmj * (dux * frxi + duz * frzi);

@@ -11,12 +11,12 @@
 //!   particle's kernel gradient in the pair interaction.
 //!
 //! One routine per piece, selected at run time by [`KernelCorrection`] in the pair constants;
-//! the per-particle sums live in [`Acc`] (`sum_wab`, `kgc_l`).
+//! the per-particle sums live in [`Corr`] (`sum_wab`, `kgc_l`).
 
 use super::ac::{sweep_into, ArrayOp, Pair, Periodic};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
-use super::particles::{pair_mut, Acc, Particle, Rates};
+use super::particles::{pair_mut, Acc, Corr, Particle, Rates};
 use super::real::Real;
 
 /// `i_kernelcorrection`.
@@ -34,7 +34,7 @@ pub enum KernelCorrection {
 #[inline(always)]
 pub(crate) fn kernel_correction(
     mode: KernelCorrection,
-    acc: &mut [Acc],
+    corr: &mut [Corr],
     i: usize,
     j: usize,
     nb: usize,
@@ -47,7 +47,7 @@ pub(crate) fn kernel_correction(
     match mode {
         KernelCorrection::None => (frx, frz, frx, frz),
         KernelCorrection::Kc => {
-            let (ai, aj) = pair_mut(acc, i, j);
+            let (ai, aj) = pair_mut(corr, i, j);
             if j >= nb {
                 ai.sum_wab += wab * pvol_j;
             }
@@ -57,8 +57,8 @@ pub(crate) fn kernel_correction(
             (frx, frz, frx, frz)
         }
         KernelCorrection::Kgc => {
-            let li = acc[i].kgc_l;
-            let lj = acc[j].kgc_l;
+            let li = corr[i].kgc_l;
+            let lj = corr[j].kgc_l;
             (
                 li[0] * frx + li[1] * frz,
                 li[2] * frx + li[3] * frz,
@@ -72,19 +72,20 @@ pub(crate) fn kernel_correction(
 /// The KC end of `ac`: a fluid particle's XSPH correction divided by its Shepard sum.
 pub(crate) fn kc_xsph<K: Real>(
     p: &[Particle<K>],
-    acc: &mut [Acc],
+    acc: &[Acc],
+    corr: &mut [Corr],
     rates: &mut [Rates],
     nb: usize,
     adh: f32,
     eps: f32,
 ) {
     for i in nb..p.len() {
-        let a = &mut acc[i];
-        a.sum_wab += (adh * p[i].pm) / p[i].rho;
-        let one_over_sum_wab = if a.sum_wab < 0.1 {
+        let (a, k) = (&acc[i], &mut corr[i]);
+        k.sum_wab += (adh * p[i].pm) / p[i].rho;
+        let one_over_sum_wab = if k.sum_wab < 0.1 {
             1.0
         } else {
-            1.0 / a.sum_wab
+            1.0 / k.sum_wab
         };
         rates[i].xcor = (eps * a.ux) * one_over_sum_wab;
         rates[i].zcor = (eps * a.wx) * one_over_sum_wab;
@@ -122,7 +123,7 @@ pub(crate) fn kgc_matrices<K: Real, Kern: Kernel>(
     p: &[Particle<K>],
     per: &Periodic,
     kc: &KernelConsts,
-    acc: &mut [Acc],
+    corr: &mut [Corr],
     nstart: usize,
     nb: usize,
 ) {
@@ -145,6 +146,6 @@ pub(crate) fn kgc_matrices<K: Real, Kern: Kernel>(
                 ];
             }
         }
-        acc[i].kgc_l = l;
+        corr[i].kgc_l = l;
     }
 }

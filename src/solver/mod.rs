@@ -226,6 +226,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
     if opts.engine == fast::Engine::Fast {
         fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
         sim.fast = Some(Box::new(fast::FastEngine::new(opts.fast_scalar)));
+        sim.st.drop_parity_only();
     }
     if opts.resume {
         let p = dir.join(checkpoint::CKPT_NAME);

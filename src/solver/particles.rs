@@ -68,7 +68,8 @@ pub struct Rates {
     pub zdot: f32,
 }
 
-/// The accumulators the pair sweep scatters into.
+/// The accumulators every pair sweep scatters into (32 bytes: the eight sums of the plain
+/// formulation, which the fast engine's lanes also carry).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Acc {
     pub ax: f32,
@@ -77,20 +78,39 @@ pub struct Acc {
     pub ux: f32,
     pub wx: f32,
     pub ate: f32,
+    pub curl_a: f32,
+    pub curl_b: f32,
+}
+
+/// The sums and matrices of the corrections and formulations beyond the plain one: CSPH
+/// gradients (SPS, Riemann), the conservative volume rate, the kernel corrections. Held by
+/// the parity engine only ([`State::corr`]); the fast engine refuses every option that
+/// reads them.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Corr {
     /// CSPH gradients (`gradients_calc`): du/dx, du/dz, dw/dx, dw/dz, drho/dx, drho/dz,
     /// dTE/dx, dTE/dz
     pub grad: [f32; 8],
     /// the gradients of the previous sweep (`*_CSPHo`), read by the non-conservative Riemann
     /// reconstruction
     pub grad_o: [f32; 8],
-    pub curl_a: f32,
-    pub curl_b: f32,
     /// rate of the volume (conservative formulation)
     pub avol: f32,
     /// KC: the Shepard sum of the kernel (`sum_wab`)
     pub sum_wab: f32,
     /// KGC: the corrected-gradient matrix `L` (`aL_a11, aL_a12, aL_a21, aL_a22`)
     pub kgc_l: [f32; 4],
+}
+
+impl Corr {
+    /// What every `ac` of the plain formulation starts from: the previous gradients kept as
+    /// `grad_o`, this sweep's gradients and Shepard sum zeroed.
+    #[inline(always)]
+    pub fn begin_sweep(&mut self) {
+        self.grad_o = self.grad;
+        self.grad = [0.0; 8];
+        self.sum_wab = 0.0;
+    }
 }
 
 impl Acc {
@@ -136,7 +156,10 @@ pub struct State<K> {
     pub old: Vec<Old<K>>,
     pub rates: Vec<Rates>,
     pub acc: Vec<Acc>,
-    /// `tau_xx/xz/zz_uno_rho2` (SPS); zero unless the SPS viscosity fills them
+    /// the corrections' sums, one per particle (empty in the fast engine: see [`Corr`])
+    pub corr: Vec<Corr>,
+    /// `tau_xx/xz/zz_uno_rho2` (SPS); zero unless the SPS viscosity fills them (empty in the
+    /// fast engine, which refuses SPS)
     pub tau: Vec<[f32; 3]>,
     /// conservative formulation only (empty otherwise): conserved variables, and the
     /// gradients of rho, rho u, rho w, E of the latest and the previous ac
@@ -153,11 +176,19 @@ impl<K: Real> State<K> {
             old: vec![Old::default(); n],
             rates: vec![Rates::default(); n],
             acc: vec![Acc::default(); n],
+            corr: vec![Corr::default(); n],
             tau: vec![[0.0; 3]; n],
             cons: Vec::new(),
             cgrad: Vec::new(),
             cgrad_o: Vec::new(),
         }
+    }
+
+    /// Drops the arrays only the parity engine's options read (the corrections' sums and the
+    /// SPS stresses): the fast engine holds no more than its options need.
+    pub fn drop_parity_only(&mut self) {
+        self.corr = Vec::new();
+        self.tau = Vec::new();
     }
 }
 

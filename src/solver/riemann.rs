@@ -452,7 +452,7 @@ pub(crate) fn nc_fluid_pair<K: Real, V: Viscosity>(
     let t = &pre.t;
     let (dux, duz) = (t.dux, t.duz);
     let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
-    let (gi, gj) = (ctx.acc[i].grad_o, ctx.acc[j].grad_o);
+    let (gi, gj) = (ctx.corr[i].grad_o, ctx.corr[j].grad_o);
     let Some(star) = solve_nonconservative(&c.riemann, pi, pj, &gi, &gj, drx, drz, rr2) else {
         // the Fortran stops in the solver; here the NaN it met spreads into the pair's
         // particles, and the step's stability check stops the run
@@ -474,7 +474,8 @@ pub(crate) fn nc_fluid_pair<K: Real, V: Viscosity>(
     aj.az += (p_a * frz_tmpi) * pj.one_over_rho;
     // gradients_calc (basic)
     let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
-    csph_gradients(&mut ai.grad, &mut aj.grad, t, pi.pvol, pj.pvol, d);
+    let (ci, cj) = pair_mut(ctx.corr, i, j);
+    csph_gradients(&mut ci.grad, &mut cj.grad, t, pi.pvol, pj.pvol, d);
     let _ = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
     let dot2ai = (u_a - pj.u) * frx_tmpi + (w_a - pj.w) * frz_tmpi;
     let dot2aj = (u_a - pi.u) * frx_tmpj + (w_a - pi.w) * frz_tmpj;

@@ -461,6 +461,9 @@ impl<K: Real> Sim<K> {
         ) + cap(
             st.acc.capacity(),
             std::mem::size_of::<super::particles::Acc>(),
+        ) + cap(
+            st.corr.capacity(),
+            std::mem::size_of::<super::particles::Corr>(),
         ) + cap(st.tau.capacity(), 12)
             + cap(
                 st.cons.capacity(),

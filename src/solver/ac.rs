@@ -279,8 +279,41 @@ pub trait ArrayOp<K: Real>: Sync {
     fn pair(&self, data: &mut [Self::S], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32));
 }
 
+/// Every fluid–fluid pair within the kernel's reach, once each, given to an [`ArrayOp`] (what
+/// the density filters sweep): the parity engine's cell lists ([`GridPairs`]) or the fast
+/// engine's sorted layout.
+pub trait FluidPairs<K: Real> {
+    fn sweep_into<Kern: Kernel, O: ArrayOp<K>>(
+        &self,
+        p: &[Particle<K>],
+        kc: &KernelConsts,
+        data: &mut [O::S],
+        op: &O,
+    );
+}
+
+/// The parity engine's fluid pairs: its cell lists and periodic seam, in the Fortran's order
+/// ([`sweep_into`]).
+#[derive(Clone, Copy)]
+pub struct GridPairs<'a> {
+    pub g: &'a Grid,
+    pub per: &'a Periodic,
+}
+
+impl<K: Real> FluidPairs<K> for GridPairs<'_> {
+    fn sweep_into<Kern: Kernel, O: ArrayOp<K>>(
+        &self,
+        p: &[Particle<K>],
+        kc: &KernelConsts,
+        data: &mut [O::S],
+        op: &O,
+    ) {
+        sweep_into::<K, Kern, O>(self.g, p, self.per, kc, true, data, op)
+    }
+}
+
 /// An [`ArrayOp`] over its array with kernel `Kern`, as a [`PairOp`].
-struct OnArray<'a, O: ArrayOp<K>, K: Real, Kern> {
+pub(crate) struct OnArray<'a, O: ArrayOp<K>, K: Real, Kern> {
     op: &'a O,
     kc: &'a KernelConsts,
     data: &'a mut [O::S],
@@ -288,7 +321,7 @@ struct OnArray<'a, O: ArrayOp<K>, K: Real, Kern> {
 }
 
 impl<'a, O: ArrayOp<K>, K: Real, Kern> OnArray<'a, O, K, Kern> {
-    fn new(op: &'a O, kc: &'a KernelConsts, data: &'a mut [O::S]) -> Self {
+    pub(crate) fn new(op: &'a O, kc: &'a KernelConsts, data: &'a mut [O::S]) -> Self {
         OnArray {
             op,
             kc,

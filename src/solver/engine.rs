@@ -13,11 +13,12 @@
 //! cell grid of `sim.grid`, the pair sweep in the Fortran's order ([`super::ac`]), scattering
 //! into both particles of each pair.
 
-use super::ac::{ac_main, ac_sweep, AcCtx};
+use super::ac::{ac_main, ac_sweep, AcCtx, FluidPairs, GridPairs};
 use super::boundary::BoundaryTreatment;
 use super::correct::{correct, correct_sps};
-use super::filter::Filter;
+use super::filter::{Filter, FilterCtx};
 use super::kernels::Kernel;
+use super::particles::Particle;
 use super::real::Real;
 use super::simulate::Sim;
 use super::viscosity::Viscosity;
@@ -90,8 +91,8 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> Forces<K>
     }
 }
 
-/// The fast engine (`--engine fast`, [`super::fast`]): its own cell-sorted layout and
-/// gathered pair sums for `ac`; the parity engine's density filter, on its cell lists. It evaluates
+/// The fast engine (`--engine fast`, [`super::fast`]): its own cell-sorted layout, for the
+/// gathered pair sums of `ac` and for the fluid pairs of the (parity engine's) density filter. It evaluates
 /// the plain formulation with Dalrymple boundaries only ([`super::fast::check`] refuses the
 /// rest before any file is written).
 pub struct Fast<Kern, Visc>(PhantomData<(Kern, Visc)>);
@@ -107,8 +108,8 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity> Forces<K> for Fast<Kern, Visc> {
     fn evaluate(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
         sim.ac_correct_fast::<Kern, Visc>()
     }
-    /// Flags the lost particles only: the fast engine sorts its own layout at every `ac`, and
-    /// builds the parity engine's cell lists only for the density filter.
+    /// Flags the lost particles only: the fast engine sorts its own layout at every `ac` and
+    /// before the density filter, and never uses the parity engine's cell lists.
     #[inline]
     fn neighbour_lists(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
         sim.check_limits_step()
@@ -116,11 +117,9 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity> Forces<K> for Fast<Kern, Visc> {
     fn evaluate_conservative(&mut self, _sim: &mut Sim<K>) -> anyhow::Result<()> {
         anyhow::bail!("the conservative Riemann formulation is not in the fast engine")
     }
-    /// The parity engine's filter, on cell lists built from the positions it filters.
     #[inline]
     fn density_filter(&mut self, sim: &mut Sim<K>) -> anyhow::Result<()> {
-        sim.divide_grid()?;
-        sim.density_filter::<Kern>()
+        sim.density_filter_fast::<Kern>()
     }
 }
 
@@ -296,27 +295,65 @@ impl<K: Real> Sim<K> {
 
     /// The density filter after a step.
     fn density_filter<Kern: Kernel>(&mut self) -> anyhow::Result<()> {
-        let (eos, nb) = (self.cfg.eos, self.cfg.nb);
-        let (g, p, per, kc) = (&self.grid, &mut self.st.p, &self.per, &self.cfg.kc);
-        match self.filter {
-            Filter::None => {}
-            Filter::Shepard => {
-                super::filter::shepard::<K, Kern>(g, p, per, kc, &eos, nb, &mut self.fwork)
-            }
-            Filter::Mls => {
-                if let Err(i) =
-                    super::filter::mls::<K, Kern>(g, p, per, kc, &eos, nb, &mut self.fwork)
-                {
-                    self.out
-                        .log
-                        .sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));
-                    return Err(self.failure(&format!(
-                        "MLS filter: particle {} has A_MLS_11 = 0 (no neighbours and zero mass)",
-                        i + 1
-                    )));
-                }
-            }
+        let f = FilterCtx {
+            pairs: &GridPairs {
+                g: &self.grid,
+                per: &self.per,
+            },
+            kc: &self.cfg.kc,
+            eos: &self.cfg.eos,
+            nb: self.cfg.nb,
+        };
+        let r = run_filter::<K, Kern, _>(self.filter, f, &mut self.st.p, &mut self.fwork);
+        self.filter_outcome(r)
+    }
+
+    /// The density filter of the fast engine: on its own layout, sorted again at the
+    /// positions it filters.
+    fn density_filter_fast<Kern: Kernel>(&mut self) -> anyhow::Result<()> {
+        if self.filter == Filter::None {
+            return Ok(());
         }
-        Ok(())
+        let Some(fe) = self.fast.as_mut() else {
+            anyhow::bail!("the fast engine's layout was not set up");
+        };
+        fe.sort(&self.st.p, self.cfg.nb, self.pc.kc.reach2.sqrt());
+        let f = FilterCtx {
+            pairs: &**fe,
+            kc: &self.cfg.kc,
+            eos: &self.cfg.eos,
+            nb: self.cfg.nb,
+        };
+        let r = run_filter::<K, Kern, _>(self.filter, f, &mut self.st.p, &mut self.fwork);
+        self.filter_outcome(r)
+    }
+
+    /// The MLS filter's failure (a particle with `A_MLS_11 = 0`) as the run's error.
+    fn filter_outcome(&mut self, r: Result<(), usize>) -> anyhow::Result<()> {
+        let Err(i) = r else { return Ok(()) };
+        self.out
+            .log
+            .sph(&list_record(&[Item::S("A_MLS_11.eq.0.0")]));
+        Err(self.failure(&format!(
+            "MLS filter: particle {} has A_MLS_11 = 0 (no neighbours and zero mass)",
+            i + 1
+        )))
+    }
+}
+
+/// `sim.filter` on the particles, through the engine's fluid pairs.
+fn run_filter<K: Real, Kern: Kernel, S: FluidPairs<K>>(
+    filter: Filter,
+    f: FilterCtx<S>,
+    p: &mut [Particle<K>],
+    w: &mut super::filter::FilterWork,
+) -> Result<(), usize> {
+    match filter {
+        Filter::None => Ok(()),
+        Filter::Shepard => {
+            super::filter::shepard::<K, Kern, S>(f, p, w);
+            Ok(())
+        }
+        Filter::Mls => super::filter::mls::<K, Kern, S>(f, p, w),
     }
 }

@@ -28,11 +28,11 @@
 //! Shepard and MLS filters, the gate, paddles and wedge. Anything else is refused by
 //! [`check`] before a file is written.
 
-use super::ac::{ac_begin, ac_end, PairConsts, Periodic};
+use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, OnArray, PairConsts, PairOp, Periodic};
 use super::boundary::{pair_sums, prelude_of};
 use super::cells::Grid;
 use super::getdata::Config;
-use super::kernels::Kernel;
+use super::kernels::{Kernel, KernelConsts};
 use super::particles::{Acc, Particle, Rates};
 use super::real::Real;
 use super::viscosity::Viscosity;
@@ -161,7 +161,7 @@ impl FastEngine {
     /// cells and the copy into the sorted arrays run on all threads; the counting and the
     /// stable placement of the indices are one serial pass each. Afterwards `cell` holds
     /// every run particle's sorted position (`u32::MAX` for an inactive one).
-    fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
+    pub(crate) fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
         let bounds = |(x0, z0, x1, z1): (f32, f32, f32, f32), q: &Particle<K>| {
             let (x, z) = (q.x.to_f32(), q.z.to_f32());
             if q.iflag != 0 && x.is_finite() && z.is_finite() {
@@ -304,6 +304,54 @@ impl FastEngine {
         self.out = out;
         ac_end(p, acc, &mut [], rates, c, nstart, eps);
         (if vd > visc_dt { vd } else { visc_dt }, evals)
+    }
+}
+
+impl<K: Real> FluidPairs<K> for FastEngine {
+    /// The fluid–fluid pairs of the layout as last sorted, on one thread, with the half
+    /// stencil of `ac` (the later particles of the home cell and the cell East of it, then
+    /// the three cells above); the distances from the run's own positions, in their
+    /// precision, as the parity engine's sweep computes them.
+    fn sweep_into<Kern: Kernel, O: ArrayOp<K>>(
+        &self,
+        p: &[Particle<K>],
+        kc: &KernelConsts,
+        data: &mut [O::S],
+        op: &O,
+    ) {
+        let mut on = OnArray::<O, K, Kern>::new(op, kc, data);
+        let (ncx, ncz, st) = (self.ncx, self.ncz, &self.start);
+        for k in 0..ncx * ncz {
+            let (r, cx) = (k / ncx, k % ncx);
+            let east = st[(k + 2).min(r * ncx + ncx)] as usize;
+            let above = if r + 1 < ncz {
+                let up = (r + 1) * ncx;
+                let (a, b) = (up + cx.saturating_sub(1), up + (cx + 2).min(ncx));
+                (st[a] as usize, st[b] as usize)
+            } else {
+                (0, 0)
+            };
+            for a in st[k] as usize..st[k + 1] as usize {
+                if self.bnd[a] != 0 {
+                    continue;
+                }
+                let i = self.idx[a] as usize;
+                let (xi, zi) = (p[i].x, p[i].z);
+                for (lo, hi) in [(a + 1, east), above] {
+                    for b in lo..hi {
+                        if self.bnd[b] != 0 {
+                            continue;
+                        }
+                        let j = self.idx[b] as usize;
+                        let (drx, drz) = (xi - p[j].x, zi - p[j].z);
+                        let rr2 = (drx * drx + drz * drz).to_f32();
+                        if rr2 < kc.reach2 && rr2 > 1.0e-18 {
+                            on.pair(p, i, j, drx, drz, rr2);
+                        }
+                    }
+                }
+            }
+        }
     }
 }
 

@@ -1,11 +1,11 @@
 //! Density filters: Shepard (`densityFilter_Shepard_2D.f`) and moving least
-//! squares (`densityFilter_MLS_2D.f` with `LU_decomposition_2D.f`). Both use the cell lists the
-//! corrector left and visit only fluid–fluid pairs, in the order of the `ac` pair sweep.
+//! squares (`densityFilter_MLS_2D.f` with `LU_decomposition_2D.f`). Both visit only fluid–fluid
+//! pairs, through the engine's [`FluidPairs`]: the parity engine's are the cell lists the
+//! corrector left, in the order of the `ac` pair sweep.
 
 #![allow(clippy::needless_range_loop)] // the Fortran's index loops over several arrays
 
-use super::ac::{sweep_into, ArrayOp, Pair, Periodic};
-use super::cells::Grid;
+use super::ac::{ArrayOp, FluidPairs, Pair};
 use super::eos::Eos;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::Particle;
@@ -45,20 +45,26 @@ impl<K: Real> ArrayOp<K> for ShepardOp {
     }
 }
 
+/// What both density filters read besides the particles: the engine's fluid pairs, the
+/// kernel's constants, the equation of state and the number of boundary particles.
+pub struct FilterCtx<'a, S> {
+    pub pairs: &'a S,
+    pub kc: &'a KernelConsts,
+    pub eos: &'a Eos,
+    pub nb: usize,
+}
+
 /// Shepard filter: `rho = Σ m W / Σ V W` with the self contribution, then pVol and the EoS.
-pub fn shepard<K: Real, Kern: Kernel>(
-    g: &Grid,
+pub fn shepard<K: Real, Kern: Kernel, S: FluidPairs<K>>(
+    f: FilterCtx<S>,
     p: &mut [Particle<K>],
-    per: &Periodic,
-    kc: &KernelConsts,
-    eos: &Eos,
-    nb: usize,
     w: &mut FilterWork,
 ) {
+    let FilterCtx { pairs, kc, eos, nb } = f;
     let np = p.len();
     w.shepard.clear();
     w.shepard.resize(np, [0.0; 2]);
-    sweep_into::<K, Kern, _>(g, p, per, kc, true, &mut w.shepard, &ShepardOp);
+    pairs.sweep_into::<Kern, _>(p, kc, &mut w.shepard, &ShepardOp);
     for i in nb..np {
         let q = &mut p[i];
         let s = w.shepard[i][0] + (kc.adh * q.pm) / q.rho;
@@ -237,16 +243,12 @@ pub fn lu_solve(lu: &[[f32; 3]; 3], b: &[f32; 3]) -> [f32; 3] {
 }
 
 /// The MLS filter. Errors if a particle's A11 is exactly 0 (the Fortran stops there).
-#[allow(clippy::too_many_arguments)]
-pub fn mls<K: Real, Kern: Kernel>(
-    g: &Grid,
+pub fn mls<K: Real, Kern: Kernel, S: FluidPairs<K>>(
+    f: FilterCtx<S>,
     p: &mut [Particle<K>],
-    per: &Periodic,
-    kc: &KernelConsts,
-    eos: &Eos,
-    nb: usize,
     w: &mut FilterWork,
 ) -> Result<(), usize> {
+    let FilterCtx { pairs, kc, eos, nb } = f;
     let np = p.len();
     w.a.clear();
     w.a.resize(np, [0.0; 6]);
@@ -257,7 +259,7 @@ pub fn mls<K: Real, Kern: Kernel>(
     for q in &mut p[nb..] {
         q.pvol = q.pm / q.rho;
     }
-    sweep_into::<K, Kern, _>(g, p, per, kc, true, &mut w.a, &MlsOp1);
+    pairs.sweep_into::<Kern, _>(p, kc, &mut w.a, &MlsOp1);
     for i in nb..np {
         let q = &p[i];
         let e = &mut w.a[i];
@@ -278,7 +280,7 @@ pub fn mls<K: Real, Kern: Kernel>(
         }
     }
     let op = MlsOp2 { beta: &w.beta };
-    sweep_into::<K, Kern, _>(g, p, per, kc, true, &mut w.rhop_sum, &op);
+    pairs.sweep_into::<Kern, _>(p, kc, &mut w.rhop_sum, &op);
     for i in nb..np {
         let q = &mut p[i];
         let r = w.rhop_sum[i] + (w.beta[i][0] * kc.adh) * q.pm;

@@ -126,44 +126,37 @@ fn floating_wall_pair<K: Real, const SELF: bool, const NC_CELIJ: bool>(
     let t = pre.t;
     let (dux, duz) = (t.dux, t.duz);
     let k = Contact::of(q, &t);
-    if i >= nb {
+    if i >= nb || j >= nb {
+        // `f` the fluid particle, `b` the wall or body particle; `s` the sign of the
+        // velocity difference as `f` sees it (exact: a negation)
+        let (f, b, k, s) = if i >= nb {
+            (i, j, k, 1.0f32)
+        } else {
+            (j, i, k.reversed(), -1.0f32)
+        };
+        let (frx_f, frz_f, frx_b, frz_b) = if i >= nb {
+            (t.frxi, t.frzi, t.frxj, t.frzj)
+        } else {
+            (t.frxj, t.frzj, t.frxi, t.frzi)
+        };
+        let pm_f = p[f].pm;
         let (fx, fz) = monaghan_bc_fb(ctx, p, k);
-        let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);
-        {
-            let a = &mut ctx.acc[i];
-            a.ax += fx;
-            a.az += fz;
-            a.ax += temp * dux;
-            a.az += temp * duz;
-        }
-        if j >= nbfm {
+        let temp = wall_visc(ctx.c, p[f].pvol, drx, drz, frx_f, frz_f, rr2);
+        let a = &mut ctx.acc[f];
+        a.ax += fx;
+        a.az += fz;
+        a.ax += s * (temp * dux);
+        a.az += s * (temp * duz);
+        if b >= nbfm {
             // the opposite force on the body, times the fluid particle's mass
-            let pv = if SELF { pj.pvol } else { pi.pvol };
-            let temp = wall_visc(ctx.c, pv, drx, drz, t.frxj, t.frzj, rr2);
-            let a = &mut ctx.acc[j];
-            a.ax -= fx * pi.pm;
-            a.az -= fz * pi.pm;
-            a.ax -= (temp * dux) * pi.pm;
-            a.az -= (temp * duz) * pi.pm;
-        }
-    } else if j >= nb {
-        let (fx, fz) = monaghan_bc_fb(ctx, p, k.reversed());
-        let temp = wall_visc(ctx.c, pj.pvol, drx, drz, t.frxj, t.frzj, rr2);
-        {
-            let a = &mut ctx.acc[j];
-            a.ax += fx;
-            a.az += fz;
-            a.ax -= temp * dux;
-            a.az -= temp * duz;
-        }
-        if i >= nbfm {
-            let pv = if NC_CELIJ { pj.pvol } else { pi.pvol };
-            let temp = wall_visc(ctx.c, pv, drx, drz, t.frxi, t.frzi, rr2);
-            let a = &mut ctx.acc[i];
-            a.ax -= fx * pj.pm;
-            a.az -= fz * pj.pm;
-            a.ax += (temp * dux) * pj.pm;
-            a.az += (temp * duz) * pj.pm;
+            let pj_vol = if i >= nb { SELF } else { NC_CELIJ };
+            let pv = if pj_vol { pj.pvol } else { pi.pvol };
+            let temp = wall_visc(ctx.c, pv, drx, drz, frx_b, frz_b, rr2);
+            let a = &mut ctx.acc[b];
+            a.ax -= fx * pm_f;
+            a.az -= fz * pm_f;
+            a.ax -= (s * (temp * dux)) * pm_f;
+            a.az -= (s * (temp * duz)) * pm_f;
         }
     } else {
         boundary_boundary(ctx, p, k);

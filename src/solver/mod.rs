@@ -227,6 +227,8 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
         fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
         sim.fast = Some(Box::new(fast::FastEngine::new(opts.fast_scalar)));
         sim.st.drop_parity_only();
+        // the parity engine's cell lists: the fast engine sorts its own layout
+        sim.grid.lists = Default::default();
     }
     if opts.resume {
         let p = dir.join(checkpoint::CKPT_NAME);

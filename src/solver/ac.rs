@@ -896,7 +896,11 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     vort: bool,
     fb: super::boundary::FbSweep<'_>,
 ) -> (f32, u64) {
-    ac_begin::<K, Kern>(g, p, acc, corr, c, per, nbfm, nstart, vort);
+    use super::kernel_correction::{kgc_matrices, KernelCorrection};
+    if c.kcorr == KernelCorrection::Kgc {
+        kgc_matrices::<K, Kern>(g, p, per, &c.kc, corr, nstart, c.nb);
+    }
+    ac_begin(p, acc, corr, c.nb, nbfm, nstart, vort);
     let mut ctx = AcCtx {
         acc,
         corr,
@@ -921,25 +925,17 @@ pub fn ac_main<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment>(
     (visc_dt, ctx.pairs)
 }
 
-/// The start of `ac_main`: the KGC matrices, `pr` and `1/rho` refreshed, the accumulators
-/// zeroed (the previous gradients kept as `grad_o`).
-#[allow(clippy::too_many_arguments)]
-pub fn ac_begin<K: Real, Kern: Kernel>(
-    g: &Grid,
+/// The start of `ac_main` after the KGC matrices: `pr` and `1/rho` refreshed, the
+/// accumulators zeroed (the previous gradients kept as `grad_o`).
+pub fn ac_begin<K: Real>(
     p: &mut [Particle<K>],
     acc: &mut [Acc],
     corr: &mut [Corr],
-    c: &PairConsts,
-    per: &Periodic,
+    nb: usize,
     nbfm: usize,
     nstart: usize,
     vort: bool,
 ) {
-    let nb = c.nb;
-    use super::kernel_correction::{kgc_matrices, KernelCorrection};
-    if c.kcorr == KernelCorrection::Kgc {
-        kgc_matrices::<K, Kern>(g, p, per, &c.kc, corr, nstart, nb);
-    }
     for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
         q.pr = q.p / (q.rho * q.rho);
         q.one_over_rho = 1.0 / q.rho;

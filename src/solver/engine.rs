@@ -156,12 +156,10 @@ impl<K: Real> Sim<K> {
             anyhow::bail!("the fast engine's layout was not set up");
         };
         let (visc_dt, pairs) = f.ac::<K, Kern, Visc>(
-            &self.grid,
             &mut self.st.p,
             &mut self.st.acc,
             &mut self.st.rates,
             &self.pc,
-            &self.per,
             self.cfg.nstart,
             self.cfg.ind.eps,
             self.visc_dt,

@@ -28,9 +28,8 @@
 //! Shepard and MLS filters, the gate, paddles and wedge. Anything else is refused by
 //! [`check`] before a file is written.
 
-use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, OnArray, PairConsts, PairOp, Periodic};
+use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, OnArray, PairConsts, PairOp};
 use super::boundary::{pair_sums, prelude_of};
-use super::cells::Grid;
 use super::getdata::Config;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::{Acc, Particle, Rates};
@@ -263,19 +262,17 @@ impl FastEngine {
     #[allow(clippy::too_many_arguments)]
     pub fn ac<K: Real, Kern: Kernel, Visc: Viscosity>(
         &mut self,
-        g: &Grid,
         p: &mut [Particle<K>],
         acc: &mut [Acc],
         rates: &mut [Rates],
         c: &PairConsts,
-        per: &Periodic,
         nstart: usize,
         eps: f32,
         visc_dt: f32,
         vort: bool,
     ) -> (f32, u64) {
         // no corrections' sums: `check` refuses every option that reads them
-        ac_begin::<K, Kern>(g, p, acc, &mut [], c, per, 0, nstart, vort);
+        ac_begin(p, acc, &mut [], c.nb, 0, nstart, vort);
         self.sort(p, c.nb, c.kc.reach2.sqrt());
         let n = self.idx.len();
         let mut out = std::mem::take(&mut self.out);

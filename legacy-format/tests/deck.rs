@@ -4,29 +4,8 @@
 use legacy_format::deck::*;
 use std::path::PathBuf;
 
-/// The golden folder, or None (test skipped) when it is absent and SPHYSICS_GOLDEN is unset.
-fn golden() -> Option<PathBuf> {
-    match std::env::var_os("SPHYSICS_GOLDEN") {
-        Some(p) => {
-            let p = PathBuf::from(p);
-            assert!(
-                p.is_dir(),
-                "SPHYSICS_GOLDEN={} is not a folder",
-                p.display()
-            );
-            Some(p)
-        }
-        None => {
-            let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/golden");
-            if p.is_dir() {
-                Some(p)
-            } else {
-                eprintln!("golden files not found at {}, skipped", p.display());
-                None
-            }
-        }
-    }
-}
+mod common;
+use common::golden;
 
 fn deck_text(g: &std::path::Path, n: u32, run: &str) -> String {
     std::fs::read_to_string(g.join(format!("Case{n}/{run}/Case{n}.txt"))).unwrap()
@@ -200,31 +179,41 @@ fn beach_of(c: &Case) -> &BeachGeometry {
     }
 }
 
+/// Case1's deck with line `line` answered by each answer of `cases`: `get` of the parsed deck is
+/// the value beside it (skipped without the golden decks).
+fn each_answer<T: PartialEq + std::fmt::Debug>(
+    line: usize,
+    cases: &[(&str, T)],
+    get: impl Fn(&Case) -> T,
+) {
+    let Some(d) = box_deck() else { return };
+    for (answer, want) in cases {
+        let c = parse("a.txt", &edit(&d, &[(line, &[answer])]));
+        assert_eq!(&get(&c), want, "line {line} answered {answer:?}");
+    }
+}
+
 #[test]
 fn each_kernel() {
-    let Some(d) = box_deck() else { return };
-    for (answer, kernel) in [
+    let kernels = [
         ("1", Kernel::Gaussian),
         ("2", Kernel::Quadratic),
         ("3", Kernel::CubicSpline),
         ("5", Kernel::Wendland),
         ("6", Kernel::QuinticSpline),
-    ] {
-        let c = parse("k.txt", &edit(&d, &[(2, &[answer])]));
-        assert_eq!(c.kernel, kernel);
-    }
+    ];
+    each_answer(2, &kernels, |c| c.kernel);
 }
 
 #[test]
 fn each_algorithm() {
-    let Some(d) = box_deck() else { return };
-    for (answer, alg) in [
+    let algorithms = [
         ("1", Algorithm::PredictorCorrector),
         ("3", Algorithm::Symplectic),
         ("4", Algorithm::Beeman),
-    ] {
-        assert_eq!(parse("a.txt", &edit(&d, &[(3, &[answer])])).algorithm, alg);
-    }
+    ];
+    each_answer(3, &algorithms, |c| c.algorithm);
+    let Some(d) = box_deck() else { return };
     // Verlet asks for its interval on the next line; with dynamic boundaries it needs
     // ndt_DBCPerform 1 (or 0, which becomes 1).
     let c = parse(
@@ -260,13 +249,11 @@ fn each_filter() {
         (DensityFilter::Mls, 30)
     );
     // kernel corrections
-    for (answer, kc) in [
+    let corrections = [
         ("1", KernelCorrection::Kernel),
         ("2", KernelCorrection::Gradient),
-    ] {
-        let c = parse("f.txt", &edit(&d, &[(6, &[answer])]));
-        assert_eq!(c.kernel_correction, kc);
-    }
+    ];
+    each_answer(6, &corrections, |c| c.kernel_correction);
 }
 
 #[test]
@@ -479,28 +466,22 @@ fn each_paddle_type() {
 #[test]
 fn box_fluid_set_and_drop() {
     let Some(d) = box_deck() else { return };
-    let c = parse(
+    // line 26 answered by `fluid`, Case1's fill-region lines 27-30 dropped
+    let with_fluid = |name: &str, fluid: &[&str]| {
+        let drop: &[&str] = &[];
+        let edits = [(26, fluid), (27, drop), (28, drop), (29, drop), (30, drop)];
+        parse(name, &edit(&d, &edits))
+    };
+    let c = with_fluid(
         "s.txt",
-        &edit(
-            &d,
-            &[
-                (
-                    26,
-                    &[
-                        "1 set",
-                        "2 particles",
-                        "1.0,1.0",
-                        "0,0",
-                        "1.5 1.25",
-                        "0.5 -1",
-                    ],
-                ),
-                (27, &[]),
-                (28, &[]),
-                (29, &[]),
-                (30, &[]),
-            ],
-        ),
+        &[
+            "1 set",
+            "2 particles",
+            "1.0,1.0",
+            "0,0",
+            "1.5 1.25",
+            "0.5 -1",
+        ],
     );
     assert_eq!(
         box_of(&c).fluid,
@@ -519,21 +500,9 @@ fn box_fluid_set_and_drop() {
             }
         ])
     );
-    let c = parse(
+    let c = with_fluid(
         "d.txt",
-        &edit(
-            &d,
-            &[
-                (
-                    26,
-                    &["3 drop", "2.0,2.5 centre", "0.4 radius", "0.,-1. velocity"],
-                ),
-                (27, &[]),
-                (28, &[]),
-                (29, &[]),
-                (30, &[]),
-            ],
-        ),
+        &["3 drop", "2.0,2.5 centre", "0.4 radius", "0.,-1. velocity"],
     );
     assert_eq!(
         box_of(&c).fluid,
@@ -771,144 +740,52 @@ fn truncated_deck() {
     );
 }
 
+/// Runs the cases of `test` in `tests/data/deck_errors.tsv`: each edits one line of a golden
+/// deck and must be refused with its message.
+fn refused_as(test: &str) {
+    let Some(d) = box_deck() else { return };
+    let Some(beach) = beach_deck() else { return };
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/deck_errors.tsv");
+    let table = std::fs::read_to_string(&path).expect("tests/data/deck_errors.tsv");
+    let mut n = 0;
+    for row in table.lines().filter(|l| !l.starts_with('#')) {
+        let f: Vec<&str> = row.split('\t').collect();
+        assert_eq!(f.len(), 5, "deck_errors.tsv: {row:?}");
+        if f[0] != test {
+            continue;
+        }
+        let deck = if f[1] == "beach" { &beach } else { &d };
+        let line: usize = f[2].parse().expect("a line number");
+        let with: Vec<String> = f[3]
+            .split('|')
+            .map(|a| a.replace("\\t", "\t").replace("\\\\", "\\"))
+            .collect();
+        let with: Vec<&str> = with.iter().map(String::as_str).collect();
+        assert_eq!(
+            err("Case1.txt", &edit(deck, &[(line, &with)])),
+            f[4],
+            "{row:?}"
+        );
+        n += 1;
+    }
+    assert!(n > 0, "no cases for {test} in deck_errors.tsv");
+}
+
 #[test]
 fn non_numeric_values() {
-    let Some(d) = box_deck() else { return };
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(18, &["abc,0.03"])])),
-        "Case1.txt:18: \"Spacing dx,dz\" expects 2 reals, found \"abc\""
-    );
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(18, &["0.03 0.o3"])])),
-        "Case1.txt:18: \"Spacing dx,dz\" expects 2 reals, found \"0.o3\""
-    );
-    // an integer prompt refuses a real literal
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(2, &["5.0 Wendland"])])),
-        "Case1.txt:2: \"Kernel\" expects an integer, found \"5.0\""
-    );
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(34, &["0.0001,yes"])])),
-        "Case1.txt:34: \"Time step dt, variable dt\" expects a real and an integer, found \"yes\""
-    );
+    // an integer prompt refuses a real literal (line 2)
+    refused_as("non_numeric_values");
 }
 
 #[test]
 fn too_few_values_on_a_line() {
-    let Some(d) = box_deck() else { return };
     // the READ would run on into the next line in Fortran; here it is an error on this line
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(18, &["0.03"])])),
-        "Case1.txt:18: \"Spacing dx,dz\" expects 2 reals, found \"0.03\""
-    );
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(20, &["0,0\t\tperiodic"])])),
-        "Case1.txt:20: \"Periodicity x,y,z\" expects 3 integers, found \"periodic\""
-    );
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(20, &["0,0"])])),
-        "Case1.txt:20: \"Periodicity x,y,z\" expects 3 integers, found \"0,0\""
-    );
-    assert_eq!(
-        err("Case1.txt", &edit(&d, &[(17, &["", "4.0,4.0"])])),
-        "Case1.txt:17: \"Box size vlx,vlz\" expects 2 reals, found an empty line"
-    );
+    refused_as("too_few_values_on_a_line");
 }
 
 #[test]
 fn unknown_options() {
-    let Some(d) = box_deck() else { return };
-    let Some(beach) = beach_deck() else { return };
-    let cases: Vec<(String, &str)> = vec![
-        (
-            edit(&d, &[(1, &["4"])]),
-            "Case1.txt:1: \"Restart option\" expects 0 (new run), 1 (restart), 2 (new run with checkpointing) or 3 (restart with checkpointing), found \"4\"",
-        ),
-        (
-            edit(&d, &[(2, &["4"])]),
-            "Case1.txt:2: \"Kernel\" expects 1 (Gaussian), 2 (quadratic), 3 (cubic spline), 5 (Wendland) or 6 (quintic spline), found \"4\"",
-        ),
-        (
-            edit(&d, &[(3, &["5"])]),
-            "Case1.txt:3: \"Time-stepping algorithm\" expects 1 (predictor-corrector), 2 (Verlet), 3 (symplectic) or 4 (Beeman), found \"5\"",
-        ),
-        (
-            edit(&d, &[(4, &["3"])]),
-            "Case1.txt:4: \"Density filter\" expects 0 (none), 1 (Shepard) or 2 (MLS), found \"3\"",
-        ),
-        (
-            edit(&d, &[(7, &["0"])]),
-            "Case1.txt:7: \"Viscosity treatment\" expects 1 (artificial), 2 (laminar) or 3 (laminar + SPS), found \"0\"",
-        ),
-        (
-            edit(&d, &[(10, &["4 incompressible"])]),
-            "Case1.txt:10: \"Equation of state\" expects 1 (Tait), 2 (ideal gas) or 3 (Morris), found \"4\"",
-        ),
-        (
-            edit(&d, &[(13, &["3"])]),
-            "Case1.txt:13: \"Boundary type\" expects 1 (repulsive force) or 2 (Dalrymple dynamic), found \"3\"",
-        ),
-        (
-            edit(&d, &[(3, &["2", "1"])]),
-            "Case1.txt:15: \"Dynamic boundary interval ndt_DBCPerform\" expects 0 or 1 with the Verlet algorithm, found \"15\"",
-        ),
-        (
-            edit(&d, &[(15, &["4"])]),
-            "Case1.txt:15: \"Geometry\" expects 1 (box), 2 (beach) or 3 (external file), found \"4\"",
-        ),
-        (
-            edit(&d, &[(20, &["0,2,0"])]),
-            "Case1.txt:20: \"Periodicity x,y,z\" expects 0 (closed) or 1 (periodic) in each direction, found \"2\"",
-        ),
-        (
-            edit(&d, &[(22, &["1", "3"])]),
-            "Case1.txt:23: \"Obstacle shape\" expects 1 (rectangular) or 2 (trapezoid), found \"3\"",
-        ),
-        (
-            edit(&d, &[(23, &["1", "4 paddle"])]),
-            "Case1.txt:24: \"Paddle type\" expects 1 (piston), 2 (piston-flap) or 3 (piston with motion file), found \"4\"",
-        ),
-        (
-            edit(&d, &[(25, &["1", "3 tetrapod"])]),
-            "Case1.txt:26: \"Floating body type\" expects 1 (square) or 2 (Antifer), found \"3\"",
-        ),
-        (
-            edit(&d, &[(26, &["4"])]),
-            "Case1.txt:26: \"Initial fluid\" expects 1 (set of particles), 2 (fill regions) or 3 (drop), found \"4\"",
-        ),
-        (
-            edit(&d, &[(37, &["1"])]),
-            "Case1.txt:37: \"Riemann solver\" expects 0 (none) with artificial viscosity, found \"1\"",
-        ),
-        (
-            edit(&d, &[(37, &["3"])]),
-            "Case1.txt:37: \"Riemann solver\" expects 0 (none), 1 (conservative) or 2 (non-conservative), found \"3\"",
-        ),
-        (
-            edit(&d, &[(39, &["3"])]),
-            "Case1.txt:39: \"Precision\" expects 1 (single) or 2 (double), found \"3\"",
-        ),
-        // BEACH
-        (
-            edit(&beach, &[(21, &["1,0,0"])]),
-            "Case1.txt:21: \"Periodicity x,y,z\" expects 0 in x and z on a beach, found \"1\"",
-        ),
-        (
-            edit(&beach, &[(21, &["0,0,1"])]),
-            "Case1.txt:21: \"Periodicity x,y,z\" expects 0 in x and z on a beach, found \"1\"",
-        ),
-        (
-            edit(&beach, &[(37, &["1 wedge"])]),
-            "Case1.txt:37: \"Add sliding wedge\" expects 0 when the beach has a wavemaker, found \"1\"",
-        ),
-        (
-            edit(&beach, &[(23, &["1", "1 rectangle", "1 solid"])]),
-            "Case1.txt:25: \"Obstacle kind\" expects 2 (hollow with solid walls) with repulsive boundaries, found \"1\"",
-        ),
-    ];
-    for (text, msg) in cases {
-        assert_eq!(err("Case1.txt", &text), msg);
-    }
+    refused_as("unknown_options");
 }
 
 #[test]

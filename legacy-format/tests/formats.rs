@@ -6,7 +6,9 @@ use legacy_format::fortran::*;
 use legacy_format::indat::Indat;
 use legacy_format::part;
 use legacy_format::sidefiles::*;
-use std::path::PathBuf;
+
+mod common;
+use common::golden;
 
 /// `·` in the tables below is a blank (so that leading blanks stay visible).
 fn b(s: &str) -> String {
@@ -290,29 +292,6 @@ fn e16_8_round_trips_within_printed_digits() {
     }
 }
 
-fn golden() -> Option<PathBuf> {
-    match std::env::var_os("SPHYSICS_GOLDEN") {
-        Some(p) => {
-            let p = PathBuf::from(p);
-            assert!(
-                p.is_dir(),
-                "SPHYSICS_GOLDEN={} is not a folder",
-                p.display()
-            );
-            Some(p)
-        }
-        None => {
-            let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/golden");
-            if p.is_dir() {
-                Some(p)
-            } else {
-                eprintln!("golden files not found at {}, skipped", p.display());
-                None
-            }
-        }
-    }
-}
-
 const CASES: [&str; 7] = [
     "Case1", "Case2", "Case3", "Case4", "Case6", "Case7", "Case8",
 ];
@@ -335,50 +314,30 @@ fn golden_files_round_trip_through_readers_and_writers() {
         let ipart = rd("IPART");
         let recs = part::parse::<f64>("IPART", &ipart, i.np as usize).unwrap();
         assert_eq!(part::to_text(&recs), ipart, "{c} IPART");
-        let m = rd("matlabin");
-        assert_eq!(
-            Matlabin::parse("matlabin", &m).unwrap().to_text(),
-            m,
-            "{c} matlabin"
-        );
-        let t = rd("gate");
-        assert_eq!(
-            GateFile::parse("gate", &t).unwrap().to_text(),
-            t,
-            "{c} gate"
-        );
-        let t = rd("obstacle");
-        assert_eq!(
-            ObstacleFile::parse("obstacle", &t).unwrap().to_text(),
-            t,
-            "{c} obstacle"
-        );
-        let t = rd("wavemaker");
-        assert_eq!(
-            WavemakerFile::parse("wavemaker", &t).unwrap().to_text(),
-            t,
-            "{c} wavemaker"
-        );
-        let t = rd("Tsunami_Landslide.txt");
-        assert_eq!(
-            TsunamiFile::parse("T", &t).unwrap().to_text(),
-            t,
-            "{c} Tsunami"
-        );
-        let t = rd("Floating_Bodies.txt");
-        assert_eq!(
-            FloatingBodiesFile::<f32>::parse("FB", &t)
-                .unwrap()
-                .to_text(),
-            t,
-            "{c} Floating_Bodies.txt"
-        );
-        let t = rd("RESTART");
-        assert_eq!(
-            RestartRecord::parse("RESTART", &t).unwrap().to_text(),
-            t,
-            "{c} RESTART"
-        );
+        // each side file read and written back, byte for byte
+        let trip = |name: &str, back: &dyn Fn(&str) -> String| {
+            let t = rd(name);
+            assert_eq!(back(&t), t, "{c} {name}");
+        };
+        trip("matlabin", &|t| {
+            Matlabin::parse("matlabin", t).unwrap().to_text()
+        });
+        trip("gate", &|t| GateFile::parse("gate", t).unwrap().to_text());
+        trip("obstacle", &|t| {
+            ObstacleFile::parse("obstacle", t).unwrap().to_text()
+        });
+        trip("wavemaker", &|t| {
+            WavemakerFile::parse("wavemaker", t).unwrap().to_text()
+        });
+        trip("Tsunami_Landslide.txt", &|t| {
+            TsunamiFile::parse("T", t).unwrap().to_text()
+        });
+        trip("Floating_Bodies.txt", &|t| {
+            FloatingBodiesFile::<f32>::parse("FB", t).unwrap().to_text()
+        });
+        trip("RESTART", &|t| {
+            RestartRecord::parse("RESTART", t).unwrap().to_text()
+        });
         if let Ok(t) = std::fs::read_to_string(d.join("NORMALS.init")) {
             let n = parse_normals("NORMALS.init", &t, i.nb as usize).unwrap();
             assert_eq!(normals_to_text(&n), t, "{c} NORMALS.init");

@@ -283,13 +283,10 @@ pub trait ArrayOp<K: Real>: Sync {
 /// the density filters sweep): the parity engine's cell lists ([`GridPairs`]) or the fast
 /// engine's sorted layout.
 pub trait FluidPairs<K: Real> {
-    fn sweep_into<Kern: Kernel, O: ArrayOp<K>>(
-        &self,
-        p: &[Particle<K>],
-        kc: &KernelConsts,
-        data: &mut [O::S],
-        op: &O,
-    );
+    fn sweep_into<Kern, O>(&self, p: &[Particle<K>], kc: &KernelConsts, data: &mut [O::S], op: &O)
+    where
+        Kern: Kernel,
+        O: ArrayOp<K>;
 }
 
 /// The parity engine's fluid pairs: its cell lists and periodic seam, in the Fortran's order
@@ -301,13 +298,11 @@ pub struct GridPairs<'a> {
 }
 
 impl<K: Real> FluidPairs<K> for GridPairs<'_> {
-    fn sweep_into<Kern: Kernel, O: ArrayOp<K>>(
-        &self,
-        p: &[Particle<K>],
-        kc: &KernelConsts,
-        data: &mut [O::S],
-        op: &O,
-    ) {
+    fn sweep_into<Kern, O>(&self, p: &[Particle<K>], kc: &KernelConsts, data: &mut [O::S], op: &O)
+    where
+        Kern: Kernel,
+        O: ArrayOp<K>,
+    {
         sweep_into::<K, Kern, O>(self.g, p, self.per, kc, true, data, op)
     }
 }

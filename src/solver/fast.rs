@@ -309,13 +309,11 @@ impl<K: Real> FluidPairs<K> for FastEngine {
     /// stencil of `ac` (the later particles of the home cell and the cell East of it, then
     /// the three cells above); the distances from the run's own positions, in their
     /// precision, as the parity engine's sweep computes them.
-    fn sweep_into<Kern: Kernel, O: ArrayOp<K>>(
-        &self,
-        p: &[Particle<K>],
-        kc: &KernelConsts,
-        data: &mut [O::S],
-        op: &O,
-    ) {
+    fn sweep_into<Kern, O>(&self, p: &[Particle<K>], kc: &KernelConsts, data: &mut [O::S], op: &O)
+    where
+        Kern: Kernel,
+        O: ArrayOp<K>,
+    {
         let mut on = OnArray::<O, K, Kern>::new(op, kc, data);
         let (ncx, ncz, st) = (self.ncx, self.ncz, &self.start);
         for k in 0..ncx * ncz {

@@ -39,8 +39,8 @@ use std::marker::PhantomData;
 ///   `sim.ipoute && i_vort == 1`, the SPS stresses in `sim.st.tau`), raises `sim.visc_dt` to
 ///   the largest viscous rate, and adds to `sim.pairs` and `sim.kernel_calls`.
 /// - [`Forces::evaluate_conservative`] does the same for the conservative Riemann formulation
-///   (`ac_Conservative` + `correct_Conservative`): `sim.st.acc` (`ax`, `az`, `ar`, `avol`,
-///   `ate`, times the volume), `sim.st.cgrad`, `xcor`/`zcor`/`xdot`/`zdot` of the rates; an
+///   (`ac_Conservative` + `correct_Conservative`): `sim.st.acc` (`ax`, `az`, `ar`, `ate`) and
+///   `sim.st.corr` (`avol`), times the volume, `sim.st.cgrad`, `xcor`/`zcor`/`xdot`/`zdot` of the rates; an
 ///   engine without it returns an error.
 /// - [`Forces::density_filter`] applies `sim.filter` (Shepard or MLS) to the densities and
 ///   pressures of the fluid.
@@ -92,8 +92,8 @@ impl<K: Real, Kern: Kernel, Visc: Viscosity, Bc: BoundaryTreatment> Forces<K>
 }
 
 /// The fast engine (`--engine fast`, [`super::fast`]): its own cell-sorted layout, for the
-/// gathered pair sums of `ac` and for the fluid pairs of the (parity engine's) density filter. It evaluates
-/// the plain formulation with Dalrymple boundaries only ([`super::fast::check`] refuses the
+/// gathered pair sums of `ac` and for the fluid pairs of the (parity engine's) density filter.
+/// It evaluates the plain formulation with Dalrymple boundaries only ([`super::fast::check`] refuses the
 /// rest before any file is written).
 pub struct Fast<Kern, Visc>(PhantomData<(Kern, Visc)>);
 

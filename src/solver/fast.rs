@@ -142,6 +142,24 @@ impl FastEngine {
         }
     }
 
+    /// The half stencil of home cell `k` in the sorted arrays: the end of the run that holds
+    /// the rest of the cell and the cell East of it, and the run of the three cells above it
+    /// (empty on the top row).
+    #[inline(always)]
+    fn stencil(&self, k: usize) -> (usize, (usize, usize)) {
+        let (ncx, st) = (self.ncx, &self.start);
+        let (r, cx) = (k / ncx, k % ncx);
+        let east = st[(k + 2).min(r * ncx + ncx)] as usize;
+        let above = if r + 1 < self.ncz {
+            let up = (r + 1) * ncx;
+            let (a, b) = (up + cx.saturating_sub(1), up + (cx + 2).min(ncx));
+            (st[a] as usize, st[b] as usize)
+        } else {
+            (0, 0)
+        };
+        (east, above)
+    }
+
     /// Bytes held per particle (capacities of the arrays).
     pub fn bytes(&self) -> usize {
         let f = |v: &Vec<f32>| v.capacity() * 4;
@@ -315,17 +333,9 @@ impl<K: Real> FluidPairs<K> for FastEngine {
         O: ArrayOp<K>,
     {
         let mut on = OnArray::<O, K, Kern>::new(op, kc, data);
-        let (ncx, ncz, st) = (self.ncx, self.ncz, &self.start);
-        for k in 0..ncx * ncz {
-            let (r, cx) = (k / ncx, k % ncx);
-            let east = st[(k + 2).min(r * ncx + ncx)] as usize;
-            let above = if r + 1 < ncz {
-                let up = (r + 1) * ncx;
-                let (a, b) = (up + cx.saturating_sub(1), up + (cx + 2).min(ncx));
-                (st[a] as usize, st[b] as usize)
-            } else {
-                (0, 0)
-            };
+        let st = &self.start;
+        for k in 0..self.ncx * self.ncz {
+            let (east, above) = self.stencil(k);
             for a in st[k] as usize..st[k + 1] as usize {
                 if self.bnd[a] != 0 {
                     continue;
@@ -424,7 +434,7 @@ impl View<'_> {
     ) -> (f32, u64) {
         let e = self.e;
         let reach2 = self.c.kc.reach2;
-        let (ncx, ncz) = (e.ncx, e.ncz);
+        let ncx = e.ncx;
         // the padding particle, far from everything: it fills the lanes after the last neighbour
         let pad = e.idx.len() as u32;
         let mut nbr: Vec<u32> = Vec::new();
@@ -434,16 +444,7 @@ impl View<'_> {
         for cx in 0..ncx {
             let k = r * ncx + cx;
             let (ha, hb) = (e.start[k] as usize, e.start[k + 1] as usize);
-            let east = e.start[(k + 2).min(r * ncx + ncx)] as usize;
-            let above = if r + 1 < ncz {
-                let up = (r + 1) * ncx;
-                (
-                    e.start[up + cx.saturating_sub(1)] as usize,
-                    e.start[up + (cx + 2).min(ncx)] as usize,
-                )
-            } else {
-                (0, 0)
-            };
+            let (east, above) = e.stencil(k);
             for i in ha..hb {
                 let (xi, zi, bi) = (e.x[i], e.z[i], e.bnd[i]);
                 let runs = [(i + 1, east), above];

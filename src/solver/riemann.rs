@@ -243,7 +243,7 @@ pub fn solve<K: Real>(
 /// `approx_RiemannSolver` of the non-conservative (Parshikov) formulation
 /// (`approx_RiemannSolver_NonConservative_2D.f`): the reconstruction works on rho, u, w and the
 /// thermal energy TE with the previous sweep's CSPH gradients `grad_o` (the layout of
-/// [`super::particles::Acc::grad`]). `None` when no HLLC branch applies (NaN state).
+/// [`super::particles::Corr::grad`]). `None` when no HLLC branch applies (NaN state).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn solve_nonconservative<K: Real>(
@@ -410,7 +410,7 @@ fn star_side(
 /// `celij/self_BC_Monaghan_RiemannNonConservative_2D.f`: Monaghan's repulsive boundary with the
 /// non-conservative (Parshikov) Riemann solver between fluid particles. The pairs with a
 /// boundary particle are those of [`Monaghan`]; the MUSCL reconstruction reads the CSPH
-/// gradients of the previous sweep (`Acc::grad_o`). `ac`, `correct`, the steps and `poute`
+/// gradients of the previous sweep (`Corr::grad_o`). `ac`, `correct`, the steps and `poute`
 /// are the plain ones.
 #[derive(Debug, Clone, Copy)]
 pub struct MonaghanRiemannNc;

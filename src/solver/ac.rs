@@ -7,10 +7,12 @@
 use super::boundary::{BoundaryTreatment, FbSweep, FrictionTerm, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
+use super::par::PAR_MIN;
 use super::particles::{Acc, Cons, Corr, Particle, Rates};
 use super::real::Real;
 use super::riemann::RiemannConsts;
 use super::viscosity::Viscosity;
+use rayon::prelude::*;
 use std::marker::PhantomData;
 use std::time::Instant;
 
@@ -931,20 +933,23 @@ pub fn ac_begin<K: Real>(
     nstart: usize,
     vort: bool,
 ) {
-    for (q, a) in p[nbfm..nb].iter_mut().zip(&mut acc[nbfm..nb]) {
-        q.pr = q.p / (q.rho * q.rho);
-        q.one_over_rho = 1.0 / q.rho;
-        a.clear_sums();
-    }
-    for (q, a) in p[nstart..].iter_mut().zip(&mut acc[nstart..]) {
-        q.pr = q.p / (q.rho * q.rho);
-        q.one_over_rho = 1.0 / q.rho;
-        a.clear_sums();
-        if vort {
-            a.curl_a = 0.0;
-            a.curl_b = 0.0;
-        }
-    }
+    // one pass on all threads: element-wise, the same bytes as the Fortran's two loops
+    p.par_iter_mut()
+        .zip(acc.par_iter_mut())
+        .enumerate()
+        .with_min_len(PAR_MIN)
+        .for_each(|(i, (q, a))| {
+            let fluid = i >= nstart;
+            if fluid || (nbfm..nb).contains(&i) {
+                q.pr = q.p / (q.rho * q.rho);
+                q.one_over_rho = 1.0 / q.rho;
+                a.clear_sums();
+            }
+            if fluid && vort {
+                a.curl_a = 0.0;
+                a.curl_b = 0.0;
+            }
+        });
     // empty in the fast engine
     for k in corr.iter_mut().skip(nstart) {
         k.begin_sweep();
@@ -963,14 +968,15 @@ pub fn ac_end<K: Real>(
     eps: f32,
 ) {
     use super::kernel_correction::{kc_xsph, KernelCorrection};
-    for (r, a) in rates[nstart..].iter_mut().zip(&acc[nstart..]) {
+    let sums = rates[nstart..].par_iter_mut().zip(&acc[nstart..]);
+    sums.with_min_len(PAR_MIN).for_each(|(r, a)| {
         r.udot = a.ax;
         r.wdot = a.az;
         r.rdot = a.ar;
         r.xcor = eps * a.ux;
         r.zcor = eps * a.wx;
         r.tedot = a.ate;
-    }
+    });
     if c.kcorr == KernelCorrection::Kc {
         kc_xsph(p, acc, corr, rates, c.nb, c.kc.adh, eps);
     }

@@ -1,18 +1,19 @@
-//! `correct_2D.f` (gravity and XSPH velocities) and `correct_SPS_2D.f` (the SPS stresses).
+//! `correct_2D.f` (gravity and XSPH velocities, on all threads: element-wise) and `correct_SPS_2D.f` (the SPS stresses).
 
+use super::par::PAR_MIN;
 use super::particles::{Corr, Particle, Rates};
 use super::real::Real;
+use rayon::prelude::*;
 
 /// Gravity on every fluid particle still inside (`grz*iflag`), then `xdot = up + xcor`.
 pub fn correct<K: Real>(p: &[Particle<K>], rates: &mut [Rates], nb: usize, grx: f32, grz: f32) {
-    for (q, r) in p[nb..].iter().zip(&mut rates[nb..]) {
+    let fluid = p[nb..].par_iter().zip(&mut rates[nb..]);
+    fluid.with_min_len(PAR_MIN).for_each(|(q, r)| {
         r.udot += grx * q.iflag as f32;
         r.wdot += grz * q.iflag as f32;
-    }
-    for (q, r) in p[nb..].iter().zip(&mut rates[nb..]) {
         r.xdot = q.u + r.xcor;
         r.zdot = q.w + r.zcor;
-    }
+    });
 }
 
 /// The SPS constants of getdata.

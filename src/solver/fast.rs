@@ -32,6 +32,7 @@ use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, OnArray, PairConsts, Pair
 use super::boundary::{pair_sums, prelude_of};
 use super::getdata::Config;
 use super::kernels::{Kernel, KernelConsts};
+use super::par::PAR_MIN;
 use super::particles::{Acc, Particle, Rates};
 use super::real::Real;
 use super::viscosity::Viscosity;
@@ -50,9 +51,6 @@ pub enum Engine {
 
 /// Padding particles after the sorted ones.
 const LANES: usize = 8;
-/// The fewest particles a thread takes of the sort's and the copy's parallel loops (below
-/// it, handing work to another thread costs more than it saves).
-const PAR_MIN: usize = 4096;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
 const MAX_CELLS: usize = 1 << 22;
 

@@ -43,6 +43,7 @@ pub mod kernel_correction;
 pub mod kernels;
 pub mod moving;
 pub mod pair;
+pub mod par;
 pub mod particles;
 pub mod poute;
 pub mod real;

@@ -6,10 +6,12 @@
 //! atomically each time a line is added (DT, ENERGY) or at each output instant and at the end
 //! (sph.out), so no reader ever sees a torn line. They are small (one line per output).
 
+use super::par::PAR_MIN;
 use super::real::Real;
 use anyhow::Context;
 use legacy_format::atomic::write_atomic;
 use legacy_format::fortran::{list_record, Item};
+use rayon::prelude::*;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -111,21 +113,27 @@ pub fn poute<K: Real>(
     col7: Option<&[f32]>,
     info: PouteInfo,
 ) -> anyhow::Result<()> {
-    let mut s = String::with_capacity(p.len() * 113);
-    for (k, q) in p.iter().enumerate() {
-        legacy_format::part::push_record(
-            &mut s,
-            &legacy_format::part::PartRecord {
-                x: q.x,
-                z: q.z,
-                u: q.u,
-                w: q.w,
-                rho: q.rho,
-                p: q.p,
-                m: col7.map_or(q.pm, |c| c[k]),
-            },
-        );
-    }
+    // formatted in blocks on all threads, joined in particle order: the same bytes
+    let block = |(b, ps): (usize, &[super::particles::Particle<K>])| {
+        let mut s = String::with_capacity(ps.len() * 113);
+        for (k, q) in (b * PAR_MIN..).zip(ps) {
+            legacy_format::part::push_record(
+                &mut s,
+                &legacy_format::part::PartRecord {
+                    x: q.x,
+                    z: q.z,
+                    u: q.u,
+                    w: q.w,
+                    rho: q.rho,
+                    p: q.p,
+                    m: col7.map_or(q.pm, |c| c[k]),
+                },
+            );
+        }
+        s
+    };
+    let blocks: Vec<String> = p.par_chunks(PAR_MIN).enumerate().map(block).collect();
+    let s = blocks.concat();
     out.write(name, s.as_bytes())?;
     out.add_dt_line(info.time, info.dt_1, info.dt_2, info.dt_new)?;
     out.write("Floating_Bodies.RESTART", info.bodies_text.as_bytes())?;

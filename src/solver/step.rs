@@ -5,6 +5,8 @@ use super::boundary::update_normals;
 use super::cells::check_limits;
 use super::engine::Forces;
 use super::moving::moving_gate;
+use super::par::each_particle;
+use super::particles::{Old, Particle, Rates};
 use super::real::Real;
 use super::simulate::Sim;
 use super::timestep::{variable_time_step, VtsParams};
@@ -101,55 +103,39 @@ impl<K: Real> Sim<K> {
             let ddt_c = self.vts();
             self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
         }
-        {
-            let st = &mut self.st;
-            for i in nb..st.p.len() {
-                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+        // per particle, in the Fortran's order of its loops: the density and energy at the
+        // half step, the half-step positions and velocities, then both extrapolated to the
+        // full step (the wall particles' density only every ndt_DBCPerform steps)
+        let st = &mut self.st;
+        let two = K::from_f32(2.0);
+        each_particle(&mut st.p, &mut st.old, &st.rates, |i, q, o, r| {
+            if i >= nb {
                 q.rho = o.rho + dt2 * r.rdot;
                 q.te = o.te + dt2 * r.tedot;
-            }
-            if idbc {
-                for i in 0..nb {
-                    let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
-                    q.rho = o.rho + dt2 * r.rdot;
-                    if q.rho < rho0 {
-                        q.rho = rho0;
-                    }
-                    q.te = o.te + dt2 * r.tedot;
-                }
-            }
-        }
-        self.half_update(dt2);
-        {
-            let st = &mut self.st;
-            for i in nb..st.p.len() {
-                let (q, o) = (&mut st.p[i], &st.old[i]);
+                half_update(q, o, r, dt2);
                 q.rho = 2.0 * q.rho - o.rho;
                 q.pvol = q.pm / q.rho;
                 q.te = 2.0 * q.te - o.te;
                 (q.p, q.cs) = eos.eval(q.rho, q.te);
-            }
-            if idbc {
-                for i in 0..nb {
-                    let (q, o) = (&mut st.p[i], &st.old[i]);
-                    q.rho = 2.0 * q.rho - o.rho;
-                    if q.rho < rho0 {
-                        q.rho = rho0;
-                    }
-                    q.pvol = q.pm / q.rho;
-                    q.te = 2.0 * q.te - o.te;
-                    (q.p, q.cs) = eos.eval(q.rho, q.te);
-                }
-            }
-            let two = K::from_f32(2.0);
-            for i in nb..st.p.len() {
-                let (q, o) = (&mut st.p[i], &st.old[i]);
                 q.x = two * q.x - o.x;
                 q.z = two * q.z - o.z;
                 q.u = 2.0 * q.u - o.u;
                 q.w = 2.0 * q.w - o.w;
+            } else if idbc {
+                q.rho = o.rho + dt2 * r.rdot;
+                if q.rho < rho0 {
+                    q.rho = rho0;
+                }
+                q.te = o.te + dt2 * r.tedot;
+                q.rho = 2.0 * q.rho - o.rho;
+                if q.rho < rho0 {
+                    q.rho = rho0;
+                }
+                q.pvol = q.pm / q.rho;
+                q.te = 2.0 * q.te - o.te;
+                (q.p, q.cs) = eos.eval(q.rho, q.te);
             }
-        }
+        });
         self.moving_objects_1();
         Ok(())
     }
@@ -240,39 +226,38 @@ impl<K: Real> Sim<K> {
         let ns = self.cfg.nstart;
         let eos = self.cfg.eos;
         let rho0 = self.cfg.ind.rho0;
-        {
-            let st = &mut self.st;
-            for (q, o) in st.p[ns..].iter().zip(&mut st.old[ns..]) {
-                *o = super::particles::Old::of(q);
-            }
-            for i in nb..st.p.len() {
-                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
-                q.rho = o.rho + dt2 * r.rdot;
-                q.pvol = q.pm / q.rho;
-                q.te = o.te + dt2 * r.tedot;
-                (q.p, q.cs) = eos.eval(q.rho, q.te);
-            }
-        }
         let mut idbc = false;
         if self.cfg.ind.ibc == 2 {
             self.nstep_dbc += 1;
             if self.nstep_dbc % self.cfg.ind.ndt_dbc_perform.max(1) == 0 {
-                let st = &mut self.st;
-                for i in 0..nb {
-                    let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
-                    q.rho = o.rho + dt2 * r.rdot;
-                    if q.rho < rho0 {
-                        q.rho = rho0;
-                    }
-                    q.pvol = q.pm / q.rho;
-                    q.te = o.te + dt2 * r.tedot;
-                    (q.p, q.cs) = eos.eval(q.rho, q.te);
-                }
                 idbc = true;
                 self.nstep_dbc = 0;
             }
         }
-        self.half_update(dt2);
+        // per particle, in the Fortran's order of its loops: the state saved, the density,
+        // volume, energy and pressure at the half step (the wall particles' only every
+        // ndt_DBCPerform steps), then the fluid's half-step positions and velocities
+        let st = &mut self.st;
+        each_particle(&mut st.p, &mut st.old, &st.rates, |i, q, o, r| {
+            if i >= ns {
+                *o = Old::of(q);
+            }
+            if i >= nb {
+                q.rho = o.rho + dt2 * r.rdot;
+                q.pvol = q.pm / q.rho;
+                q.te = o.te + dt2 * r.tedot;
+                (q.p, q.cs) = eos.eval(q.rho, q.te);
+                half_update(q, o, r, dt2);
+            } else if idbc {
+                q.rho = o.rho + dt2 * r.rdot;
+                if q.rho < rho0 {
+                    q.rho = rho0;
+                }
+                q.pvol = q.pm / q.rho;
+                q.te = o.te + dt2 * r.tedot;
+                (q.p, q.cs) = eos.eval(q.rho, q.te);
+            }
+        });
         // movingObjects(0): only the rigid bodies
         self.rigid_motion(dt2);
         f.neighbour_lists(self)?;
@@ -288,37 +273,29 @@ impl<K: Real> Sim<K> {
         let nb = self.cfg.nb;
         let eos = self.cfg.eos;
         let rho0 = self.cfg.ind.rho0;
-        {
-            let st = &mut self.st;
-            let upd = |q: &mut super::particles::Particle<K>,
-                       o: &super::particles::Old<K>,
-                       r: &super::particles::Rates,
-                       clamp: bool| {
+        // per particle, in the Fortran's order of its loops: the density, volume, energy and
+        // pressure of the full step (the wall particles' only every ndt_DBCPerform steps),
+        // then the fluid's velocities and positions
+        let st = &mut self.st;
+        each_particle(&mut st.p, &mut st.old, &st.rates, |i, q, o, r| {
+            let fluid = i >= nb;
+            if fluid || idbc {
                 let e = -(r.rdot / q.rho);
                 q.rho = (o.rho * (2.0 - e * dt)) / (2.0 + e * dt);
-                if clamp && q.rho < rho0 {
+                if !fluid && q.rho < rho0 {
                     q.rho = rho0;
                 }
                 q.pvol = q.pm / q.rho;
                 q.te += dt2 * r.tedot;
                 (q.p, q.cs) = eos.eval(q.rho, q.te);
-            };
-            for i in nb..st.p.len() {
-                upd(&mut st.p[i], &st.old[i], &st.rates[i], false);
             }
-            if idbc {
-                for i in 0..nb {
-                    upd(&mut st.p[i], &st.old[i], &st.rates[i], true);
-                }
-            }
-            for i in nb..st.p.len() {
-                let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
+            if fluid {
                 q.u = o.u + dt * r.udot;
                 q.w = o.w + dt * r.wdot;
                 q.x = o.x + K::from_f32(dt2 * (o.u + q.u));
                 q.z = o.z + K::from_f32(dt2 * (o.w + q.w));
             }
-        }
+        });
         self.moving_objects_1();
         if self.cfg.ind.ivar_dt == 1 {
             let ddt_c = self.vts();
@@ -326,17 +303,13 @@ impl<K: Real> Sim<K> {
         }
         Ok(())
     }
+}
 
-    /// Fluid `xp = xo + dt2*xdot`, `zp`, `up = uo + dt2*udot`, `wp`.
-    fn half_update(&mut self, dt2: f32) {
-        let nb = self.cfg.nb;
-        let st = &mut self.st;
-        for i in nb..st.p.len() {
-            let (q, o, r) = (&mut st.p[i], &st.old[i], &st.rates[i]);
-            q.x = o.x + K::from_f32(dt2 * r.xdot);
-            q.z = o.z + K::from_f32(dt2 * r.zdot);
-            q.u = o.u + dt2 * r.udot;
-            q.w = o.w + dt2 * r.wdot;
-        }
-    }
+/// A fluid particle's half step: `xp = xo + dt2*xdot`, `zp`, `up = uo + dt2*udot`, `wp`.
+#[inline(always)]
+fn half_update<K: Real>(q: &mut Particle<K>, o: &Old<K>, r: &Rates, dt2: f32) {
+    q.x = o.x + K::from_f32(dt2 * r.xdot);
+    q.z = o.z + K::from_f32(dt2 * r.zdot);
+    q.u = o.u + dt2 * r.udot;
+    q.w = o.w + dt2 * r.wdot;
 }

@@ -1,8 +1,10 @@
 //! The fast engine against the parity engine (and the Fortran when `SPHYSICS_FORTRAN_BIN` is
 //! set), from one run on the same files, on 1 thread and on all of rayon's pool.
 //!
-//! 1. golden Case1 short (5123 particles to 0.1 s): seconds, ratios, particle-steps/s,
-//!    nanoseconds per interaction (each pair counted once, as the parity engine counts it);
+//! 1. Case1 (5123 particles) to 0.5 s: golden Case1 short's deck with its end time set to
+//!    `SPHYSICS_BENCH_TMAX` (default 0.5 s), generated once; every run (and the Fortran) reads
+//!    the same generated files. Seconds, ratios, particle-steps/s, nanoseconds per interaction
+//!    (each pair counted once, as the parity engine counts it);
 //! 2. a generated tank (Case1's deck at finer spacings: about 10⁴, 10⁵ and 10⁶ particles, a few
 //!    steps each): time per particle-step of the fast engine's time loop (all threads) across
 //!    the sizes (start-up and file writing left out),
@@ -11,7 +13,8 @@
 //! The machine may be shared: only ratios measured in the same run mean anything.
 //!
 //! Environment: `SPHYSICS_GOLDEN` (default `../shared/golden`), `SPHYSICS_FORTRAN_BIN` (a
-//! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_STEPS` (cut the Case1 runs),
+//! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_TMAX` (the Case1 runs' end time, s),
+//! `SPHYSICS_BENCH_STEPS` (cut the Case1 runs),
 //! `SPHYSICS_BENCH_TANK` (comma-separated particle counts, default `10000,100000,1000000`;
 //! `0` to skip the tank).
 
@@ -30,9 +33,34 @@ fn scratch(tag: &str) -> PathBuf {
     d
 }
 
+/// A fresh folder holding a copy of the generated run inputs in `src`.
 fn prepare(src: &Path, tag: &str) -> PathBuf {
     let d = scratch(tag);
     common::copy_run_inputs(src, &d, "Case1");
+    d
+}
+
+/// `deck` with the answer of every line that holds `prompt` replaced by `answer`.
+fn answered(deck: &str, prompt: &str, answer: &str) -> String {
+    deck.lines()
+        .map(|l| {
+            if l.contains(prompt) {
+                format!("{answer}   \t    \t{prompt}")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n"
+}
+
+/// Generate `deck` into a scratch folder, as `sphysics gen` does.
+fn generated(deck: &str, tag: &str) -> PathBuf {
+    let case = legacy_format::deck::parse_deck(&format!("{tag}.txt"), deck).expect("bench deck");
+    let d = scratch(tag);
+    let mut log = Vec::new();
+    sphysics::gen::generate(&case, &d, &d, &mut log).expect("bench generation");
     d
 }
 
@@ -55,41 +83,45 @@ fn name(e: Engine) -> &'static str {
     }
 }
 
-/// Case1's deck with the spacing `dx` (both directions), generated into a scratch folder.
-fn tank(deck: &str, dx: f64, tag: &str) -> PathBuf {
-    let text: String = deck
-        .lines()
-        .map(|l| {
-            if l.contains("Spacing dx,dz") {
-                format!("{dx},{dx}   \t    \tSpacing dx,dz?")
-            } else {
-                l.to_string()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
-        + "\n";
-    let case = legacy_format::deck::parse_deck("tank.txt", &text).expect("tank deck");
-    let d = scratch(tag);
-    let mut log = Vec::new();
-    sphysics::gen::generate(&case, &d, &d, &mut log).expect("tank generation");
-    d
-}
-
 fn main() {
     let golden = std::env::var_os("SPHYSICS_GOLDEN")
         .map(PathBuf::from)
         .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/golden"));
-    let src = golden.join("Case1").join("short");
-    if !src.is_dir() {
-        eprintln!("golden files not found at {}, bench skipped", src.display());
+    let short = golden.join("Case1").join("short").join("Case1.txt");
+    let Ok(deck) = std::fs::read_to_string(&short) else {
+        eprintln!(
+            "golden deck not found at {}, bench skipped",
+            short.display()
+        );
         return;
-    }
+    };
     let all = rayon::current_num_threads();
     let steps = std::env::var("SPHYSICS_BENCH_STEPS")
         .ok()
         .and_then(|s| s.parse().ok());
-    println!("Case1 short, {all} thread(s) in the pool; a shared machine: compare ratios only");
+    let tmax: f64 = std::env::var("SPHYSICS_BENCH_TMAX")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.5);
+    // the deck's own output interval
+    let out = deck
+        .lines()
+        .find(|l| l.contains("Input the tmax and out"))
+        .and_then(|l| {
+            l.split_whitespace()
+                .next()?
+                .split(',')
+                .nth(1)
+                .map(String::from)
+        })
+        .expect("Case1's deck answers tmax and out");
+    let src = generated(
+        &answered(&deck, "Input the tmax and out", &format!("{tmax},{out}")),
+        "case1",
+    );
+    println!(
+        "Case1 to {tmax} s, {all} thread(s) in the pool; a shared machine: compare ratios only"
+    );
     let mut t = std::collections::BTreeMap::new();
     for threads in [1, all] {
         for e in [Engine::Parity, Engine::Fast] {
@@ -150,6 +182,7 @@ fn main() {
         );
         let _ = std::fs::remove_dir_all(&dir);
     }
+    let _ = std::fs::remove_dir_all(&src);
     let sizes: Vec<f64> = std::env::var("SPHYSICS_BENCH_TANK")
         .unwrap_or_else(|_| "10000,100000,1000000".into())
         .split(',')
@@ -159,12 +192,14 @@ fn main() {
     if sizes.is_empty() {
         return;
     }
-    let deck = std::fs::read_to_string(src.join("Case1.txt")).unwrap();
     println!("generated tank (Case1's deck at a finer spacing), fast engine on {all} thread(s):");
     let mut per = Vec::new();
     for n in sizes {
         let dx = 0.03 * (5123.0 / n).sqrt();
-        let dir = tank(&deck, dx, &format!("tank{n}"));
+        let dir = generated(
+            &answered(&deck, "Spacing dx,dz", &format!("{dx},{dx}")),
+            &format!("tank{n}"),
+        );
         let steps = ((2.0e6 / n) as u64).clamp(3, 40);
         let opts = RunOptions {
             quiet: true,

@@ -8,7 +8,7 @@ use super::boundary::{BoundaryTreatment, FbSweep, FrictionTerm, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::par::PAR_MIN;
-use super::particles::{Acc, Cons, Corr, Particle, Rates};
+use super::particles::{pair_mut, Acc, Cons, Corr, Particle, Rates};
 use super::real::Real;
 use super::riemann::RiemannConsts;
 use super::viscosity::Viscosity;
@@ -274,11 +274,19 @@ pub fn sweep<K: Real, O: PairOp<K>>(
     sweep_with(g, p, per, reach2, fluid_only, false, op)
 }
 
-/// A pair operation whose only writes are sums into one per-particle array (of `S`); it is
-/// given the pair's kernel `w = (Wab, frx, frz)`.
+/// A pair operation whose only writes are sums into one per-particle array (of `S`): it is
+/// given the two particles' entries `si` (of `q.i`) and `sj` (of `q.j`) and the pair's kernel
+/// `w = (Wab, frx, frz)`, so that an engine may keep the array in its own order.
 pub trait ArrayOp<K: Real>: Sync {
     type S: Copy + Send + Sync;
-    fn pair(&self, data: &mut [Self::S], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32));
+    fn pair(
+        &self,
+        si: &mut Self::S,
+        sj: &mut Self::S,
+        p: &[Particle<K>],
+        q: Pair<K>,
+        w: (f32, f32, f32),
+    );
 }
 
 /// Every fluid–fluid pair within the kernel's reach, once each, given to an [`ArrayOp`] (what
@@ -332,8 +340,8 @@ impl<K: Real, Kern: Kernel, O: ArrayOp<K>> PairOp<K> for OnArray<'_, O, K, Kern>
     #[inline(always)]
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
         let w = Kern::eval(self.kc, rr2, drx, drz);
-        self.op
-            .pair(self.data, p, Pair::new(i, j, drx, drz, rr2), w)
+        let (si, sj) = pair_mut(self.data, i, j);
+        self.op.pair(si, sj, p, Pair::new(i, j, drx, drz, rr2), w)
     }
 }
 

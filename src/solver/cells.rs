@@ -4,10 +4,12 @@
 //! Each cell holds, per kind (0 = boundary, 1 = fluid), the particle indices in the order
 //! `divide` appended them (ascending index). There is no per-cell capacity limit.
 
+use super::par::PAR_MIN;
 use super::particles::{Old, Particle};
 use super::poute::Log;
 use super::real::Real;
 use legacy_format::fortran::{list_record, Item};
+use rayon::prelude::*;
 
 /// The container limits check_limits tests against.
 #[derive(Debug, Clone, Copy, Default)]
@@ -315,12 +317,35 @@ pub fn check_limits<K: Real>(
     let xmin_c = K::from_f32(c.xmin);
     let zmin_c = K::from_f32(c.zmin);
     let np = p.len();
-    for i in nb..np {
+    let outside = |q: &Particle<K>| q.iflag == 1 && (q.x > xmax_c || q.x < xmin_c || q.z < zmin_c);
+    // The usual step loses no particle: then the serial pass below only takes the highest
+    // fluid z, and a parallel maximum gives the same value (the highest z, rounded to
+    // single precision, 0 at least; NaN never counts).
+    let (top, any_out) = p[nb..]
+        .par_iter()
+        .with_min_len(PAR_MIN)
+        .fold(
+            || (0.0f32, false),
+            |(z, o), q| {
+                let z = if q.z > K::from_f32(z) {
+                    q.z.to_f32()
+                } else {
+                    z
+                };
+                (z, o || outside(q))
+            },
+        )
+        .reduce(|| (0.0, false), |a, b| (a.0.max(b.0), a.1 || b.1));
+    let first = if any_out { nb } else { np };
+    if !any_out {
+        zmax = top;
+    }
+    for i in first..np {
         let q = &mut p[i];
         if q.z > K::from_f32(zmax) {
             zmax = q.z.to_f32();
         }
-        if q.iflag == 1 && (q.x > xmax_c || q.x < xmin_c || q.z < zmin_c) {
+        if outside(q) {
             if g.periodic_x && q.z > zmin_c {
                 wrap_x(q, c, xmax_c, xmin_c);
             } else {

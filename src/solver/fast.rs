@@ -28,7 +28,7 @@
 //! Shepard and MLS filters, the gate, paddles and wedge. Anything else is refused by
 //! [`check`] before a file is written.
 
-use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, OnArray, PairConsts, PairOp};
+use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, Pair, PairConsts};
 use super::boundary::{pair_sums, prelude_of};
 use super::getdata::Config;
 use super::kernels::{Kernel, KernelConsts};
@@ -156,6 +156,44 @@ impl FastEngine {
             (0, 0)
         };
         (east, above)
+    }
+
+    /// `row(r, off, sums)` for every cell row `r`, in two phases: the even rows on all threads
+    /// at once, then the odd rows. `sums` is the part of `buf` (one entry per sorted particle)
+    /// that home row `r` may write, its own particles and those of row `r + 1`, starting at
+    /// sorted position `off`: the rows of one phase never write the same entry, and each
+    /// entry receives its sums in an order set by the sorted layout alone (its own row's
+    /// sweep and the sweep of the row below, in a fixed phase order), so the sums are the
+    /// same bytes on any number of threads. The rows' results are joined with `join`.
+    fn by_rows<T, R, F, J>(&self, buf: &mut [T], id: R, row: F, join: J) -> R
+    where
+        T: Send,
+        R: Copy + Send + Sync,
+        F: Fn(usize, usize, &mut [T]) -> R + Sync,
+        J: Fn(R, R) -> R + Sync,
+    {
+        let (ncx, ncz) = (self.ncx, self.ncz);
+        let row_start = |r: usize| self.start[(r * ncx).min(ncx * ncz)] as usize;
+        let mut acc = id;
+        for phase in 0..2 {
+            let mut tasks: Vec<(usize, usize, &mut [T])> = Vec::new();
+            let mut rest: &mut [T] = &mut *buf;
+            let mut taken = 0usize;
+            for r in (phase..ncz).step_by(2) {
+                let (a, b) = (row_start(r), row_start(r + 2));
+                let (_, tail) = std::mem::take(&mut rest).split_at_mut(a - taken);
+                let (mine, tail) = tail.split_at_mut(b - a);
+                tasks.push((r, a, mine));
+                rest = tail;
+                taken = b;
+            }
+            let r = tasks
+                .into_par_iter()
+                .map(|(r, off, slice)| row(r, off, slice))
+                .reduce(|| id, &join);
+            acc = join(acc, r);
+        }
+        acc
     }
 
     /// Bytes held per particle (capacities of the arrays).
@@ -321,27 +359,27 @@ impl FastEngine {
 }
 
 impl<K: Real> FluidPairs<K> for FastEngine {
-    /// The fluid–fluid pairs of the layout as last sorted, on one thread, with the half
-    /// stencil of `ac` (the later particles of the home cell and the cell East of it, then
-    /// the three cells above); the distances from the run's own positions, in their
-    /// precision, as the parity engine's sweep computes them.
+    /// The fluid–fluid pairs of the layout as last sorted, with the half stencil of `ac` (the
+    /// later particles of the home cell and the cell East of it, then the three cells above),
+    /// the distances from the run's own positions, in their precision, as the parity engine's
+    /// sweep computes them. The sums are kept in sorted order while the rows are swept in the
+    /// two phases of [`FastEngine::by_rows`], on all threads, then put back in the run's order.
     fn sweep_into<Kern, O>(&self, p: &[Particle<K>], kc: &KernelConsts, data: &mut [O::S], op: &O)
     where
         Kern: Kernel,
         O: ArrayOp<K>,
     {
-        let mut on = OnArray::<O, K, Kern>::new(op, kc, data);
-        let st = &self.start;
-        for k in 0..self.ncx * self.ncz {
-            let (east, above) = self.stencil(k);
-            for a in st[k] as usize..st[k + 1] as usize {
-                if self.bnd[a] != 0 {
-                    continue;
-                }
-                let i = self.idx[a] as usize;
-                let (xi, zi) = (p[i].x, p[i].z);
-                for (lo, hi) in [(a + 1, east), above] {
-                    for b in lo..hi {
+        let mut sorted: Vec<O::S> = self.idx.par_iter().map(|&i| data[i as usize]).collect();
+        let row = |r: usize, off: usize, s: &mut [O::S]| {
+            for k in r * self.ncx..(r + 1) * self.ncx {
+                let (east, above) = self.stencil(k);
+                for a in self.start[k] as usize..self.start[k + 1] as usize {
+                    if self.bnd[a] != 0 {
+                        continue;
+                    }
+                    let i = self.idx[a] as usize;
+                    let (xi, zi) = (p[i].x, p[i].z);
+                    for b in (a + 1..east).chain(above.0..above.1) {
                         if self.bnd[b] != 0 {
                             continue;
                         }
@@ -349,60 +387,52 @@ impl<K: Real> FluidPairs<K> for FastEngine {
                         let (drx, drz) = (xi - p[j].x, zi - p[j].z);
                         let rr2 = (drx * drx + drz * drz).to_f32();
                         if rr2 < kc.reach2 && rr2 > 1.0e-18 {
-                            on.pair(p, i, j, drx, drz, rr2);
+                            let w = Kern::eval(kc, rr2, drx, drz);
+                            // b > a: the later particle of the stencil
+                            let (lo, hi) = s.split_at_mut(b - off);
+                            op.pair(
+                                &mut lo[a - off],
+                                &mut hi[0],
+                                p,
+                                Pair::new(i, j, drx, drz, rr2),
+                                w,
+                            );
                         }
                     }
                 }
             }
-        }
+        };
+        self.by_rows(&mut sorted, (), |r, off, s| row(r, off, s), |_, _| ());
+        data.par_iter_mut()
+            .zip(&self.cell)
+            .with_min_len(PAR_MIN)
+            .filter(|(_, &s)| s != u32::MAX)
+            .for_each(|(d, &s)| *d = sorted[s as usize]);
     }
 }
 
 impl View<'_> {
-    /// Every pair once, scattered into both particles: cell rows are swept in two phases,
-    /// the even rows on all threads at once, then the odd rows. A home row's pairs reach
-    /// only into that row and the one above it, so the rows swept together never write the
-    /// same particle, and a particle receives its sums in an order set by the sorted layout
-    /// alone (its own row's sweep and the sweep of the row below, in a fixed phase order):
-    /// the same bytes on any number of threads. Returns the largest `visc_dt` candidate and
-    /// the number of interacting pairs.
+    /// Every pair once, scattered into both particles, the rows in the two phases of
+    /// [`FastEngine::by_rows`] (the same bytes on any number of threads). Returns the largest
+    /// `visc_dt` candidate and the number of interacting pairs.
     fn sweep<Kern: Kernel, Visc: Viscosity>(&self, out: &mut [[f32; 8]]) -> (f32, u64) {
         #[cfg(target_arch = "x86_64")]
         let avx2 = !self.e.scalar && std::is_x86_feature_detected!("avx2");
         #[cfg(not(target_arch = "x86_64"))]
         let avx2 = false;
-        let e = self.e;
-        let (ncx, ncz) = (e.ncx, e.ncz);
-        let row_start = |r: usize| e.start[(r * ncx).min(ncx * ncz)] as usize;
-        let (mut vd, mut evals) = (f32::MIN, 0u64);
-        for phase in 0..2 {
-            // the write range of home row r: its own particles and those of row r + 1
-            let mut tasks: Vec<(usize, usize, &mut [[f32; 8]])> = Vec::new();
-            let mut rest: &mut [[f32; 8]] = out;
-            let mut taken = 0usize;
-            for r in (phase..ncz).step_by(2) {
-                let (a, b) = (row_start(r), row_start(r + 2));
-                let (_, tail) = std::mem::take(&mut rest).split_at_mut(a - taken);
-                let (mine, tail) = tail.split_at_mut(b - a);
-                tasks.push((r, a, mine));
-                rest = tail;
-                taken = b;
-            }
-            let (v, n) = tasks
-                .into_par_iter()
-                .map(|(r, off, slice)| {
-                    if avx2 {
-                        #[cfg(target_arch = "x86_64")]
-                        // SAFETY: the CPU has AVX2 (checked above)
-                        return unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) };
-                    }
-                    self.row::<Kern, Visc>(r, off, slice, false)
-                })
-                .reduce(|| (f32::MIN, 0), |a, b| (a.0.max(b.0), a.1 + b.1));
-            vd = vd.max(v);
-            evals += n;
-        }
-        (vd, evals)
+        self.e.by_rows(
+            out,
+            (f32::MIN, 0),
+            |r, off, slice| {
+                if avx2 {
+                    #[cfg(target_arch = "x86_64")]
+                    // SAFETY: the CPU has AVX2 (checked above)
+                    return unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) };
+                }
+                self.row::<Kern, Visc>(r, off, slice, false)
+            },
+            |a, b| (a.0.max(b.0), a.1 + b.1),
+        )
     }
 
     #[cfg(target_arch = "x86_64")]

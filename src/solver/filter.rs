@@ -8,8 +8,10 @@
 use super::ac::{ArrayOp, FluidPairs, Pair};
 use super::eos::Eos;
 use super::kernels::{Kernel, KernelConsts};
+use super::par::PAR_MIN;
 use super::particles::Particle;
 use super::real::Real;
+use rayon::prelude::*;
 
 /// `i_densityFilter`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -36,12 +38,19 @@ struct ShepardOp;
 impl<K: Real> ArrayOp<K> for ShepardOp {
     type S = [f32; 2];
     #[inline(always)]
-    fn pair(&self, s: &mut [[f32; 2]], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+    fn pair(
+        &self,
+        si: &mut [f32; 2],
+        sj: &mut [f32; 2],
+        p: &[Particle<K>],
+        q: Pair<K>,
+        w: (f32, f32, f32),
+    ) {
         let (i, j, wab) = (q.i, q.j, w.0);
-        s[i][0] += wab * p[j].pvol;
-        s[i][1] += p[j].pm * wab;
-        s[j][0] += wab * p[i].pvol;
-        s[j][1] += p[i].pm * wab;
+        si[0] += wab * p[j].pvol;
+        si[1] += p[j].pm * wab;
+        sj[0] += wab * p[i].pvol;
+        sj[1] += p[i].pm * wab;
     }
 }
 
@@ -65,16 +74,16 @@ pub fn shepard<K: Real, Kern: Kernel, S: FluidPairs<K>>(
     w.shepard.clear();
     w.shepard.resize(np, [0.0; 2]);
     pairs.sweep_into::<Kern, _>(p, kc, &mut w.shepard, &ShepardOp);
-    for i in nb..np {
-        let q = &mut p[i];
-        let s = w.shepard[i][0] + (kc.adh * q.pm) / q.rho;
-        let r = w.shepard[i][1] + kc.adh * q.pm;
+    let fluid = p[nb..].par_iter_mut().zip(&w.shepard[nb..]);
+    fluid.with_min_len(PAR_MIN).for_each(|(q, sh)| {
+        let s = sh[0] + (kc.adh * q.pm) / q.rho;
+        let r = sh[1] + kc.adh * q.pm;
         q.rho = r / s;
         q.pvol = q.pm / q.rho;
         let (pp, cs) = eos.eval(q.rho, q.te);
         q.p = pp;
         q.cs = cs;
-    }
+    });
 }
 
 /// The MLS matrix sums per particle (`A_MLS` 11, 12, 13, 22, 23, 33).
@@ -83,11 +92,18 @@ struct MlsOp1;
 impl<K: Real> ArrayOp<K> for MlsOp1 {
     type S = [f32; 6];
     #[inline(always)]
-    fn pair(&self, a: &mut [[f32; 6]], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+    fn pair(
+        &self,
+        ai: &mut [f32; 6],
+        aj: &mut [f32; 6],
+        p: &[Particle<K>],
+        q: Pair<K>,
+        w: (f32, f32, f32),
+    ) {
         let (i, j, drx, drz, _) = q.parts();
         // i sees j at +dr, j sees i at -dr: the first moments of j change sign
-        mls_sums(&mut a[i], w.0, p[j].pvol, drx, drz, plus);
-        mls_sums(&mut a[j], w.0, p[i].pvol, drx, drz, minus);
+        mls_sums(ai, w.0, p[j].pvol, drx, drz, plus);
+        mls_sums(aj, w.0, p[i].pvol, drx, drz, minus);
     }
 }
 
@@ -132,7 +148,7 @@ struct MlsOp2<'a> {
 impl<K: Real> ArrayOp<K> for MlsOp2<'_> {
     type S = f32;
     #[inline(always)]
-    fn pair(&self, rs: &mut [f32], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+    fn pair(&self, ri: &mut f32, rj: &mut f32, p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
         let (i, j, drx, drz, _) = q.parts();
         let w = K::from_f32(w.0);
         let bi = self.beta[i];
@@ -141,8 +157,8 @@ impl<K: Real> ArrayOp<K> for MlsOp2<'_> {
             .to_f32();
         let wj = ((K::from_f32(bj[0]) - K::from_f32(bj[1]) * drx - K::from_f32(bj[2]) * drz) * w)
             .to_f32();
-        rs[i] += p[j].pm * wi;
-        rs[j] += p[i].pm * wj;
+        *ri += p[j].pm * wi;
+        *rj += p[i].pm * wj;
     }
 }
 
@@ -256,38 +272,44 @@ pub fn mls<K: Real, Kern: Kernel, S: FluidPairs<K>>(
     w.beta.resize(np, [0.0; 3]);
     w.rhop_sum.clear();
     w.rhop_sum.resize(np, 0.0);
-    for q in &mut p[nb..] {
-        q.pvol = q.pm / q.rho;
-    }
+    p[nb..]
+        .par_iter_mut()
+        .with_min_len(PAR_MIN)
+        .for_each(|q| q.pvol = q.pm / q.rho);
     pairs.sweep_into::<Kern, _>(p, kc, &mut w.a, &MlsOp1);
-    for i in nb..np {
-        let q = &p[i];
-        let e = &mut w.a[i];
-        e[0] += (kc.adh * q.pm) / q.rho;
-        let a11 = e[0];
-        let m = [[e[0], e[1], e[2]], [e[1], e[3], e[4]], [e[2], e[4], e[5]]];
-        match lu_decompose(&m) {
-            None => {
-                if a11 == 0.0 {
-                    return Err(i);
-                }
-                w.beta[i] = [1.0 / a11, 0.0, 0.0];
+    // every particle's correction on all threads; the first one without (A_MLS_11 = 0 and a
+    // singular matrix) stops the filter, as the Fortran's loop stops there
+    let fluid = p[nb..]
+        .par_iter()
+        .zip(&mut w.a[nb..])
+        .zip(&mut w.beta[nb..]);
+    let singular = fluid
+        .with_min_len(PAR_MIN)
+        .position_first(|((q, e), beta)| {
+            e[0] += (kc.adh * q.pm) / q.rho;
+            let a11 = e[0];
+            let m = [[e[0], e[1], e[2]], [e[1], e[3], e[4]], [e[2], e[4], e[5]]];
+            match lu_decompose(&m) {
+                None if a11 == 0.0 => return true,
+                None => *beta = [1.0 / a11, 0.0, 0.0],
+                Some(lu) => *beta = lu_solve(&lu, &[1.0, 0.0, 0.0]),
             }
-            Some(lu) => {
-                let c1 = lu_solve(&lu, &[1.0, 0.0, 0.0]);
-                w.beta[i] = [c1[0], c1[1], c1[2]];
-            }
-        }
+            false
+        });
+    if let Some(k) = singular {
+        return Err(nb + k);
     }
     let op = MlsOp2 { beta: &w.beta };
     pairs.sweep_into::<Kern, _>(p, kc, &mut w.rhop_sum, &op);
-    for i in nb..np {
-        let q = &mut p[i];
-        let r = w.rhop_sum[i] + (w.beta[i][0] * kc.adh) * q.pm;
-        q.rho = r;
+    let fluid = p[nb..]
+        .par_iter_mut()
+        .zip(&w.rhop_sum[nb..])
+        .zip(&w.beta[nb..]);
+    fluid.with_min_len(PAR_MIN).for_each(|((q, rs), beta)| {
+        q.rho = rs + (beta[0] * kc.adh) * q.pm;
         let (pp, cs) = eos.eval(q.rho, q.te);
         q.p = pp;
         q.cs = cs;
-    }
+    });
     Ok(())
 }

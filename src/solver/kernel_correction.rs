@@ -98,10 +98,16 @@ struct PreKgc;
 impl<K: Real> ArrayOp<K> for PreKgc {
     type S = [f32; 4];
     #[inline(always)]
-    fn pair(&self, m: &mut [[f32; 4]], p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+    fn pair(
+        &self,
+        mi: &mut [f32; 4],
+        mj: &mut [f32; 4],
+        p: &[Particle<K>],
+        q: Pair<K>,
+        w: (f32, f32, f32),
+    ) {
         let (i, j, drx, drz, _) = q.parts();
         let (_, frx, frz) = w;
-        let (mi, mj) = pair_mut(m, i, j);
         let sub = |m: &mut [f32; 4], v: f32| {
             let frxh = K::from_f32(v * frx);
             let frzh = K::from_f32(v * frz);

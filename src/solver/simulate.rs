@@ -8,6 +8,7 @@ use super::engine::Forces;
 use super::filter::{Filter, FilterWork};
 use super::getdata::{getdata, Config};
 use super::kernel_correction::KernelCorrection;
+use super::par::PAR_MIN;
 use super::particles::State;
 use super::poute::{poute, vort_text, Log, Outputs, PouteInfo};
 use super::real::Real;
@@ -17,6 +18,7 @@ use anyhow::anyhow;
 use legacy_format::deck::{Algorithm, DensityFilter, RiemannSolver};
 use legacy_format::fortran::{char_n, i_w_zero, list_record, Item};
 use legacy_format::sidefiles::{FloatingBodiesFile, RestartRecord};
+use rayon::prelude::*;
 use std::path::Path;
 
 /// The whole state of a run.
@@ -265,23 +267,30 @@ impl<K: Real> Sim<K> {
 
     /// A NaN/Inf in a particle, or a time step that no longer advances time.
     fn check_stability(&self, t_before: f32) -> anyhow::Result<()> {
-        for (i, q) in self.st.p.iter().enumerate() {
-            if !(q.x.is_finite()
-                && q.z.is_finite()
-                && q.rho.is_finite()
-                && q.u.is_finite()
-                && q.w.is_finite())
-            {
-                return Err(self.failure(&format!(
-                    "particle {} became non-finite (x {:?}, z {:?}, u {}, w {}, rho {}): the run went unstable",
-                    i + 1,
-                    q.x,
-                    q.z,
-                    q.u,
-                    q.w,
-                    q.rho
-                )));
-            }
+        // the first such particle, on all threads
+        let bad = self
+            .st
+            .p
+            .par_iter()
+            .with_min_len(PAR_MIN)
+            .position_first(|q| {
+                !(q.x.is_finite()
+                    && q.z.is_finite()
+                    && q.rho.is_finite()
+                    && q.u.is_finite()
+                    && q.w.is_finite())
+            });
+        if let Some(i) = bad {
+            let q = &self.st.p[i];
+            return Err(self.failure(&format!(
+                "particle {} became non-finite (x {:?}, z {:?}, u {}, w {}, rho {}): the run went unstable",
+                i + 1,
+                q.x,
+                q.z,
+                q.u,
+                q.w,
+                q.rho
+            )));
         }
         if !(self.dt.is_finite() && self.dt > 0.0) || self.time <= t_before {
             return Err(self.failure(&format!(

@@ -1,8 +1,10 @@
 //! `variable_time_step_2D.f`: the CFL step from the largest acceleration (raw `ac` value, no
 //! gravity; ties go to the later particle), the largest sound speed and `visc_dt`.
 
+use super::par::PAR_MIN;
 use super::particles::{Acc, Particle};
 use super::real::Real;
+use rayon::prelude::*;
 
 /// `(dt_1, dt_2, dt_new)`.
 pub struct StepSizes {
@@ -26,20 +28,35 @@ pub struct VtsParams {
 }
 
 pub fn variable_time_step<K: Real>(p: &[Particle<K>], acc: &[Acc], v: &VtsParams) -> StepSizes {
-    let mut fa_max: f32 = -1000.0;
-    let mut cs_max: f32 = -1000.0;
-    let mut i_fa: i64 = -1000;
-    for i in v.nstart_vts..p.len() {
-        let a = &acc[i];
-        let fa = (a.ax * a.ax + a.az * a.az).sqrt();
-        if fa >= fa_max {
-            i_fa = i as i64;
-            fa_max = fa;
-        }
-        if p[i].cs >= cs_max {
-            cs_max = p[i].cs;
-        }
-    }
+    // The fluid's largest acceleration (the last particle that has it) and sound speed, on all
+    // threads: blocks in particle order, joined so that the later block wins a tie, give the
+    // serial loop's values (a NaN never wins; the two maxima start at -1000).
+    let none = (-1000.0f32, -1000i64, -1000.0f32);
+    let n0 = v.nstart_vts.min(p.len());
+    let (mut fa_max, mut i_fa, mut cs_max) = p[n0..]
+        .par_iter()
+        .zip(&acc[n0..])
+        .enumerate()
+        .with_min_len(PAR_MIN)
+        .fold(
+            || none,
+            |(fa_max, i_fa, cs_max), (k, (q, a))| {
+                let fa = (a.ax * a.ax + a.az * a.az).sqrt();
+                let (fa_max, i_fa) = if fa >= fa_max {
+                    (fa, (n0 + k) as i64)
+                } else {
+                    (fa_max, i_fa)
+                };
+                (fa_max, i_fa, if q.cs >= cs_max { q.cs } else { cs_max })
+            },
+        )
+        .reduce(
+            || none,
+            |a, b| {
+                let (fa_max, i_fa) = if b.0 >= a.0 { (b.0, b.1) } else { (a.0, a.1) };
+                (fa_max, i_fa, if b.2 >= a.2 { b.2 } else { a.2 })
+            },
+        );
     if let Some(nbfm) = v.nbfm_bodies {
         for i in nbfm..v.nb {
             let a = &acc[i];

@@ -60,14 +60,7 @@ impl Progress {
             return;
         }
         self.last = Some(now);
-        let line = self.line(itime, time, now);
-        let mut e = std::io::stderr().lock();
-        if self.tty {
-            let _ = write!(e, "\r{line}\x1b[K");
-        } else {
-            let _ = writeln!(e, "{line}");
-        }
-        let _ = e.flush();
+        show_line(self.tty, &self.line(itime, time, now));
     }
 
     /// Ends the line (terminal) after the last step.
@@ -117,6 +110,18 @@ impl Progress {
             format!("sphysics: {:5.1}%  {}", frac * 100.0, head)
         }
     }
+}
+
+/// Writes a progress line on stderr: on a terminal over the current one (`\r`, the line, then
+/// erase to the end of the line), else as a line of its own.
+pub fn show_line(tty: bool, line: &str) {
+    let mut e = std::io::stderr().lock();
+    if tty {
+        let _ = write!(e, "\r{line}\x1b[K");
+    } else {
+        let _ = writeln!(e, "{line}");
+    }
+    let _ = e.flush();
 }
 
 /// `5s`, `2m05s`, `2h02m`.

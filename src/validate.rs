@@ -201,7 +201,7 @@ pub fn deck(case: &Case, lines: &DeckLines) -> Result<Warnings, FormatError> {
         }
         fluid(case, lines, vlx as f64, vlz as f64, &mut warnings)?;
     }
-    if let Some(w) = output_interval(case.tmax, case.out) {
+    if let Some(w) = output_interval(case.times.tmax, case.times.out) {
         warnings.push(warn_at(lines, "End time tmax, output interval out", 0, w));
     }
     time_step(case.dt, case.ivar_dt).map_err(refused(
@@ -364,7 +364,7 @@ pub fn indat(file: &str, ind: &Indat) -> Result<Warnings, FormatError> {
     })?;
     cfl_number(ind.cfl_number)
         .map_err(|w| bad(l::CFL_NUMBER, "CFL_number", w, ind.cfl_number.to_string()))?;
-    Ok(output_interval(ind.tmax, ind.out)
+    Ok(output_interval(ind.times.tmax, ind.times.out)
         .map(|w| format!("{file}:{}: {w}", l::TMAX))
         .into_iter()
         .collect())

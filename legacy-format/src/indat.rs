@@ -4,6 +4,36 @@ use crate::error::Result;
 use crate::fortran::{es13_7, list_record, Item};
 use crate::listread::ListReader;
 
+/// When the run ends and writes its files (deck prompts "tmax, out", "trec_ini" and "dtrec_det,
+/// t_sta_det, t_end_det"; INDAT lines 31 to 36): the generator passes them through unchanged.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct OutputTimes {
+    /// end time
+    pub tmax: f32,
+    /// output interval of the PART files
+    pub out: f32,
+    /// first output time
+    pub trec_ini: f32,
+    /// interval, start and end of the detailed (DETPART) output
+    pub dtrec_det: f32,
+    pub t_sta_det: f32,
+    pub t_end_det: f32,
+}
+
+impl OutputTimes {
+    /// The values in INDAT's order.
+    pub fn values(&self) -> [f32; 6] {
+        [
+            self.tmax,
+            self.out,
+            self.trec_ini,
+            self.dtrec_det,
+            self.t_sta_det,
+            self.t_end_det,
+        ]
+    }
+}
+
 /// Every INDAT value, in file order. Types are those of the Fortran variables.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Indat {
@@ -36,12 +66,7 @@ pub struct Indat {
     pub nbf: i32,
     pub ivar_dt: i32,
     pub dt: f32,
-    pub tmax: f32,
-    pub out: f32,
-    pub trec_ini: f32,
-    pub dtrec_det: f32,
-    pub t_sta_det: f32,
-    pub t_end_det: f32,
+    pub times: OutputTimes,
     pub i_restart_run: i32,
     pub cfl_number: f32,
     pub te0: f32,
@@ -105,15 +130,7 @@ impl Indat {
         n(&mut s, self.nb);
         n(&mut s, self.nbf);
         n(&mut s, self.ivar_dt);
-        for v in [
-            self.dt,
-            self.tmax,
-            self.out,
-            self.trec_ini,
-            self.dtrec_det,
-            self.t_sta_det,
-            self.t_end_det,
-        ] {
+        for v in std::iter::once(self.dt).chain(self.times.values()) {
             r(&mut s, v);
         }
         n(&mut s, self.i_restart_run);
@@ -168,12 +185,14 @@ impl Indat {
         d.nbf = r.int("nbf expects an integer")?;
         d.ivar_dt = r.int("ivar_dt expects an integer")?;
         d.dt = r.real("dt expects a real")?;
-        d.tmax = r.real("tmax expects a real")?;
-        d.out = r.real("out expects a real")?;
-        d.trec_ini = r.real("trec_ini expects a real")?;
-        d.dtrec_det = r.real("dtrec_det expects a real")?;
-        d.t_sta_det = r.real("t_sta_det expects a real")?;
-        d.t_end_det = r.real("t_end_det expects a real")?;
+        d.times = OutputTimes {
+            tmax: r.real("tmax expects a real")?,
+            out: r.real("out expects a real")?,
+            trec_ini: r.real("trec_ini expects a real")?,
+            dtrec_det: r.real("dtrec_det expects a real")?,
+            t_sta_det: r.real("t_sta_det expects a real")?,
+            t_end_det: r.real("t_end_det expects a real")?,
+        };
         d.i_restart_run = r.int("i_restartRun expects an integer")?;
         d.cfl_number = r.real("CFL_number expects a real")?;
         d.te0 = r.real("TE0 expects a real")?;

@@ -75,7 +75,7 @@ fn golden_spot_checks() {
         (0.91, 0.455, 0.61)
     );
     assert!(b.water_flat.is_some() && b.water_slope.is_some() && b.wave.is_none());
-    assert_eq!(c.tmax, 0.075);
+    assert_eq!(c.times.tmax, 0.075);
     assert_eq!(c.riemann, RiemannSolver::None);
     assert_eq!(c.precision, Precision::Double);
     // Case6: piston-flap beach, three floating squares, Riemann solver
@@ -401,7 +401,7 @@ fn box_walls_obstacles_gates() {
         }
     );
     // the rest of the deck is still in step
-    assert_eq!(c.tmax, 0.1);
+    assert_eq!(c.times.tmax, 0.1);
     assert_eq!(c.precision, Precision::Single);
 }
 
@@ -459,7 +459,7 @@ fn each_paddle_type() {
                 }
             ]
         );
-        assert_eq!(c.tmax, 0.1);
+        assert_eq!(c.times.tmax, 0.1);
     }
 }
 
@@ -604,7 +604,7 @@ fn external_geometry_has_no_prompts() {
     let c = parse("x.txt", &edit(&d, &edits));
     assert_eq!(c.geometry, Geometry::External);
     assert_eq!(c.lattice, 0);
-    assert_eq!((c.tmax, c.out), (0.1, 0.02));
+    assert_eq!((c.times.tmax, c.times.out), (0.1, 0.02));
 }
 
 #[test]
@@ -664,7 +664,7 @@ fn beach_wave_and_wedge() {
             dxw_dzw: None
         })
     );
-    assert_eq!(c.tmax, 0.25);
+    assert_eq!(c.times.tmax, 0.25);
 }
 
 #[test]
@@ -704,7 +704,10 @@ fn separators_repeats_and_comments() {
     let b = box_of(&c);
     assert_eq!((b.vlx, b.vlz, b.dx, b.dz), (4.0, 4.0, 0.03, 0.03));
     assert_eq!(b.periodic, [0, 0, 0]);
-    assert_eq!((c.dtrec_det, c.t_sta_det, c.t_end_det), (5.0e-4, 1.0, -1.0));
+    assert_eq!(
+        (c.times.dtrec_det, c.times.t_sta_det, c.times.t_end_det),
+        (5.0e-4, 1.0, -1.0)
+    );
     // CRLF line ends and extra lines at the end
     let crlf = d.replace('\n', "\r\n") + "\r\n\r\nleft over\n";
     assert_eq!(parse("crlf.txt", &crlf), parse("lf.txt", &d));
@@ -840,7 +843,7 @@ fn project_decks_parse() {
         ("dambreak_tiny.txt", 0.02, 0.005, 0.01),
     ] {
         let c = parse_deck_file(&dir.join(name)).unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!((c.tmax, c.out), (tmax, out), "{name}");
+        assert_eq!((c.times.tmax, c.times.out), (tmax, out), "{name}");
         assert_eq!(c.kernel, Kernel::Wendland);
         assert_eq!(c.algorithm, Algorithm::PredictorCorrector);
         assert_eq!(c.density_filter, DensityFilter::None);
@@ -922,16 +925,8 @@ fn golden_indat_agrees_with_the_parsed_deck() {
             assert_eq!(indat_lines[21], es13_7(dx), "{name} dx");
             assert_eq!(indat_lines[23], es13_7(dz), "{name} dz");
             assert_eq!(i.i_periodic_obs, periodic, "{name}");
-            for (a, b) in [
-                (i.tmax, c.tmax),
-                (i.out, c.out),
-                (i.trec_ini, c.trec_ini),
-                (i.dtrec_det, c.dtrec_det),
-                (i.t_sta_det, c.t_sta_det),
-                (i.t_end_det, c.t_end_det),
-                (i.dt, c.dt),
-                (i.cfl_number, c.cfl_number),
-            ] {
+            let times = i.times.values().into_iter().zip(c.times.values());
+            for (a, b) in times.chain([(i.dt, c.dt), (i.cfl_number, c.cfl_number)]) {
                 assert_eq!(a.to_bits(), b.to_bits(), "{name}");
             }
             assert_eq!(i.ivar_dt, c.ivar_dt);

@@ -133,7 +133,7 @@ impl RunDir {
 
     /// The output interval `out` (s).
     pub fn out(&self) -> f64 {
-        decimal(self.indat.out)
+        decimal(self.indat.times.out)
     }
 
     /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist.
@@ -147,7 +147,7 @@ impl RunDir {
                 path: ipart,
             });
         }
-        let (t0, out) = (decimal(self.indat.trec_ini), self.out());
+        let (t0, out) = (decimal(self.indat.times.trec_ini), self.out());
         for k in 1..=9999 {
             let p = self.dir.join(format!("PART_{k:04}"));
             if !p.is_file() {

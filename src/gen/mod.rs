@@ -176,7 +176,7 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
     ));
     files.push((
         "matlabin".into(),
-        output::matlabin_text(st.np, vlx, 0.0, vlz, case.out, st.nb, st.nbf).into_bytes(),
+        output::matlabin_text(st.np, vlx, 0.0, vlz, case.times.out, st.nb, st.nbf).into_bytes(),
     ));
     if d.i_restart_run == 2 {
         files.push(("RESTART".into(), output::restart_text(case.dt).into_bytes()));

@@ -161,7 +161,7 @@ pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> 
         let Some(w) = wavemaker.paddles.first() else {
             bail!("wavemaker:2: iopt_wavemaker is 1 but the paddle record is missing");
         };
-        movers.paddle = Some(read_paddle(dir, w, &particles[..nb], ind.tmax, log)?);
+        movers.paddle = Some(read_paddle(dir, w, &particles[..nb], ind.times.tmax, log)?);
     }
     if iopt_wedge {
         movers.wedge = Some(read_wedge(dir, &tsunami, &particles[nbf..nb], log)?);

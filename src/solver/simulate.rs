@@ -307,16 +307,17 @@ impl<K: Real> Sim<K> {
         let mut progress = if opts.quiet {
             crate::progress::Progress::silent()
         } else {
-            crate::progress::Progress::new(self.time as f64, ind.tmax as f64)
+            crate::progress::Progress::new(self.time as f64, ind.times.tmax as f64)
         };
-        while self.time < ind.tmax {
+        while self.time < ind.times.tmax {
             if let Some(m) = opts.max_steps {
                 if steps >= m {
                     break;
                 }
             }
             self.visc_dt = 0.0;
-            self.ipoute = (self.time - ind.trec_ini) - ind.out * self.ngrab as f32 >= ind.out;
+            self.ipoute = (self.time - ind.times.trec_ini) - ind.times.out * self.ngrab as f32
+                >= ind.times.out;
             let t_before = self.time;
             match self.integrator {
                 Integrator::PredictorCorrector => self.step_pc(f)?,
@@ -361,7 +362,7 @@ impl<K: Real> Sim<K> {
             if self.filter != Filter::None && self.itime % ind.ndt_filter_perform == 0 {
                 f.density_filter(self)?;
             }
-            if self.grab_e > ind.out || self.time == ind.trec_ini {
+            if self.grab_e > ind.times.out || self.time == ind.times.trec_ini {
                 let e = self.energy_record();
                 self.out.add_energy(&e)?;
                 self.grab_e = 0.0;
@@ -369,9 +370,9 @@ impl<K: Real> Sim<K> {
                 self.grab_e += self.dt;
             }
             self.tdetail += self.dt;
-            if self.time >= ind.t_sta_det
-                && self.time <= ind.t_end_det
-                && self.tdetail >= ind.dtrec_det
+            if self.time >= ind.times.t_sta_det
+                && self.time <= ind.times.t_end_det
+                && self.tdetail >= ind.times.dtrec_det
             {
                 self.tdetail = 0.0;
                 self.ngrabdet += 1;
@@ -396,7 +397,7 @@ impl<K: Real> Sim<K> {
         }
         progress.finish(self.itime as u64, self.time as f64);
         let stats = self.stats(steps, t_loop);
-        if opts.max_steps.is_none() || self.time >= ind.tmax {
+        if opts.max_steps.is_none() || self.time >= ind.times.tmax {
             self.do_poute("EPART")?;
             if ind.i_vort == 1 {
                 // unit 33+1 is not open: gfortran writes fort.34

@@ -260,7 +260,7 @@ fn record(
         engine: spec.engine.clone(),
         particles: np,
         fluid_particles: np.saturating_sub(nb),
-        tmax: spec.case.tmax as f64,
+        tmax: spec.case.times.tmax as f64,
         wall_s,
         cpu_s: exit.cpu_s,
         peak_mem_mb: exit.peak_mem_mb,
@@ -310,8 +310,8 @@ fn record(
                     &dir,
                     np as usize,
                     l,
-                    spec.case.out as f64,
-                    spec.case.trec_ini as f64,
+                    spec.case.times.out as f64,
+                    spec.case.times.trec_ini as f64,
                 )
             });
     }
@@ -517,14 +517,7 @@ impl StudyProgress {
             return;
         }
         self.last = Some(Instant::now());
-        let l = self.line(running);
-        let mut e = std::io::stderr().lock();
-        if self.tty {
-            let _ = write!(e, "\r{l}\x1b[K");
-        } else {
-            let _ = writeln!(e, "{l}");
-        }
-        let _ = e.flush();
+        crate::progress::show_line(self.tty, &self.line(running));
     }
 
     fn done(&self) {

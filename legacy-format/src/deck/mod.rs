@@ -7,6 +7,7 @@
 
 pub mod parse;
 
+pub use crate::indat::OutputTimes;
 pub use parse::{parse_deck, parse_deck_answers, parse_deck_file, parse_deck_lines, Answer};
 
 /// Where each prompt of a deck was answered, in reading order (from [`parse_deck_lines`]).
@@ -410,12 +411,7 @@ pub struct Case {
     pub geometry: Geometry,
     /// raw lattice answer (1 SC; anything else BCC); absent for external geometry
     pub lattice: i32,
-    pub tmax: f32,
-    pub out: f32,
-    pub trec_ini: f32,
-    pub dtrec_det: f32,
-    pub t_sta_det: f32,
-    pub t_end_det: f32,
+    pub times: OutputTimes,
     pub dt: f32,
     pub ivar_dt: i32,
     pub cfl_number: f32,

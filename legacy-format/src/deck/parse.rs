@@ -301,7 +301,14 @@ impl<'a> Deck<'a> {
             "Detailed recording step, start, end",
             &[Ty::Real, Ty::Real, Ty::Real],
         )?;
-        let (dtrec_det, t_sta_det, t_end_det) = (rec.real(0), rec.real(1), rec.real(2));
+        let times = OutputTimes {
+            tmax,
+            out,
+            trec_ini,
+            dtrec_det: rec.real(0),
+            t_sta_det: rec.real(1),
+            t_end_det: rec.real(2),
+        };
         let rec = self.rec("Time step dt, variable dt", &[Ty::Real, Ty::Int])?;
         let (dt, ivar_dt) = (rec.real(0), rec.int(1));
         let cfl_number = self.real("CFL number")?;
@@ -334,12 +341,7 @@ impl<'a> Deck<'a> {
             boundary,
             geometry,
             lattice,
-            tmax,
-            out,
-            trec_ini,
-            dtrec_det,
-            t_sta_det,
-            t_end_det,
+            times,
             dt,
             ivar_dt,
             cfl_number,

@@ -27,9 +27,8 @@ fn ok(o: Output) -> String {
 
 /// The tiny dam-break deck with some answers replaced (by their note's first words).
 fn tiny_with(changes: &[(&str, &str)]) -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
-    let text = std::fs::read_to_string(p).unwrap();
-    text.lines()
+    common::tiny_deck()
+        .lines()
         .map(|l| {
             for (note, answer) in changes {
                 if l.contains(note) {
@@ -41,6 +40,21 @@ fn tiny_with(changes: &[(&str, &str)]) -> String {
         .collect::<Vec<_>>()
         .join("\n")
         + "\n"
+}
+
+/// `sphysics compare` of `csv` (written as `dir/name`) with `reference` (else with itself):
+/// its output, as text and parsed.
+fn compare_with(dir: &Path, name: &str, csv: &str, reference: Option<&Path>) -> (String, Table) {
+    let f = dir.join(name);
+    std::fs::write(&f, csv).unwrap();
+    let reference = reference.unwrap_or(&f);
+    let out = ok(sphysics(&[
+        "compare",
+        f.to_str().unwrap(),
+        reference.to_str().unwrap(),
+    ]));
+    let table = Table::parse("compare", &out).unwrap();
+    (out, table)
 }
 
 /// Generates and runs `deck` in a scratch folder.
@@ -97,14 +111,7 @@ fn still_water_stays_at_its_depth_in_every_interior_bin() {
     assert_eq!(t.columns, ["time", "x", "h"]);
     assert_eq!(surface::from_table(&t).unwrap().len(), 5);
     // a run compared with itself has no error
-    let f = dir.join("s.csv");
-    std::fs::write(&f, &csv).unwrap();
-    let out = ok(sphysics(&[
-        "compare",
-        f.to_str().unwrap(),
-        f.to_str().unwrap(),
-    ]));
-    let c = Table::parse("compare", &out).unwrap();
+    let (_, c) = compare_with(&dir, "s.csv", &csv, None);
     assert_eq!(c.columns, ["time", "n", "rmse", "error_norm"]);
     assert_eq!(c.rows.len(), 5);
     assert!(c
@@ -146,14 +153,7 @@ fn the_initial_column_is_a_step_and_the_front_moves_out() {
     let Some(mm) = validation("martin_moyce_1952_front_n2_2.csv") else {
         return;
     };
-    let f = dir.join("front.csv");
-    std::fs::write(&f, &csv).unwrap();
-    let out = ok(sphysics(&[
-        "compare",
-        f.to_str().unwrap(),
-        mm.to_str().unwrap(),
-    ]));
-    let c = Table::parse("compare", &out).unwrap();
+    let (out, c) = compare_with(&dir, "front.csv", &csv, Some(&mm));
     assert_eq!(c.columns, ["time", "result", "reference", "rel_error"]);
     let reference = front::from_table(&Table::read(&mm).unwrap()).unwrap();
     let inside: Vec<_> = reference.rows.iter().filter(|r| r.time <= t10).collect();

@@ -5,16 +5,11 @@ use std::path::Path;
 use std::process::Output;
 
 mod common;
-use common::{golden, names, sphysics, sphysics_input, TempDir, GENERATED};
+use common::{golden, names, sphysics, sphysics_input, tiny_deck, TempDir, GENERATED};
 
 /// A fresh scratch folder for one test.
 fn scratch(name: &str) -> TempDir {
     TempDir::new(&format!("cli-{name}"))
-}
-
-fn tiny_deck() -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
-    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
 fn stderr(o: &Output) -> String {
@@ -58,22 +53,31 @@ fn help(args: &[&str]) -> String {
     stdout(&o)
 }
 
+/// [`help`], asserting that it names every one of `words`.
+fn help_naming(args: &[&str], words: &[&str]) -> String {
+    let h = help(args);
+    for w in words {
+        assert!(h.contains(w), "{} lacks {w:?}", args.join(" "));
+    }
+    h
+}
+
 #[test]
 fn top_help_maps_the_old_workflow() {
-    let h = help(&["--help"]);
-    for w in [
-        "SPHYSICSgen_2D < CaseN.txt",
-        "sphysics gen CaseN.txt",
-        "SPHYSICS_2D",
-        "sphysics run",
-        "CaseN_unix_gfortran.bat",
-        "sphysics case CaseN.txt",
-        "Exit status",
-        "SPHYSICS_NO_PROGRESS",
-        "FILE:LINE",
-    ] {
-        assert!(h.contains(w), "--help lacks {w:?}");
-    }
+    let h = help_naming(
+        &["--help"],
+        &[
+            "SPHYSICSgen_2D < CaseN.txt",
+            "sphysics gen CaseN.txt",
+            "SPHYSICS_2D",
+            "sphysics run",
+            "CaseN_unix_gfortran.bat",
+            "sphysics case CaseN.txt",
+            "Exit status",
+            "SPHYSICS_NO_PROGRESS",
+            "FILE:LINE",
+        ],
+    );
     let short = help(&["-h"]);
     assert!(short.len() < h.len() / 2, "-h should be short");
     for c in ["gen", "run", "case"] {
@@ -83,21 +87,21 @@ fn top_help_maps_the_old_workflow() {
 
 #[test]
 fn gen_help_explains_files_and_the_prompt_tree() {
-    let h = help(&["gen", "--help"]);
     // files read and written
-    for w in [
-        "stdin",
-        "--dir",
-        "INDAT",
-        "IPART",
-        "matlabin",
-        "Floating_Bodies.txt",
-        "precision_kind.2D",
-        "NORMALS.init",
-        "writes nothing",
-    ] {
-        assert!(h.contains(w), "gen --help lacks {w:?}");
-    }
+    let h = help_naming(
+        &["gen", "--help"],
+        &[
+            "stdin",
+            "--dir",
+            "INDAT",
+            "IPART",
+            "matlabin",
+            "Floating_Bodies.txt",
+            "precision_kind.2D",
+            "NORMALS.init",
+            "writes nothing",
+        ],
+    );
     // the prompt tree, in the deck's order
     let order = [
         "restart",
@@ -145,30 +149,30 @@ fn gen_help_explains_files_and_the_prompt_tree() {
 
 #[test]
 fn run_and_case_help_name_their_files() {
-    let h = help(&["run", "--help"]);
-    for w in [
-        "INDAT",
-        "IPART",
-        "PART_nnnn",
-        "EPART",
-        "DT",
-        "ENERGY",
-        "RESTART",
-        "sph.out",
-        "--resume",
-    ] {
-        assert!(h.contains(w), "run --help lacks {w:?}");
-    }
-    let h = help(&["case", "--help"]);
-    for w in [
-        "CaseN_unix_gfortran.bat",
-        "deck's folder",
-        "CaseN.out",
-        "--dir",
-        "paddle motion file",
-    ] {
-        assert!(h.contains(w), "case --help lacks {w:?}");
-    }
+    help_naming(
+        &["run", "--help"],
+        &[
+            "INDAT",
+            "IPART",
+            "PART_nnnn",
+            "EPART",
+            "DT",
+            "ENERGY",
+            "RESTART",
+            "sph.out",
+            "--resume",
+        ],
+    );
+    help_naming(
+        &["case", "--help"],
+        &[
+            "CaseN_unix_gfortran.bat",
+            "deck's folder",
+            "CaseN.out",
+            "--dir",
+            "paddle motion file",
+        ],
+    );
 }
 
 // ---- command-line and missing-file errors ------------------------------------------------

@@ -21,7 +21,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 mod common;
-use common::{copy_present, golden_short, matlab_routines, names, TempDir};
+use common::{copy_files, golden_short, matlab_routines, sphysics_ok, tiny_deck_path, TempDir};
 
 /// The original routines the checks run (all must be in `sphysics-matlab/`).
 const ROUTINES: [&str; 7] = [
@@ -59,12 +59,6 @@ fn octave() -> &'static str {
          with SPHYSICS_SKIP_OCTAVE=1 to report the Octave tests as ignored"
     );
     "octave"
-}
-
-/// Copies the files (not sub-folders) of `src` into `dst`, made writable.
-fn copy_files(src: &Path, dst: &Path) {
-    std::fs::create_dir_all(dst).unwrap();
-    copy_present(src, dst, &names(src));
 }
 
 /// An Octave single-quoted string literal.
@@ -317,27 +311,12 @@ fn golden_case1_short_original_routines_unchanged() {
 )]
 fn sphysics_case_dambreak_tiny_then_octave() {
     let bin = octave();
-    let deck = manifest_dir().join("inputs/dambreak_tiny.txt");
     let tmp = TempDir::new("octave-case");
     let dir = tmp.join("dambreak_tiny");
     std::fs::create_dir_all(&dir).unwrap();
     let local = dir.join("dambreak_tiny.txt");
-    std::fs::copy(&deck, &local).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_sphysics"))
-        .arg("case")
-        .arg(&local)
-        .current_dir(&dir)
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        out.status.success(),
-        "`sphysics case {}` failed ({}):\n{}",
-        deck.display(),
-        out.status,
-        stderr
-    );
+    std::fs::copy(tiny_deck_path(), &local).unwrap();
+    sphysics_ok(&dir, ["case", local.to_str().unwrap()]);
     for f in ["matlabin", "IPART", "DT", "PART_0001", "EPART"] {
         assert!(
             dir.join(f).is_file(),

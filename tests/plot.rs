@@ -3,28 +3,14 @@
 //! are one line with a non-zero exit status.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 use std::sync::OnceLock;
 
-const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+mod common;
+use common::{case_into, ok, tiny_deck_path, vorticity_deck};
 
 fn sphysics(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env("SPHYSICS_NO_PROGRESS", "1")
-        .stdin(Stdio::null())
-        .output()
-        .expect("start sphysics")
-}
-
-fn ok(o: &Output, what: &str) -> String {
-    assert!(
-        o.status.success(),
-        "{what} failed ({}): {}",
-        o.status,
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
+    common::sphysics(Path::new("."), args)
 }
 
 /// The tiny dam break with vorticity, run once for every test of this file.
@@ -34,25 +20,9 @@ fn run_dir() -> &'static Path {
         let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("plot");
         let _ = std::fs::remove_dir_all(&root);
         std::fs::create_dir_all(&root).unwrap();
-        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
-        let text = std::fs::read_to_string(&src).unwrap();
-        let deck: String = text
-            .lines()
-            .map(|l| {
-                if l.contains("write vorticity files") {
-                    format!("1{}\n", &l[1..])
-                } else {
-                    format!("{l}\n")
-                }
-            })
-            .collect();
-        let p = root.join("dambreak_vort.txt");
-        std::fs::write(&p, deck).unwrap();
+        let p = vorticity_deck(&root);
         let run = root.join("run");
-        ok(
-            &sphysics(&["case", p.to_str().unwrap(), "--dir", run.to_str().unwrap()]),
-            "sphysics case",
-        );
+        case_into(&p, &run, &[]);
         run
     })
 }
@@ -238,16 +208,7 @@ fn bad_requests_are_one_line() {
     // a run without vorticity files
     let root = run.parent().unwrap().join("novort");
     let _ = std::fs::remove_dir_all(&root);
-    let deck = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
-    ok(
-        &sphysics(&[
-            "case",
-            deck.to_str().unwrap(),
-            "--dir",
-            root.to_str().unwrap(),
-        ]),
-        "sphysics case",
-    );
+    case_into(&tiny_deck_path(), &root, &[]);
     let o = sphysics(&[
         "plot",
         root.to_str().unwrap(),

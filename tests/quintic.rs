@@ -3,14 +3,9 @@
 //! masses (the last PART column) are those of the start, particle by particle.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn scratch(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("sphysics-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+mod common;
+use common::{sphysics_ok, tiny_deck, TempDir};
 
 /// The 7 fixed-width (16-character) columns of each line of a PART file.
 fn part_rows(p: &Path) -> Vec<[f64; 7]> {
@@ -32,21 +27,13 @@ fn part_rows(p: &Path) -> Vec<[f64; 7]> {
 
 #[test]
 fn quintic_dambreak_tiny_runs_to_its_end() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let deck = std::fs::read_to_string(root.join("inputs/dambreak_tiny.txt")).unwrap();
-    let mut lines: Vec<String> = deck.lines().map(String::from).collect();
+    let mut lines: Vec<String> = tiny_deck().lines().map(String::from).collect();
     assert!(lines[1].starts_with('5'), "line 2 is no longer the kernel");
     lines[1] = "6                   smoothing kernel: 6 selects the quintic spline".into();
-    let dir = scratch("quintic");
+    let dir = TempDir::new("quintic");
     std::fs::write(dir.join("tiny6.txt"), lines.join("\n") + "\n").unwrap();
 
-    let o = Command::new(env!("CARGO_BIN_EXE_sphysics"))
-        .current_dir(&dir)
-        .args(["case", "tiny6.txt"])
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(o.status.success(), "sphysics case failed: {err}");
+    sphysics_ok(&dir, ["case", "tiny6.txt"]);
 
     // the kernel's constants are in sph.out
     let sph = std::fs::read_to_string(dir.join("sph.out")).unwrap();
@@ -76,5 +63,4 @@ fn quintic_dambreak_tiny_runs_to_its_end() {
             assert_eq!(r[6], r0[6], "{at}: mass");
         }
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }

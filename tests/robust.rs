@@ -14,32 +14,17 @@
 //!   line naming what it wrote.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 mod common;
-
-const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
+use common::{names, sphysics, tiny_deck as tiny};
 
 fn scratch(name: &str) -> PathBuf {
     common::target_scratch("robust", name)
 }
 
-fn sphysics(cwd: &Path, args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(cwd)
-        .env("SPHYSICS_NO_PROGRESS", "1")
-        .output()
-        .expect("start sphysics")
-}
-
 fn err(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn tiny() -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
-    std::fs::read_to_string(p).unwrap()
 }
 
 /// `text` with the answer (first token) of line `n` replaced by `v`.
@@ -58,23 +43,27 @@ fn set(text: &str, n: usize, v: &str) -> String {
         .join("\n")
 }
 
-fn names(d: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(d)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().into_string().unwrap())
-        .collect();
-    v.sort();
-    v
+/// A fresh scratch folder `tag` holding `deck` as `deck.txt`.
+fn with_deck(tag: &str, deck: &str) -> PathBuf {
+    let d = scratch(tag);
+    std::fs::write(d.join("deck.txt"), deck).unwrap();
+    d
+}
+
+/// `sphysics ARGS` in `d`, refused with exit status 1 and a stderr holding `says`; the stderr.
+fn refused(d: &Path, args: &[&str], says: &str) -> String {
+    let o = sphysics(d, args);
+    let e = err(&o);
+    assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+    assert!(e.contains(says), "{args:?}: {says:?} not in {e}");
+    e
 }
 
 /// `gen` on the tiny deck with line `n` set to `v`: refused, naming `deck.txt:n` and `words`,
 /// with nothing written but the deck.
 fn gen_refuses(tag: &str, n: usize, v: &str, words: &[&str]) {
-    let d = scratch(tag);
-    std::fs::write(d.join("deck.txt"), set(&tiny(), n, v)).unwrap();
-    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
-    let e = err(&o);
-    assert_eq!(o.status.code(), Some(1), "{tag}: {e}");
+    let d = with_deck(tag, &set(&tiny(), n, v));
+    let e = refused(&d, &["gen", "deck.txt", "--dir", "out"], "");
     assert!(
         e.starts_with(&format!("sphysics: deck.txt:{n}: ")),
         "{tag}: {e}"
@@ -85,12 +74,10 @@ fn gen_refuses(tag: &str, n: usize, v: &str, words: &[&str]) {
     assert_eq!(e.lines().count(), 1, "{tag}: {e}");
     assert!(!d.join("out").exists(), "{tag}: gen wrote {:?}", names(&d));
     // `case` refuses it the same way
-    let o = sphysics(&d, &["case", "deck.txt", "--dir", "out2"]);
-    assert_eq!(o.status.code(), Some(1), "{tag}: {}", err(&o));
-    assert!(
-        err(&o).contains(&format!("deck.txt:{n}: ")),
-        "{tag}: {}",
-        err(&o)
+    refused(
+        &d,
+        &["case", "deck.txt", "--dir", "out2"],
+        &format!("deck.txt:{n}: "),
     );
     assert!(
         !d.join("out2").exists(),
@@ -111,14 +98,11 @@ fn gen_refuses_filter_interval() {
         "1                   Shepard\n0                   ndt_FilterPerform",
         1,
     );
-    let d = scratch("filter");
-    std::fs::write(d.join("deck.txt"), deck).unwrap();
-    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
-    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
-    assert!(
-        err(&o).contains("deck.txt:5: \"Filter interval ndt_FilterPerform\""),
-        "{}",
-        err(&o)
+    let d = with_deck("filter", &deck);
+    refused(
+        &d,
+        &["gen", "deck.txt", "--dir", "out"],
+        "deck.txt:5: \"Filter interval ndt_FilterPerform\"",
     );
     assert!(!d.join("out").exists());
 }
@@ -151,9 +135,8 @@ fn gen_refuses_fluid_outside_the_container() {
 
 #[test]
 fn fluid_cut_by_a_wall_is_a_warning_with_its_line() {
-    let d = scratch("cut");
-    std::fs::write(d.join("deck.txt"), set(&tiny(), 27, "-0.05,0.15")).unwrap();
-    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
+    let d = with_deck("cut", &set(&tiny(), 27, "-0.05,0.15"));
+    let o = sphysics(&d, ["gen", "deck.txt", "--dir", "out"]);
     assert!(o.status.success(), "{}", err(&o));
     assert!(
         err(&o).starts_with("sphysics: warning: deck.txt:27: the fluid"),
@@ -222,7 +205,7 @@ fn shipped_plans_pass() {
         }
         let plan = p.display().to_string();
         let out = d.join(format!("study{checked}")).display().to_string();
-        let o = sphysics(&d, &["study", &plan, "--out", &out, "--emit-jobs"]);
+        let o = sphysics(&d, ["study", &plan, "--out", &out, "--emit-jobs"]);
         assert!(o.status.success(), "{plan}: {}", err(&o));
         checked += 1;
     }
@@ -230,9 +213,8 @@ fn shipped_plans_pass() {
 }
 
 fn generated(tag: &str, deck: &str) -> PathBuf {
-    let d = scratch(tag);
-    std::fs::write(d.join("deck.txt"), deck).unwrap();
-    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "case"]);
+    let d = with_deck(tag, deck);
+    let o = sphysics(&d, ["gen", "deck.txt", "--dir", "case"]);
     assert!(o.status.success(), "{tag}: {}", err(&o));
     d.join("case")
 }
@@ -266,12 +248,10 @@ fn run_refuses_bad_indat_before_writing() {
         let d = generated(&format!("indat{n}"), &tiny());
         let before = names(&d);
         indat_set(&d, n, v);
-        let o = sphysics(&d, &["run", "."]);
-        assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+        let e = refused(&d, &["run", "."], what);
         assert!(
-            err(&o).starts_with(&format!("sphysics: INDAT:{n}: {what}")),
-            "{}",
-            err(&o)
+            e.starts_with(&format!("sphysics: INDAT:{n}: {what}")),
+            "{e}"
         );
         assert_eq!(names(&d), before, "run wrote files before refusing");
     }
@@ -279,14 +259,11 @@ fn run_refuses_bad_indat_before_writing() {
 
 #[test]
 fn huge_deck_is_refused_at_once() {
-    let d = scratch("huge");
-    std::fs::write(d.join("deck.txt"), set(&tiny(), 17, "0.000001,0.000001")).unwrap();
-    let o = sphysics(&d, &["gen", "deck.txt", "--dir", "out"]);
-    let e = err(&o);
-    assert_eq!(o.status.code(), Some(1), "{e}");
-    assert!(
-        e.contains("deck.txt:17: \"Spacing dx,dz\" asks for about"),
-        "{e}"
+    let d = with_deck("huge", &set(&tiny(), 17, "0.000001,0.000001"));
+    let e = refused(
+        &d,
+        &["gen", "deck.txt", "--dir", "out"],
+        "deck.txt:17: \"Spacing dx,dz\" asks for about",
     );
     assert!(e.contains("particles") && e.contains("available"), "{e}");
     assert!(!d.join("out").exists());
@@ -294,22 +271,16 @@ fn huge_deck_is_refused_at_once() {
 
 #[test]
 fn max_particles_sets_the_limit() {
-    let d = scratch("maxp");
-    std::fs::write(d.join("deck.txt"), tiny()).unwrap();
-    let o = sphysics(
+    let d = with_deck("maxp", &tiny());
+    refused(
         &d,
         &["gen", "deck.txt", "--dir", "a", "--max-particles", "100"],
-    );
-    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
-    assert!(
-        err(&o).contains("more than --max-particles 100"),
-        "{}",
-        err(&o)
+        "more than --max-particles 100",
     );
     assert!(!d.join("a").exists());
     let o = sphysics(
         &d,
-        &["gen", "deck.txt", "--dir", "b", "--max-particles", "100000"],
+        ["gen", "deck.txt", "--dir", "b", "--max-particles", "100000"],
     );
     assert!(o.status.success(), "{}", err(&o));
 }
@@ -318,19 +289,17 @@ fn max_particles_sets_the_limit() {
 fn indat_claiming_more_particles_than_ipart_is_refused() {
     let d = generated("np", &tiny());
     indat_set(&d, 26, "   999999999");
-    let o = sphysics(&d, &["run", "."]);
-    let e = err(&o);
-    assert_eq!(o.status.code(), Some(1), "{e}");
-    assert!(
-        e.contains("INDAT:26: np = 999999999 particles, but IPART holds"),
-        "{e}"
+    refused(
+        &d,
+        &["run", "."],
+        "INDAT:26: np = 999999999 particles, but IPART holds",
     );
 }
 
 #[test]
 fn tmax_below_out_warns() {
     let d = generated("tmax", &set(&tiny(), 30, "0.004,0.005"));
-    let o = sphysics(&d, &["run", "."]);
+    let o = sphysics(&d, ["run", "."]);
     assert!(o.status.success(), "{}", err(&o));
     assert!(
         err(&o)
@@ -350,7 +319,7 @@ fn parts(d: &Path) -> Vec<String> {
 #[test]
 fn fresh_run_removes_earlier_parts_and_says_what_it_wrote() {
     let d = generated("rerun", &tiny());
-    let o = sphysics(&d, &["run", "."]);
+    let o = sphysics(&d, ["run", "."]);
     assert!(o.status.success(), "{}", err(&o));
     let first = parts(&d);
     assert_eq!(first.len(), 3, "{first:?}");
@@ -366,7 +335,7 @@ fn fresh_run_removes_earlier_parts_and_says_what_it_wrote() {
     // a leftover of a killed run's checkpoint write
     std::fs::write(d.join(".sphysics.ckpt.tmp99999999"), b"half").unwrap();
     indat_set(&d, 31, "  1.0000000E-02");
-    let o = sphysics(&d, &["run", "."]);
+    let o = sphysics(&d, ["run", "."]);
     assert!(o.status.success(), "{}", err(&o));
     let e = err(&o);
     assert!(
@@ -393,9 +362,8 @@ fn particle_estimate_is_an_upper_bound() {
         let text = std::fs::read_to_string(inputs.join(name)).unwrap();
         let (case, _) = legacy_format::deck::parse_deck_lines(name, &text).unwrap();
         let est = sphysics::estimate::particles(&case).expect("an estimate");
-        let d = scratch(&format!("estimate-{name}"));
-        std::fs::write(d.join("deck.txt"), &text).unwrap();
-        let o = sphysics(&d, &["gen", "deck.txt", "--dir", "case"]);
+        let d = with_deck(&format!("estimate-{name}"), &text);
+        let o = sphysics(&d, ["gen", "deck.txt", "--dir", "case"]);
         assert!(o.status.success(), "{name}: {}", err(&o));
         let indat = std::fs::read_to_string(d.join("case/INDAT")).unwrap();
         let np: f64 = indat.lines().nth(25).unwrap().trim().parse().unwrap();
@@ -410,7 +378,7 @@ fn particle_estimate_is_an_upper_bound() {
         let limit = format!("{}", est.ceil() as u64);
         let o = sphysics(
             &d,
-            &[
+            [
                 "gen",
                 "deck.txt",
                 "--dir",
@@ -435,9 +403,8 @@ fn beach_slope_outside_0_to_90_is_refused() {
         "line 20 is the slope"
     );
     for (k, v) in ["1000000", "90", "-5"].into_iter().enumerate() {
-        let d = scratch(&format!("slope-{k}"));
-        std::fs::write(d.join("deck.txt"), set(&text, 20, v)).unwrap();
-        let o = sphysics(&d, &["gen", "deck.txt", "--dir", "case"]);
+        let d = with_deck(&format!("slope-{k}"), &set(&text, 20, v));
+        let o = sphysics(&d, ["gen", "deck.txt", "--dir", "case"]);
         assert!(!o.status.success(), "slope {v} accepted");
         let e = err(&o);
         assert!(

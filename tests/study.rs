@@ -8,8 +8,6 @@ use std::process::{Command, Output};
 
 mod common;
 
-const BIN: &str = env!("CARGO_BIN_EXE_sphysics");
-
 fn scratch(name: &str) -> PathBuf {
     common::target_scratch("study", name)
 }
@@ -29,26 +27,13 @@ times = [0.01, 0.02]
 
 fn setup(name: &str) -> PathBuf {
     let d = scratch(name);
-    let deck = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
-    std::fs::copy(&deck, d.join("dambreak_tiny.txt")).unwrap();
+    std::fs::copy(common::tiny_deck_path(), d.join("dambreak_tiny.txt")).unwrap();
     std::fs::write(d.join("plan.toml"), PLAN).unwrap();
     d
 }
 
 fn sphysics(cwd: &Path, args: &[&str]) -> Output {
-    let o = Command::new(BIN)
-        .args(args)
-        .current_dir(cwd)
-        .env("SPHYSICS_NO_PROGRESS", "1")
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "sphysics {args:?} failed: {}\n{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    o
+    common::sphysics_ok(cwd, args)
 }
 
 /// The CSV as header + rows.
@@ -224,22 +209,14 @@ fn a_bad_plan_is_one_line_with_its_file_and_line() {
         "deck = \"dambreak_tiny.txt\"\n[vary]\n\"dx, dz\" = [\"0.01\"]\n",
     )
     .unwrap();
-    let o = Command::new(BIN)
-        .args(["study", "plan.toml", "--out", "out"])
-        .current_dir(&d)
-        .output()
-        .unwrap();
+    let o = common::sphysics(&d, ["study", "plan.toml", "--out", "out"]);
     assert_eq!(o.status.code(), Some(1));
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.starts_with("sphysics: plan.toml:3:"), "{e}");
     assert!(e.contains("Spacing dx,dz"), "{e}");
     assert_eq!(e.lines().count(), 1, "{e}");
     assert!(!d.join("out").exists(), "a bad plan wrote its folder");
-    let o = Command::new(BIN)
-        .args(["study", "plan.toml"])
-        .current_dir(&d)
-        .output()
-        .unwrap();
+    let o = common::sphysics(&d, ["study", "plan.toml"]);
     assert_eq!(o.status.code(), Some(1));
 }
 
@@ -255,11 +232,7 @@ fn a_limit_that_means_nothing_is_refused_at_its_line() {
         ("max_lost = 1.5", "max_lost"),
     ] {
         std::fs::write(d.join("plan.toml"), format!("{base}{limit}\n")).unwrap();
-        let o = Command::new(BIN)
-            .args(["study", "plan.toml", "--out", "out", "--emit-jobs"])
-            .current_dir(&d)
-            .output()
-            .unwrap();
+        let o = common::sphysics(&d, ["study", "plan.toml", "--out", "out", "--emit-jobs"]);
         assert_eq!(o.status.code(), Some(1), "{limit}");
         let e = String::from_utf8_lossy(&o.stderr);
         assert!(e.starts_with("sphysics: plan.toml:5:"), "{limit}: {e}");
@@ -275,11 +248,7 @@ fn a_limit_that_means_nothing_is_refused_at_its_line() {
         ("--target", "-0.1"),
         ("--max-wall", "nan"),
     ] {
-        let o = Command::new(BIN)
-            .args(["study", "plan.toml", "--out", "out", flag, v])
-            .current_dir(&d)
-            .output()
-            .unwrap();
+        let o = common::sphysics(&d, ["study", "plan.toml", "--out", "out", flag, v]);
         assert_eq!(o.status.code(), Some(1), "{flag} {v}");
         let e = String::from_utf8_lossy(&o.stderr);
         assert!(e.contains(&format!("{flag} expects")), "{flag} {v}: {e}");

@@ -11,6 +11,7 @@
 //! names another interpreter.
 
 mod common;
+use common::{case_into, copy_files, names, ok, vorticity_deck};
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -21,15 +22,6 @@ fn scratch(name: &str) -> PathBuf {
 
 fn sphysics(args: &[&str]) -> Output {
     common::sphysics(Path::new("."), args)
-}
-
-fn ok(o: &Output, what: &str) {
-    assert!(
-        o.status.success(),
-        "{what} failed ({}): {}",
-        o.status,
-        String::from_utf8_lossy(&o.stderr)
-    );
 }
 
 /// The Python with meshio; a panic when it is missing.
@@ -68,87 +60,32 @@ fn check(py: &str, run: &Path) {
     eprintln!("{}", out.trim());
 }
 
-/// The tiny dam-break deck with the vorticity answer switched on.
-fn vorticity_deck(dir: &Path) -> PathBuf {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt");
-    let text = std::fs::read_to_string(&src).unwrap();
-    let mut n = 0;
-    let edited: String = text
-        .lines()
-        .map(|l| {
-            if l.contains("write vorticity files") {
-                n += 1;
-                format!("1{}\n", &l[1..])
-            } else {
-                format!("{l}\n")
-            }
-        })
-        .collect();
-    assert_eq!(n, 1, "the vorticity answer of {}", src.display());
-    let p = dir.join("dambreak_vort.txt");
-    std::fs::write(&p, edited).unwrap();
-    p
-}
-
-fn copy_files(src: &Path, dst: &Path) {
-    std::fs::create_dir_all(dst).unwrap();
-    for e in std::fs::read_dir(src).unwrap() {
-        let e = e.unwrap();
-        if e.file_type().unwrap().is_file() {
-            let to = dst.join(e.file_name());
-            std::fs::copy(e.path(), &to).unwrap();
-            let mut perm = std::fs::metadata(&to).unwrap().permissions();
-            #[allow(clippy::permissions_set_readonly_false)]
-            perm.set_readonly(false);
-            std::fs::set_permissions(&to, perm).unwrap();
-        }
-    }
-}
-
-fn sorted_names(d: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(d)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
-}
-
 #[test]
 fn run_vtu_is_read_back_by_meshio_and_equals_sphysics_vtu() {
     let root = scratch("tiny");
     let deck = vorticity_deck(&root);
     let a = root.join("a");
-    ok(
-        &sphysics(&[
-            "case",
-            deck.to_str().unwrap(),
-            "--dir",
-            a.to_str().unwrap(),
-            "--vtu",
-        ]),
-        "sphysics case --vtu",
-    );
+    case_into(&deck, &a, &["--vtu"]);
     assert!(a.join("VORT_0001").is_file(), "the deck writes VORT files");
-    let names = sorted_names(&a.join("vtu"));
+    let vtu_files = names(&a.join("vtu"));
     assert!(
-        names.contains(&"IPART.vtu".to_string())
-            && names.contains(&"PART_0001.vtu".to_string())
-            && names.contains(&"EPART.vtu".to_string())
-            && names.contains(&"PART.pvd".to_string()),
-        "vtu/ holds {names:?}"
+        vtu_files.contains(&"IPART.vtu".to_string())
+            && vtu_files.contains(&"PART_0001.vtu".to_string())
+            && vtu_files.contains(&"EPART.vtu".to_string())
+            && vtu_files.contains(&"PART.pvd".to_string()),
+        "vtu/ holds {vtu_files:?}"
     );
     assert!(
-        !names.iter().any(|n| n.starts_with('.')),
-        "a temporary file was left: {names:?}"
+        !vtu_files.iter().any(|n| n.starts_with('.')),
+        "a temporary file was left: {vtu_files:?}"
     );
 
     // the same run converted afterwards gives the same bytes
     let b = root.join("b");
     copy_files(&a, &b);
     ok(&sphysics(&["vtu", b.to_str().unwrap()]), "sphysics vtu");
-    assert_eq!(names, sorted_names(&b.join("vtu")));
-    for n in &names {
+    assert_eq!(vtu_files, names(&b.join("vtu")));
+    for n in &vtu_files {
         let x = std::fs::read(a.join("vtu").join(n)).unwrap();
         let y = std::fs::read(b.join("vtu").join(n)).unwrap();
         assert!(x == y, "vtu/{n}: run --vtu and sphysics vtu differ");
@@ -156,11 +93,8 @@ fn run_vtu_is_read_back_by_meshio_and_equals_sphysics_vtu() {
 
     // --vtu changes none of the run's own files (sph.out holds wall-clock seconds)
     let c = root.join("c");
-    ok(
-        &sphysics(&["case", deck.to_str().unwrap(), "--dir", c.to_str().unwrap()]),
-        "sphysics case",
-    );
-    let run_files: Vec<String> = sorted_names(&c)
+    case_into(&deck, &c, &[]);
+    let run_files: Vec<String> = names(&c)
         .into_iter()
         // sph.out holds wall-clock times; the generator's log names the folder it wrote into
         .filter(|n| n != "sph.out" && n != "dambreak_vort.out")

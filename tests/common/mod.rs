@@ -87,6 +87,43 @@ pub fn matlab_routines() -> PathBuf {
     dir
 }
 
+/// `inputs/dambreak_tiny.txt`, the small dam break most tests run (seconds).
+pub fn tiny_deck_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("inputs/dambreak_tiny.txt")
+}
+
+/// The text of [`tiny_deck_path`].
+pub fn tiny_deck() -> String {
+    let p = tiny_deck_path();
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The tiny deck with its "write vorticity files" answer set to 1, written as
+/// `dir/dambreak_vort.txt`; its path.
+pub fn vorticity_deck(dir: &Path) -> PathBuf {
+    let mut n = 0;
+    let edited: String = tiny_deck()
+        .lines()
+        .map(|l| {
+            if l.contains("write vorticity files") {
+                n += 1;
+                format!("1{}\n", &l[1..])
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    assert_eq!(
+        n,
+        1,
+        "the vorticity answer of {}",
+        tiny_deck_path().display()
+    );
+    let p = dir.join("dambreak_vort.txt");
+    std::fs::write(&p, edited).unwrap();
+    p
+}
+
 /// A fresh, empty folder `<target tmp>/<suite>/<name>` (kept after the run for a look).
 pub fn target_scratch(suite: &str, name: &str) -> PathBuf {
     let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
@@ -149,6 +186,12 @@ pub fn copy_present<S: AsRef<str>>(from: &Path, to: &Path, names: &[S]) {
     }
 }
 
+/// Copies the files (not sub-folders) of `src` into `dst` (created), made writable.
+pub fn copy_files(src: &Path, dst: &Path) {
+    std::fs::create_dir_all(dst).unwrap();
+    copy_present(src, dst, &names(src));
+}
+
 /// Copies the run inputs of `from` ([`GENERATED`], [`SIDE_FILES`] and the deck `{case}.txt`)
 /// that exist into `to`.
 pub fn copy_run_inputs(from: &Path, to: &Path, case: &str) {
@@ -201,7 +244,7 @@ pub fn sphysics_input<S: AsRef<OsStr>>(cwd: &Path, args: &[S], input: &str) -> O
     out
 }
 
-/// [`sphysics`], asserting success (the message holds the command and its stderr).
+/// [`sphysics`], asserting success (the message holds the command, its stdout and stderr).
 pub fn sphysics_ok<I, S>(cwd: &Path, args: I) -> Output
 where
     I: IntoIterator<Item = S>,
@@ -215,13 +258,37 @@ where
         .collect();
     assert!(
         o.status.success(),
-        "sphysics {} ({}): {}\n{}",
+        "sphysics {} ({}): {}\n{}\n{}",
         shown.join(" "),
         cwd.display(),
         o.status,
+        String::from_utf8_lossy(&o.stdout),
         String::from_utf8_lossy(&o.stderr)
     );
     o
+}
+
+/// Asserts that `o` succeeded (the message names `what` and holds its stderr); its stdout.
+pub fn ok(o: &Output, what: &str) -> String {
+    assert!(
+        o.status.success(),
+        "{what} failed ({}): {}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// `sphysics case DECK --dir DIR` and the `extra` arguments, asserting success; its output.
+pub fn case_into(deck: &Path, dir: &Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        OsStr::new("case"),
+        deck.as_os_str(),
+        OsStr::new("--dir"),
+        dir.as_os_str(),
+    ];
+    args.extend(extra.iter().map(OsStr::new));
+    sphysics_ok(Path::new("."), args)
 }
 
 /// SHA-256 of `data`, lower-case hex.

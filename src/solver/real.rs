@@ -10,6 +10,7 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 /// The position kind: `f32` (`kind_XZ= 4`) or `f64` (`kind_XZ= 8`).
 pub trait Real:
     FortranReal
+    + From<f32>
     + Copy
     + Default
     + PartialOrd
@@ -25,13 +26,19 @@ pub trait Real:
     /// 4 or 8, as in `precision_kind.2D`.
     const KIND: u8;
     /// Exact widening of an f32 operand.
-    fn from_f32(x: f32) -> Self;
+    #[inline(always)]
+    fn from_f32(x: f32) -> Self {
+        Self::from(x)
+    }
     /// Assignment to an f32 variable (round to nearest even).
     fn to_f32(self) -> f32;
     /// Conversion of a double precision value (`real(x, kind_XZ)`).
     fn from_f64(x: f64) -> Self;
-    /// `dble(x)`.
-    fn to_f64(self) -> f64;
+    /// `dble(x)` (exact: [`FortranReal`] widens into f64).
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self.into()
+    }
     fn abs(self) -> Self;
     fn is_finite(self) -> bool;
     /// Raw bits, for the binary checkpoint.
@@ -39,73 +46,40 @@ pub trait Real:
     fn from_bits64(b: u64) -> Self;
 }
 
-impl Real for f32 {
-    const KIND: u8 = 4;
-    #[inline(always)]
-    fn from_f32(x: f32) -> Self {
-        x
-    }
-    #[inline(always)]
-    fn to_f32(self) -> f32 {
-        self
-    }
-    #[inline(always)]
-    fn from_f64(x: f64) -> Self {
-        x as f32
-    }
-    #[inline(always)]
-    fn to_f64(self) -> f64 {
-        self as f64
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        f32::abs(self)
-    }
-    #[inline(always)]
-    fn is_finite(self) -> bool {
-        f32::is_finite(self)
-    }
-    fn to_bits64(self) -> u64 {
-        self.to_bits() as u64
-    }
-    fn from_bits64(b: u64) -> Self {
-        f32::from_bits(b as u32)
-    }
+/// The same one-line conversions for both kinds: `$t` the kind, `$kind` its `kind_XZ`, `$bits`
+/// the unsigned integer of its width.
+macro_rules! impl_real {
+    ($t:ty, $kind:literal, $bits:ty) => {
+        impl Real for $t {
+            const KIND: u8 = $kind;
+            #[inline(always)]
+            fn to_f32(self) -> f32 {
+                self as f32
+            }
+            #[inline(always)]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                <$t>::abs(self)
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+            fn to_bits64(self) -> u64 {
+                u64::from(self.to_bits())
+            }
+            fn from_bits64(b: u64) -> Self {
+                <$t>::from_bits(b as $bits)
+            }
+        }
+    };
 }
 
-impl Real for f64 {
-    const KIND: u8 = 8;
-    #[inline(always)]
-    fn from_f32(x: f32) -> Self {
-        x as f64
-    }
-    #[inline(always)]
-    fn to_f32(self) -> f32 {
-        self as f32
-    }
-    #[inline(always)]
-    fn from_f64(x: f64) -> Self {
-        x
-    }
-    #[inline(always)]
-    fn to_f64(self) -> f64 {
-        self
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        f64::abs(self)
-    }
-    #[inline(always)]
-    fn is_finite(self) -> bool {
-        f64::is_finite(self)
-    }
-    fn to_bits64(self) -> u64 {
-        self.to_bits()
-    }
-    fn from_bits64(b: u64) -> Self {
-        f64::from_bits(b)
-    }
-}
+impl_real!(f32, 4, u32);
+impl_real!(f64, 8, u64);
 
 /// `x**n` for a run-time INTEGER `n`, as libgcc's `__powisf2` computes it (square and multiply).
 #[inline]

@@ -227,21 +227,21 @@ pub fn setup_grid<K: Real>(
             ncx = ncx_min;
         }
         log.both(&list_record(&[Item::S("Corrected ncx for X-Periodicity")]));
-        log.out(&list_record(&[
-            Item::S("ncx, ncx_min"),
-            Item::I(ncx),
-            Item::I(ncx_min),
-        ]));
-        log.out(&list_record(&[
-            Item::S("xmin, xmax_container"),
-            Item::R4(xmin),
-            Item::R4(c.xmax),
-        ]));
-        log.out(&list_record(&[
-            Item::S("xmin_container_double, xmax_container_double "),
-            Item::R8(c.xmin_d),
-            Item::R8(c.xmax_d),
-        ]));
+        for rec in [
+            [Item::S("ncx, ncx_min"), Item::I(ncx), Item::I(ncx_min)],
+            [
+                Item::S("xmin, xmax_container"),
+                Item::R4(xmin),
+                Item::R4(c.xmax),
+            ],
+            [
+                Item::S("xmin_container_double, xmax_container_double "),
+                Item::R8(c.xmin_d),
+                Item::R8(c.xmax_d),
+            ],
+        ] {
+            log.out(&list_record(&rec));
+        }
     }
     let nct = ncx * ncz;
     if ncx < 1 || ncz < 1 {
@@ -249,21 +249,13 @@ pub fn setup_grid<K: Real>(
             "getdata: the cell grid is empty (ncx {ncx}, ncz {ncz})"
         )));
     }
-    log.sph(&list_record(&[
-        Item::S("xmin, xmax = "),
-        Item::R4(xmin),
-        Item::R4(xmax),
-    ]));
-    log.sph(&list_record(&[
-        Item::S("zmin, zmax = "),
-        Item::R4(zmin),
-        Item::R4(zmax),
-    ]));
-    log.sph(&list_record(&[
-        Item::S("ncx/z    = "),
-        Item::I(ncx),
-        Item::I(ncz),
-    ]));
+    for rec in [
+        [Item::S("xmin, xmax = "), Item::R4(xmin), Item::R4(xmax)],
+        [Item::S("zmin, zmax = "), Item::R4(zmin), Item::R4(zmax)],
+        [Item::S("ncx/z    = "), Item::I(ncx), Item::I(ncz)],
+    ] {
+        log.sph(&list_record(&rec));
+    }
     log.sph(&list_record(&[Item::S("nct= "), Item::I(nct)]));
     let mut g = Grid {
         xmin,

@@ -13,7 +13,7 @@ use super::kernels::Kernel;
 use super::pair::{csph_gradients, xsph_vorticity};
 use super::particles::{pair_mut, Cons, Particle};
 use super::real::Real;
-use super::riemann::solve;
+use super::riemann::{solve, Side};
 use super::simulate::Sim;
 use super::viscosity::Viscosity;
 
@@ -86,7 +86,7 @@ pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
     q: Pair<K>,
     pre: &super::boundary::Prelude<K>,
 ) {
-    let (i, j, drx, drz, rr2) = q.parts();
+    let (i, j) = (q.i, q.j);
     let (pi, pj) = (&p[i], &p[j]);
     let c = ctx.c;
     let t = &pre.t;
@@ -95,22 +95,11 @@ pub(crate) fn riemann_pair<K: Real, V: Viscosity>(
     let drhou = ci.vol_rhou / pi.pvol - cj.vol_rhou / pj.pvol;
     let drhow = ci.vol_rhow / pi.pvol - cj.vol_rhow / pj.pvol;
     let dtotal_e = ci.total_e - cj.total_e;
-    let Some(s) = solve(
-        &c.riemann,
-        pi,
-        pj,
-        &ctx.cgrad_o[i],
-        &ctx.cgrad_o[j],
-        ci.total_e,
-        cj.total_e,
-        drx,
-        drz,
-        rr2,
-        drho,
-        drhou,
-        drhow,
-        dtotal_e,
-    ) else {
+    let sides = (
+        Side::new(pi, &ctx.cgrad_o[i], ci.total_e),
+        Side::new(pj, &ctx.cgrad_o[j], cj.total_e),
+    );
+    let Some(s) = solve(&c.riemann, sides, q, [drho, drhou, drhow, dtotal_e]) else {
         ctx.riemann_failed(i, j);
         return;
     };

@@ -108,7 +108,7 @@ pub fn limiter(beta_lim: f32, di: f32, dj: f32, d_ij: f32) -> (f32, f32) {
 /// previous sweep and its energy (total in the conservative formulation, thermal in the
 /// non-conservative one).
 #[derive(Clone, Copy)]
-struct Side<'a, K> {
+pub struct Side<'a, K> {
     p: &'a Particle<K>,
     grad_o: &'a [f32; 8],
     e: f32,
@@ -116,8 +116,20 @@ struct Side<'a, K> {
 
 impl<'a, K> Side<'a, K> {
     #[inline(always)]
-    fn new(p: &'a Particle<K>, grad_o: &'a [f32; 8], e: f32) -> Self {
+    pub fn new(p: &'a Particle<K>, grad_o: &'a [f32; 8], e: f32) -> Self {
         Side { p, grad_o, e }
+    }
+
+    /// The two sides of a pair in the non-conservative formulation: each particle with its
+    /// gradients and its thermal energy `TE`.
+    #[inline(always)]
+    pub fn thermal(
+        pi: &'a Particle<K>,
+        grad_oi: &'a [f32; 8],
+        pj: &'a Particle<K>,
+        grad_oj: &'a [f32; 8],
+    ) -> (Self, Self) {
+        (Side::new(pi, grad_oi, pi.te), Side::new(pj, grad_oj, pj.te))
     }
 }
 
@@ -212,54 +224,37 @@ fn slope<K: Real>(g: &[f32; 8], k: usize, dx: K, dz: K) -> f32 {
     (K::from_f32(g[k]) * dx + K::from_f32(g[k + 1]) * dz).to_f32()
 }
 
-/// `approx_RiemannSolver` of the conservative formulation. `grad_o` are the previous ac's
+/// `approx_RiemannSolver` of the conservative formulation. The sides hold the previous ac's
 /// conservative gradients (drho/dx, drho/dz, d(rho u)/dx, d(rho u)/dz, d(rho w)/dx,
-/// d(rho w)/dz, dE/dx, dE/dz); `total_e` the particles' total energies. `None` when no HLLC
-/// branch applies (NaN state).
-#[allow(clippy::too_many_arguments)]
+/// d(rho w)/dz, dE/dx, dE/dz) and the particles' total energies; the jumps are those i − j
+/// of rho, rho u, rho w and the total energy. `None` when no HLLC branch applies (NaN state).
 #[inline(always)]
 pub fn solve<K: Real>(
     c: &RiemannConsts,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
-    grad_oi: &[f32; 8],
-    grad_oj: &[f32; 8],
-    e_i: f32,
-    e_j: f32,
-    drx: K,
-    drz: K,
-    rr2: f32,
-    drho: f32,
-    drhou: f32,
-    drhow: f32,
-    dtotal_e: f32,
+    (si, sj): (Side<K>, Side<K>),
+    q: Pair<K>,
+    [drho, drhou, drhow, dtotal_e]: [f32; 4],
 ) -> Option<Star> {
-    let (si, sj) = (Side::new(pi, grad_oi, e_i), Side::new(pj, grad_oj, e_j));
     let jumps = [-drhou, -drhow, -dtotal_e, -drho];
     let f = Faces::of(c, false, si, sj, [2, 4, 6, 0], jumps);
-    hllc(c, false, &f, drx, drz, rr2)
+    hllc(c, false, &f, q.drx, q.drz, q.rr2)
 }
 
 /// `approx_RiemannSolver` of the non-conservative (Parshikov) formulation
 /// (`approx_RiemannSolver_NonConservative_2D.f`): the reconstruction works on rho, u, w and the
-/// thermal energy TE with the previous sweep's CSPH gradients `grad_o` (the layout of
-/// [`super::particles::Corr::grad`]). `None` when no HLLC branch applies (NaN state).
-#[allow(clippy::too_many_arguments)]
+/// thermal energy TE: the sides hold the previous sweep's CSPH gradients (the layout of
+/// [`super::particles::Corr::grad`]) and the thermal energies. `None` when no HLLC branch
+/// applies (NaN state).
 #[inline(always)]
 pub fn solve_nonconservative<K: Real>(
     c: &RiemannConsts,
-    pi: &Particle<K>,
-    pj: &Particle<K>,
-    grad_oi: &[f32; 8],
-    grad_oj: &[f32; 8],
-    drx: K,
-    drz: K,
-    rr2: f32,
+    (si, sj): (Side<K>, Side<K>),
+    q: Pair<K>,
 ) -> Option<Star> {
-    let (si, sj) = (Side::new(pi, grad_oi, pi.te), Side::new(pj, grad_oj, pj.te));
+    let (pi, pj) = (si.p, sj.p);
     let jumps = [pj.u - pi.u, pj.w - pi.w, pj.te - pi.te, pj.rho - pi.rho];
     let f = Faces::of(c, true, si, sj, [0, 2, 6, 4], jumps);
-    hllc(c, true, &f, drx, drz, rr2)
+    hllc(c, true, &f, q.drx, q.drz, q.rr2)
 }
 
 /// The HLLC state on the pair's axis from the face states, common to both formulations
@@ -446,14 +441,14 @@ pub(crate) fn nc_fluid_pair<K: Real, V: Viscosity>(
     q: Pair<K>,
     pre: &Prelude<K>,
 ) {
-    let (i, j, drx, drz, rr2) = q.parts();
+    let (i, j) = (q.i, q.j);
     let (pi, pj) = (&p[i], &p[j]);
     let c = ctx.c;
     let t = &pre.t;
     let (dux, duz) = (t.dux, t.duz);
     let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
     let (gi, gj) = (ctx.corr[i].grad_o, ctx.corr[j].grad_o);
-    let Some(star) = solve_nonconservative(&c.riemann, pi, pj, &gi, &gj, drx, drz, rr2) else {
+    let Some(star) = solve_nonconservative(&c.riemann, Side::thermal(pi, &gi, pj, &gj), q) else {
         // the Fortran stops in the solver; here the NaN it met spreads into the pair's
         // particles, and the step's stability check stops the run
         ctx.riemann_failed(i, j);
@@ -529,8 +524,14 @@ mod tests {
         let (a, b) = (particle(0.0, v, 1000.0), particle(0.01, -v, 1000.0));
         let (pi, pj) = if swap { (b, a) } else { (a, b) };
         let drx = pi.x - pj.x;
-        let rr2 = (drx * drx) as f32;
-        solve_nonconservative(c, &pi, &pj, &G0, &G0, drx, 0.0, rr2).unwrap()
+        let q = Pair {
+            i: 0,
+            j: 1,
+            drx,
+            drz: 0.0,
+            rr2: (drx * drx) as f32,
+        };
+        solve_nonconservative(c, Side::thermal(&pi, &G0, &pj, &G0), q).unwrap()
     }
 
     #[test]

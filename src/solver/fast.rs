@@ -124,6 +124,52 @@ pub struct FastEngine {
     scalar: bool,
 }
 
+/// `row(r, off, sums)` for every task of one phase of [`FastEngine::by_rows`], the tasks with
+/// the most particles first, each taken by the next idle thread from one queue. A dam break's
+/// rows differ in cost by ten times and more (deep water at the bottom, spray above), so the
+/// fork-join split of rayon's iterators, which halves the list by position, leaves a thread
+/// idle behind the last heavy row; largest first, each thread's share is within one task of
+/// the others'.
+fn largest_first<T, R, F, J>(
+    mut tasks: Vec<(usize, usize, &mut [T])>,
+    id: R,
+    row: &F,
+    join: &J,
+) -> R
+where
+    T: Send,
+    R: Copy + Send + Sync,
+    F: Fn(usize, usize, &mut [T]) -> R + Sync,
+    J: Fn(R, R) -> R + Sync,
+{
+    tasks.sort_by_key(|t| std::cmp::Reverse(t.2.len()));
+    let queue = std::sync::Mutex::new(tasks.into_iter());
+    let next = || queue.lock().map_or(None, |mut q| q.next());
+    let workers = rayon::current_num_threads().min(queue.lock().map_or(0, |q| q.len()));
+    let work = || {
+        let mut acc = id;
+        while let Some((r, off, slice)) = next() {
+            acc = join(acc, row(r, off, slice));
+        }
+        acc
+    };
+    if workers <= 1 {
+        return work();
+    }
+    let done = std::sync::Mutex::new(id);
+    rayon::scope(|s| {
+        for _ in 0..workers {
+            s.spawn(|_| {
+                let mine = work();
+                if let Ok(mut d) = done.lock() {
+                    *d = join(*d, mine);
+                }
+            });
+        }
+    });
+    done.into_inner().unwrap_or(id)
+}
+
 /// What the sweep reads: the sorted particles and the pair constants.
 struct View<'a> {
     e: &'a FastEngine,
@@ -164,7 +210,8 @@ impl FastEngine {
     /// sorted position `off`: the rows of one phase never write the same entry, and each
     /// entry receives its sums in an order set by the sorted layout alone (its own row's
     /// sweep and the sweep of the row below, in a fixed phase order), so the sums are the
-    /// same bytes on any number of threads. The rows' results are joined with `join`.
+    /// same bytes on any number of threads. The rows' results are joined with `join`, which
+    /// must not depend on the order of its operands (the rows finish in any order).
     fn by_rows<T, R, F, J>(&self, buf: &mut [T], id: R, row: F, join: J) -> R
     where
         T: Send,
@@ -187,11 +234,7 @@ impl FastEngine {
                 rest = tail;
                 taken = b;
             }
-            let r = tasks
-                .into_par_iter()
-                .map(|(r, off, slice)| row(r, off, slice))
-                .reduce(|| id, &join);
-            acc = join(acc, r);
+            acc = join(acc, largest_first(tasks, id, &row, &join));
         }
         acc
     }

@@ -37,6 +37,8 @@ fn scratch(tag: &str) -> PathBuf {
 fn prepare(src: &Path, tag: &str) -> PathBuf {
     let d = scratch(tag);
     common::copy_run_inputs(src, &d, "Case1");
+    // the generator's record of the positions' precision, which the solver reads
+    common::copy_present(src, &d, &["precision_kind.2D"]);
     d
 }
 

@@ -116,6 +116,9 @@ pub struct FastEngine {
     cell: Vec<u32>,
     /// first sorted particle of every cell, and one past the last
     start: Vec<u32>,
+    /// the sort's counts of every block of run particles in every cell, block by block, then
+    /// each block's next sorted position in every cell
+    counts: Vec<u32>,
     ncx: usize,
     ncz: usize,
     /// the sums of every sorted particle: ax, az, ar, ux, wx, ate, curl_a, curl_b
@@ -168,6 +171,23 @@ where
         }
     });
     done.into_inner().unwrap_or(id)
+}
+
+/// `idx` while the sort fills it from all threads: every sorted position is written once, by
+/// the one particle placed there, so no two threads write the same slot.
+struct SortedSlots(*mut u32, usize);
+
+// SAFETY: `put` writes distinct slots from distinct threads (see above); the vector outlives
+// the parallel loop that writes through it.
+unsafe impl Sync for SortedSlots {}
+
+impl SortedSlots {
+    #[inline]
+    fn put(&self, s: usize, i: u32) {
+        assert!(s < self.1, "a sorted position past the end");
+        // SAFETY: in bounds (checked) and written by this particle only
+        unsafe { *self.0.add(s) = i }
+    }
 }
 
 /// What the sweep reads: the sorted particles and the pair constants.
@@ -249,6 +269,7 @@ impl FastEngine {
             + self.idx.capacity() * 4
             + self.cell.capacity() * 4
             + self.start.capacity() * 4
+            + self.counts.capacity() * 4
             + self.out.capacity() * 32
     }
 
@@ -302,28 +323,9 @@ impl FastEngine {
                 (cz * ncx + cx) as u32
             })
             .collect_into_vec(&mut self.cell);
-        self.start.clear();
-        self.start.resize(ncell + 1, 0);
-        for &k in self.cell.iter().filter(|&&k| k != u32::MAX) {
-            self.start[k as usize + 1] += 1;
-        }
-        for k in 0..ncell {
-            self.start[k + 1] += self.start[k];
-        }
-        let n = self.start[ncell] as usize;
+        self.place(ncell);
+        let n = self.idx.len();
         let m = n + LANES;
-        self.idx.clear();
-        self.idx.resize(n, 0);
-        let mut next: Vec<u32> = self.start[..ncell].to_vec();
-        for (i, k) in self.cell.iter_mut().enumerate() {
-            if *k == u32::MAX {
-                continue;
-            }
-            let s = next[*k as usize];
-            next[*k as usize] += 1;
-            self.idx[s as usize] = i as u32;
-            *k = s;
-        }
         for v in [&mut self.x, &mut self.z] {
             v.clear();
             v.resize(m, 0.0);
@@ -352,6 +354,70 @@ impl FastEngine {
                 *r = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
                 *b = ((i as usize) < nb) as u32;
             });
+    }
+
+    /// The stable counting sort of the run particles by `cell`: `start` of every cell, `idx`
+    /// (the run index of every sorted position) and, in `cell`, every particle's sorted
+    /// position. The particles are cut into one block per thread; each block counts its
+    /// particles per cell, the blocks' counts give every block its first position in every
+    /// cell (the blocks in particle order), and each block places its own particles: a
+    /// particle's position is the one a single pass in particle order gives it, whatever
+    /// the number of blocks.
+    fn place(&mut self, ncell: usize) {
+        let np = self.cell.len();
+        let blocks = (np / PAR_MIN).clamp(1, rayon::current_num_threads());
+        let len = np.div_ceil(blocks).max(1);
+        let counts = &mut self.counts;
+        counts.clear();
+        counts.resize(blocks * ncell, 0);
+        self.cell
+            .par_chunks(len)
+            .zip(counts.par_chunks_mut(ncell))
+            .for_each(|(cells, c)| {
+                for &k in cells.iter().filter(|&&k| k != u32::MAX) {
+                    c[k as usize] += 1;
+                }
+            });
+        self.start.clear();
+        self.start.resize(ncell + 1, 0);
+        let counts = &self.counts;
+        self.start[1..]
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(PAR_MIN)
+            .for_each(|(k, s)| *s = (0..blocks).map(|b| counts[b * ncell + k]).sum());
+        for k in 0..ncell {
+            self.start[k + 1] += self.start[k];
+        }
+        // each block's first position in every cell: after the cell's earlier blocks
+        let mut firsts = vec![0u32; blocks * ncell];
+        let start = &self.start;
+        firsts.par_chunks_mut(ncell).enumerate().for_each(|(b, f)| {
+            for (k, f) in f.iter_mut().enumerate() {
+                *f = start[k] + (0..b).map(|e| counts[e * ncell + k]).sum::<u32>();
+            }
+        });
+        self.counts = firsts;
+        self.cell
+            .par_chunks_mut(len)
+            .zip(self.counts.par_chunks_mut(ncell))
+            .for_each(|(cells, next)| {
+                for k in cells.iter_mut().filter(|k| **k != u32::MAX) {
+                    let s = next[*k as usize];
+                    next[*k as usize] += 1;
+                    *k = s;
+                }
+            });
+        let n = self.start[ncell] as usize;
+        self.idx.clear();
+        self.idx.resize(n, 0);
+        let idx = SortedSlots(self.idx.as_mut_ptr(), n);
+        self.cell
+            .par_iter()
+            .enumerate()
+            .with_min_len(PAR_MIN)
+            .filter(|(_, &s)| s != u32::MAX)
+            .for_each(|(i, &s)| idx.put(s as usize, i as u32));
     }
 
     /// `ac_main` in the fast layout: the same start and end, the pair sums of the two-phase sweep. Returns

@@ -274,19 +274,18 @@ pub fn sweep<K: Real, O: PairOp<K>>(
     sweep_with(g, p, per, reach2, fluid_only, false, op)
 }
 
+/// The entries of a pair's two particles `(i, j)` in a per-particle array.
+pub type Both<'a, S> = (&'a mut S, &'a mut S);
+
+/// The kernel at a pair: `(Wab, frx, frz)`.
+pub type KernelAt = (f32, f32, f32);
+
 /// A pair operation whose only writes are sums into one per-particle array (of `S`): it is
-/// given the two particles' entries `si` (of `q.i`) and `sj` (of `q.j`) and the pair's kernel
-/// `w = (Wab, frx, frz)`, so that an engine may keep the array in its own order.
+/// given the two particles' entries (of `q.i`, then `q.j`) and the pair's kernel `w`, so that
+/// an engine may keep the array in its own order.
 pub trait ArrayOp<K: Real>: Sync {
     type S: Copy + Send + Sync;
-    fn pair(
-        &self,
-        si: &mut Self::S,
-        sj: &mut Self::S,
-        p: &[Particle<K>],
-        q: Pair<K>,
-        w: (f32, f32, f32),
-    );
+    fn pair(&self, s: Both<'_, Self::S>, p: &[Particle<K>], q: Pair<K>, w: KernelAt);
 }
 
 /// Every fluid–fluid pair within the kernel's reach, once each, given to an [`ArrayOp`] (what
@@ -340,8 +339,8 @@ impl<K: Real, Kern: Kernel, O: ArrayOp<K>> PairOp<K> for OnArray<'_, O, K, Kern>
     #[inline(always)]
     fn pair(&mut self, p: &[Particle<K>], i: usize, j: usize, drx: K, drz: K, rr2: f32) {
         let w = Kern::eval(self.kc, rr2, drx, drz);
-        let (si, sj) = pair_mut(self.data, i, j);
-        self.op.pair(si, sj, p, Pair::new(i, j, drx, drz, rr2), w)
+        let both = pair_mut(self.data, i, j);
+        self.op.pair(both, p, Pair::new(i, j, drx, drz, rr2), w)
     }
 }
 

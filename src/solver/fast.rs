@@ -499,13 +499,8 @@ impl<K: Real> FluidPairs<K> for FastEngine {
                             let w = Kern::eval(kc, rr2, drx, drz);
                             // b > a: the later particle of the stencil
                             let (lo, hi) = s.split_at_mut(b - off);
-                            op.pair(
-                                &mut lo[a - off],
-                                &mut hi[0],
-                                p,
-                                Pair::new(i, j, drx, drz, rr2),
-                                w,
-                            );
+                            let both = (&mut lo[a - off], &mut hi[0]);
+                            op.pair(both, p, Pair::new(i, j, drx, drz, rr2), w);
                         }
                     }
                 }

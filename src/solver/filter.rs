@@ -5,7 +5,7 @@
 
 #![allow(clippy::needless_range_loop)] // the Fortran's index loops over several arrays
 
-use super::ac::{ArrayOp, FluidPairs, Pair};
+use super::ac::{ArrayOp, Both, FluidPairs, KernelAt, Pair};
 use super::eos::Eos;
 use super::kernels::{Kernel, KernelConsts};
 use super::par::PAR_MIN;
@@ -38,14 +38,7 @@ struct ShepardOp;
 impl<K: Real> ArrayOp<K> for ShepardOp {
     type S = [f32; 2];
     #[inline(always)]
-    fn pair(
-        &self,
-        si: &mut [f32; 2],
-        sj: &mut [f32; 2],
-        p: &[Particle<K>],
-        q: Pair<K>,
-        w: (f32, f32, f32),
-    ) {
+    fn pair(&self, (si, sj): Both<'_, [f32; 2]>, p: &[Particle<K>], q: Pair<K>, w: KernelAt) {
         let (i, j, wab) = (q.i, q.j, w.0);
         si[0] += wab * p[j].pvol;
         si[1] += p[j].pm * wab;
@@ -92,14 +85,7 @@ struct MlsOp1;
 impl<K: Real> ArrayOp<K> for MlsOp1 {
     type S = [f32; 6];
     #[inline(always)]
-    fn pair(
-        &self,
-        ai: &mut [f32; 6],
-        aj: &mut [f32; 6],
-        p: &[Particle<K>],
-        q: Pair<K>,
-        w: (f32, f32, f32),
-    ) {
+    fn pair(&self, (ai, aj): Both<'_, [f32; 6]>, p: &[Particle<K>], q: Pair<K>, w: KernelAt) {
         let (i, j, drx, drz, _) = q.parts();
         // i sees j at +dr, j sees i at -dr: the first moments of j change sign
         mls_sums(ai, w.0, p[j].pvol, drx, drz, plus);
@@ -148,7 +134,7 @@ struct MlsOp2<'a> {
 impl<K: Real> ArrayOp<K> for MlsOp2<'_> {
     type S = f32;
     #[inline(always)]
-    fn pair(&self, ri: &mut f32, rj: &mut f32, p: &[Particle<K>], q: Pair<K>, w: (f32, f32, f32)) {
+    fn pair(&self, (ri, rj): Both<'_, f32>, p: &[Particle<K>], q: Pair<K>, w: KernelAt) {
         let (i, j, drx, drz, _) = q.parts();
         let w = K::from_f32(w.0);
         let bi = self.beta[i];

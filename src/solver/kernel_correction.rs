@@ -13,7 +13,7 @@
 //! One routine per piece, selected at run time by [`KernelCorrection`] in the pair constants;
 //! the per-particle sums live in [`Corr`] (`sum_wab`, `kgc_l`).
 
-use super::ac::{sweep_into, ArrayOp, Pair, Periodic};
+use super::ac::{sweep_into, ArrayOp, Both, KernelAt, Pair, Periodic};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::particles::{pair_mut, Acc, Corr, Particle, Rates};
@@ -98,14 +98,7 @@ struct PreKgc;
 impl<K: Real> ArrayOp<K> for PreKgc {
     type S = [f32; 4];
     #[inline(always)]
-    fn pair(
-        &self,
-        mi: &mut [f32; 4],
-        mj: &mut [f32; 4],
-        p: &[Particle<K>],
-        q: Pair<K>,
-        w: (f32, f32, f32),
-    ) {
+    fn pair(&self, (mi, mj): Both<'_, [f32; 4]>, p: &[Particle<K>], q: Pair<K>, w: KernelAt) {
         let (i, j, drx, drz, _) = q.parts();
         let (_, frx, frz) = w;
         let sub = |m: &mut [f32; 4], v: f32| {

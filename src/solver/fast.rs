@@ -275,9 +275,9 @@ impl FastEngine {
 
     /// Counting sort of the active particles by cell, into the arrays (padded by `LANES`
     /// far-away particles so that a lane group never reads past the end). The bounds, the
-    /// cells and the copy into the sorted arrays run on all threads; the counting and the
-    /// stable placement of the indices are one serial pass each. Afterwards `cell` holds
-    /// every run particle's sorted position (`u32::MAX` for an inactive one).
+    /// cells, the counting and placement ([`FastEngine::place`]) and the copy into the sorted
+    /// arrays run on all threads; only the prefix over the cells is serial. Afterwards `cell`
+    /// holds every run particle's sorted position (`u32::MAX` for an inactive one).
     pub(crate) fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
         let bounds = |(x0, z0, x1, z1): (f32, f32, f32, f32), q: &Particle<K>| {
             let (x, z) = (q.x.to_f32(), q.z.to_f32());

@@ -3,8 +3,11 @@
 //! The time steppers' updates (`step_predictor_corrector_2D.f`, `step_symplectic_2D.f`), the
 //! start and end of `ac` and `correct` change each particle from its own values only, so
 //! splitting them into blocks changes nothing in any particle's arithmetic: both engines'
-//! files are the same bytes on any number of threads. Loops that reduce over the particles
-//! (the time step, the energies) or write messages in particle order stay serial.
+//! files are the same bytes on any number of threads. Reductions run on all threads only
+//! where blocks joined in particle order give the serial loop's value (the time step's
+//! maxima, `check_limits`' highest particle, the first non-finite particle); sums whose
+//! rounding depends on their order (the energies) and loops that write messages in particle
+//! order stay serial.
 
 use super::particles::{Old, Particle, Rates};
 use super::real::Real;

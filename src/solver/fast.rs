@@ -116,9 +116,10 @@ pub struct FastEngine {
     cell: Vec<u32>,
     /// first sorted particle of every cell, and one past the last
     start: Vec<u32>,
-    /// the sort's counts of every block of run particles in every cell, block by block, then
-    /// each block's next sorted position in every cell
+    /// the sort's counts of every block of run particles in every cell, block by block
     counts: Vec<u32>,
+    /// each block's next sorted position in every cell, laid out as `counts`
+    slots: Vec<u32>,
     ncx: usize,
     ncz: usize,
     /// the sums of every sorted particle: ax, az, ar, ux, wx, ate, curl_a, curl_b
@@ -270,6 +271,7 @@ impl FastEngine {
             + self.cell.capacity() * 4
             + self.start.capacity() * 4
             + self.counts.capacity() * 4
+            + self.slots.capacity() * 4
             + self.out.capacity() * 32
     }
 
@@ -390,17 +392,20 @@ impl FastEngine {
             self.start[k + 1] += self.start[k];
         }
         // each block's first position in every cell: after the cell's earlier blocks
-        let mut firsts = vec![0u32; blocks * ncell];
+        self.slots.clear();
+        self.slots.resize(blocks * ncell, 0);
         let start = &self.start;
-        firsts.par_chunks_mut(ncell).enumerate().for_each(|(b, f)| {
-            for (k, f) in f.iter_mut().enumerate() {
-                *f = start[k] + (0..b).map(|e| counts[e * ncell + k]).sum::<u32>();
-            }
-        });
-        self.counts = firsts;
+        self.slots
+            .par_chunks_mut(ncell)
+            .enumerate()
+            .for_each(|(b, f)| {
+                for (k, f) in f.iter_mut().enumerate() {
+                    *f = start[k] + (0..b).map(|e| counts[e * ncell + k]).sum::<u32>();
+                }
+            });
         self.cell
             .par_chunks_mut(len)
-            .zip(self.counts.par_chunks_mut(ncell))
+            .zip(self.slots.par_chunks_mut(ncell))
             .for_each(|(cells, next)| {
                 for k in cells.iter_mut().filter(|k| **k != u32::MAX) {
                     let s = next[*k as usize];

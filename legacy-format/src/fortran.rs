@@ -43,22 +43,19 @@ fn exp_str(e: i32, digits: usize, force_e: bool) -> String {
     }
 }
 
-fn e_edit(neg: bool, m: String, e10: i32, zero: bool, w: usize, d: usize) -> String {
-    let (m, e) = if zero {
-        ("0".repeat(d), 0)
-    } else {
-        (m, e10 + 1)
-    };
-    let body = format!(
-        "{}0.{}{}",
-        if neg { "-" } else { "" },
-        m,
-        exp_str(e, 2, false)
-    );
-    if body.len() > w {
-        "*".repeat(w)
-    } else {
-        rjust(&body, w)
+/// One number's `{:e}` text, on the stack.
+struct Digits {
+    buf: [u8; 48],
+    len: usize,
+}
+
+impl std::fmt::Write for Digits {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        let end = self.len + s.len();
+        let dst = self.buf.get_mut(self.len..end).ok_or(std::fmt::Error)?;
+        dst.copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
     }
 }
 
@@ -73,14 +70,72 @@ fn non_finite(x: f64, w: usize) -> String {
     rjust(s, w)
 }
 
-/// `Ew.d` of a REAL(4) or a DOUBLE PRECISION.
-fn e_w_d<T: Into<f64> + LowerExp + Copy>(x: T, w: usize, d: usize) -> String {
+/// Appends `Ew.d` of a REAL(4) or a DOUBLE PRECISION to `out`: `0.` and the `d` significant
+/// digits (the exact value rounded, ties to even), then `E+nn` (or `+nnn` past 99), right
+/// justified in `w` columns, `*` filled where it does not fit; a zero is `0.000…E+00`.
+/// Written without a heap allocation: the particle files hold millions of such fields.
+fn push_e_w_d<T: Into<f64> + LowerExp + Copy>(out: &mut String, x: T, w: usize, d: usize) {
+    use std::fmt::Write;
     let xf: f64 = x.into();
     if !xf.is_finite() {
-        return non_finite(xf, w);
+        out.push_str(&non_finite(xf, w));
+        return;
     }
-    let (m, e) = sig_or_zero(x, d);
-    e_edit(xf.is_sign_negative(), m, e, xf == 0.0, w, d)
+    let neg = xf.is_sign_negative();
+    let mut t = Digits {
+        buf: [0; 48],
+        len: 0,
+    };
+    // `d.ddde±x` (d digits in all): the digits and the exponent of the d.ddd form
+    let e10 = if xf == 0.0 || d == 0 || d > 40 || write!(t, "{:.*e}", d - 1, x).is_err() {
+        None
+    } else {
+        let txt = &t.buf[..t.len];
+        let at = txt.iter().position(|&c| c == b'e').unwrap_or(txt.len());
+        std::str::from_utf8(&txt[at + 1..])
+            .ok()
+            .and_then(|e| e.parse::<i32>().ok())
+            .map(|e| (at, e))
+    };
+    let e = e10.map_or(0, |(_, e)| e + 1);
+    let len = neg as usize + 2 + d + 4;
+    if len > w {
+        out.extend(std::iter::repeat_n('*', w));
+        return;
+    }
+    out.extend(std::iter::repeat_n(' ', w - len));
+    out.push_str(if neg { "-0." } else { "0." });
+    match e10 {
+        Some((at, _)) => {
+            let digits = t.buf[..at].iter().filter(|c| c.is_ascii_digit());
+            out.extend(digits.map(|&c| c as char));
+        }
+        None => out.extend(std::iter::repeat_n('0', d)),
+    }
+    let a = e.unsigned_abs();
+    out.push_str(match (e < 0, a <= 99) {
+        (true, true) => "E-",
+        (false, true) => "E+",
+        (true, false) => "-",
+        (false, false) => "+",
+    });
+    if a > 99 {
+        out.push(char::from(b'0' + (a / 100 % 10) as u8));
+    }
+    out.push(char::from(b'0' + (a / 10 % 10) as u8));
+    out.push(char::from(b'0' + (a % 10) as u8));
+}
+
+/// `Ew.d` of a REAL(4) or a DOUBLE PRECISION.
+fn e_w_d<T: Into<f64> + LowerExp + Copy>(x: T, w: usize, d: usize) -> String {
+    let mut s = String::with_capacity(w);
+    push_e_w_d(&mut s, x, w, d);
+    s
+}
+
+/// Appends `E16.8` of a REAL(4) to `out` (the same text as [`e16_8_f32`]).
+pub fn push_e16_8_f32(out: &mut String, x: f32) {
+    push_e_w_d(out, x, 16, 8)
 }
 
 /// `E16.8` of a REAL(4).
@@ -274,6 +329,10 @@ pub trait FortranReal:
     fn e16_8(self) -> String {
         e_w_d(self, 16, 8)
     }
+    /// `E16.8` field, appended to `out`.
+    fn push_e16_8(self, out: &mut String) {
+        push_e_w_d(out, self, 16, 8)
+    }
     /// List-directed item field.
     fn list_item(self) -> String {
         list_real(self, Self::LIST_DIGITS, Self::LIST_EXP_DIGITS)
@@ -318,5 +377,69 @@ mod tests {
             list_record(&[Item::I(1), Item::I(2)]),
             "           1           2"
         );
+    }
+
+    /// `Ew.d` as the rule says it, with `format!` at every step: the reference for the
+    /// allocation-free writer.
+    fn e_w_d_reference<T: Into<f64> + LowerExp + Copy>(v: T, w: usize, d: usize) -> String {
+        let x: f64 = v.into();
+        if !x.is_finite() {
+            return non_finite(x, w);
+        }
+        let (m, e) = if x == 0.0 {
+            ("0".repeat(d), 0)
+        } else {
+            let (m, e) = sig(v, d);
+            (m, e + 1)
+        };
+        let sg = if e < 0 { '-' } else { '+' };
+        let exp = if e.abs() <= 99 {
+            format!("E{sg}{:02}", e.abs())
+        } else {
+            format!("{sg}{:03}", e.abs())
+        };
+        let neg = if x.is_sign_negative() { "-" } else { "" };
+        let body = format!("{neg}0.{m}{exp}");
+        if body.len() > w {
+            "*".repeat(w)
+        } else {
+            format!("{body:>w$}")
+        }
+    }
+
+    #[test]
+    fn e_w_d_matches_the_rule_on_every_kind_of_value() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            state
+        };
+        let mut f32s: Vec<f32> = vec![0.0, -0.0, 1.0, -1.0, 0.5, 0.999_999_9, 1e-45];
+        // ties at the ninth digit (1234567.25 and the like), which round to the even digit
+        f32s.extend((4_938_000..4_938_400).map(|n| n as f32 / 4.0));
+        f32s.extend([
+            f32::MAX,
+            f32::MIN_POSITIVE,
+            f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+        ]);
+        f32s.extend((0..200_000).map(|_| f32::from_bits((next() >> 32) as u32)));
+        for x in f32s {
+            let want = e_w_d_reference(x, 16, 8);
+            assert_eq!(e16_8_f32(x), want, "{x:e}");
+            let mut s = String::from("|");
+            push_e16_8_f32(&mut s, x);
+            assert_eq!(&s[1..], want);
+        }
+        let mut f64s: Vec<f64> = vec![1e100, -1e-100, 1e300, 5e-324, f64::MAX];
+        f64s.extend((0..100_000).map(|_| f64::from_bits(next())));
+        for x in f64s {
+            assert_eq!(e16_8_f64(x), e_w_d_reference(x, 16, 8), "{x:e}");
+            let want = e_w_d_reference(x, 18, 10);
+            assert_eq!(e18_10_f64(x), want, "{x:e}");
+        }
     }
 }

@@ -18,10 +18,10 @@ pub struct PartRecord<K> {
 
 /// Appends one `7E16.8` record and its newline.
 pub fn push_record<K: FortranReal>(buf: &mut String, r: &PartRecord<K>) {
-    buf.push_str(&r.x.e16_8());
-    buf.push_str(&r.z.e16_8());
+    r.x.push_e16_8(buf);
+    r.z.push_e16_8(buf);
     for v in [r.u, r.w, r.rho, r.p, r.m] {
-        buf.push_str(&crate::fortran::e16_8_f32(v));
+        crate::fortran::push_e16_8_f32(buf, v);
     }
     buf.push('\n');
 }

@@ -31,3 +31,37 @@ where
         .with_min_len(PAR_MIN)
         .for_each(|(i, ((q, o), r))| f(i, q, o, r));
 }
+
+/// The index of the first element for which `bad` holds, on all threads. Each block of
+/// [`PAR_MIN`] elements is tested whole, without stopping at a hit (a pass the compiler keeps
+/// free of branches), and only the first block with a hit is searched again: the usual
+/// answer, none, costs one pass over the elements and no per-element bookkeeping.
+pub fn position_first<T, F>(v: &[T], bad: F) -> Option<usize>
+where
+    T: Sync,
+    F: Fn(&T) -> bool + Sync,
+{
+    let block = v
+        .par_chunks(PAR_MIN)
+        .position_first(|c| c.iter().fold(false, |hit, x| hit | bad(x)))?;
+    let c = &v[block * PAR_MIN..];
+    c.iter().position(&bad).map(|k| block * PAR_MIN + k)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn position_first_finds_the_first_hit_in_any_block() {
+        let n = 5 * PAR_MIN + 17;
+        let v: Vec<usize> = (0..n).collect();
+        assert_eq!(position_first(&v, |_| false), None);
+        for first in [0, 1, PAR_MIN - 1, PAR_MIN, 3 * PAR_MIN + 5, n - 1] {
+            // every later element is a hit too: the first one must win
+            let got = position_first(&v, |&x| x >= first || x == n - 1);
+            assert_eq!(got, Some(first), "first hit at {first}");
+        }
+        assert_eq!(position_first(&Vec::<f32>::new(), |_| true), None);
+    }
+}

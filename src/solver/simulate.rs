@@ -8,7 +8,6 @@ use super::engine::Forces;
 use super::filter::{Filter, FilterWork};
 use super::getdata::{getdata, Config};
 use super::kernel_correction::KernelCorrection;
-use super::par::PAR_MIN;
 use super::particles::State;
 use super::poute::{poute, vort_text, Log, Outputs, PouteInfo};
 use super::real::Real;
@@ -18,7 +17,6 @@ use anyhow::anyhow;
 use legacy_format::deck::{Algorithm, DensityFilter, RiemannSolver};
 use legacy_format::fortran::{char_n, i_w_zero, list_record, Item};
 use legacy_format::sidefiles::{FloatingBodiesFile, RestartRecord};
-use rayon::prelude::*;
 use std::path::Path;
 
 /// The whole state of a run.
@@ -268,18 +266,10 @@ impl<K: Real> Sim<K> {
     /// A NaN/Inf in a particle, or a time step that no longer advances time.
     fn check_stability(&self, t_before: f32) -> anyhow::Result<()> {
         // the first such particle, on all threads
-        let bad = self
-            .st
-            .p
-            .par_iter()
-            .with_min_len(PAR_MIN)
-            .position_first(|q| {
-                !(q.x.is_finite()
-                    && q.z.is_finite()
-                    && q.rho.is_finite()
-                    && q.u.is_finite()
-                    && q.w.is_finite())
-            });
+        let bad = super::par::position_first(&self.st.p, |q| {
+            !(q.x.is_finite() & q.z.is_finite() & q.rho.is_finite())
+                | !(q.u.is_finite() & q.w.is_finite())
+        });
         if let Some(i) = bad {
             let q = &self.st.p[i];
             return Err(self.failure(&format!(

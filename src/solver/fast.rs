@@ -314,18 +314,14 @@ impl FastEngine {
         self.ncx = ncx;
         self.ncz = ncz;
         let ncell = ncx * ncz;
-        p.par_iter()
-            .with_min_len(PAR_MIN)
-            .map(|q| {
-                if q.iflag == 0 {
-                    return u32::MAX;
-                }
-                let cx = (((q.x.to_f64() - x0) * inv) as usize).min(ncx - 1);
-                let cz = (((q.z.to_f64() - z0) * inv) as usize).min(ncz - 1);
-                (cz * ncx + cx) as u32
-            })
-            .collect_into_vec(&mut self.cell);
-        self.place(ncell);
+        self.place(p, ncell, |q| {
+            if q.iflag == 0 {
+                return u32::MAX;
+            }
+            let cx = (((q.x.to_f64() - x0) * inv) as usize).min(ncx - 1);
+            let cz = (((q.z.to_f64() - z0) * inv) as usize).min(ncz - 1);
+            (cz * ncx + cx) as u32
+        });
         let n = self.idx.len();
         let m = n + LANES;
         for v in [&mut self.x, &mut self.z] {
@@ -358,26 +354,36 @@ impl FastEngine {
             });
     }
 
-    /// The stable counting sort of the run particles by `cell`: `start` of every cell, `idx`
-    /// (the run index of every sorted position) and, in `cell`, every particle's sorted
-    /// position. The particles are cut into one block per thread; each block counts its
-    /// particles per cell, the blocks' counts give every block its first position in every
-    /// cell (the blocks in particle order), and each block places its own particles: a
-    /// particle's position is the one a single pass in particle order gives it, whatever
-    /// the number of blocks.
-    fn place(&mut self, ncell: usize) {
-        let np = self.cell.len();
+    /// The stable counting sort of the run particles by their cell, `cell_of` (`u32::MAX`:
+    /// inactive): `start` of every cell, `idx` (the run index of every sorted position) and,
+    /// in `cell`, every particle's sorted position. The particles are cut into one block per
+    /// thread; each block finds and counts its particles' cells, the blocks' counts give
+    /// every block its first position in every cell (the blocks in particle order), and each
+    /// block places its own particles: a particle's position is the one a single pass in
+    /// particle order gives it, whatever the number of blocks.
+    fn place<K, C>(&mut self, p: &[Particle<K>], ncell: usize, cell_of: C)
+    where
+        K: Real,
+        C: Fn(&Particle<K>) -> u32 + Sync,
+    {
+        let np = p.len();
         let blocks = (np / PAR_MIN).clamp(1, rayon::current_num_threads());
         let len = np.div_ceil(blocks).max(1);
         let counts = &mut self.counts;
         counts.clear();
         counts.resize(blocks * ncell, 0);
+        self.cell.clear();
+        self.cell.resize(np, u32::MAX);
         self.cell
-            .par_chunks(len)
+            .par_chunks_mut(len)
+            .zip(p.par_chunks(len))
             .zip(counts.par_chunks_mut(ncell))
-            .for_each(|(cells, c)| {
-                for &k in cells.iter().filter(|&&k| k != u32::MAX) {
-                    c[k as usize] += 1;
+            .for_each(|((cells, ps), c)| {
+                for (k, q) in cells.iter_mut().zip(ps) {
+                    *k = cell_of(q);
+                    if *k != u32::MAX {
+                        c[*k as usize] += 1;
+                    }
                 }
             });
         self.start.clear();
@@ -526,7 +532,9 @@ impl View<'_> {
     /// `visc_dt` candidate and the number of interacting pairs.
     fn sweep<Kern: Kernel, Visc: Viscosity>(&self, out: &mut [[f32; 8]]) -> (f32, u64) {
         #[cfg(target_arch = "x86_64")]
-        let avx2 = !self.e.scalar && std::is_x86_feature_detected!("avx2");
+        let avx2 = !self.e.scalar
+            && std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("popcnt");
         #[cfg(not(target_arch = "x86_64"))]
         let avx2 = false;
         self.e.by_rows(
@@ -535,7 +543,7 @@ impl View<'_> {
             |r, off, slice| {
                 if avx2 {
                     #[cfg(target_arch = "x86_64")]
-                    // SAFETY: the CPU has AVX2 (checked above)
+                    // SAFETY: the CPU has AVX2 and POPCNT (checked above)
                     return unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) };
                 }
                 self.row::<Kern, Visc>(r, off, slice, false)
@@ -545,7 +553,7 @@ impl View<'_> {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,popcnt")]
     unsafe fn row_avx2<Kern: Kernel, Visc: Viscosity>(
         &self,
         r: usize,
@@ -598,8 +606,8 @@ impl View<'_> {
                     }
                     #[cfg(target_arch = "x86_64")]
                     if avx2 {
-                        // SAFETY: AVX2 is checked by `sweep`; the columns are padded by LANES
-                        // and `nbr` has room for LANES past the last candidate
+                        // SAFETY: AVX2 and POPCNT are checked by `sweep`; the columns are padded
+                        // by LANES and `nbr` has room for LANES past the last candidate
                         n = unsafe {
                             list_avx2(xs, zs, bs, a, b, (xi, zi, bi), reach2, &mut nbr, n)
                         };
@@ -635,7 +643,7 @@ impl View<'_> {
                     // SAFETY: AVX2 is checked by `sweep`; the indices are sorted particles or
                     // the padding particle, all inside every padded column
                     let lanes = if avx2 {
-                        unsafe { lanes_of_avx2(&cols, idx) }
+                        unsafe { lanes_of_avx2(&cols, idx, self.vort) }
                     } else {
                         lanes_of(&cols, idx)
                     };
@@ -862,10 +870,11 @@ const PACK: [[u32; LANES]; 256] = {
 /// packed into `nbr` from `n` on. Returns the new count.
 ///
 /// # Safety
-/// The CPU has AVX2; the columns hold `b + LANES` particles or more; `nbr` holds
+/// The CPU has AVX2 and POPCNT (the count of the packed lanes); the columns hold `b + LANES`
+/// particles or more; `nbr` holds
 /// `n + (b - a) + LANES` indices or more.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,popcnt")]
 #[allow(clippy::too_many_arguments)]
 unsafe fn list_avx2(
     xs: &[f32],
@@ -935,22 +944,25 @@ unsafe fn scatter_avx2(nbr: &[[f32; LANES]; 8], live: &[u32], off: usize, out: &
     }
 }
 
-/// [`lanes_of`] in AVX2: x, z and the boundary flag gathered (one instruction each), the
-/// eight records loaded and transposed into the other eight lanes.
+/// [`lanes_of`] in AVX2: x, z and, where the pairs sum the vorticity (`vort`, the only term
+/// that reads it), the boundary flag gathered (one instruction each), the eight records
+/// loaded and transposed into the other eight lanes.
 ///
 /// # Safety
 /// The CPU has AVX2, and every index of `idx` is below the length of every column.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn lanes_of_avx2(cols: &Columns<'_>, idx: &[u32; LANES]) -> Lanes {
+unsafe fn lanes_of_avx2(cols: &Columns<'_>, idx: &[u32; LANES], vort: bool) -> Lanes {
     use std::arch::x86_64::*;
     debug_assert!(idx.iter().all(|&j| (j as usize) < cols.rec.len()));
     let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
     let mut ln = Lanes::default();
     ln.c[0] = gather8(cols.x, vi);
     ln.c[1] = gather8(cols.z, vi);
-    ln.bnd = gather8_u32(cols.bnd, vi);
+    if vort {
+        ln.bnd = gather8_u32(cols.bnd, vi);
+    }
     let rec = cols.rec.as_ptr();
     let rows: [__m256; 8] =
         std::array::from_fn(|l| _mm256_load_ps((*rec.add(idx[l] as usize)).0.as_ptr()));

@@ -214,13 +214,14 @@ pub fn run(dir: &Path, opts: &RunOptions) -> anyhow::Result<()> {
     run_with_stats(dir, opts).map(|_| ())
 }
 
-/// [`run`], returning what was done. The run goes on a thread of rayon's pool (in place when
-/// called from one): a parallel loop started there begins on the thread that starts it while
-/// the other threads join, where one started from outside the pool is handed to a worker and
-/// waited for (measured on a 2-core VM: about 70 µs per loop, 20 % of the fast engine's time on
-/// Case1; the files are the same either way).
+/// [`run`], returning what was done. The run goes on a thread of rayon's pool, the other
+/// threads kept awake for its parallel loops ([`par::awake`]): a loop started there begins on
+/// the thread that starts it while the other threads join, where one started from outside the
+/// pool is handed to a worker and waited for (measured on a 2-core VM: about 70 µs per loop,
+/// 20 % of the fast engine's time on Case1), and a sleeping thread takes some 30 µs to wake.
+/// The files are the same either way.
 pub fn run_with_stats(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> {
-    rayon::scope(|_| match resolve_precision(dir, opts)? {
+    par::awake(|| match resolve_precision(dir, opts)? {
         4 => run_kind::<f32>(dir, opts),
         _ => run_kind::<f64>(dir, opts),
     })

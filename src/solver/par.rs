@@ -12,6 +12,7 @@
 use super::particles::{Old, Particle, Rates};
 use super::real::Real;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The fewest particles a thread takes of a loop: below it, handing a block to another
 /// thread costs more than the block.
@@ -48,6 +49,47 @@ where
     c.iter().position(&bad).map(|k| block * PAR_MIN + k)
 }
 
+/// Runs `f` on one of the pool's threads while every other thread of the pool stays awake,
+/// taking the parallel loops' blocks as soon as `f` hands them out.
+///
+/// A run alternates parallel loops with short serial stretches (tens of microseconds: the
+/// sort's prefix, the time step, the outputs). A rayon thread that finds no work for a few
+/// microseconds goes to sleep, and waking it costs some 30 µs on a virtual machine, longer
+/// than many of the loops it is woken for: on two threads a small case lost a fifth of its
+/// time so. Here the other threads wait for work by polling for it ([`rayon::yield_now`])
+/// instead, until `f` returns (or panics). Nothing of the arithmetic changes: which thread
+/// takes a block never changes a value. With one thread, `f` just runs.
+pub fn awake<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    if rayon::current_num_threads() < 2 {
+        return rayon::scope(|_| f());
+    }
+    struct Release<'a>(&'a AtomicBool);
+    impl Drop for Release<'_> {
+        fn drop(&mut self) {
+            self.0.store(true, Ordering::Release);
+        }
+    }
+    let done = AtomicBool::new(false);
+    let f = std::sync::Mutex::new(Some(f));
+    let mut out = rayon::broadcast(|ctx| {
+        if ctx.index() == 0 {
+            let _release = Release(&done);
+            let f = f.lock().ok().and_then(|mut f| f.take());
+            return f.map(|f| f());
+        }
+        while !done.load(Ordering::Acquire) {
+            if rayon::yield_now() != Some(rayon::Yield::Executed) {
+                std::hint::spin_loop();
+            }
+        }
+        None
+    });
+    match out.get_mut(0).and_then(Option::take) {
+        Some(r) => r,
+        None => unreachable!("the pool's first thread runs f"),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -63,5 +105,24 @@ mod tests {
             assert_eq!(got, Some(first), "first hit at {first}");
         }
         assert_eq!(position_first(&Vec::<f32>::new(), |_| true), None);
+    }
+
+    #[test]
+    fn awake_runs_f_once_and_its_loops_on_every_thread() {
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            let calls = std::sync::atomic::AtomicUsize::new(0);
+            let sum = pool.install(|| {
+                awake(|| {
+                    calls.fetch_add(1, Ordering::Relaxed);
+                    (0..100_000u64).into_par_iter().sum::<u64>()
+                })
+            });
+            assert_eq!(sum, 100_000 * 99_999 / 2);
+            assert_eq!(calls.load(Ordering::Relaxed), 1, "{threads} threads");
+        }
     }
 }

@@ -161,8 +161,10 @@ pub fn study(a: &StudyArgs) -> anyhow::Result<()> {
     let opts = sphysics::study::StudyOptions {
         out,
         target: a.target,
-        max_wall: a.max_wall,
-        jobs: a.jobs,
+        run: sphysics::study::runner::RunOpts {
+            max_wall: a.max_wall,
+            jobs: a.jobs,
+        },
         emit_jobs: a.emit_jobs,
         only: a.only,
         collect: a.collect,

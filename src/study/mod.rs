@@ -29,10 +29,8 @@ pub struct StudyOptions {
     pub out: PathBuf,
     /// the error bound of `summary.txt`
     pub target: Option<f64>,
-    /// wall seconds a run may take
-    pub max_wall: Option<f64>,
-    /// runs at once
-    pub jobs: Option<usize>,
+    /// the wall-time limit of a run and how many run at once
+    pub run: runner::RunOpts,
     /// print one command line per run instead of running
     pub emit_jobs: bool,
     /// run only run K (1-based)
@@ -66,6 +64,7 @@ pub fn study(plan_path: &Path, opts: &StudyOptions) -> anyhow::Result<()> {
         let exe = std::env::current_exe().context("cannot find the sphysics binary")?;
         let mut o = std::io::stdout().lock();
         let wall = opts
+            .run
             .max_wall
             .map(|w| format!(" --max-wall {w}"))
             .unwrap_or_default();
@@ -80,10 +79,6 @@ pub fn study(plan_path: &Path, opts: &StudyOptions) -> anyhow::Result<()> {
         }
         return Ok(());
     }
-    let ropts = runner::RunOpts {
-        max_wall: opts.max_wall,
-        jobs: opts.jobs,
-    };
     if let Some(k) = opts.only {
         if k < 1 || k > n {
             bail!(
@@ -91,11 +86,11 @@ pub fn study(plan_path: &Path, opts: &StudyOptions) -> anyhow::Result<()> {
                 plan_path.display()
             );
         }
-        return runner::run_all(&plan, &opts.out, &[k - 1], &ropts);
+        return runner::run_all(&plan, &opts.out, &[k - 1], &opts.run);
     }
     if !opts.collect {
         let all: Vec<usize> = (0..n).collect();
-        runner::run_all(&plan, &opts.out, &all, &ropts)?;
+        runner::run_all(&plan, &opts.out, &all, &opts.run)?;
     } else if !opts.out.is_dir() {
         bail!("{}: no such study folder to collect", opts.out.display());
     }

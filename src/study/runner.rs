@@ -87,6 +87,7 @@ pub fn finished(out: &Path, spec: &RunSpec) -> Option<Record> {
 /// Options of a local run of the plan.
 #[derive(Debug, Clone, Default)]
 pub struct RunOpts {
+    /// wall seconds a run may take (default: the plan's `max_wall`, else no limit)
     pub max_wall: Option<f64>,
     /// runs at once (default: as many as cores, at most the runs left)
     pub jobs: Option<usize>,

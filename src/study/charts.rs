@@ -493,7 +493,7 @@ impl GridAxes {
 /// flagged, failed runs by the fraction of tmax they reached, with their failure class.
 fn run_box(r: &Row) -> (RGBColor, String) {
     if r.rec.failed() {
-        let reached = r.rec.fail_time.unwrap_or(r.rec.time_reached);
+        let reached = r.rec.at.time.unwrap_or(r.rec.time_reached);
         let frac = if r.rec.tmax > 0.0 {
             reached / r.rec.tmax
         } else {

@@ -3,6 +3,7 @@
 //! that left the tank). Each failure carries the simulated time, step and particle where known.
 
 use super::plan::Limits;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The class of a failure, as written in `results.csv` (`failure` column).
@@ -52,14 +53,43 @@ impl Kind {
     }
 }
 
+/// Where a run failed, as far as it is known; a run's record keeps it as `fail_time`,
+/// `fail_step` and `fail_particle` (an unknown one left out).
+#[derive(Serialize, Deserialize, Debug, Clone, Copy, Default, PartialEq)]
+pub struct Place {
+    /// simulated time (s)
+    #[serde(rename = "fail_time")]
+    pub time: Option<f64>,
+    #[serde(rename = "fail_step")]
+    pub step: Option<u64>,
+    /// 1-based, as in the solver's messages
+    #[serde(rename = "fail_particle")]
+    pub particle: Option<u64>,
+}
+
+impl Place {
+    /// `at t = T s, step N, particle P` (what is unknown is left out; the time is always
+    /// named, `?` when unknown).
+    pub fn describe(&self) -> String {
+        let mut s = match self.time {
+            Some(t) => format!("at t = {} s", t as f32),
+            None => "at t = ? s".to_string(),
+        };
+        if let Some(n) = self.step {
+            s.push_str(&format!(", step {n}"));
+        }
+        if let Some(p) = self.particle {
+            s.push_str(&format!(", particle {p}"));
+        }
+        s
+    }
+}
+
 /// A classified failure.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Failure {
     pub kind: Kind,
-    pub time: Option<f64>,
-    pub step: Option<u64>,
-    /// 1-based, as in the solver's messages
-    pub particle: Option<u64>,
+    pub at: Place,
     pub cause: String,
 }
 
@@ -108,9 +138,11 @@ pub fn classify(message: &str) -> Failure {
     };
     Failure {
         kind,
-        time,
-        step,
-        particle,
+        at: Place {
+            time,
+            step,
+            particle,
+        },
         cause,
     }
 }
@@ -127,9 +159,11 @@ pub fn dt_collapse(dir: &Path, dt0: f64, fraction: f64) -> Option<Failure> {
         if v.len() == 4 && v[3] < fraction * dt0 {
             return Some(Failure {
                 kind: Kind::DtCollapsed,
-                time: Some(v[0]),
-                step: steps.get(k).copied(),
-                particle: None,
+                at: Place {
+                    time: Some(v[0]),
+                    step: steps.get(k).copied(),
+                    particle: None,
+                },
                 cause: format!(
                     "the time step fell to {:e} s, below {fraction} of its first value {dt0:e} s",
                     v[3]
@@ -181,9 +215,11 @@ pub fn lost_particles(dir: &Path, fluid: u64, max_lost: f64) -> Option<Failure> 
     }
     Some(Failure {
         kind: Kind::LeftDomain,
-        time: first_time,
-        step: None,
-        particle: Some(n),
+        at: Place {
+            time: first_time,
+            step: None,
+            particle: Some(n),
+        },
         cause: format!(
             "{count} particles left the tank (more than {max_lost} of the {fluid} fluid particles); the first, particle {n}, left{at}"
         ),
@@ -218,9 +254,11 @@ pub fn density_out_of_band(
         {
             return Some(Failure {
                 kind: Kind::DensityBand,
-                time: Some(trec_ini + n as f64 * out),
-                step: steps.get(n - 1).copied(),
-                particle: Some(i as u64 + 1),
+                at: Place {
+                    time: Some(trec_ini + n as f64 * out),
+                    step: steps.get(n - 1).copied(),
+                    particle: Some(i as u64 + 1),
+                },
                 cause: format!(
                     "particle {} has density {} kg/m3 in {name}, outside {lo}..{hi}",
                     i + 1,
@@ -240,11 +278,11 @@ mod tests {
     fn solver_messages_are_classified() {
         let f = classify("sphysics: run stopped at time 1.2e-1 (itime 322690): particle 12 has a non-finite position (x 0.1, z inf): check_limits cannot grow the cell grid to it (ncz = -2147483647 at itime 322690); the run went unstable");
         assert_eq!(f.kind, Kind::NonFinite);
-        assert_eq!(f.time, Some(0.12));
-        assert_eq!(f.step, Some(322690));
-        assert_eq!(f.particle, Some(12));
+        assert_eq!(f.at.time, Some(0.12));
+        assert_eq!(f.at.step, Some(322690));
+        assert_eq!(f.at.particle, Some(12));
         let f = classify("run stopped at time 3e-2 (itime 40): particle 7 became non-finite (x NaN, z 0.1, u 0, w 0, rho NaN): the run went unstable");
-        assert_eq!((f.kind, f.particle), (Kind::NonFinite, Some(7)));
+        assert_eq!((f.kind, f.at.particle), (Kind::NonFinite, Some(7)));
         let f = classify("run stopped at time 1e0 (itime 4): the time step dt = 0e0 no longer advances time (1e0 -> 1e0)");
         assert_eq!(f.kind, Kind::DtCollapsed);
         let f = classify("run stopped at time 1e0 (itime 4): 120 particles left the container in one step (100 or more stop the run)");
@@ -267,11 +305,11 @@ mod tests {
         std::fs::write(d.join("sph.out"), log).unwrap();
         let f = dt_collapse(&d, 1e-4, 1e-3).expect("dt fell below 1e-7 s");
         assert_eq!(
-            (f.kind, f.time, f.step),
+            (f.kind, f.at.time, f.at.step),
             (Kind::DtCollapsed, Some(0.04), Some(239))
         );
         std::fs::remove_file(d.join("sph.out")).unwrap();
-        assert_eq!(dt_collapse(&d, 1e-4, 1e-3).unwrap().step, None);
+        assert_eq!(dt_collapse(&d, 1e-4, 1e-3).unwrap().at.step, None);
         assert!(dt_collapse(&d, 1e-4, 1e-6).is_none());
         std::fs::remove_dir_all(&d).unwrap();
     }
@@ -296,7 +334,7 @@ mod tests {
         std::fs::write(d.join("sph.out"), log).unwrap();
         let f = density_out_of_band(&d, 2, &Limits::default(), 0.05, 0.0).expect("420 < 500");
         assert_eq!(
-            (f.kind, f.time, f.step, f.particle),
+            (f.kind, f.at.time, f.at.step, f.at.particle),
             (Kind::DensityBand, Some(0.1), Some(580), Some(2))
         );
         std::fs::remove_dir_all(&d).unwrap();

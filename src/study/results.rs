@@ -160,9 +160,9 @@ pub fn table(plan: &Plan, rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
             c.threads.to_string(),
             c.outcome.clone(),
             c.failure.clone(),
-            opt(c.fail_time.map(|t| t as f32)),
-            opt(c.fail_step),
-            opt(c.fail_particle),
+            opt(c.at.time.map(|t| t as f32)),
+            opt(c.at.step),
+            opt(c.at.particle),
             c.cause.clone(),
             r.flag.clone(),
         ]);

@@ -5,7 +5,7 @@
 //! run on all of them otherwise. A run's record `run_K/study_run.toml` is written (temp +
 //! rename) when the run has finished; a run with a record is not redone.
 
-use super::failure::{self, Failure, Kind};
+use super::failure::{self, Failure, Kind, Place};
 use super::plan::{Plan, RunSpec};
 use super::status::{self, STATUS_ENV};
 use anyhow::Context;
@@ -42,9 +42,9 @@ pub struct Record {
     pub outcome: String,
     /// the failure class (see [`Kind::name`]), empty when completed
     pub failure: String,
-    pub fail_time: Option<f64>,
-    pub fail_step: Option<u64>,
-    pub fail_particle: Option<u64>,
+    /// where it failed (the keys `fail_time`, `fail_step`, `fail_particle`)
+    #[serde(flatten)]
+    pub at: Place,
     pub cause: String,
     pub threads: usize,
 }
@@ -55,19 +55,9 @@ impl Record {
     }
 
     /// Where a failed run failed, as far as it is known: `at t = T s, step N, particle P`
-    /// (what is unknown is left out; the time is always named, `?` when unknown).
+    /// (see [`Place::describe`]).
     pub fn failure_place(&self) -> String {
-        let mut s = match self.fail_time {
-            Some(t) => format!("at t = {} s", t as f32),
-            None => "at t = ? s".to_string(),
-        };
-        if let Some(n) = self.fail_step {
-            s.push_str(&format!(", step {n}"));
-        }
-        if let Some(p) = self.fail_particle {
-            s.push_str(&format!(", particle {p}"));
-        }
-        s
+        self.at.describe()
     }
 }
 
@@ -275,9 +265,11 @@ fn record(
         let (_, t, step) = progress.unwrap_or((0.0, 0.0, 0));
         fail = Some(Failure {
             kind: Kind::CutMaxWall,
-            time: Some(t),
-            step: Some(step),
-            particle: None,
+            at: Place {
+                time: Some(t),
+                step: Some(step),
+                particle: None,
+            },
             cause: format!(
                 "cut by --max-wall after {wall_s:.0} s of wall time (limit {:.0} s)",
                 max_wall.unwrap_or(f64::INFINITY)
@@ -319,15 +311,13 @@ fn record(
     if let Some(f) = fail {
         rec.outcome = "failed".into();
         rec.failure = f.kind.name().into();
-        rec.fail_time = f.time;
-        rec.fail_step = f.step;
-        rec.fail_particle = f.particle;
+        rec.at = f.at;
         rec.cause = f.cause;
         if rec.steps == 0 {
-            rec.steps = f.step.or(progress.map(|p| p.2)).unwrap_or(0);
+            rec.steps = f.at.step.or(progress.map(|p| p.2)).unwrap_or(0);
         }
         if rec.time_reached == 0.0 {
-            rec.time_reached = f.time.or(progress.map(|p| p.1)).unwrap_or(0.0);
+            rec.time_reached = f.at.time.or(progress.map(|p| p.1)).unwrap_or(0.0);
         }
     }
     rec
@@ -526,5 +516,42 @@ impl StudyProgress {
             self.clear();
             eprintln!("{}", self.line(&[]));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A failed run's record, as `study_run.toml` holds it (the keys and their order are the
+    /// file's format; unknown places are left out).
+    #[test]
+    fn record_toml() {
+        let rec = Record {
+            run: 3,
+            values: vec!["0.5".into()],
+            engine: "fast".into(),
+            particles: 100,
+            outcome: "failed".into(),
+            failure: "non_finite".into(),
+            at: Place {
+                time: Some(0.25),
+                step: None,
+                particle: Some(7),
+            },
+            cause: "x".into(),
+            threads: 2,
+            ..Record::default()
+        };
+        let text = toml::to_string(&rec).unwrap();
+        let want = "run = 3\nvalues = [\"0.5\"]\nengine = \"fast\"\nparticles = 100\n\
+                    fluid_particles = 0\nsteps = 0\ntime_reached = 0.0\ntmax = 0.0\n\
+                    wall_s = 0.0\ncpu_s = 0.0\npairs = 0\npeak_mem_mb = 0.0\n\
+                    outcome = \"failed\"\nfailure = \"non_finite\"\nfail_time = 0.25\n\
+                    fail_particle = 7\ncause = \"x\"\nthreads = 2\n";
+        assert_eq!(text, want);
+        let back: Record = toml::from_str(&text).unwrap();
+        assert_eq!(back, rec);
+        assert_eq!(rec.failure_place(), "at t = 0.25 s, particle 7");
     }
 }

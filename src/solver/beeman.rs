@@ -101,15 +101,7 @@ impl<K: Real> Sim<K> {
         }
         let eos = self.cfg.eos;
         let rho0 = self.cfg.ind.rho0;
-        // the DBC counter (Hughes & Graham correction of the boundary densities)
-        let mut idbc = false;
-        if self.cfg.ind.ibc == 2 {
-            self.nstep_dbc += 1;
-            if self.nstep_dbc % self.cfg.ind.ndt_dbc_perform.max(1) == 0 {
-                idbc = true;
-                self.nstep_dbc = 0;
-            }
-        }
+        let idbc = self.dbc_due();
         // predictor
         {
             let (st, bh) = (&mut self.st, &mut self.beeman);

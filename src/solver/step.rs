@@ -154,6 +154,21 @@ impl<K: Real> Sim<K> {
         }
     }
 
+    /// The steps' DBC counter (`nstep_DBC`, `iDBC`): with the dynamic boundary condition
+    /// (IBC=2) the wall particles' densities are updated (Hughes & Graham correction) only
+    /// every `ndt_DBCPerform` steps; true on those steps.
+    pub(crate) fn dbc_due(&mut self) -> bool {
+        if self.cfg.ind.ibc != 2 {
+            return false;
+        }
+        self.nstep_dbc += 1;
+        if self.nstep_dbc % self.cfg.ind.ndt_dbc_perform.max(1) == 0 {
+            self.nstep_dbc = 0;
+            return true;
+        }
+        false
+    }
+
     /// `movingObjects(1)`: gate, paddle (then the normals with IBC=1), wedge, bodies.
     pub(crate) fn moving_objects_1(&mut self) {
         if let Some(g) = &self.cfg.gate {
@@ -226,14 +241,7 @@ impl<K: Real> Sim<K> {
         let ns = self.cfg.nstart;
         let eos = self.cfg.eos;
         let rho0 = self.cfg.ind.rho0;
-        let mut idbc = false;
-        if self.cfg.ind.ibc == 2 {
-            self.nstep_dbc += 1;
-            if self.nstep_dbc % self.cfg.ind.ndt_dbc_perform.max(1) == 0 {
-                idbc = true;
-                self.nstep_dbc = 0;
-            }
-        }
+        let idbc = self.dbc_due();
         // per particle, in the Fortran's order of its loops: the state saved, the density,
         // volume, energy and pressure at the half step (the wall particles' only every
         // ndt_DBCPerform steps), then the fluid's half-step positions and velocities

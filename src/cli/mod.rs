@@ -247,14 +247,7 @@ fn check_run_dir(dir: &Path) -> anyhow::Result<()> {
             dir.display()
         );
     }
-    let indat = dir.join("INDAT");
-    if !indat.is_file() {
-        bail!(
-            "{}: not found; generate the case first (sphysics gen DECK --dir {})",
-            indat.display(),
-            dir.display()
-        );
-    }
+    sphysics::export::run_folder::indat_in(dir, "generate the case first", "gen")?;
     Ok(())
 }
 

@@ -83,6 +83,20 @@ pub struct RunFolder {
     pub bodies: Vec<i32>,
 }
 
+/// The path of the INDAT in the run folder `dir`, or an error that names it, gives `advice`
+/// and the `sphysics` subcommand `command` that writes one.
+pub fn indat_in(dir: &Path, advice: &str, command: &str) -> anyhow::Result<PathBuf> {
+    let ip = dir.join("INDAT");
+    if !ip.is_file() {
+        bail!(
+            "{}: not found; {advice} (sphysics {command} DECK --dir {})",
+            ip.display(),
+            dir.display()
+        );
+    }
+    Ok(ip)
+}
+
 fn read_text(p: &Path) -> anyhow::Result<String> {
     let b = std::fs::read(p).with_context(|| format!("{}: cannot read", p.display()))?;
     Ok(String::from_utf8_lossy(&b).into_owned())
@@ -94,14 +108,7 @@ impl RunFolder {
         if !dir.is_dir() {
             bail!("{}: no such folder", dir.display());
         }
-        let ip = dir.join("INDAT");
-        if !ip.is_file() {
-            bail!(
-                "{}: not found; give the folder of a run (sphysics case DECK --dir {})",
-                ip.display(),
-                dir.display()
-            );
-        }
+        let ip = indat_in(dir, "give the folder of a run", "case")?;
         let indat = Indat::parse(&ip.display().to_string(), &read_text(&ip)?)?;
         if indat.np < 1
             || indat.nb < 0

@@ -12,6 +12,70 @@ fn line(buf: &mut String, items: &[Item]) {
     buf.push('\n');
 }
 
+/// One record of the side files that hold the generator's first "add ...?" answer and then
+/// one group of lines per object (`gate`, `obstacle`, `wavemaker`).
+trait SideRecord: Sized {
+    /// the read error of the first answer
+    const ANSWER: &'static str;
+    /// the solver reads the records only when the first answer is 1
+    const ONLY_IF_ONE: bool;
+    /// Appends the record's lines.
+    fn write(&self, s: &mut String);
+    /// Reads one record.
+    fn read(r: &mut ListReader) -> Result<Self>;
+}
+
+/// The text of such a file: the first answer, then the records.
+fn answer_and_records_text<R: SideRecord>(first_answer: i32, recs: &[R]) -> String {
+    let mut s = String::new();
+    line(&mut s, &[Item::I(first_answer)]);
+    for rec in recs {
+        rec.write(&mut s);
+    }
+    s
+}
+
+/// Reads such a file as the solver does: the first answer, then records while lines remain.
+fn parse_answer_and_records<R: SideRecord>(file: &str, text: &str) -> Result<(i32, Vec<R>)> {
+    let mut r = ListReader::new(file, text);
+    let first_answer = r.int(R::ANSWER)?;
+    let mut recs = Vec::new();
+    if first_answer == 1 || !R::ONLY_IF_ONE {
+        while !rest_blank(&r) {
+            recs.push(R::read(&mut r)?);
+        }
+    }
+    Ok((first_answer, recs))
+}
+
+/// A file of the first answer and then its records (`R: SideRecord`), as a struct of
+/// `first_answer` and the records' vector, with its `to_text` (byte-exact) and `parse` (as
+/// the solver reads it).
+macro_rules! answer_file {
+    ($(#[$doc:meta])* $file:ident { $recs:ident: Vec<$rec:ty> }) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, PartialEq, Default)]
+        pub struct $file {
+            pub first_answer: i32,
+            pub $recs: Vec<$rec>,
+        }
+
+        impl $file {
+            pub fn to_text(&self) -> String {
+                answer_and_records_text(self.first_answer, &self.$recs)
+            }
+
+            pub fn parse(file: &str, text: &str) -> Result<Self> {
+                let (first_answer, $recs) = parse_answer_and_records(file, text)?;
+                Ok($file {
+                    first_answer,
+                    $recs,
+                })
+            }
+        }
+    };
+}
+
 /// `matlabin`: np, vlx, vly, vlz, out, nb, nbf.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Matlabin {
@@ -61,52 +125,34 @@ pub struct GateRecord {
     pub t_gate: f32,
 }
 
-/// `gate`: the first "add gate?" answer, then per gate `ngate_ini`, `ngate_end`, `VXgate VZgate`,
-/// `tgate`.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct GateFile {
-    pub first_answer: i32,
-    pub gates: Vec<GateRecord>,
+answer_file! {
+    /// `gate`: the first "add gate?" answer, then per gate `ngate_ini`, `ngate_end`,
+    /// `VXgate VZgate`, `tgate`. The solver reads the gate records, while lines remain, only
+    /// when the answer is 1.
+    GateFile { gates: Vec<GateRecord> }
 }
 
-impl GateFile {
-    pub fn to_text(&self) -> String {
-        let mut s = String::new();
-        line(&mut s, &[Item::I(self.first_answer)]);
-        for g in &self.gates {
-            line(&mut s, &[Item::I(g.ngate_ini)]);
-            line(&mut s, &[Item::I(g.ngate_end)]);
-            line(&mut s, &[Item::R4(g.vx_gate), Item::R4(g.vz_gate)]);
-            line(&mut s, &[Item::R4(g.t_gate)]);
-        }
-        s
+impl SideRecord for GateRecord {
+    const ANSWER: &'static str = "iopt_gate expects an integer";
+    const ONLY_IF_ONE: bool = true;
+
+    fn write(&self, s: &mut String) {
+        line(s, &[Item::I(self.ngate_ini)]);
+        line(s, &[Item::I(self.ngate_end)]);
+        line(s, &[Item::R4(self.vx_gate), Item::R4(self.vz_gate)]);
+        line(s, &[Item::R4(self.t_gate)]);
     }
 
-    /// Reads the file as the solver does: the first answer, then the gate records while lines
-    /// remain (the solver reads one gate when the answer is 1).
-    pub fn parse(file: &str, text: &str) -> Result<Self> {
-        let mut r = ListReader::new(file, text);
-        let first_answer = r.int("iopt_gate expects an integer")?;
-        let mut gates = Vec::new();
-        if first_answer == 1 {
-            while !rest_blank(&r) {
-                gates.push(GateRecord {
-                    ngate_ini: r.int("ngate_ini expects an integer")?,
-                    ngate_end: r.int("ngate_end expects an integer")?,
-                    vx_gate: 0.0,
-                    vz_gate: 0.0,
-                    t_gate: 0.0,
-                });
-                let v = r.reals::<f32>(2, "VXgate, VZgate expects 2 reals")?;
-                let g = gates.last_mut().unwrap();
-                g.vx_gate = v[0];
-                g.vz_gate = v[1];
-                g.t_gate = r.real("tgate expects a real")?;
-            }
-        }
-        Ok(GateFile {
-            first_answer,
-            gates,
+    fn read(r: &mut ListReader) -> Result<Self> {
+        let ngate_ini = r.int("ngate_ini expects an integer")?;
+        let ngate_end = r.int("ngate_end expects an integer")?;
+        let v = r.reals::<f32>(2, "VXgate, VZgate expects 2 reals")?;
+        Ok(GateRecord {
+            ngate_ini,
+            ngate_end,
+            vx_gate: v[0],
+            vz_gate: v[1],
+            t_gate: r.real("tgate expects a real")?,
         })
     }
 }
@@ -130,49 +176,37 @@ pub struct ObstacleRecord {
     pub slope: f32,
 }
 
-/// `obstacle`: the first "add obstacle?" answer, then 8 lines per rectangular obstacle.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct ObstacleFile {
-    pub first_answer: i32,
-    pub obstacles: Vec<ObstacleRecord>,
+answer_file! {
+    /// `obstacle`: the first "add obstacle?" answer, then 8 lines per rectangular obstacle
+    /// (read while lines remain, whatever the answer).
+    ObstacleFile { obstacles: Vec<ObstacleRecord> }
 }
 
-impl ObstacleFile {
-    pub fn to_text(&self) -> String {
-        let mut s = String::new();
-        line(&mut s, &[Item::I(self.first_answer)]);
-        for o in &self.obstacles {
-            line(&mut s, &[Item::I(o.iopt_obst)]);
-            line(&mut s, &[Item::R8(o.xx_min)]);
-            line(&mut s, &[Item::R8(o.xx_max)]);
-            line(&mut s, &[Item::R4(o.yy_min)]);
-            line(&mut s, &[Item::R4(o.yy_max)]);
-            line(&mut s, &[Item::R4(o.zz_inf)]);
-            line(&mut s, &[Item::R8(o.zz_max)]);
-            line(&mut s, &[Item::R4(o.slope)]);
-        }
-        s
+impl SideRecord for ObstacleRecord {
+    const ANSWER: &'static str = "iopt_obst expects an integer";
+    const ONLY_IF_ONE: bool = false;
+
+    fn write(&self, s: &mut String) {
+        line(s, &[Item::I(self.iopt_obst)]);
+        line(s, &[Item::R8(self.xx_min)]);
+        line(s, &[Item::R8(self.xx_max)]);
+        line(s, &[Item::R4(self.yy_min)]);
+        line(s, &[Item::R4(self.yy_max)]);
+        line(s, &[Item::R4(self.zz_inf)]);
+        line(s, &[Item::R8(self.zz_max)]);
+        line(s, &[Item::R4(self.slope)]);
     }
 
-    pub fn parse(file: &str, text: &str) -> Result<Self> {
-        let mut r = ListReader::new(file, text);
-        let first_answer = r.int("iopt_obst expects an integer")?;
-        let mut obstacles = Vec::new();
-        while !rest_blank(&r) {
-            obstacles.push(ObstacleRecord {
-                iopt_obst: r.int("iopt_obst expects an integer")?,
-                xx_min: r.real("XXmin expects a real")?,
-                xx_max: r.real("XXmax expects a real")?,
-                yy_min: r.real("YYmin expects a real")?,
-                yy_max: r.real("YYmax expects a real")?,
-                zz_inf: r.real("ZZinf expects a real")?,
-                zz_max: r.real("ZZmax expects a real")?,
-                slope: r.real("slope expects a real")?,
-            });
-        }
-        Ok(ObstacleFile {
-            first_answer,
-            obstacles,
+    fn read(r: &mut ListReader) -> Result<Self> {
+        Ok(ObstacleRecord {
+            iopt_obst: r.int("iopt_obst expects an integer")?,
+            xx_min: r.real("XXmin expects a real")?,
+            xx_max: r.real("XXmax expects a real")?,
+            yy_min: r.real("YYmin expects a real")?,
+            yy_max: r.real("YYmax expects a real")?,
+            zz_inf: r.real("ZZinf expects a real")?,
+            zz_max: r.real("ZZmax expects a real")?,
+            slope: r.real("slope expects a real")?,
         })
     }
 }
@@ -203,94 +237,80 @@ pub struct WavemakerRecord {
     pub freqs: Vec<PaddleFreq>,
 }
 
-/// `wavemaker`: the first answer, then the records.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct WavemakerFile {
-    pub first_answer: i32,
-    pub paddles: Vec<WavemakerRecord>,
+answer_file! {
+    /// `wavemaker`: the first answer, then the wavemaker records (read, while lines remain,
+    /// only when the answer is 1).
+    WavemakerFile { paddles: Vec<WavemakerRecord> }
 }
 
 /// The text of one wavemaker record (also what a second wavemaker spills into `fort.66`).
 pub fn wavemaker_record_text(w: &WavemakerRecord) -> String {
     let mut s = String::new();
-    line(&mut s, &[Item::I(w.i_paddle_type)]);
-    line(&mut s, &[Item::I(w.nwavemaker_ini)]);
-    line(&mut s, &[Item::I(w.nwavemaker_end)]);
-    for v in [
-        w.x_paddle_centre,
-        w.x_paddle_start,
-        w.paddle_swl,
-        w.flap_length,
-        w.stroke,
-        w.t_wavemaker,
-    ] {
-        line(&mut s, &[Item::R4(v)]);
-    }
-    let name = char_n(&w.file_name, 40);
-    line(&mut s, &[Item::S(&name)]);
-    line(&mut s, &[Item::I(w.freqs.len() as i32)]);
-    for f in &w.freqs {
-        line(&mut s, &[Item::R4(f.a)]);
-        line(&mut s, &[Item::R4(f.period)]);
-        line(&mut s, &[Item::R4(f.phase)]);
-        line(&mut s, &[Item::R4(f.tw_initial)]);
-    }
+    w.write(&mut s);
     s
 }
 
-impl WavemakerFile {
-    pub fn to_text(&self) -> String {
-        let mut s = String::new();
-        line(&mut s, &[Item::I(self.first_answer)]);
-        for w in &self.paddles {
-            s.push_str(&wavemaker_record_text(w));
+impl SideRecord for WavemakerRecord {
+    const ANSWER: &'static str = "iopt_wavemaker expects an integer";
+    const ONLY_IF_ONE: bool = true;
+
+    fn write(&self, s: &mut String) {
+        line(s, &[Item::I(self.i_paddle_type)]);
+        line(s, &[Item::I(self.nwavemaker_ini)]);
+        line(s, &[Item::I(self.nwavemaker_end)]);
+        for v in [
+            self.x_paddle_centre,
+            self.x_paddle_start,
+            self.paddle_swl,
+            self.flap_length,
+            self.stroke,
+            self.t_wavemaker,
+        ] {
+            line(s, &[Item::R4(v)]);
         }
-        s
+        let name = char_n(&self.file_name, 40);
+        line(s, &[Item::S(&name)]);
+        line(s, &[Item::I(self.freqs.len() as i32)]);
+        for f in &self.freqs {
+            line(s, &[Item::R4(f.a)]);
+            line(s, &[Item::R4(f.period)]);
+            line(s, &[Item::R4(f.phase)]);
+            line(s, &[Item::R4(f.tw_initial)]);
+        }
     }
 
-    pub fn parse(file: &str, text: &str) -> Result<Self> {
-        let mut r = ListReader::new(file, text);
-        let first_answer = r.int("iopt_wavemaker expects an integer")?;
-        let mut paddles = Vec::new();
-        if first_answer == 1 {
-            while !rest_blank(&r) {
-                let mut w = WavemakerRecord {
-                    i_paddle_type: r.int("i_paddleType expects an integer")?,
-                    nwavemaker_ini: r.int("nwavemaker_ini expects an integer")?,
-                    nwavemaker_end: r.int("nwavemaker_end expects an integer")?,
-                    x_paddle_centre: r.real("X_PaddleCentre expects a real")?,
-                    x_paddle_start: r.real("X_PaddleStart expects a real")?,
-                    paddle_swl: r.real("paddle_SWL expects a real")?,
-                    flap_length: r.real("flap_length expects a real")?,
-                    stroke: r.real("stroke expects a real")?,
-                    t_wavemaker: r.real("twavemaker expects a real")?,
-                    file_name: r.word("paddle_fileName expects a file name")?,
-                    freqs: Vec::new(),
-                };
-                let n = r.int("Nfreq expects an integer")?;
-                if n < 0 {
-                    return Err(FormatError::new(
-                        file,
-                        r.next_line_no() - 1,
-                        "Nfreq expects a count >= 0",
-                        n.to_string(),
-                    ));
-                }
-                for _ in 0..n {
-                    w.freqs.push(PaddleFreq {
-                        a: r.real("A_wavemaker expects a real")?,
-                        period: r.real("Period expects a real")?,
-                        phase: r.real("Phase expects a real")?,
-                        tw_initial: r.real("twinitial expects a real")?,
-                    });
-                }
-                paddles.push(w);
-            }
+    fn read(r: &mut ListReader) -> Result<Self> {
+        let mut w = WavemakerRecord {
+            i_paddle_type: r.int("i_paddleType expects an integer")?,
+            nwavemaker_ini: r.int("nwavemaker_ini expects an integer")?,
+            nwavemaker_end: r.int("nwavemaker_end expects an integer")?,
+            x_paddle_centre: r.real("X_PaddleCentre expects a real")?,
+            x_paddle_start: r.real("X_PaddleStart expects a real")?,
+            paddle_swl: r.real("paddle_SWL expects a real")?,
+            flap_length: r.real("flap_length expects a real")?,
+            stroke: r.real("stroke expects a real")?,
+            t_wavemaker: r.real("twavemaker expects a real")?,
+            file_name: r.word("paddle_fileName expects a file name")?,
+            freqs: Vec::new(),
+        };
+        let n = r.int("Nfreq expects an integer")?;
+        if n < 0 {
+            return Err(FormatError::new(
+                r.file(),
+                r.next_line_no() - 1,
+                "Nfreq expects a count >= 0",
+                n.to_string(),
+            ));
         }
-        Ok(WavemakerFile {
-            first_answer,
-            paddles,
-        })
+        for _ in 0..n {
+            w.freqs.push(PaddleFreq {
+                a: r.real("A_wavemaker expects a real")?,
+                period: r.real("Period expects a real")?,
+                phase: r.real("Phase expects a real")?,
+                tw_initial: r.real("twinitial expects a real")?,
+            });
+        }
+        Ok(w)
     }
 }
 

@@ -148,13 +148,11 @@ const FLOATING_COLOUR: RGBColor = RGBColor(200, 30, 30);
 fn field_values(run: &RunFolder, frame: &Frame, field: Field) -> anyhow::Result<Vec<f64>> {
     let p = run.particles(&frame.name)?;
     Ok(match field {
-        Field::Pressure => p.p.iter().map(|&v| v as f64).collect(),
-        Field::Density => p.rho.iter().map(|&v| v as f64).collect(),
+        Field::Pressure => p.iter().map(|r| r.p as f64).collect(),
+        Field::Density => p.iter().map(|r| r.rho as f64).collect(),
         Field::Speed => p
-            .u
             .iter()
-            .zip(&p.w)
-            .map(|(&u, &w)| ((u as f64).powi(2) + (w as f64).powi(2)).sqrt())
+            .map(|r| ((r.u as f64).powi(2) + (r.w as f64).powi(2)).sqrt())
             .collect(),
         Field::Vorticity => match run.vorticity(&frame.name)? {
             Some(v) => v.iter().map(|&x| x as f64).collect(),
@@ -186,15 +184,15 @@ pub fn frame_png(
     let walls = WallBox::of(
         (0..run.np)
             .filter(|&i| run.kinds[i] != KIND_FLUID)
-            .map(|i| [parts.x[i], parts.z[i]]),
+            .map(|i| [parts[i].x, parts[i].z]),
     );
-    let shown = |i: usize| walls.is_none_or(|b| b.holds([parts.x[i], parts.z[i]], dx));
+    let shown = |i: usize| walls.is_none_or(|b| b.holds([parts[i].x, parts[i].z], dx));
     let fluid = |i: usize| run.kinds[i] == KIND_FLUID && shown(i);
     let framed = |i: usize| run.kinds[i] != KIND_FLUID || fluid(i);
-    let Some(xr) = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts.x[i])) else {
+    let Some(xr) = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts[i].x)) else {
         bail!("{}: no finite position", run.path(&frame.name).display());
     };
-    let zr = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts.z[i])).unwrap_or(xr);
+    let zr = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts[i].z)).unwrap_or(xr);
     let range = finite_range((0..run.np).filter(|&i| fluid(i)).map(|i| values[i]));
     let (vmin, vmax) = match (field, range) {
         (_, None) => (0.0, 1.0),
@@ -266,7 +264,7 @@ pub fn frame_png(
             .draw()
             .map_err(plot_err)?;
         let radius = ((0.5 * dx / scale).round() as i32).clamp(1, 10);
-        let at = |i: usize| (parts.x[i], parts.z[i]);
+        let at = |i: usize| (parts[i].x, parts[i].z);
         chart
             .draw_series(
                 (0..run.np)

@@ -15,6 +15,7 @@
 
 use anyhow::{bail, Context};
 use legacy_format::indat::Indat;
+use legacy_format::part::PartRecord;
 use legacy_format::sidefiles::FloatingBodiesFile;
 use legacy_format::FortranReal;
 use std::collections::HashMap;
@@ -57,19 +58,9 @@ pub fn part_number(name: &str) -> Option<u32> {
     }
 }
 
-/// The columns of a particle file: positions as f64 (exact for both position kinds), the rest
+/// The records of a particle file: positions as f64 (exact for both position kinds), the rest
 /// REAL(4) as the solver writes them.
-#[derive(Debug, Clone, Default)]
-pub struct Particles {
-    pub x: Vec<f64>,
-    pub z: Vec<f64>,
-    pub u: Vec<f32>,
-    pub w: Vec<f32>,
-    pub rho: Vec<f32>,
-    pub p: Vec<f32>,
-    /// column 7: the mass (`Volrho` in a conservative Riemann run)
-    pub m: Vec<f32>,
-}
+pub type Particles = Vec<PartRecord<f64>>;
 
 /// What the exporters know of a run folder.
 #[derive(Debug, Clone)]
@@ -210,18 +201,11 @@ impl RunFolder {
     pub fn particles(&self, name: &str) -> anyhow::Result<Particles> {
         let p = self.path(name);
         let text = read_text(&p)?;
-        let recs = legacy_format::part::parse::<f64>(&p.display().to_string(), &text, self.np)?;
-        let mut out = Particles::default();
-        for r in recs {
-            out.x.push(r.x);
-            out.z.push(r.z);
-            out.u.push(r.u);
-            out.w.push(r.w);
-            out.rho.push(r.rho);
-            out.p.push(r.p);
-            out.m.push(r.m);
-        }
-        Ok(out)
+        Ok(legacy_format::part::parse::<f64>(
+            &p.display().to_string(),
+            &text,
+            self.np,
+        )?)
     }
 
     /// The vorticity file of a particle file, when the run writes vorticity (INDAT's

@@ -9,9 +9,10 @@
 //! appended block, each preceded by its UInt32 byte count; `docs/vtu.md` gives the layout and
 //! why raw rather than base64.
 
-use super::run_folder::{Frame, Particles, RunFolder};
+use super::run_folder::{Frame, RunFolder};
 use anyhow::Context;
 use legacy_format::atomic::write_atomic;
+use legacy_format::part::PartRecord;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -33,8 +34,9 @@ fn f32s(v: impl Iterator<Item = f32>) -> Vec<u8> {
     v.flat_map(f32::to_le_bytes).collect()
 }
 
-fn vec3_f32(a: &[f32], c: &[f32]) -> Vec<u8> {
-    f32s(a.iter().zip(c).flat_map(|(&x, &z)| [x, 0.0, z]))
+/// 3-vectors (x, 0, z) of the xz-plane.
+fn vec3_f32(xz: impl Iterator<Item = (f32, f32)>) -> Vec<u8> {
+    f32s(xz.flat_map(|(x, z)| [x, 0.0, z]))
 }
 
 /// The cells of `n` points, one vertex each (connectivity, offsets, types).
@@ -68,32 +70,32 @@ fn vertex_cells(n: usize) -> [Array; 3] {
 }
 
 /// The bytes of one `.vtu` file for the particles `p` (and their vorticity, if any).
-pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> Vec<u8> {
-    let n = p.x.len();
+pub fn vtu_bytes(run: &RunFolder, p: &[PartRecord<f64>], vorticity: Option<&[f32]>) -> Vec<u8> {
+    let n = p.len();
     let mut point_data = vec![
         Array {
             name: Some("velocity"),
             vtk_type: "Float32",
             components: 3,
-            bytes: vec3_f32(&p.u, &p.w),
+            bytes: vec3_f32(p.iter().map(|r| (r.u, r.w))),
         },
         Array {
             name: Some("pressure"),
             vtk_type: "Float32",
             components: 1,
-            bytes: f32s(p.p.iter().copied()),
+            bytes: f32s(p.iter().map(|r| r.p)),
         },
         Array {
             name: Some("density"),
             vtk_type: "Float32",
             components: 1,
-            bytes: f32s(p.rho.iter().copied()),
+            bytes: f32s(p.iter().map(|r| r.rho)),
         },
         Array {
             name: Some("mass"),
             vtk_type: "Float32",
             components: 1,
-            bytes: f32s(p.m.iter().copied()),
+            bytes: f32s(p.iter().map(|r| r.m)),
         },
         Array {
             name: Some("kind"),
@@ -126,10 +128,8 @@ pub fn vtu_bytes(run: &RunFolder, p: &Particles, vorticity: Option<&[f32]>) -> V
         vtk_type: "Float64",
         components: 3,
         bytes: p
-            .x
             .iter()
-            .zip(&p.z)
-            .flat_map(|(&x, &z)| [x, 0.0, z])
+            .flat_map(|r| [r.x, 0.0, r.z])
             .flat_map(f64::to_le_bytes)
             .collect(),
     };

@@ -264,14 +264,7 @@ impl<K: Real> Sim<K> {
     /// the saved state, the half-step update of the conserved variables, the rigid bodies, and
     /// lists, ac, correct again. Returns `ddt_p`.
     fn first_half_cons<F: Forces<K>>(&mut self, f: &mut F, dt2: f32) -> anyhow::Result<f32> {
-        self.dt2 = dt2;
-        self.step_banner();
-        f.neighbour_lists(self)?;
-        f.evaluate_conservative(self)?;
-        let mut ddt_p = 0.0;
-        if self.cfg.ind.ivar_dt == 1 {
-            ddt_p = self.vts_cons();
-        }
+        let ddt_p = self.open_first_half(f, dt2, F::evaluate_conservative, Self::vts_cons)?;
         let nb = self.cfg.nb;
         let ns = self.cfg.nstart;
         let np = self.cfg.np;
@@ -339,10 +332,7 @@ impl<K: Real> Sim<K> {
         }
         self.energy_eos(ns..np, dt2, false);
         self.moving_objects_1();
-        if self.cfg.ind.ivar_dt == 1 {
-            let ddt_c = self.vts_cons();
-            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
-        }
+        self.next_dt(ddt_p, Self::vts_cons);
         Ok(())
     }
 
@@ -352,10 +342,7 @@ impl<K: Real> Sim<K> {
     pub(crate) fn step_pc_cons<F: Forces<K>>(&mut self, f: &mut F) -> anyhow::Result<()> {
         let dt2 = 0.5 * self.dt;
         let ddt_p = self.first_half_cons(f, dt2)?;
-        if self.cfg.ind.ivar_dt == 1 {
-            let ddt_c = self.vts_cons();
-            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
-        }
+        self.next_dt(ddt_p, Self::vts_cons);
         let nb = self.cfg.nb;
         let ns = self.cfg.nstart;
         let np = self.cfg.np;

@@ -99,10 +99,7 @@ impl<K: Real> Sim<K> {
         let nb = self.cfg.nb;
         let eos = self.cfg.eos;
         let rho0 = self.cfg.ind.rho0;
-        if self.cfg.ind.ivar_dt == 1 {
-            let ddt_c = self.vts();
-            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
-        }
+        self.next_dt(ddt_p, Self::vts);
         // per particle, in the Fortran's order of its loops: the density and energy at the
         // half step, the half-step positions and velocities, then both extrapolated to the
         // full step (the wall particles' density only every ndt_DBCPerform steps)
@@ -138,6 +135,37 @@ impl<K: Real> Sim<K> {
         });
         self.moving_objects_1();
         Ok(())
+    }
+
+    /// The start of the first half of the predictor–corrector and symplectic steps, in both
+    /// formulations: the step's banner, the lists, `ac` + `correct` (`evaluate`), then with
+    /// the variable time step (`ivar_dt = 1`) the predictor's dt from those rates (`vts`),
+    /// else 0.
+    pub(crate) fn open_first_half<F: Forces<K>>(
+        &mut self,
+        f: &mut F,
+        dt2: f32,
+        evaluate: impl FnOnce(&mut F, &mut Self) -> anyhow::Result<()>,
+        vts: impl FnOnce(&mut Self) -> f32,
+    ) -> anyhow::Result<f32> {
+        self.dt2 = dt2;
+        self.step_banner();
+        f.neighbour_lists(self)?;
+        evaluate(f, self)?;
+        let mut ddt_p = 0.0;
+        if self.cfg.ind.ivar_dt == 1 {
+            ddt_p = vts(self);
+        }
+        Ok(ddt_p)
+    }
+
+    /// The next step's dt with the variable time step (`ivar_dt = 1`): the smaller of the
+    /// predictor's `ddt_p` and the corrector's, from the rates now (`vts`).
+    pub(crate) fn next_dt(&mut self, ddt_p: f32, vts: impl FnOnce(&mut Self) -> f32) {
+        if self.cfg.ind.ivar_dt == 1 {
+            let ddt_c = vts(self);
+            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
+        }
     }
 
     /// The "In step" line, written when `time/1000` is a whole number (in practice at 0).
@@ -229,14 +257,7 @@ impl<K: Real> Sim<K> {
     /// lists, ac, correct, the predictor's dt, the saved state, the half-step update, and
     /// then the lists, ac and correct again at the half step. Returns `(ddt_p, iDBC)`.
     fn first_half<F: Forces<K>>(&mut self, f: &mut F, dt2: f32) -> anyhow::Result<(f32, bool)> {
-        self.dt2 = dt2;
-        self.step_banner();
-        f.neighbour_lists(self)?;
-        f.evaluate(self)?;
-        let mut ddt_p = 0.0;
-        if self.cfg.ind.ivar_dt == 1 {
-            ddt_p = self.vts();
-        }
+        let ddt_p = self.open_first_half(f, dt2, F::evaluate, Self::vts)?;
         let nb = self.cfg.nb;
         let ns = self.cfg.nstart;
         let eos = self.cfg.eos;
@@ -305,10 +326,7 @@ impl<K: Real> Sim<K> {
             }
         });
         self.moving_objects_1();
-        if self.cfg.ind.ivar_dt == 1 {
-            let ddt_c = self.vts();
-            self.dt = if ddt_c < ddt_p { ddt_c } else { ddt_p };
-        }
+        self.next_dt(ddt_p, Self::vts);
         Ok(())
     }
 }

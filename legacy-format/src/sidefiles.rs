@@ -15,10 +15,6 @@ fn line(buf: &mut String, items: &[Item]) {
 /// One record of the side files that hold the generator's first "add ...?" answer and then
 /// one group of lines per object (`gate`, `obstacle`, `wavemaker`).
 trait SideRecord: Sized {
-    /// the read error of the first answer
-    const ANSWER: &'static str;
-    /// the solver reads the records only when the first answer is 1
-    const ONLY_IF_ONE: bool;
     /// Appends the record's lines.
     fn write(&self, s: &mut String);
     /// Reads one record.
@@ -35,12 +31,18 @@ fn answer_and_records_text<R: SideRecord>(first_answer: i32, recs: &[R]) -> Stri
     s
 }
 
-/// Reads such a file as the solver does: the first answer, then records while lines remain.
-fn parse_answer_and_records<R: SideRecord>(file: &str, text: &str) -> Result<(i32, Vec<R>)> {
+/// Reads such a file as the solver does: the first answer (`answer` names it in the error),
+/// then records while lines remain; with `only_if_one`, only when the answer is 1.
+fn parse_answer_and_records<R: SideRecord>(
+    file: &str,
+    text: &str,
+    answer: &str,
+    only_if_one: bool,
+) -> Result<(i32, Vec<R>)> {
     let mut r = ListReader::new(file, text);
-    let first_answer = r.int(R::ANSWER)?;
+    let first_answer = r.int(answer)?;
     let mut recs = Vec::new();
-    if first_answer == 1 || !R::ONLY_IF_ONE {
+    if first_answer == 1 || !only_if_one {
         while !rest_blank(&r) {
             recs.push(R::read(&mut r)?);
         }
@@ -50,9 +52,13 @@ fn parse_answer_and_records<R: SideRecord>(file: &str, text: &str) -> Result<(i3
 
 /// A file of the first answer and then its records (`R: SideRecord`), as a struct of
 /// `first_answer` and the records' vector, with its `to_text` (byte-exact) and `parse` (as
-/// the solver reads it).
+/// the solver reads it: [`parse_answer_and_records`] with the answer's error and whether the
+/// records depend on it).
 macro_rules! answer_file {
-    ($(#[$doc:meta])* $file:ident { $recs:ident: Vec<$rec:ty> }) => {
+    (
+        $(#[$doc:meta])* $file:ident { $recs:ident: Vec<$rec:ty> },
+        answer: $answer:literal, only_if_one: $only_if_one:literal
+    ) => {
         $(#[$doc])*
         #[derive(Debug, Clone, PartialEq, Default)]
         pub struct $file {
@@ -66,7 +72,8 @@ macro_rules! answer_file {
             }
 
             pub fn parse(file: &str, text: &str) -> Result<Self> {
-                let (first_answer, $recs) = parse_answer_and_records(file, text)?;
+                let (first_answer, $recs) =
+                    parse_answer_and_records(file, text, $answer, $only_if_one)?;
                 Ok($file {
                     first_answer,
                     $recs,
@@ -129,13 +136,11 @@ answer_file! {
     /// `gate`: the first "add gate?" answer, then per gate `ngate_ini`, `ngate_end`,
     /// `VXgate VZgate`, `tgate`. The solver reads the gate records, while lines remain, only
     /// when the answer is 1.
-    GateFile { gates: Vec<GateRecord> }
+    GateFile { gates: Vec<GateRecord> },
+    answer: "iopt_gate expects an integer", only_if_one: true
 }
 
 impl SideRecord for GateRecord {
-    const ANSWER: &'static str = "iopt_gate expects an integer";
-    const ONLY_IF_ONE: bool = true;
-
     fn write(&self, s: &mut String) {
         line(s, &[Item::I(self.ngate_ini)]);
         line(s, &[Item::I(self.ngate_end)]);
@@ -179,13 +184,11 @@ pub struct ObstacleRecord {
 answer_file! {
     /// `obstacle`: the first "add obstacle?" answer, then 8 lines per rectangular obstacle
     /// (read while lines remain, whatever the answer).
-    ObstacleFile { obstacles: Vec<ObstacleRecord> }
+    ObstacleFile { obstacles: Vec<ObstacleRecord> },
+    answer: "iopt_obst expects an integer", only_if_one: false
 }
 
 impl SideRecord for ObstacleRecord {
-    const ANSWER: &'static str = "iopt_obst expects an integer";
-    const ONLY_IF_ONE: bool = false;
-
     fn write(&self, s: &mut String) {
         line(s, &[Item::I(self.iopt_obst)]);
         line(s, &[Item::R8(self.xx_min)]);
@@ -240,7 +243,8 @@ pub struct WavemakerRecord {
 answer_file! {
     /// `wavemaker`: the first answer, then the wavemaker records (read, while lines remain,
     /// only when the answer is 1).
-    WavemakerFile { paddles: Vec<WavemakerRecord> }
+    WavemakerFile { paddles: Vec<WavemakerRecord> },
+    answer: "iopt_wavemaker expects an integer", only_if_one: true
 }
 
 /// The text of one wavemaker record (also what a second wavemaker spills into `fort.66`).
@@ -251,9 +255,6 @@ pub fn wavemaker_record_text(w: &WavemakerRecord) -> String {
 }
 
 impl SideRecord for WavemakerRecord {
-    const ANSWER: &'static str = "iopt_wavemaker expects an integer";
-    const ONLY_IF_ONE: bool = true;
-
     fn write(&self, s: &mut String) {
         line(s, &[Item::I(self.i_paddle_type)]);
         line(s, &[Item::I(self.nwavemaker_ini)]);

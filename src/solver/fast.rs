@@ -386,29 +386,21 @@ impl FastEngine {
                     }
                 }
             });
+        // every cell's first position, and each block's first position in it (after the
+        // cell's earlier blocks): one serial pass over the cells, the blocks' counts in order
         self.start.clear();
         self.start.resize(ncell + 1, 0);
-        let counts = &self.counts;
-        self.start[1..]
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(PAR_MIN)
-            .for_each(|(k, s)| *s = (0..blocks).map(|b| counts[b * ncell + k]).sum());
-        for k in 0..ncell {
-            self.start[k + 1] += self.start[k];
-        }
-        // each block's first position in every cell: after the cell's earlier blocks
         self.slots.clear();
         self.slots.resize(blocks * ncell, 0);
-        let start = &self.start;
-        self.slots
-            .par_chunks_mut(ncell)
-            .enumerate()
-            .for_each(|(b, f)| {
-                for (k, f) in f.iter_mut().enumerate() {
-                    *f = start[k] + (0..b).map(|e| counts[e * ncell + k]).sum::<u32>();
-                }
-            });
+        let mut next = 0u32;
+        for k in 0..ncell {
+            self.start[k] = next;
+            for b in 0..blocks {
+                self.slots[b * ncell + k] = next;
+                next += self.counts[b * ncell + k];
+            }
+        }
+        self.start[ncell] = next;
         self.cell
             .par_chunks_mut(len)
             .zip(self.slots.par_chunks_mut(ncell))

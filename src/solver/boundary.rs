@@ -3,10 +3,13 @@
 //! boundary (IBC = 1, `monaghanBC_2D.f`, with the normals of `updateNormals_2D.f`).
 
 use super::ac::{AcCtx, Pair, Periodic};
+use super::conservative::monaghan_conservative_pair;
+use super::floating::monaghan_floating_pair;
 use super::kernels::Kernel;
 use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
 use super::particles::{pair_mut, Acc, Particle};
 use super::real::Real;
+use super::riemann::nc_fluid_pair;
 use super::viscosity::{PairTerms, Viscosity};
 
 /// A boundary treatment: how a pair that passed the neighbour test interacts.
@@ -474,14 +477,56 @@ pub(crate) fn monaghan_bc<K: Real>(ctx: &AcCtx, p: &[Particle<K>], k: Contact<K>
     }
 }
 
-/// 1: Monaghan's repulsive boundary, non-floating version.
+/// 1: Monaghan's repulsive boundary, every build of it: `I_RIEMANN` is `iRiemannSolver`
+/// between fluid particles (0 none, 1 the conservative solver of [`super::conservative`], 2
+/// the non-conservative one of [`super::riemann`]); with floating bodies (`FB`,
+/// [`super::floating`]) boundary–boundary pairs push bodies off walls and off each other.
 #[derive(Debug, Clone, Copy)]
-pub struct Monaghan;
+pub struct MonaghanBc<const I_RIEMANN: i32, const FB: bool>;
 
-impl BoundaryTreatment for Monaghan {
+/// 1: Monaghan's repulsive boundary, non-floating version.
+pub type Monaghan = MonaghanBc<0, false>;
+
+impl<const I_RIEMANN: i32, const FB: bool> BoundaryTreatment for MonaghanBc<I_RIEMANN, FB> {
     const IBC: i32 = 1;
+    const BOUNDARY_PAIRS: bool = FB;
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
+        monaghan_pair::<K, Kern, V, I_RIEMANN, FB, false>(ctx, p, q);
+    }
+    #[inline(always)]
+    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
+        ctx: &mut AcCtx,
+        p: &[Particle<K>],
+        q: Pair<K>,
+    ) {
+        monaghan_pair::<K, Kern, V, I_RIEMANN, FB, true>(ctx, p, q);
+    }
+}
+
+/// One pair of a build with Monaghan's boundary (`celij/self_BC_Monaghan_*_2D.f`); `SELF` is
+/// the `self` routine, which differs from `celij` only with floating bodies. Without them and
+/// without the conservative solver: two fluid particles through SPH ([`full_pair`]) or the
+/// non-conservative Riemann solver ([`nc_fluid_pair`]), a fluid particle pushed off a
+/// boundary one (`monaghanBC`) and slowed by the wall viscosity.
+#[inline(always)]
+fn monaghan_pair<
+    K: Real,
+    Kern: Kernel,
+    V: Viscosity,
+    const I_RIEMANN: i32,
+    const FB: bool,
+    const SELF: bool,
+>(
+    ctx: &mut AcCtx,
+    p: &[Particle<K>],
+    q: Pair<K>,
+) {
+    if I_RIEMANN == 1 {
+        monaghan_conservative_pair::<K, Kern, V, FB>(ctx, p, q);
+    } else if FB {
+        monaghan_floating_pair::<K, Kern, V, I_RIEMANN, SELF>(ctx, p, q);
+    } else {
         let pre = prelude::<K, Kern>(ctx, p, q);
         let (i, j, drx, drz, rr2) = q.parts();
         let (pi, pj) = (&p[i], &p[j]);
@@ -489,7 +534,11 @@ impl BoundaryTreatment for Monaghan {
         let t = &pre.t;
         let k = Contact::of(q, t);
         if i >= nb && j >= nb {
-            full_pair::<K, V, false>(ctx, p, i, j, &pre);
+            if I_RIEMANN == 2 {
+                nc_fluid_pair::<K, V>(ctx, p, q, &pre);
+            } else {
+                full_pair::<K, V, false>(ctx, p, i, j, &pre);
+            }
         } else if i >= nb {
             let (fx, fz) = monaghan_bc(ctx, p, k);
             let temp = wall_visc(ctx.c, pi.pvol, drx, drz, t.frxi, t.frzi, rr2);

@@ -6,7 +6,7 @@
 //! hold `Volrho` in column 7.
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, BoundaryTreatment, Contact};
+use super::boundary::{monaghan_bc, monaghan_bc_fb, prelude, Contact, MonaghanBc};
 use super::engine::Forces;
 use super::floating::boundary_boundary;
 use super::kernels::Kernel;
@@ -19,23 +19,19 @@ use super::viscosity::Viscosity;
 
 /// Monaghan's repulsive boundary with the conservative Riemann fluid–fluid interaction
 /// (`celij/self_BC_Monaghan_RiemannConservative_2D.f`).
-#[derive(Debug, Clone, Copy)]
-pub struct MonaghanConservative;
-
-impl BoundaryTreatment for MonaghanConservative {
-    const IBC: i32 = 1;
-    #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        monaghan_conservative_pair::<K, Kern, V, false>(ctx, p, q);
-    }
-}
+pub type MonaghanConservative = MonaghanBc<1, false>;
 
 /// One pair of the conservative formulation with Monaghan's boundary: two fluid particles
 /// through the Riemann solver, a fluid particle pushed off a boundary one; `FLOATING` is the
 /// floating-body build (`monaghanBC_FloatingBodies_2D.f`), where a body is pushed back and
 /// two boundary particles interact.
 #[inline(always)]
-fn monaghan_conservative_pair<K: Real, Kern: Kernel, V: Viscosity, const FLOATING: bool>(
+pub(crate) fn monaghan_conservative_pair<
+    K: Real,
+    Kern: Kernel,
+    V: Viscosity,
+    const FLOATING: bool,
+>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
     q: Pair<K>,
@@ -385,14 +381,4 @@ impl<K: Real> Sim<K> {
 /// (`celij/self_BC_Monaghan_FloatingBodies_RiemannConservative_2D.f` with
 /// `monaghanBC_FloatingBodies_2D.f`): body particles also repel each other and the fixed
 /// boundary, with friction between sliding faces.
-#[derive(Debug, Clone, Copy)]
-pub struct MonaghanFloatingConservative;
-
-impl BoundaryTreatment for MonaghanFloatingConservative {
-    const IBC: i32 = 1;
-    const BOUNDARY_PAIRS: bool = true;
-    #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        monaghan_conservative_pair::<K, Kern, V, true>(ctx, p, q);
-    }
-}
+pub type MonaghanFloatingConservative = MonaghanBc<1, true>;

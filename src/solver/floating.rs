@@ -8,7 +8,7 @@
 //! [`super::conservative::MonaghanFloatingConservative`].
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{monaghan_bc_fb, prelude, BoundaryTreatment, Contact, FbSweep, Prelude};
+use super::boundary::{monaghan_bc_fb, prelude, Contact, FbSweep, MonaghanBc, Prelude};
 use super::kernels::Kernel;
 use super::moving::RigidBodies;
 use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
@@ -78,14 +78,14 @@ fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
 
 /// A pair of a Monaghan floating-body build (`SELF`: from `self`): two fluid particles through
 /// [`fluid_pair`], or the non-conservative Riemann solver ([`nc_fluid_pair`]) with
-/// `RIEMANN_NC`; the others through [`floating_wall_pair`], whose `NC_CELIJ` term is that of
+/// `I_RIEMANN` 2; the others through [`floating_wall_pair`], whose `NC_CELIJ` term is that of
 /// the Riemann build's `celij`.
 #[inline(always)]
-fn monaghan_floating_pair<
+pub(crate) fn monaghan_floating_pair<
     K: Real,
     Kern: Kernel,
     V: Viscosity,
-    const RIEMANN_NC: bool,
+    const I_RIEMANN: i32,
     const SELF: bool,
 >(
     ctx: &mut AcCtx,
@@ -94,12 +94,12 @@ fn monaghan_floating_pair<
 ) {
     let pre = prelude::<K, Kern>(ctx, p, q);
     if q.i >= ctx.c.nb && q.j >= ctx.c.nb {
-        if RIEMANN_NC {
+        if I_RIEMANN == 2 {
             nc_fluid_pair::<K, V>(ctx, p, q, &pre);
         } else {
             fluid_pair::<K, V, SELF>(ctx, p, q, &pre);
         }
-    } else if RIEMANN_NC && !SELF {
+    } else if I_RIEMANN == 2 && !SELF {
         floating_wall_pair::<K, false, true>(ctx, p, q, &pre);
     } else {
         floating_wall_pair::<K, SELF, false>(ctx, p, q, &pre);
@@ -198,28 +198,5 @@ pub(crate) fn boundary_boundary<K: Real>(ctx: &mut AcCtx, p: &[Particle<K>], k: 
 
 /// 1 with floating bodies (`celij/self_BC_Monaghan_FloatingBodies_2D.f` with
 /// `monaghanBC_FloatingBodies_2D.f`): boundary–boundary pairs push bodies off walls and off
-/// each other (with friction); a body particle collects forces, not accelerations. With
-/// `RIEMANN_NC` the non-conservative Riemann build
-/// ([`super::riemann::MonaghanFloatingRiemannNc`]).
-#[derive(Debug, Clone, Copy)]
-pub struct MonaghanFloatingBc<const RIEMANN_NC: bool>;
-
-/// 1 with floating bodies, plain build.
-pub type MonaghanFloating = MonaghanFloatingBc<false>;
-
-impl<const RIEMANN_NC: bool> BoundaryTreatment for MonaghanFloatingBc<RIEMANN_NC> {
-    const IBC: i32 = 1;
-    const BOUNDARY_PAIRS: bool = true;
-    #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        monaghan_floating_pair::<K, Kern, V, RIEMANN_NC, false>(ctx, p, q);
-    }
-    #[inline(always)]
-    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        q: Pair<K>,
-    ) {
-        monaghan_floating_pair::<K, Kern, V, RIEMANN_NC, true>(ctx, p, q);
-    }
-}
+/// each other (with friction); a body particle collects forces, not accelerations.
+pub type MonaghanFloating = MonaghanBc<0, true>;

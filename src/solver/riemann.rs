@@ -3,9 +3,8 @@
 //! reconstruction (`limiter_betaMinMod_2D.f`).
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{prelude, BoundaryTreatment, Monaghan, Prelude};
+use super::boundary::{MonaghanBc, Prelude};
 use super::eos::Eos;
-use super::kernels::Kernel;
 use super::pair::{csph_gradients, xsph_vorticity};
 use super::particles::{pair_mut, Particle};
 use super::real::Real;
@@ -404,32 +403,17 @@ fn star_side(
 
 /// `celij/self_BC_Monaghan_RiemannNonConservative_2D.f`: Monaghan's repulsive boundary with the
 /// non-conservative (Parshikov) Riemann solver between fluid particles. The pairs with a
-/// boundary particle are those of [`Monaghan`]; the MUSCL reconstruction reads the CSPH
-/// gradients of the previous sweep (`Corr::grad_o`). `ac`, `correct`, the steps and `poute`
-/// are the plain ones.
-#[derive(Debug, Clone, Copy)]
-pub struct MonaghanRiemannNc;
-
-impl BoundaryTreatment for MonaghanRiemannNc {
-    const IBC: i32 = 1;
-    #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        let nb = ctx.c.nb;
-        if q.i < nb || q.j < nb {
-            Monaghan::pair::<K, Kern, V>(ctx, p, q);
-            return;
-        }
-        let pre = prelude::<K, Kern>(ctx, p, q);
-        nc_fluid_pair::<K, V>(ctx, p, q, &pre);
-    }
-}
+/// boundary particle are those of [`super::boundary::Monaghan`]; the MUSCL reconstruction
+/// reads the CSPH gradients of the previous sweep (`Corr::grad_o`). `ac`, `correct`, the steps
+/// and `poute` are the plain ones.
+pub type MonaghanRiemannNc = MonaghanBc<2, false>;
 
 /// `celij/self_BC_Monaghan_FloatingBodies_RiemannNonConservative_2D.f`: floating bodies with
 /// Monaghan's repulsive boundary and the non-conservative Riemann solver between fluid
 /// particles. The pairs with a boundary particle in them are those of the plain floating-body
 /// build ([`super::floating::MonaghanFloating`]) but for one term: this `celij` weighs the
 /// opposite wall viscosity on a body particle `i` with `pVol(j)`.
-pub type MonaghanFloatingRiemannNc = super::floating::MonaghanFloatingBc<true>;
+pub type MonaghanFloatingRiemannNc = MonaghanBc<2, true>;
 
 /// Two fluid particles through the non-conservative solver: the pressure of the Riemann
 /// problem between them in the momentum and energy equations, its velocity in continuity,

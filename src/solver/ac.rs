@@ -4,7 +4,7 @@
 //! A [`PairOp`] receives each pair that passes the neighbour test, in the Fortran's visiting
 //! order, and scatters into both particles.
 
-use super::boundary::{BoundaryTreatment, FbSweep, FrictionTerm, Normals};
+use super::boundary::{BoundaryTreatment, FbBodies, FbSweep, FrictionTerm, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
 use super::par::PAR_MIN;
@@ -790,12 +790,7 @@ struct Shared<'a> {
     cons: &'a [Cons],
     cgrad_o: &'a [[f32; 8]],
     visc_dt: f32,
-    x_nonfriction: &'a [f32],
-    z_nonfriction: &'a [f32],
-    friction_coeff: &'a [f32],
-    body_of: &'a [u32],
-    one_over_u_parallel_max: f32,
-    vnorm_mass: f32,
+    bodies: FbBodies<'a>,
 }
 
 impl<'a> Shared<'a> {
@@ -808,12 +803,7 @@ impl<'a> Shared<'a> {
             cons: x.cons,
             cgrad_o: x.cgrad_o,
             visc_dt: x.visc_dt,
-            x_nonfriction: x.fb.x_nonfriction,
-            z_nonfriction: x.fb.z_nonfriction,
-            friction_coeff: x.fb.friction_coeff,
-            body_of: x.fb.body_of,
-            one_over_u_parallel_max: x.fb.one_over_u_parallel_max,
-            vnorm_mass: x.fb.vnorm_mass,
+            bodies: x.fb.bodies,
         }
     }
 
@@ -839,12 +829,7 @@ impl<'a> Shared<'a> {
                 x_friction: &mut o.xf,
                 z_friction: &mut o.zf,
                 nb_in_friction: &mut o.nf,
-                x_nonfriction: self.x_nonfriction,
-                z_nonfriction: self.z_nonfriction,
-                friction_coeff: self.friction_coeff,
-                body_of: self.body_of,
-                one_over_u_parallel_max: self.one_over_u_parallel_max,
-                vnorm_mass: self.vnorm_mass,
+                bodies: self.bodies,
                 log: deferred.then(Vec::new),
             },
             at: 0,

@@ -560,21 +560,28 @@ fn monaghan_pair<
 }
 
 /// What `monaghanBC_FloatingBodies` reads and accumulates during a sweep: the friction sums
-/// per body (zeroed by every ac), the previous rigid-body update's non-friction forces, and
-/// each boundary particle's body (1-based, 0 for none).
+/// per body (zeroed by every ac) and the bodies' state it reads.
 pub struct FbSweep<'a> {
     pub x_friction: &'a mut [f32],
     pub z_friction: &'a mut [f32],
     pub nb_in_friction: &'a mut [i32],
+    pub bodies: FbBodies<'a>,
+    /// a parallel sweep defers the friction sums (their order matters): each term is logged
+    /// with its place in the sweep and added in that order afterwards (`None`: added at once)
+    pub log: Option<Vec<FrictionTerm>>,
+}
+
+/// What `monaghanBC_FloatingBodies` reads of the bodies during a sweep (shared by the threads
+/// of a parallel one): the previous rigid-body update's non-friction forces, the friction
+/// coefficients, and each boundary particle's body (1-based, 0 for none).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FbBodies<'a> {
     pub x_nonfriction: &'a [f32],
     pub z_nonfriction: &'a [f32],
     pub friction_coeff: &'a [f32],
     pub body_of: &'a [u32],
     pub one_over_u_parallel_max: f32,
     pub vnorm_mass: f32,
-    /// a parallel sweep defers the friction sums (their order matters): each term is logged
-    /// with its place in the sweep and added in that order afterwards (`None`: added at once)
-    pub log: Option<Vec<FrictionTerm>>,
 }
 
 /// One friction term of a deferred sweep: at sweep position `at`, body `body` (0-based) gets
@@ -631,12 +638,7 @@ impl FbSweep<'_> {
             x_friction: &mut [],
             z_friction: &mut [],
             nb_in_friction: &mut [],
-            x_nonfriction: &[],
-            z_nonfriction: &[],
-            friction_coeff: &[],
-            body_of: &[],
-            one_over_u_parallel_max: 0.0,
-            vnorm_mass: 0.0,
+            bodies: FbBodies::default(),
             log: None,
         }
     }
@@ -695,17 +697,17 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
     let fb = &mut ctx.fb;
     let appc = app * (eps_z + eps_dyn);
     let q_fn = (1.0 - q) / q.sqrt();
-    let facp = (taper(c, &g) * (appc * q_fn)) * fb.vnorm_mass;
+    let facp = (taper(c, &g) * (appc * q_fn)) * fb.bodies.vnorm_mass;
     let mut fxbp = xnb * facp;
     let mut fzbp = znb * facp;
     if iip < nb {
-        let fmax = (appc * q_fn) * fb.vnorm_mass;
+        let fmax = (appc * q_fn) * fb.bodies.vnorm_mass;
         let chi_x = 1.0 - prx;
         let (xtb_r, ztb_r) = (n.xtb[jjp], n.ztb[jjp]);
         let abs_t_dot_t = (n.xtb[iip] * xtb_r + n.ztb[iip] * ztb_r).abs();
-        let id_i = fb.body_of[iip] as usize;
+        let id_i = fb.bodies.body_of[iip] as usize;
         let mut pmu = if id_i > 0 {
-            fb.friction_coeff[id_i - 1]
+            fb.bodies.friction_coeff[id_i - 1]
         } else {
             0.0
         };
@@ -727,14 +729,17 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
             0.0
         };
         let (xnf, znf) = if id_i > 0 {
-            (fb.x_nonfriction[id_i - 1], fb.z_nonfriction[id_i - 1])
+            (
+                fb.bodies.x_nonfriction[id_i - 1],
+                fb.bodies.z_nonfriction[id_i - 1],
+            )
         } else {
             (0.0, 0.0)
         };
         let f_static_abs = (xnf * xtb_r + znf * ztb_r).abs();
         if iip >= c.nbfm && id_i > 0 {
             let f_dynamic = (pmu * facp_f) * p[iip].pm;
-            let ratio = u_parallel.abs() * fb.one_over_u_parallel_max;
+            let ratio = u_parallel.abs() * fb.bodies.one_over_u_parallel_max;
             let mn = |a: f32, b: f32| if b < a { b } else { a };
             let f_temp = if ratio < 1.0 {
                 -((sign_u * chi_x) * mn(f_dynamic, f_static_abs))
@@ -752,7 +757,7 @@ pub(crate) fn monaghan_bc_fb<K: Real>(
             fxbp += fx / p[iip].pm;
             fzbp += fz / p[iip].pm;
             if jjp >= c.nbfm {
-                let id_j = fb.body_of[jjp] as usize;
+                let id_j = fb.bodies.body_of[jjp] as usize;
                 if id_j > 0 {
                     fb.add_friction(at, primary, id_j - 1, -fx, -fz, sliding as i32);
                 }

@@ -8,7 +8,7 @@
 //! [`super::conservative::MonaghanFloatingConservative`].
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{monaghan_bc_fb, prelude, Contact, FbSweep, MonaghanBc, Prelude};
+use super::boundary::{monaghan_bc_fb, prelude, Contact, FbBodies, FbSweep, MonaghanBc, Prelude};
 use super::kernels::Kernel;
 use super::moving::RigidBodies;
 use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
@@ -27,12 +27,14 @@ pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
         x_friction: &mut rb.x_friction,
         z_friction: &mut rb.z_friction,
         nb_in_friction: &mut rb.nb_in_friction,
-        x_nonfriction: &rb.x_nonfriction,
-        z_nonfriction: &rb.z_nonfriction,
-        friction_coeff: &rb.friction_coeff,
-        body_of: &rb.body_of,
-        one_over_u_parallel_max: rb.one_over_u_parallel_max,
-        vnorm_mass,
+        bodies: FbBodies {
+            x_nonfriction: &rb.x_nonfriction,
+            z_nonfriction: &rb.z_nonfriction,
+            friction_coeff: &rb.friction_coeff,
+            body_of: &rb.body_of,
+            one_over_u_parallel_max: rb.one_over_u_parallel_max,
+            vnorm_mass,
+        },
         log: None,
     }
 }
@@ -173,7 +175,7 @@ pub(crate) fn boundary_boundary<K: Real>(ctx: &mut AcCtx, p: &[Particle<K>], k: 
     let (pmi, pmj) = (p[i].pm, p[j].pm);
     if i >= nbfm {
         if j >= nbfm {
-            let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
+            let (bi, bj) = (ctx.fb.bodies.body_of[i], ctx.fb.bodies.body_of[j]);
             if ctx.fb.x_friction.len() > 1 && bi != bj {
                 let (fx, fz) = monaghan_bc_fb(ctx, p, k);
                 let (ai, aj) = pair_mut(ctx.acc, i, j);

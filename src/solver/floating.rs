@@ -8,7 +8,7 @@
 //! [`super::conservative::MonaghanFloatingConservative`].
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{monaghan_bc_fb, prelude, BoundaryTreatment, Contact, FbSweep, Prelude};
+use super::boundary::{monaghan_bc_fb, prelude, Contact, FbBodies, FbSweep, MonaghanBc, Prelude};
 use super::kernels::Kernel;
 use super::moving::RigidBodies;
 use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
@@ -27,12 +27,14 @@ pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
         x_friction: &mut rb.x_friction,
         z_friction: &mut rb.z_friction,
         nb_in_friction: &mut rb.nb_in_friction,
-        x_nonfriction: &rb.x_nonfriction,
-        z_nonfriction: &rb.z_nonfriction,
-        friction_coeff: &rb.friction_coeff,
-        body_of: &rb.body_of,
-        one_over_u_parallel_max: rb.one_over_u_parallel_max,
-        vnorm_mass,
+        bodies: FbBodies {
+            x_nonfriction: &rb.x_nonfriction,
+            z_nonfriction: &rb.z_nonfriction,
+            friction_coeff: &rb.friction_coeff,
+            body_of: &rb.body_of,
+            one_over_u_parallel_max: rb.one_over_u_parallel_max,
+            vnorm_mass,
+        },
         log: None,
     }
 }
@@ -78,14 +80,14 @@ fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
 
 /// A pair of a Monaghan floating-body build (`SELF`: from `self`): two fluid particles through
 /// [`fluid_pair`], or the non-conservative Riemann solver ([`nc_fluid_pair`]) with
-/// `RIEMANN_NC`; the others through [`floating_wall_pair`], whose `NC_CELIJ` term is that of
+/// `I_RIEMANN` 2; the others through [`floating_wall_pair`], whose `NC_CELIJ` term is that of
 /// the Riemann build's `celij`.
 #[inline(always)]
-fn monaghan_floating_pair<
+pub(crate) fn monaghan_floating_pair<
     K: Real,
     Kern: Kernel,
     V: Viscosity,
-    const RIEMANN_NC: bool,
+    const I_RIEMANN: i32,
     const SELF: bool,
 >(
     ctx: &mut AcCtx,
@@ -94,12 +96,12 @@ fn monaghan_floating_pair<
 ) {
     let pre = prelude::<K, Kern>(ctx, p, q);
     if q.i >= ctx.c.nb && q.j >= ctx.c.nb {
-        if RIEMANN_NC {
+        if I_RIEMANN == 2 {
             nc_fluid_pair::<K, V>(ctx, p, q, &pre);
         } else {
             fluid_pair::<K, V, SELF>(ctx, p, q, &pre);
         }
-    } else if RIEMANN_NC && !SELF {
+    } else if I_RIEMANN == 2 && !SELF {
         floating_wall_pair::<K, false, true>(ctx, p, q, &pre);
     } else {
         floating_wall_pair::<K, SELF, false>(ctx, p, q, &pre);
@@ -173,7 +175,7 @@ pub(crate) fn boundary_boundary<K: Real>(ctx: &mut AcCtx, p: &[Particle<K>], k: 
     let (pmi, pmj) = (p[i].pm, p[j].pm);
     if i >= nbfm {
         if j >= nbfm {
-            let (bi, bj) = (ctx.fb.body_of[i], ctx.fb.body_of[j]);
+            let (bi, bj) = (ctx.fb.bodies.body_of[i], ctx.fb.bodies.body_of[j]);
             if ctx.fb.x_friction.len() > 1 && bi != bj {
                 let (fx, fz) = monaghan_bc_fb(ctx, p, k);
                 let (ai, aj) = pair_mut(ctx.acc, i, j);
@@ -198,28 +200,5 @@ pub(crate) fn boundary_boundary<K: Real>(ctx: &mut AcCtx, p: &[Particle<K>], k: 
 
 /// 1 with floating bodies (`celij/self_BC_Monaghan_FloatingBodies_2D.f` with
 /// `monaghanBC_FloatingBodies_2D.f`): boundary–boundary pairs push bodies off walls and off
-/// each other (with friction); a body particle collects forces, not accelerations. With
-/// `RIEMANN_NC` the non-conservative Riemann build
-/// ([`super::riemann::MonaghanFloatingRiemannNc`]).
-#[derive(Debug, Clone, Copy)]
-pub struct MonaghanFloatingBc<const RIEMANN_NC: bool>;
-
-/// 1 with floating bodies, plain build.
-pub type MonaghanFloating = MonaghanFloatingBc<false>;
-
-impl<const RIEMANN_NC: bool> BoundaryTreatment for MonaghanFloatingBc<RIEMANN_NC> {
-    const IBC: i32 = 1;
-    const BOUNDARY_PAIRS: bool = true;
-    #[inline(always)]
-    fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
-        monaghan_floating_pair::<K, Kern, V, RIEMANN_NC, false>(ctx, p, q);
-    }
-    #[inline(always)]
-    fn pair_self<K: Real, Kern: Kernel, V: Viscosity>(
-        ctx: &mut AcCtx,
-        p: &[Particle<K>],
-        q: Pair<K>,
-    ) {
-        monaghan_floating_pair::<K, Kern, V, RIEMANN_NC, true>(ctx, p, q);
-    }
-}
+/// each other (with friction); a body particle collects forces, not accelerations.
+pub type MonaghanFloating = MonaghanBc<0, true>;

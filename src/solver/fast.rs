@@ -655,7 +655,7 @@ impl View<'_> {
                     if avx2 {
                         // SAFETY: AVX2 is checked by `sweep`; every live index is a sorted
                         // particle of this row's write range
-                        unsafe { scatter_avx2(&sums.nbr, live, off, out) };
+                        unsafe { scatter_avx2(&sums.nbr, idx, live.len(), off, out) };
                         continue;
                     }
                     for (l, &j) in live.iter().enumerate() {
@@ -914,24 +914,39 @@ unsafe fn list_avx2(
 }
 
 /// The neighbours' sums of one chunk added into their rows of `out`: `nbr[q][l]` into
-/// `out[live[l] - off][q]`. The 8 x 8 block is transposed in registers so that each
-/// neighbour's eight sums are added with one vector addition; every element receives the
-/// same single addition as in the scalar loop, so the bytes are the same.
+/// `out[idx[l] - off][q]` for the first `live` lanes. The 8 x 8 block is transposed in
+/// registers so that each neighbour's eight sums are added with one vector addition; every
+/// element receives the same single addition as in the scalar loop, so the bytes are the
+/// same. All eight lanes are written, the lanes past `live` into a scratch row, so that the
+/// loop has no exit that depends on the neighbour count.
 ///
 /// # Safety
-/// The CPU has AVX2; `live` holds at most [`LANES`] indices, each `off` or more and below
-/// `off + out.len()`.
+/// The CPU has AVX2; `live` is at most [`LANES`], and each of the first `live` indices is
+/// `off` or more and below `off + out.len()`.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn scatter_avx2(nbr: &[[f32; LANES]; 8], live: &[u32], off: usize, out: &mut [[f32; 8]]) {
+unsafe fn scatter_avx2(
+    nbr: &[[f32; LANES]; 8],
+    idx: &[u32; LANES],
+    live: usize,
+    off: usize,
+    out: &mut [[f32; 8]],
+) {
     use std::arch::x86_64::*;
     let rows: [__m256; 8] = std::array::from_fn(|q| _mm256_loadu_ps(nbr[q].as_ptr()));
     // column l of the block: the eight sums of neighbour l
     let col = transpose8(rows);
-    debug_assert!(live.len() <= LANES);
-    for (c, &j) in col.iter().zip(live) {
-        let o = out[j as usize - off].as_mut_ptr();
+    debug_assert!(live <= LANES);
+    debug_assert!(idx[..live]
+        .iter()
+        .all(|&j| j as usize >= off && (j as usize) < off + out.len()));
+    let mut scratch = [0.0f32; 8];
+    let (base, sink) = (out.as_mut_ptr(), scratch.as_mut_ptr());
+    for (l, c) in col.iter().enumerate() {
+        // a live lane's row (in bounds, above), or the scratch row: a select, not a branch
+        let row = base.wrapping_add((idx[l] as usize).wrapping_sub(off)) as *mut f32;
+        let o = if l < live { row } else { sink };
         _mm256_storeu_ps(o, _mm256_add_ps(_mm256_loadu_ps(o), *c));
     }
 }

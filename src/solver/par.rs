@@ -55,10 +55,11 @@ where
 /// A run alternates parallel loops with short serial stretches (tens of microseconds: the
 /// sort's prefix, the time step, the outputs). A rayon thread that finds no work for a few
 /// microseconds goes to sleep, and waking it costs some 30 µs on a virtual machine, longer
-/// than many of the loops it is woken for: on two threads a small case lost a fifth of its
-/// time so. Here the other threads wait for work by polling for it ([`rayon::yield_now`])
-/// instead, until `f` returns (or panics). Nothing of the arithmetic changes: which thread
-/// takes a block never changes a value. With one thread, `f` just runs.
+/// than many of the loops it is woken for (the fast engine on Case1 to 0.5 s, two threads:
+/// 3.40–3.51 s so, 3.12–3.26 s awake). Here the other threads wait for work by polling for
+/// it ([`rayon::yield_now`]) instead, until `f` returns (or panics). Nothing of the
+/// arithmetic changes: which thread takes a block never changes a value. With one thread,
+/// `f` just runs.
 pub fn awake<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     if rayon::current_num_threads() < 2 {
         return rayon::scope(|_| f());
@@ -108,7 +109,7 @@ mod tests {
     }
 
     #[test]
-    fn awake_runs_f_once_and_its_loops_on_every_thread() {
+    fn awake_runs_f_once_and_returns_its_result() {
         for threads in [1, 2, 3] {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)

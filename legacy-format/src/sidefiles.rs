@@ -43,7 +43,7 @@ fn parse_answer_and_records<R: SideRecord>(
     let first_answer = r.int(answer)?;
     let mut recs = Vec::new();
     if first_answer == 1 || !only_if_one {
-        while !rest_blank(&r) {
+        while !r.rest_is_blank() {
             recs.push(R::read(&mut r)?);
         }
     }
@@ -160,11 +160,6 @@ impl SideRecord for GateRecord {
             t_gate: r.real("tgate expects a real")?,
         })
     }
-}
-
-/// True when only blank lines remain.
-fn rest_blank(r: &ListReader) -> bool {
-    r.rest_is_blank()
 }
 
 /// One rectangular obstacle of `obstacle` (trapezoids write nothing).
@@ -406,7 +401,7 @@ impl<K: FortranReal> FloatingBodiesFile<K> {
         };
         let mut bodies = Vec::new();
         if first_answer == 1 {
-            while !rest_blank(&r) {
+            while !r.rest_is_blank() {
                 let num_fb = r.int("num_FB expects an integer")?;
                 let big_mass = r.real("bigMass expects a real")?;
                 let big_inertia_yy = r.real("bigInertiaYY expects a real")?;

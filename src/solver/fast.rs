@@ -574,7 +574,7 @@ impl View<'_> {
         let ncx = e.ncx;
         // the padding particle, far from everything: it fills the lanes after the last neighbour
         let pad = e.idx.len() as u32;
-        let mut nbr: Vec<u32> = Vec::new();
+        let mut nbr = Listed::default();
         let (xs, zs, bs) = (&e.x[..], &e.z[..], &e.bnd[..]);
         let cols = e.columns();
         let (mut vd, mut evals) = (f32::MIN, 0u64);
@@ -610,11 +610,11 @@ impl View<'_> {
                         let drx = xi - xj;
                         let drz = zi - zj;
                         let rr2 = drx * drx + drz * drz;
-                        nbr[n] = j;
+                        (nbr.idx[n], nbr.dx[n], nbr.dz[n]) = (j, drx, drz);
                         n += ((rr2 < reach2) & (rr2 > 1.0e-18) & ((bi & bj) == 0)) as usize;
                     }
                 }
-                nbr[n..n + LANES].fill(pad);
+                nbr.pad(n, pad);
                 if n == 0 {
                     continue;
                 }
@@ -630,17 +630,19 @@ impl View<'_> {
                     vd: [f32::MIN; LANES],
                 };
                 for s0 in (0..n).step_by(LANES) {
-                    let idx: &[u32; LANES] = nbr[s0..s0 + LANES].try_into().expect("padded");
+                    let idx: &[u32; LANES] = nbr.idx[s0..s0 + LANES].try_into().expect("padded");
                     #[cfg(target_arch = "x86_64")]
                     // SAFETY: AVX2 is checked by `sweep`; the indices are sorted particles or
                     // the padding particle, all inside every padded column
-                    let lanes = if avx2 {
+                    let mut lanes = if avx2 {
                         unsafe { lanes_of_avx2(&cols, idx, self.vort) }
                     } else {
                         lanes_of(&cols, idx)
                     };
                     #[cfg(not(target_arch = "x86_64"))]
-                    let lanes = lanes_of(&cols, idx);
+                    let mut lanes = lanes_of(&cols, idx);
+                    lanes.c[0].copy_from_slice(&nbr.dx[s0..s0 + LANES]);
+                    lanes.c[1].copy_from_slice(&nbr.dz[s0..s0 + LANES]);
                     if avx2 {
                         #[cfg(target_arch = "x86_64")]
                         // SAFETY: the CPU has AVX2 (checked by `sweep`)
@@ -684,7 +686,8 @@ fn lane_sum(s: &[f32; LANES]) -> f32 {
 /// Eight neighbours of one home particle, copied into lanes.
 #[derive(Clone, Copy, Default)]
 struct Lanes {
-    /// the columns of [`Columns`], lane by lane
+    /// the columns of [`Columns`], lane by lane, but for the first two: the differences
+    /// `xi - xj` and `zi - zj` the listing computed ([`Listed`])
     c: [[f32; LANES]; NCOL],
     bnd: [u32; LANES],
 }
@@ -696,6 +699,36 @@ struct Home<'a> {
     pi: Particle<f32>,
     /// 1 for a boundary particle
     bi: u32,
+}
+
+/// The neighbours of one home particle as the listing of [`View::row`] writes them: their
+/// sorted indices and the differences of their coordinates from the home particle's, the
+/// same `f32` values as the distance test's, so that the lanes need not gather x and z.
+#[derive(Default)]
+struct Listed {
+    idx: Vec<u32>,
+    dx: Vec<f32>,
+    dz: Vec<f32>,
+}
+
+impl Listed {
+    fn len(&self) -> usize {
+        self.idx.len()
+    }
+
+    fn resize(&mut self, m: usize, pad: u32) {
+        self.idx.resize(m, pad);
+        self.dx.resize(m, f32::MAX);
+        self.dz.resize(m, f32::MAX);
+    }
+
+    /// The `LANES` entries after the last neighbour: the padding particle, far away (its
+    /// squared distance infinite, never inside the reach).
+    fn pad(&mut self, n: usize, pad: u32) {
+        self.idx[n..n + LANES].fill(pad);
+        self.dx[n..n + LANES].fill(f32::MAX);
+        self.dz[n..n + LANES].fill(f32::MAX);
+    }
 }
 
 /// What [`pairs`] adds into: the home particle's sums lane by lane, the neighbours' sums of
@@ -731,8 +764,7 @@ fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut Lan
     let side_i = side(bi);
     for l in 0..LANES {
         let pj = sorted_particle(std::array::from_fn(|k| ln.c[k][l]));
-        let drx = pi.x - pj.x;
-        let drz = pi.z - pj.z;
+        let (drx, drz) = (ln.c[0][l], ln.c[1][l]);
         let rr2 = drx * drx + drz * drz;
         let (pre, v) =
             prelude_of::<f32, Kern>(&c, pi, &pj, drx, drz, rr2, |_, fx, fz| (fx, fz, fx, fz));
@@ -824,14 +856,15 @@ fn sorted_particle([x, z, u, w, rho, p, pm, cs, pr, pvol]: [f32; NCOL]) -> Parti
     }
 }
 
-/// The sorted particles `idx` copied into lanes.
+/// The records and boundary flags of the sorted particles `idx` copied into lanes (the
+/// first two lanes, the differences, are the listing's).
 #[inline(always)]
 fn lanes_of(cols: &Columns<'_>, idx: &[u32; LANES]) -> Lanes {
     let mut ln = Lanes::default();
     for (l, &j) in idx.iter().enumerate() {
         let j = j as usize;
-        for (lane, v) in ln.c.iter_mut().zip(cols.particle(j)) {
-            lane[l] = v;
+        for (lane, v) in ln.c[2..].iter_mut().zip(&cols.rec[j].0) {
+            lane[l] = *v;
         }
         ln.bnd[l] = cols.bnd[j];
     }
@@ -859,12 +892,12 @@ const PACK: [[u32; LANES]; 256] = {
 
 /// The listing of [`View::row`] over candidates `a..b` in AVX2, eight at a time: the same
 /// distance test (`f32` differences, squares and sum), the indices of those inside the reach
-/// packed into `nbr` from `n` on. Returns the new count.
+/// packed into `nbr.idx` from `n` on, their differences `xi - xj` and `zi - zj` into
+/// `nbr.dx` and `nbr.dz` by the same permutation. Returns the new count.
 ///
 /// # Safety
 /// The CPU has AVX2 and POPCNT (the count of the packed lanes); the columns hold `b + LANES`
-/// particles or more; `nbr` holds
-/// `n + (b - a) + LANES` indices or more.
+/// particles or more; each of `nbr`'s lists holds `n + (b - a) + LANES` entries or more.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,popcnt")]
 #[allow(clippy::too_many_arguments)]
@@ -876,7 +909,7 @@ unsafe fn list_avx2(
     b: usize,
     (xi, zi, bi): (f32, f32, u32),
     reach2: f32,
-    nbr: &mut [u32],
+    nbr: &mut Listed,
     mut n: usize,
 ) -> usize {
     use std::arch::x86_64::*;
@@ -904,9 +937,12 @@ unsafe fn list_avx2(
         let perm = _mm256_loadu_si256(PACK[m as usize].as_ptr() as *const __m256i);
         let idx = _mm256_add_epi32(_mm256_set1_epi32(j as i32), iota);
         _mm256_storeu_si256(
-            nbr.as_mut_ptr().add(n) as *mut __m256i,
+            nbr.idx.as_mut_ptr().add(n) as *mut __m256i,
             _mm256_permutevar8x32_epi32(idx, perm),
         );
+        let (pdx, pdz) = (nbr.dx.as_mut_ptr().add(n), nbr.dz.as_mut_ptr().add(n));
+        _mm256_storeu_ps(pdx, _mm256_permutevar8x32_ps(drx, perm));
+        _mm256_storeu_ps(pdz, _mm256_permutevar8x32_ps(drz, perm));
         n += m.count_ones() as usize;
         j += LANES;
     }
@@ -951,9 +987,9 @@ unsafe fn scatter_avx2(
     }
 }
 
-/// [`lanes_of`] in AVX2: x, z and, where the pairs sum the vorticity (`vort`, the only term
-/// that reads it), the boundary flag gathered (one instruction each), the eight records
-/// loaded and transposed into the other eight lanes.
+/// [`lanes_of`] in AVX2: where the pairs sum the vorticity (`vort`, the only term that
+/// reads it), the boundary flag gathered (one instruction), the eight records loaded and
+/// transposed into their eight lanes.
 ///
 /// # Safety
 /// The CPU has AVX2, and every index of `idx` is below the length of every column.
@@ -965,8 +1001,6 @@ unsafe fn lanes_of_avx2(cols: &Columns<'_>, idx: &[u32; LANES], vort: bool) -> L
     debug_assert!(idx.iter().all(|&j| (j as usize) < cols.rec.len()));
     let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
     let mut ln = Lanes::default();
-    ln.c[0] = gather8(cols.x, vi);
-    ln.c[1] = gather8(cols.z, vi);
     if vort {
         ln.bnd = gather8_u32(cols.bnd, vi);
     }
@@ -1016,24 +1050,10 @@ unsafe fn transpose8(r: [std::arch::x86_64::__m256; 8]) -> [std::arch::x86_64::_
     ]
 }
 
-/// `v[vi[l]]` for the eight lanes.
+/// `v[vi[l]]` for the eight lanes of a `u32` column.
 ///
 /// # Safety
 /// The CPU has AVX2 and every lane of `vi` indexes `v`.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-#[inline]
-unsafe fn gather8(v: &[f32], vi: std::arch::x86_64::__m256i) -> [f32; LANES] {
-    use std::arch::x86_64::{_mm256_i32gather_ps, _mm256_storeu_ps};
-    let mut o = [0.0f32; LANES];
-    _mm256_storeu_ps(o.as_mut_ptr(), _mm256_i32gather_ps::<4>(v.as_ptr(), vi));
-    o
-}
-
-/// [`gather8`] of a `u32` column.
-///
-/// # Safety
-/// As [`gather8`].
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]

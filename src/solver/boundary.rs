@@ -123,15 +123,29 @@ pub(crate) fn prelude_of<K: Real, Kern: Kernel>(
     (pre, vd)
 }
 
+/// Which fluid pair of [`pair_sums`]: every build's but one, or one of the two that the
+/// Monaghan floating-body build's routines (`celij`/`self_BC_Monaghan_FloatingBodies_2D.f`)
+/// differ in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum FluidPair {
+    /// the Dalrymple builds' and every other Monaghan build's
+    Plain,
+    /// the Monaghan floating-body `celij`: j's XSPH term weighed with `pm(j)`
+    FloatingCelij,
+    /// the Monaghan floating-body `self`: i's energy with j's viscous term (`term2j`)
+    FloatingSelf,
+}
+
 /// Pressure, CSPH gradients, viscosity, energy, continuity, XSPH and vorticity of a pair
-/// (the whole Dalrymple interaction, and Monaghan's fluid–fluid one).
+/// (the whole Dalrymple interaction, and Monaghan's fluid–fluid one, `variant` of it).
 #[inline(always)]
-fn full_pair<K: Real, V: Viscosity, const FB: bool>(
+pub(crate) fn full_pair<K: Real, V: Viscosity, const FB: bool>(
     ctx: &mut AcCtx,
     p: &[Particle<K>],
     i: usize,
     j: usize,
     pre: &Prelude<K>,
+    variant: FluidPair,
 ) {
     let (pi, pj) = (&p[i], &p[j]);
     let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
@@ -143,7 +157,7 @@ fn full_pair<K: Real, V: Viscosity, const FB: bool>(
         None
     };
     pair_sums::<K, V, FB>(
-        ctx.c, ctx.vort, pi, pj, i, j, pre, ai, aj, grads, tau_i, tau_j,
+        ctx.c, ctx.vort, pi, pj, i, j, pre, ai, aj, grads, tau_i, tau_j, variant,
     );
 }
 
@@ -165,6 +179,7 @@ pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
     grads: Option<(&mut [f32; 8], &mut [f32; 8])>,
     tau_i: &[f32; 3],
     tau_j: &[f32; 3],
+    variant: FluidPair,
 ) {
     let t = &pre.t;
     let p_v = pre.p_v;
@@ -201,14 +216,19 @@ pub(crate) fn pair_sums<K: Real, V: Viscosity, const FB: bool>(
         csph_gradients(gi, gj, t, pi.pvol, pj.pvol, d);
     }
     let (term2i, term2j) = V::pair(c, t, ai, aj, tau_i, tau_j);
+    let (term2_ate_i, pm_xsph_j) = match variant {
+        FluidPair::Plain => (term2i, pmi),
+        FluidPair::FloatingCelij => (term2i, pmj),
+        FluidPair::FloatingSelf => (term2j, pmi),
+    };
     let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);
     let term1j = (0.5 * p_v) * (frxj * dux + frzj * duz);
-    ai.ate += pmj * (term1i + term2i);
+    ai.ate += pmj * (term1i + term2_ate_i);
     aj.ate += pmi * (term1j + term2j);
     ai.ar += pmj * (dux * frxi + duz * frzi);
     aj.ar += pmi * (dux * frxj + duz * frzj);
     let vort = vort && i >= c.nb && j >= c.nb;
-    xsph_vorticity(ai, aj, t, pre.wab, pmi, pi.rho, pj.rho, vort);
+    xsph_vorticity(ai, aj, t, pre.wab, pm_xsph_j, pi.rho, pj.rho, vort);
 }
 
 /// 2: Dalrymple (dynamic boundary particles); with floating bodies (`FB`,
@@ -228,7 +248,7 @@ impl<const FB: bool> BoundaryTreatment for DalrympleBc<FB> {
     #[inline(always)]
     fn pair<K: Real, Kern: Kernel, V: Viscosity>(ctx: &mut AcCtx, p: &[Particle<K>], q: Pair<K>) {
         let pre = prelude::<K, Kern>(ctx, p, q);
-        full_pair::<K, V, FB>(ctx, p, q.i, q.j, &pre);
+        full_pair::<K, V, FB>(ctx, p, q.i, q.j, &pre, FluidPair::Plain);
     }
 }
 
@@ -537,7 +557,7 @@ fn monaghan_pair<
             if I_RIEMANN == 2 {
                 nc_fluid_pair::<K, V>(ctx, p, q, &pre);
             } else {
-                full_pair::<K, V, false>(ctx, p, i, j, &pre);
+                full_pair::<K, V, false>(ctx, p, i, j, &pre, FluidPair::Plain);
             }
         } else if i >= nb {
             let (fx, fz) = monaghan_bc(ctx, p, k);

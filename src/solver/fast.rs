@@ -29,7 +29,7 @@
 //! [`check`] before a file is written.
 
 use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, Pair, PairConsts};
-use super::boundary::{pair_sums, prelude_of};
+use super::boundary::{pair_sums, prelude_of, FluidPair};
 use super::getdata::Config;
 use super::kernels::{Kernel, KernelConsts};
 use super::par::PAR_MIN;
@@ -783,6 +783,7 @@ fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut Lan
             None,
             &zero_tau,
             &zero_tau,
+            FluidPair::Plain,
         );
         // the mask applied to the bits (a select, never a conditional store: masked stores
         // are slow, and a padding lane may hold NaN, which a multiplication by 0 keeps)

@@ -8,11 +8,13 @@
 //! [`super::conservative::MonaghanFloatingConservative`].
 
 use super::ac::{AcCtx, Pair};
-use super::boundary::{monaghan_bc_fb, prelude, Contact, FbBodies, FbSweep, MonaghanBc, Prelude};
+use super::boundary::{
+    full_pair, monaghan_bc_fb, prelude, Contact, FbBodies, FbSweep, FluidPair, MonaghanBc, Prelude,
+};
 use super::kernels::Kernel;
 use super::moving::RigidBodies;
-use super::pair::{csph_gradients, wall_visc, xsph_vorticity};
-use super::particles::{pair_mut, Acc, Particle};
+use super::pair::wall_visc;
+use super::particles::{pair_mut, Particle};
 use super::real::Real;
 use super::riemann::nc_fluid_pair;
 use super::viscosity::Viscosity;
@@ -39,47 +41,8 @@ pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
     }
 }
 
-/// The fluid–fluid interaction of the Monaghan floating-body build. Its `celij` scatters
-/// the XSPH term of `j` with `pm(j)`, its `self` the energy of `i` with `term2j`
-/// (`SELF` selects which).
-#[inline(always)]
-fn fluid_pair<K: Real, V: Viscosity, const SELF: bool>(
-    ctx: &mut AcCtx,
-    p: &[Particle<K>],
-    q: Pair<K>,
-    pre: &Prelude<K>,
-) {
-    let (i, j) = (q.i, q.j);
-    let (pi, pj) = (&p[i], &p[j]);
-    let c = ctx.c;
-    let t = &pre.t;
-    let p_v = pre.p_v;
-    let (pmi, pmj) = (t.pmi, t.pmj);
-    let (frxi, frzi, frxj, frzj) = (t.frxi, t.frzi, t.frxj, t.frzj);
-    let (dux, duz) = (t.dux, t.duz);
-    let (ai, aj): (&mut Acc, &mut Acc) = pair_mut(ctx.acc, i, j);
-    ai.ax -= (pmj * p_v) * frxi;
-    ai.az -= (pmj * p_v) * frzi;
-    aj.ax += (pmi * p_v) * frxj;
-    aj.az += (pmi * p_v) * frzj;
-    if V::SPS {
-        let d = [dux, duz, pi.rho - pj.rho, pi.te - pj.te];
-        let (ci, cj) = pair_mut(ctx.corr, i, j);
-        csph_gradients(&mut ci.grad, &mut cj.grad, t, pi.pvol, pj.pvol, d);
-    }
-    let (term2i, term2j) = V::pair(c, t, ai, aj, &ctx.tau[i], &ctx.tau[j]);
-    ai.ar += pmj * (dux * frxi + duz * frzi);
-    aj.ar += pmi * (dux * frxj + duz * frzj);
-    let term1i = (0.5 * p_v) * (frxi * dux + frzi * duz);
-    let term1j = (0.5 * p_v) * (frxj * dux + frzj * duz);
-    ai.ate += pmj * (term1i + if SELF { term2j } else { term2i });
-    aj.ate += pmi * (term1j + term2j);
-    let pm_xsph_j = if SELF { pmi } else { pmj };
-    xsph_vorticity(ai, aj, t, pre.wab, pm_xsph_j, pi.rho, pj.rho, ctx.vort);
-}
-
 /// A pair of a Monaghan floating-body build (`SELF`: from `self`): two fluid particles through
-/// [`fluid_pair`], or the non-conservative Riemann solver ([`nc_fluid_pair`]) with
+/// [`full_pair`] (the variant of its `celij` or `self`), or the non-conservative Riemann solver ([`nc_fluid_pair`]) with
 /// `I_RIEMANN` 2; the others through [`floating_wall_pair`], whose `NC_CELIJ` term is that of
 /// the Riemann build's `celij`.
 #[inline(always)]
@@ -99,7 +62,12 @@ pub(crate) fn monaghan_floating_pair<
         if I_RIEMANN == 2 {
             nc_fluid_pair::<K, V>(ctx, p, q, &pre);
         } else {
-            fluid_pair::<K, V, SELF>(ctx, p, q, &pre);
+            let variant = if SELF {
+                FluidPair::FloatingSelf
+            } else {
+                FluidPair::FloatingCelij
+            };
+            full_pair::<K, V, false>(ctx, p, q.i, q.j, &pre, variant);
         }
     } else if I_RIEMANN == 2 && !SELF {
         floating_wall_pair::<K, false, true>(ctx, p, q, &pre);

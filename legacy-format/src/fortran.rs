@@ -133,9 +133,82 @@ fn e_w_d<T: Into<f64> + LowerExp + Copy>(x: T, w: usize, d: usize) -> String {
     s
 }
 
-/// Appends `E16.8` of a REAL(4) to `out` (the same text as [`e16_8_f32`]).
+/// Appends `E16.8` of a REAL(4) to `out` (the same text as [`e16_8_f32`]). Most values take
+/// [`e16_8_digits_f32`]'s arithmetic path; zeros, non-finite values and the rare values whose
+/// ninth digit lies within 1e-6 of a tie take Rust's exact `{:e}`.
 pub fn push_e16_8_f32(out: &mut String, x: f32) {
-    push_e_w_d(out, x, 16, 8)
+    let Some((digits, e)) = e16_8_digits_f32(x) else {
+        return push_e_w_d(out, x, 16, 8);
+    };
+    // ` 0.dddddddE+ee` (15 characters) or `-0.dddddddE-ee` (16): |e| <= 39 for a REAL(4)
+    let mut b = *b"  0.00000000E+00";
+    let mut d = digits;
+    for c in b[4..12].iter_mut().rev() {
+        *c = b'0' + (d % 10) as u8;
+        d /= 10;
+    }
+    if x < 0.0 {
+        b[1] = b'-';
+    }
+    if e < 0 {
+        b[13] = b'-';
+    }
+    let a = e.unsigned_abs();
+    (b[14], b[15]) = (b'0' + (a / 10) as u8, b'0' + (a % 10) as u8);
+    out.push_str(std::str::from_utf8(&b).unwrap_or_default());
+}
+
+/// `10^n` for `n` in -52..=52 (the exponents a REAL(4) needs), each the nearest f64.
+const POW10: [f64; 105] = [
+    1e-52, 1e-51, 1e-50, 1e-49, 1e-48, 1e-47, 1e-46, 1e-45, 1e-44, 1e-43, 1e-42, 1e-41, 1e-40,
+    1e-39, 1e-38, 1e-37, 1e-36, 1e-35, 1e-34, 1e-33, 1e-32, 1e-31, 1e-30, 1e-29, 1e-28, 1e-27,
+    1e-26, 1e-25, 1e-24, 1e-23, 1e-22, 1e-21, 1e-20, 1e-19, 1e-18, 1e-17, 1e-16, 1e-15, 1e-14,
+    1e-13, 1e-12, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1,
+    1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18,
+    1e19, 1e20, 1e21, 1e22, 1e23, 1e24, 1e25, 1e26, 1e27, 1e28, 1e29, 1e30, 1e31, 1e32, 1e33, 1e34,
+    1e35, 1e36, 1e37, 1e38, 1e39, 1e40, 1e41, 1e42, 1e43, 1e44, 1e45, 1e46, 1e47, 1e48, 1e49, 1e50,
+    1e51, 1e52,
+];
+
+/// The eight digits (10,000,000 to 99,999,999) and the exponent of `x`'s `0.dddddddd E e`
+/// form, rounded to nearest with ties to even as `{:.7e}` does, for a finite non-zero REAL(4);
+/// `None` where this arithmetic cannot tell: zero, NaN, infinities, and a ninth digit within
+/// 1e-6 of a tie. The REAL(4) is exact in f64, and `x * 10^(7-k)` (below 1e8) is computed with
+/// a relative error under 3e-16 (the power's rounding and the product's), an absolute one
+/// under 3e-8: far inside the 1e-6 margin, so outside it the rounded integer is the exact one.
+fn e16_8_digits_f32(x: f32) -> Option<(u32, i32)> {
+    let v = f64::from(x).abs();
+    if !(v.is_finite() && v > 0.0) {
+        return None;
+    }
+    // floor(log10 v) is floor(e2 log10 2) or one more, e2 the binary exponent (78913 / 2^18
+    // is log10 2 to 6e-7, exact enough for |e2| < 1100)
+    let e2 = ((v.to_bits() >> 52) as i32) - 1023;
+    let mut k = (e2 * 78913) >> 18;
+    let scaled = |k: i32| v * POW10[(7 - k + 52).clamp(0, 104) as usize];
+    let mut s = scaled(k);
+    if s >= 1e8 {
+        k += 1;
+        s = scaled(k);
+    } else if s < 1e7 {
+        k -= 1;
+        s = scaled(k);
+    }
+    if !(1e7..1e8).contains(&s) {
+        return None;
+    }
+    // the truncation is the floor (s is positive), without a call to libm's floor
+    let f = s as u32;
+    let frac = s - f64::from(f);
+    if (frac - 0.5).abs() < 1e-6 {
+        return None;
+    }
+    let mut r = f + (frac > 0.5) as u32;
+    if r == 100_000_000 {
+        r = 10_000_000;
+        k += 1;
+    }
+    Some((r, k + 1))
 }
 
 /// `E16.8` of a REAL(4).
@@ -348,6 +421,9 @@ pub trait FortranReal:
 impl FortranReal for f32 {
     const LIST_DIGITS: usize = 9;
     const LIST_EXP_DIGITS: usize = 2;
+    fn push_e16_8(self, out: &mut String) {
+        push_e16_8_f32(out, self)
+    }
     fn item<'a>(self) -> Item<'a> {
         Item::R4(self)
     }
@@ -377,6 +453,17 @@ mod tests {
             list_record(&[Item::I(1), Item::I(2)]),
             "           1           2"
         );
+    }
+
+    #[test]
+    fn the_arithmetic_path_takes_ordinary_values_and_leaves_ties() {
+        assert_eq!(e16_8_digits_f32(1.5), Some((15_000_000, 1)));
+        assert_eq!(e16_8_digits_f32(-0.012_345_678), Some((12_345_678, -1)));
+        assert_eq!(e16_8_digits_f32(1e-45), Some((14_012_985, -44)));
+        // 1.00390625: the ninth digit an exact tie, left to the exact path
+        assert_eq!(e16_8_digits_f32(257.0 / 256.0), None);
+        assert_eq!(e16_8_digits_f32(0.0), None);
+        assert_eq!(e16_8_digits_f32(f32::NAN), None);
     }
 
     /// `Ew.d` as the rule says it, with `format!` at every step: the reference for the
@@ -427,12 +514,30 @@ mod tests {
             -f32::INFINITY,
         ]);
         f32s.extend((0..200_000).map(|_| f32::from_bits((next() >> 32) as u32)));
+        // exact ninth-digit ties of the fractional kind (257/256 = 1.00390625 and the like),
+        // every power of ten a REAL(4) reaches with its neighbours, and numbers that round up
+        // to the next decade (9.99999995 and the like)
+        f32s.extend((1..20_000).map(|n| (2 * n + 1) as f32 / 256.0));
+        f32s.extend((1..20_000).map(|n| (2 * n + 1) as f32 / 2048.0));
+        for k in -45..=38 {
+            let p = 10f64.powi(k) as f32;
+            let b = p.to_bits();
+            f32s.extend((b.saturating_sub(3)..b + 4).map(f32::from_bits));
+            let q = (10f64.powi(k) * 0.999_999_995) as f32;
+            f32s.extend((q.to_bits() - 3..q.to_bits() + 4).map(f32::from_bits));
+        }
+        // a million more, every exponent alike
+        f32s.extend((0..1_000_000).map(|_| f32::from_bits((next() >> 33) as u32)));
+        f32s.extend((0..1_000_000).map(|_| -f32::from_bits((next() >> 33) as u32)));
         for x in f32s {
             let want = e_w_d_reference(x, 16, 8);
             assert_eq!(e16_8_f32(x), want, "{x:e}");
             let mut s = String::from("|");
             push_e16_8_f32(&mut s, x);
-            assert_eq!(&s[1..], want);
+            assert_eq!(&s[1..], want, "{x:e}");
+            let mut s = String::new();
+            x.push_e16_8(&mut s);
+            assert_eq!(s, want, "{x:e}");
         }
         let mut f64s: Vec<f64> = vec![1e100, -1e-100, 1e300, 5e-324, f64::MAX];
         f64s.extend((0..100_000).map(|_| f64::from_bits(next())));

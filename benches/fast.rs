@@ -67,15 +67,20 @@ fn generated(deck: &str, tag: &str) -> PathBuf {
 }
 
 fn timed(dir: &Path, threads: usize, opts: &RunOptions) -> (f64, RunStats) {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap();
     let t = Instant::now();
-    let st = pool
-        .install(|| run_with_stats(dir, opts))
-        .expect("the solver run failed");
-    (t.elapsed().as_secs_f64(), st)
+    let st = if threads == rayon::current_num_threads() {
+        run_with_stats(dir, opts)
+    } else {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| run_with_stats(dir, opts))
+    };
+    (
+        t.elapsed().as_secs_f64(),
+        st.expect("the solver run failed"),
+    )
 }
 
 fn name(e: Engine) -> &'static str {

@@ -118,6 +118,24 @@ fn widen(r: (f64, f64)) -> (f64, f64) {
     }
 }
 
+/// The colour bar's range for `field` from the fluid's finite values (`None`: there are none).
+fn colour_range(field: Field, range: Option<(f64, f64)>) -> (f64, f64) {
+    match (field, range) {
+        (_, None) => (0.0, 1.0),
+        // vorticity turns both ways: a range symmetric about 0
+        (Field::Vorticity, Some((a, b))) => {
+            let m = a.abs().max(b.abs());
+            widen((-m, m))
+        }
+        // a speed is never negative: a fluid at rest gets 0 to 1 m/s, not -1 to 1
+        (Field::Speed, Some(r)) => {
+            let (lo, hi) = widen(r);
+            (lo.max(0.0), hi)
+        }
+        (_, Some(r)) => widen(r),
+    }
+}
+
 /// Tick labels with as many decimals as the tick step needs.
 fn tick_label(v: f64, span: f64) -> String {
     let step = span / 8.0;
@@ -194,15 +212,7 @@ pub fn frame_png(
     };
     let zr = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts[i].z)).unwrap_or(xr);
     let range = finite_range((0..run.np).filter(|&i| fluid(i)).map(|i| values[i]));
-    let (vmin, vmax) = match (field, range) {
-        (_, None) => (0.0, 1.0),
-        // vorticity turns both ways: a range symmetric about 0
-        (Field::Vorticity, Some((a, b))) => {
-            let m = a.abs().max(b.abs());
-            widen((-m, m))
-        }
-        (_, Some(r)) => widen(r),
-    };
+    let (vmin, vmax) = colour_range(field, range);
     let diverging = DerivedColorMap::new(&[
         RGBColor(59, 76, 192),
         RGBColor(221, 221, 221),
@@ -667,5 +677,13 @@ mod tests {
             Some((-2.0, 1.0))
         );
         assert_eq!(widen((0.0, 0.0)), (-1.0, 1.0));
+        assert_eq!(colour_range(Field::Speed, Some((0.0, 0.0))), (0.0, 1.0));
+        assert_eq!(colour_range(Field::Speed, Some((0.5, 2.0))), (0.5, 2.0));
+        assert_eq!(
+            colour_range(Field::Vorticity, Some((-1.0, 3.0))),
+            (-3.0, 3.0)
+        );
+        assert_eq!(colour_range(Field::Pressure, Some((0.0, 0.0))), (-1.0, 1.0));
+        assert_eq!(colour_range(Field::Density, None), (0.0, 1.0));
     }
 }

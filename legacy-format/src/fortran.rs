@@ -140,7 +140,7 @@ pub fn push_e16_8_f32(out: &mut String, x: f32) {
     let Some((digits, e)) = e16_8_digits_f32(x) else {
         return push_e_w_d(out, x, 16, 8);
     };
-    // ` 0.dddddddE+ee` (15 characters) or `-0.dddddddE-ee` (16): |e| <= 39 for a REAL(4)
+    // `  0.ddddddddE+ee` or ` -0.ddddddddE-ee`, 16 characters: -44 <= e <= 39 for a REAL(4)
     let mut b = *b"  0.00000000E+00";
     let mut d = digits;
     for c in b[4..12].iter_mut().rev() {
@@ -182,7 +182,8 @@ fn e16_8_digits_f32(x: f32) -> Option<(u32, i32)> {
         return None;
     }
     // floor(log10 v) is floor(e2 log10 2) or one more, e2 the binary exponent (78913 / 2^18
-    // is log10 2 to 6e-7, exact enough for |e2| < 1100)
+    // is log10 2 to 8e-7, exact enough for the |e2| <= 149 of a REAL(4); one step below
+    // corrects either way)
     let e2 = ((v.to_bits() >> 52) as i32) - 1023;
     let mut k = (e2 * 78913) >> 18;
     let scaled = |k: i32| v * POW10[(7 - k + 52).clamp(0, 104) as usize];

@@ -11,9 +11,10 @@
 //! - every pair is evaluated once, with a half stencil (the later particles of its own cell,
 //!   the cell East of it, the three cells above it: two contiguous runs of the sorted arrays),
 //!   and its sums are added into both particles: the candidates of a particle that lie
-//!   inside the reach are listed first (indices only, without a branch), then evaluated
-//!   eight at a time in vector lanes (AVX2 where the CPU has it: x, z and the flag gathered,
-//!   the records loaded and transposed), the particle's own sums kept in the lanes until its
+//!   inside the reach are listed first (their indices and coordinate differences, without a
+//!   branch), then evaluated eight at a time in vector lanes (AVX2 where the CPU has it: the
+//!   differences loaded from the listing, the flag gathered when the vorticity needs it, the
+//!   records loaded and transposed), the particle's own sums kept in the lanes until its
 //!   last neighbour, the neighbours' sums transposed back and added one vector each;
 //! - the rows of cells are swept in two phases, the even rows on all threads at once, then the
 //!   odd ones: a home row writes only into itself and the row above, so rows swept together

@@ -42,9 +42,9 @@ pub fn fb_sweep<K>(rb: &mut RigidBodies<K>, vnorm_mass: f32) -> FbSweep<'_> {
 }
 
 /// A pair of a Monaghan floating-body build (`SELF`: from `self`): two fluid particles through
-/// [`full_pair`] (the variant of its `celij` or `self`), or the non-conservative Riemann solver ([`nc_fluid_pair`]) with
-/// `I_RIEMANN` 2; the others through [`floating_wall_pair`], whose `NC_CELIJ` term is that of
-/// the Riemann build's `celij`.
+/// [`full_pair`] (the variant of its `celij` or `self`), or the non-conservative Riemann
+/// solver ([`nc_fluid_pair`]) with `I_RIEMANN` 2; the others through [`floating_wall_pair`],
+/// whose `NC_CELIJ` term is that of the Riemann build's `celij`.
 #[inline(always)]
 pub(crate) fn monaghan_floating_pair<
     K: Real,

@@ -4,7 +4,11 @@
 //! 1. Case1 (5123 particles) to 0.5 s: golden Case1 short's deck with its end time set to
 //!    `SPHYSICS_BENCH_TMAX` (default 0.5 s), generated once; every run (and the Fortran) reads
 //!    the same generated files. Seconds, ratios, particle-steps/s, nanoseconds per interaction
-//!    (each pair counted once, as the parity engine counts it);
+//!    (each pair counted once, as the parity engine counts it). The runs are repeated in
+//!    rounds (`SPHYSICS_BENCH_REPEAT`, default 3), each round every engine once, the Fortran
+//!    right after the fast engine's all-thread run; every ratio is taken within a round, and
+//!    the rounds' median and range are printed at the end (the machine's speed drifts by tens
+//!    of per cent within minutes, which one round alone cannot tell from a change);
 //! 2. a generated tank (Case1's deck at finer spacings: about 10⁴, 10⁵ and 10⁶ particles, a few
 //!    steps each): time per particle-step of the fast engine's time loop (all threads) across
 //!    the sizes (start-up and file writing left out),
@@ -14,7 +18,8 @@
 //!
 //! Environment: `SPHYSICS_GOLDEN` (default `../shared/golden`), `SPHYSICS_FORTRAN_BIN` (a
 //! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_TMAX` (the Case1 runs' end time, s),
-//! `SPHYSICS_BENCH_STEPS` (cut the Case1 runs),
+//! `SPHYSICS_BENCH_STEPS` (cut the Case1 runs), `SPHYSICS_BENCH_REPEAT` (rounds of the Case1
+//! runs),
 //! `SPHYSICS_BENCH_TANK` (comma-separated particle counts, default `10000,100000,1000000`;
 //! `0` to skip the tank).
 
@@ -90,6 +95,62 @@ fn name(e: Engine) -> &'static str {
     }
 }
 
+/// One round of the Case1 runs: both engines on 1 thread and on all threads, then the
+/// Fortran (when given) right after the fast engine's all-thread run. Seconds by (engine,
+/// threads); the Fortran's under ("Fortran", 1).
+fn case1_round(
+    src: &Path,
+    all: usize,
+    steps: Option<u64>,
+    fortran: Option<&std::ffi::OsStr>,
+    cut: &str,
+) -> std::collections::BTreeMap<(&'static str, usize), f64> {
+    let mut t = std::collections::BTreeMap::new();
+    for threads in [1, all] {
+        for e in [Engine::Parity, Engine::Fast] {
+            if t.contains_key(&(name(e), threads)) {
+                continue;
+            }
+            let dir = prepare(src, &format!("{}{threads}", name(e)));
+            let opts = RunOptions {
+                quiet: true,
+                checkpoint: false,
+                max_steps: steps,
+                engine: e,
+                ..Default::default()
+            };
+            let (secs, st) = timed(&dir, threads, &opts);
+            println!(
+                "  {:6} {threads} thread(s): {:.3} s, {} steps of {} particles, {:.3e} particle-steps/s, {:.1} ns per interaction ({} interactions), {} bytes/particle",
+                name(e),
+                secs,
+                st.steps,
+                st.np,
+                st.steps as f64 * st.np as f64 / secs,
+                secs * 1e9 / st.pairs as f64,
+                st.pairs,
+                st.bytes / st.np.max(1)
+            );
+            t.insert((name(e), threads), secs);
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+    }
+    if let Some(bin) = fortran {
+        let dir = prepare(src, "fortran");
+        let t0 = Instant::now();
+        let out = std::process::Command::new(bin)
+            .current_dir(&dir)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .expect("cannot start SPHYSICS_FORTRAN_BIN");
+        let f = t0.elapsed().as_secs_f64();
+        println!("  Fortran: {f:.3} s ({out}){cut}");
+        t.insert(("Fortran", 1), f);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    t
+}
+
 fn main() {
     let golden = std::env::var_os("SPHYSICS_GOLDEN")
         .map(PathBuf::from)
@@ -129,65 +190,73 @@ fn main() {
     println!(
         "Case1 to {tmax} s, {all} thread(s) in the pool; a shared machine: compare ratios only"
     );
-    let mut t = std::collections::BTreeMap::new();
-    for threads in [1, all] {
-        for e in [Engine::Parity, Engine::Fast] {
-            if t.contains_key(&(name(e), threads)) {
-                continue;
+    let reps: usize = std::env::var("SPHYSICS_BENCH_REPEAT")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3)
+        .max(1);
+    let fortran = std::env::var_os("SPHYSICS_FORTRAN_BIN");
+    let cut = if steps.is_some() && fortran.is_some() {
+        " (not comparable: the Rust runs were cut at SPHYSICS_BENCH_STEPS)"
+    } else {
+        ""
+    };
+    // every ratio of a round is taken between runs of that round, minutes apart at most
+    let mut ratios: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
+    for round in 1..=reps {
+        println!("round {round} of {reps}:");
+        let t = case1_round(&src, all, steps, fortran.as_deref(), cut);
+        let r = |a: &str, ta: usize, b: &str, tb: usize| Some(t.get(&(a, ta))? / t.get(&(b, tb))?);
+        let all_t = format!("{all} threads");
+        let named = [
+            (
+                "parity/fast, 1 thread".to_string(),
+                r("parity", 1, "fast", 1),
+            ),
+            (
+                format!("parity/fast, {all_t}"),
+                r("parity", all, "fast", all),
+            ),
+            (format!("fast 1 -> {all_t}"), r("fast", 1, "fast", all)),
+            (
+                format!("parity 1 -> {all_t}"),
+                r("parity", 1, "parity", all),
+            ),
+            (
+                "Fortran/fast, 1 thread".to_string(),
+                r("Fortran", 1, "fast", 1),
+            ),
+            (
+                format!("Fortran/fast, {all_t}"),
+                r("Fortran", 1, "fast", all),
+            ),
+            (
+                format!("Fortran/parity, {all_t}"),
+                r("Fortran", 1, "parity", all),
+            ),
+        ];
+        let line: Vec<String> = named
+            .iter()
+            .filter_map(|(k, v)| Some(format!("{k} {:.2}", (*v)?)))
+            .collect();
+        println!("  ratios: {}{cut}", line.join("; "));
+        for (k, v) in named {
+            if let Some(v) = v {
+                ratios.entry(k).or_default().push(v);
             }
-            let dir = prepare(&src, &format!("{}{threads}", name(e)));
-            let opts = RunOptions {
-                quiet: true,
-                checkpoint: false,
-                max_steps: steps,
-                engine: e,
-                ..Default::default()
-            };
-            let (secs, st) = timed(&dir, threads, &opts);
-            println!(
-                "  {:6} {threads} thread(s): {:.3} s, {} steps of {} particles, {:.3e} particle-steps/s, {:.1} ns per interaction ({} interactions), {} bytes/particle",
-                name(e),
-                secs,
-                st.steps,
-                st.np,
-                st.steps as f64 * st.np as f64 / secs,
-                secs * 1e9 / st.pairs as f64,
-                st.pairs,
-                st.bytes / st.np.max(1)
-            );
-            t.insert((name(e), threads), secs);
-            let _ = std::fs::remove_dir_all(&dir);
         }
     }
-    let r = |a: &str, ta: usize, b: &str, tb: usize| t[&(a, ta)] / t[&(b, tb)];
-    println!(
-        "  parity/fast time: {:.2} on 1 thread, {:.2} on {all}; fast 1->{all} threads: {:.2}; parity 1->{all}: {:.2}",
-        r("parity", 1, "fast", 1),
-        r("parity", all, "fast", all),
-        r("fast", 1, "fast", all),
-        r("parity", 1, "parity", all)
-    );
-    if let Some(bin) = std::env::var_os("SPHYSICS_FORTRAN_BIN") {
-        let dir = prepare(&src, "fortran");
-        let t0 = Instant::now();
-        let out = std::process::Command::new(&bin)
-            .current_dir(&dir)
-            .stdout(std::process::Stdio::null())
-            .status()
-            .expect("cannot start SPHYSICS_FORTRAN_BIN");
-        let f = t0.elapsed().as_secs_f64();
-        println!(
-            "  Fortran: {f:.3} s ({out}); Fortran/fast time: {:.2} on 1 thread, {:.2} on {all}; Fortran/parity: {:.2} on {all}{}",
-            f / t[&("fast", 1)],
-            f / t[&("fast", all)],
-            f / t[&("parity", all)],
-            if steps.is_some() {
-                " (not comparable: the Rust runs were cut at SPHYSICS_BENCH_STEPS)"
+    if reps > 1 {
+        println!("median (smallest-largest) of the {reps} rounds' ratios{cut}:");
+        for (k, mut v) in ratios {
+            v.sort_by(f64::total_cmp);
+            let m = if v.len() % 2 == 1 {
+                v[v.len() / 2]
             } else {
-                ""
-            }
-        );
-        let _ = std::fs::remove_dir_all(&dir);
+                0.5 * (v[v.len() / 2 - 1] + v[v.len() / 2])
+            };
+            println!("  {k}: {m:.2} ({:.2}-{:.2})", v[0], v[v.len() - 1]);
+        }
     }
     let _ = std::fs::remove_dir_all(&src);
     let sizes: Vec<f64> = std::env::var("SPHYSICS_BENCH_TANK")

@@ -282,13 +282,19 @@ impl FastEngine {
     /// arrays run on all threads; only the prefix over the cells is serial. Afterwards `cell`
     /// holds every run particle's sorted position (`u32::MAX` for an inactive one).
     pub(crate) fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
+        // plain comparisons (one instruction each, no NaN to handle: a value is taken only
+        // where x and z are finite)
         let bounds = |(x0, z0, x1, z1): (f32, f32, f32, f32), q: &Particle<K>| {
             let (x, z) = (q.x.to_f32(), q.z.to_f32());
-            if q.iflag != 0 && x.is_finite() && z.is_finite() {
-                (x0.min(x), z0.min(z), x1.max(x), z1.max(z))
-            } else {
-                (x0, z0, x1, z1)
-            }
+            let ok = q.iflag != 0 && x.is_finite() && z.is_finite();
+            let (x, z) = if ok { (x, z) } else { (x0, z0) };
+            let (xh, zh) = if ok { (x, z) } else { (x1, z1) };
+            (
+                if x < x0 { x } else { x0 },
+                if z < z0 { z } else { z0 },
+                if xh > x1 { xh } else { x1 },
+                if zh > z1 { zh } else { z1 },
+            )
         };
         let none = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
         let (mut x0, mut z0, mut x1, mut z1) = p
@@ -315,13 +321,17 @@ impl FastEngine {
         self.ncx = ncx;
         self.ncz = ncz;
         let ncell = ncx * ncz;
-        self.place(p, ncell, |q| {
+        // the edge cells take any particle beyond them (a NaN the first); clamped in f64, the
+        // conversion is a plain truncation, without the branches of a saturating one
+        let (last_x, last_z, w) = ((ncx - 1) as f64, (ncz - 1) as f64, ncx as u32);
+        self.place(p, ncell, move |q| {
+            let cx = ((q.x.to_f64() - x0) * inv).max(0.0).min(last_x) as u32;
+            let cz = ((q.z.to_f64() - z0) * inv).max(0.0).min(last_z) as u32;
             if q.iflag == 0 {
-                return u32::MAX;
+                u32::MAX
+            } else {
+                cz * w + cx
             }
-            let cx = (((q.x.to_f64() - x0) * inv) as usize).min(ncx - 1);
-            let cz = (((q.z.to_f64() - z0) * inv) as usize).min(ncz - 1);
-            (cz * ncx + cx) as u32
         });
         let n = self.idx.len();
         let m = n + LANES;
@@ -333,6 +343,8 @@ impl FastEngine {
         self.rec.resize(m, Rec::default());
         self.bnd.clear();
         self.bnd.resize(m, 0);
+        // the sweep's sums, set to zero in the copy below
+        self.out.resize(n, [0.0; 8]);
         // far away from everything, so that padding lanes never pass the distance test
         self.x[n..].fill(f32::MAX);
         self.z[n..].fill(f32::MAX);
@@ -342,14 +354,16 @@ impl FastEngine {
         self.x[..n]
             .par_iter_mut()
             .zip(&mut self.z[..n])
+            .zip(&mut self.out[..n])
             .zip(&mut self.rec[..n])
             .zip(&mut self.bnd[..n])
             .zip(&self.idx)
             .with_min_len(PAR_MIN)
-            .for_each(|((((x, z), r), b), &i)| {
+            .for_each(|(((((x, z), o), r), b), &i)| {
                 let q = &p[i as usize];
                 *x = q.x.to_f32();
                 *z = q.z.to_f32();
+                *o = [0.0; 8];
                 *r = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
                 *b = ((i as usize) < nb) as u32;
             });
@@ -441,10 +455,8 @@ impl FastEngine {
         // no corrections' sums: `check` refuses every option that reads them
         ac_begin(p, acc, &mut [], c.nb, 0, nstart, vort);
         self.sort(p, c.nb, c.kc.reach2.sqrt());
-        let n = self.idx.len();
+        // zeroed by the sort, one entry per sorted particle
         let mut out = std::mem::take(&mut self.out);
-        out.clear();
-        out.resize(n, [0.0; 8]);
         let view = View { e: self, c, vort };
         let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
         // back into the run's order, on all threads (`cell` now holds the sorted positions)

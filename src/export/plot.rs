@@ -411,13 +411,18 @@ fn line_chart(
         .y_label_area_size(105);
     let tspan = tr.1 - tr.0;
     let tfmt = move |v: &f64| tick_label(*v, tspan);
+    // the plot's size inside the margins, the caption and the label areas set above
+    let (aw, ah) = area.dim_in_pixel();
+    let plot = ((aw as f64 - 155.0).max(1.0), (ah as f64 - 115.0).max(1.0));
     if log_y {
         let (a, b) = if yr.1 > yr.0 {
             yr
         } else {
             (yr.0 / 2.0, yr.1 * 2.0)
         };
-        let yr = (a / 1.5, b * 1.5);
+        let (a, b) = (a.ln() - 0.4, b.ln() + 0.4);
+        let b = headroom(lines, tr, (a, b), plot, |y| (y > 0.0).then(|| y.ln()));
+        let yr = (a.exp(), b.exp());
         let mut c = builder
             .build_cartesian_2d(tr.0..tr.1, (yr.0..yr.1).log_scale())
             .map_err(plot_err)?;
@@ -427,6 +432,7 @@ fn line_chart(
         let yr = widen(yr);
         let pad = 0.05 * (yr.1 - yr.0);
         let yr = (yr.0 - pad, yr.1 + pad);
+        let yr = (yr.0, headroom(lines, tr, yr, plot, Some));
         let mut c = builder
             .build_cartesian_2d(tr.0..tr.1, yr.0..yr.1)
             .map_err(plot_err)?;
@@ -435,6 +441,66 @@ fn line_chart(
         draw_time_series(&mut c, lines, y_desc, (&tfmt, &yfmt), |_| true)?;
     }
     Ok(())
+}
+
+/// The legend's box at 16 px (a 24 px key, about 9 px a character, padding), in pixels.
+fn legend_box(lines: &[Line]) -> (f64, f64) {
+    let chars = lines
+        .iter()
+        .map(|l| l.label.chars().count())
+        .max()
+        .unwrap_or(0);
+    (60.0 + 9.0 * chars as f64, 12.0 + 21.0 * lines.len() as f64)
+}
+
+/// The top of the value axis (`yr` in the axis's own scale, `scale` mapping a value into it,
+/// `None` for a value it cannot show): `yr.1` when a corner of the plot (`plot`, pixels) is
+/// free of the lines for the legend's box, else raised until the upper corners are.
+fn headroom(
+    lines: &[Line],
+    tr: (f64, f64),
+    yr: (f64, f64),
+    plot: (f64, f64),
+    scale: impl Fn(f64) -> Option<f64>,
+) -> f64 {
+    let (w, h) = legend_box(lines);
+    let (fw, fh) = ((w / plot.0).min(1.0), ((h + 10.0) / plot.1).min(0.5));
+    let corners = [
+        (1.0 - fw, 1.0 - fh),
+        (0.0, 1.0 - fh),
+        (1.0 - fw, 0.0),
+        (0.0, 0.0),
+    ];
+    let mut hit = [false; 4];
+    for l in lines {
+        let pts: Vec<(f64, f64)> = l
+            .points
+            .iter()
+            .filter_map(|&(t, y)| {
+                Some((
+                    (t - tr.0) / (tr.1 - tr.0),
+                    (scale(y)? - yr.0) / (yr.1 - yr.0),
+                ))
+            })
+            .collect();
+        for seg in pts.windows(2) {
+            for k in 0..16 {
+                let f = k as f64 / 16.0;
+                let (x, y) = (
+                    seg[0].0 + f * (seg[1].0 - seg[0].0),
+                    seg[0].1 + f * (seg[1].1 - seg[0].1),
+                );
+                for (n, &(x0, y0)) in corners.iter().enumerate() {
+                    hit[n] |= x >= x0 && x <= x0 + fw && y >= y0 && y <= y0 + fh;
+                }
+            }
+        }
+    }
+    if hit.contains(&false) {
+        return yr.1;
+    }
+    // the lines below 1 - fh of the raised axis: the upper corners hold only the legend
+    yr.0 + (yr.1 - yr.0) / (1.0 - fh)
 }
 
 /// A tick-label formatter of a chart axis.
@@ -477,18 +543,62 @@ where
                 .map_err(plot_err)?;
         }
     }
-    legend(c)
+    let corner = legend_corner(c, lines, keep);
+    legend(c, corner)
+}
+
+/// The corner of the plot where the legend box covers the fewest points of the lines (each
+/// segment sampled at 16 points, in pixels), upper right first when several are as good.
+fn legend_corner<'a, X, Y>(
+    c: &ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
+    lines: &[Line],
+    keep: fn(&(f64, f64)) -> bool,
+) -> SeriesLabelPosition
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let (xs, ys) = c.plotting_area().get_pixel_range();
+    // the box as plotters draws it at 16 px: a 24 px key, about 9 px a character, padding
+    let (w, h) = legend_box(lines);
+    let (w, h) = (w as i32, h as i32);
+    let corners = [
+        (SeriesLabelPosition::UpperRight, xs.end - w, ys.start),
+        (SeriesLabelPosition::UpperLeft, xs.start, ys.start),
+        (SeriesLabelPosition::LowerRight, xs.end - w, ys.end - h),
+        (SeriesLabelPosition::LowerLeft, xs.start, ys.end - h),
+    ];
+    let mut hits = [0usize; 4];
+    for l in lines {
+        let pts: Vec<(f64, f64)> = l.points.iter().copied().filter(keep).collect();
+        for seg in pts.windows(2) {
+            let (a, b) = (seg[0], seg[1]);
+            for k in 0..16 {
+                let f = k as f64 / 16.0;
+                let (px, py) = c.backend_coord(&(a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)));
+                for (n, &(_, x0, y0)) in corners.iter().enumerate() {
+                    hits[n] += (px >= x0 && px <= x0 + w && py >= y0 && py <= y0 + h) as usize;
+                }
+            }
+        }
+    }
+    let best = (0..4).min_by_key(|&n| (hits[n], n)).unwrap_or(0);
+    corners
+        .into_iter()
+        .nth(best)
+        .map_or(SeriesLabelPosition::UpperRight, |c| c.0)
 }
 
 fn legend<'a, X, Y>(
     c: &mut ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
+    corner: SeriesLabelPosition,
 ) -> anyhow::Result<()>
 where
     X: plotters::coord::ranged1d::Ranged,
     Y: plotters::coord::ranged1d::Ranged,
 {
     c.configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(corner)
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
         .label_font((FONT, 16))
@@ -660,6 +770,35 @@ pub fn default_folder(dir: &Path) -> PathBuf {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_axis_is_raised_only_when_every_corner_holds_a_line() {
+        let line = |label: &str, points: Vec<(f64, f64)>| Line {
+            label: label.into(),
+            colour: BLACK,
+            points,
+        };
+        let (tr, yr, plot) = ((0.0, 1.0), (0.0, 1.0), (1000.0, 500.0));
+        // a line from the lower left to the upper right leaves two corners free
+        let diag = [line("a", vec![(0.0, 0.0), (1.0, 1.0)])];
+        assert_eq!(headroom(&diag, tr, yr, plot, Some), 1.0);
+        // near the top and near the bottom, all the way across: raised, the lines now below
+        // the legend's box at the top
+        let both = [
+            line("top", vec![(0.0, 0.98), (1.0, 0.98)]),
+            line("bottom", vec![(0.0, 0.02), (1.0, 0.02)]),
+        ];
+        let top = headroom(&both, tr, yr, plot, Some);
+        let (_, h) = legend_box(&both);
+        assert!(
+            top > 1.0 && 0.98 / top <= 1.0 - (h + 10.0) / plot.1 + 1e-12,
+            "{top}"
+        );
+        // a log axis: the scale maps the values first, and non-positive ones are left out
+        let ln = |y: f64| (y > 0.0).then(|| y.ln());
+        let flat = [line("a", vec![(0.0, -1.0), (0.5, 1.0), (1.0, 1.0)])];
+        assert_eq!(headroom(&flat, tr, (-1.0, 1.0), plot, ln), 1.0);
+    }
 
     #[test]
     fn ticks() {

@@ -453,6 +453,21 @@ fn legend_box(lines: &[Line]) -> (f64, f64) {
     (60.0 + 9.0 * chars as f64, 12.0 + 21.0 * lines.len() as f64)
 }
 
+/// Points along a line for the legend's tests: 16 on every segment and the last point (a
+/// line of one point is that point).
+fn along(pts: &[(f64, f64)]) -> impl Iterator<Item = (f64, f64)> + '_ {
+    let segments = pts.windows(2).flat_map(|s| {
+        (0..16).map(move |k| {
+            let f = k as f64 / 16.0;
+            (
+                s[0].0 + f * (s[1].0 - s[0].0),
+                s[0].1 + f * (s[1].1 - s[0].1),
+            )
+        })
+    });
+    segments.chain(pts.last().copied())
+}
+
 /// The top of the value axis (`yr` in the axis's own scale, `scale` mapping a value into it,
 /// `None` for a value it cannot show): `yr.1` when a corner of the plot (`plot`, pixels) is
 /// free of the lines for the legend's box, else raised until the upper corners are.
@@ -483,16 +498,9 @@ fn headroom(
                 ))
             })
             .collect();
-        for seg in pts.windows(2) {
-            for k in 0..16 {
-                let f = k as f64 / 16.0;
-                let (x, y) = (
-                    seg[0].0 + f * (seg[1].0 - seg[0].0),
-                    seg[0].1 + f * (seg[1].1 - seg[0].1),
-                );
-                for (n, &(x0, y0)) in corners.iter().enumerate() {
-                    hit[n] |= x >= x0 && x <= x0 + fw && y >= y0 && y <= y0 + fh;
-                }
+        for (x, y) in along(&pts) {
+            for (n, &(x0, y0)) in corners.iter().enumerate() {
+                hit[n] |= x >= x0 && x <= x0 + fw && y >= y0 && y <= y0 + fh;
             }
         }
     }
@@ -547,8 +555,8 @@ where
     legend(c, corner)
 }
 
-/// The corner of the plot where the legend box covers the fewest points of the lines (each
-/// segment sampled at 16 points, in pixels), upper right first when several are as good.
+/// The corner of the plot where the legend box covers the fewest points of the lines (sampled
+/// by [`along`], in pixels), upper right first when several are as good.
 fn legend_corner<'a, X, Y>(
     c: &ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>,
     lines: &[Line],
@@ -571,14 +579,10 @@ where
     let mut hits = [0usize; 4];
     for l in lines {
         let pts: Vec<(f64, f64)> = l.points.iter().copied().filter(keep).collect();
-        for seg in pts.windows(2) {
-            let (a, b) = (seg[0], seg[1]);
-            for k in 0..16 {
-                let f = k as f64 / 16.0;
-                let (px, py) = c.backend_coord(&(a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)));
-                for (n, &(_, x0, y0)) in corners.iter().enumerate() {
-                    hits[n] += (px >= x0 && px <= x0 + w && py >= y0 && py <= y0 + h) as usize;
-                }
+        for p in along(&pts) {
+            let (px, py) = c.backend_coord(&p);
+            for (n, &(_, x0, y0)) in corners.iter().enumerate() {
+                hits[n] += (px >= x0 && px <= x0 + w && py >= y0 && py <= y0 + h) as usize;
             }
         }
     }
@@ -798,6 +802,12 @@ mod tests {
         let ln = |y: f64| (y > 0.0).then(|| y.ln());
         let flat = [line("a", vec![(0.0, -1.0), (0.5, 1.0), (1.0, 1.0)])];
         assert_eq!(headroom(&flat, tr, (-1.0, 1.0), plot, ln), 1.0);
+        // lines of one point each, one in every corner: raised
+        let dots: Vec<Line> = [(0.0, 0.0), (0.0, 1.0), (1.0, 0.0), (1.0, 1.0)]
+            .into_iter()
+            .map(|p| line("dot", vec![p]))
+            .collect();
+        assert!(headroom(&dots, tr, yr, plot, Some) > 1.0);
     }
 
     #[test]

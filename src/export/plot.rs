@@ -468,9 +468,31 @@ fn along(pts: &[(f64, f64)]) -> impl Iterator<Item = (f64, f64)> + '_ {
     segments.chain(pts.last().copied())
 }
 
+/// How many points of the lines (sampled by [`along`], placed by `at`, `None` for one the
+/// plot leaves out) fall in each of four boxes of size `size` at the corners `boxes` (upper
+/// right, upper left, lower right, lower left), in the coordinates of `at`.
+fn corner_hits(
+    lines: &[Line],
+    at: impl Fn(&(f64, f64)) -> Option<(f64, f64)>,
+    boxes: [(f64, f64); 4],
+    (w, h): (f64, f64),
+) -> [usize; 4] {
+    let mut hits = [0usize; 4];
+    for l in lines {
+        let pts: Vec<(f64, f64)> = l.points.iter().filter_map(&at).collect();
+        for (x, y) in along(&pts) {
+            for (n, &(x0, y0)) in boxes.iter().enumerate() {
+                hits[n] += (x >= x0 && x <= x0 + w && y >= y0 && y <= y0 + h) as usize;
+            }
+        }
+    }
+    hits
+}
+
 /// The top of the value axis (`yr` in the axis's own scale, `scale` mapping a value into it,
 /// `None` for a value it cannot show): `yr.1` when a corner of the plot (`plot`, pixels) is
-/// free of the lines for the legend's box, else raised until the upper corners are.
+/// free of the lines for the legend's box (and 10 px more), else raised until the upper
+/// corners are.
 fn headroom(
     lines: &[Line],
     tr: (f64, f64),
@@ -479,36 +501,27 @@ fn headroom(
     scale: impl Fn(f64) -> Option<f64>,
 ) -> f64 {
     let (w, h) = legend_box(lines);
-    let (fw, fh) = ((w / plot.0).min(1.0), ((h + 10.0) / plot.1).min(0.5));
-    let corners = [
+    let (fw, fh) = ((w / plot.0).min(1.0), ((h + 10.0) / plot.1).min(1.0));
+    let boxes = [
         (1.0 - fw, 1.0 - fh),
         (0.0, 1.0 - fh),
         (1.0 - fw, 0.0),
         (0.0, 0.0),
     ];
-    let mut hit = [false; 4];
-    for l in lines {
-        let pts: Vec<(f64, f64)> = l
-            .points
-            .iter()
-            .filter_map(|&(t, y)| {
-                Some((
-                    (t - tr.0) / (tr.1 - tr.0),
-                    (scale(y)? - yr.0) / (yr.1 - yr.0),
-                ))
-            })
-            .collect();
-        for (x, y) in along(&pts) {
-            for (n, &(x0, y0)) in corners.iter().enumerate() {
-                hit[n] |= x >= x0 && x <= x0 + fw && y >= y0 && y <= y0 + fh;
-            }
-        }
-    }
-    if hit.contains(&false) {
+    // in fractions of the plot, the value axis upwards
+    let at = |&(t, y): &(f64, f64)| {
+        Some((
+            (t - tr.0) / (tr.1 - tr.0),
+            (scale(y)? - yr.0) / (yr.1 - yr.0),
+        ))
+    };
+    if corner_hits(lines, at, boxes, (fw, fh)).contains(&0) {
         return yr.1;
     }
-    // the lines below 1 - fh of the raised axis: the upper corners hold only the legend
-    yr.0 + (yr.1 - yr.0) / (1.0 - fh)
+    // the lines below 1 - fh of the raised axis: the upper corners hold only the legend (a
+    // plot less than twice as high as the box raised by 2.5 at the most, the box then over
+    // the lines' top)
+    yr.0 + (yr.1 - yr.0) / (1.0 - fh.min(0.6))
 }
 
 /// A tick-label formatter of a chart axis.
@@ -567,30 +580,31 @@ where
     Y: Ranged<ValueType = f64>,
 {
     let (xs, ys) = c.plotting_area().get_pixel_range();
-    // the box as plotters draws it at 16 px: a 24 px key, about 9 px a character, padding
     let (w, h) = legend_box(lines);
-    let (w, h) = (w as i32, h as i32);
-    let corners = [
-        (SeriesLabelPosition::UpperRight, xs.end - w, ys.start),
-        (SeriesLabelPosition::UpperLeft, xs.start, ys.start),
-        (SeriesLabelPosition::LowerRight, xs.end - w, ys.end - h),
-        (SeriesLabelPosition::LowerLeft, xs.start, ys.end - h),
-    ];
-    let mut hits = [0usize; 4];
-    for l in lines {
-        let pts: Vec<(f64, f64)> = l.points.iter().copied().filter(keep).collect();
-        for p in along(&pts) {
-            let (px, py) = c.backend_coord(&p);
-            for (n, &(_, x0, y0)) in corners.iter().enumerate() {
-                hits[n] += (px >= x0 && px <= x0 + w && py >= y0 && py <= y0 + h) as usize;
-            }
-        }
-    }
+    let (x0, x1, y0, y1) = (
+        f64::from(xs.start),
+        f64::from(xs.end) - w,
+        f64::from(ys.start),
+        f64::from(ys.end) - h,
+    );
+    // in pixels, downwards
+    let at = |p: &(f64, f64)| {
+        keep(p).then(|| {
+            let (px, py) = c.backend_coord(p);
+            (f64::from(px), f64::from(py))
+        })
+    };
+    let hits = corner_hits(lines, at, [(x1, y0), (x0, y0), (x1, y1), (x0, y1)], (w, h));
     let best = (0..4).min_by_key(|&n| (hits[n], n)).unwrap_or(0);
-    corners
-        .into_iter()
-        .nth(best)
-        .map_or(SeriesLabelPosition::UpperRight, |c| c.0)
+    [
+        SeriesLabelPosition::UpperRight,
+        SeriesLabelPosition::UpperLeft,
+        SeriesLabelPosition::LowerRight,
+        SeriesLabelPosition::LowerLeft,
+    ]
+    .into_iter()
+    .nth(best)
+    .unwrap_or(SeriesLabelPosition::UpperRight)
 }
 
 fn legend<'a, X, Y>(

@@ -286,14 +286,14 @@ impl FastEngine {
         // where x and z are finite)
         let bounds = |(x0, z0, x1, z1): (f32, f32, f32, f32), q: &Particle<K>| {
             let (x, z) = (q.x.to_f32(), q.z.to_f32());
-            let ok = q.iflag != 0 && x.is_finite() && z.is_finite();
-            let (x, z) = if ok { (x, z) } else { (x0, z0) };
-            let (xh, zh) = if ok { (x, z) } else { (x1, z1) };
+            if q.iflag == 0 || !x.is_finite() || !z.is_finite() {
+                return (x0, z0, x1, z1);
+            }
             (
                 if x < x0 { x } else { x0 },
                 if z < z0 { z } else { z0 },
-                if xh > x1 { xh } else { x1 },
-                if zh > z1 { zh } else { z1 },
+                if x > x1 { x } else { x1 },
+                if z > z1 { z } else { z1 },
             )
         };
         let none = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);

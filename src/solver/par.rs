@@ -49,6 +49,11 @@ where
     c.iter().position(&bad).map(|k| block * PAR_MIN + k)
 }
 
+/// Polls without work (each a `pause`, some tens of nanoseconds) before a waiting thread of
+/// [`awake`] yields its core between polls: a few microseconds, the length of the short
+/// serial stretches between the loops.
+const SPINS: u32 = 128;
+
 /// Runs `f` on one of the pool's threads while every other thread of the pool stays awake,
 /// taking the parallel loops' blocks as soon as `f` hands them out.
 ///
@@ -60,6 +65,12 @@ where
 /// it ([`rayon::yield_now`]) instead, until `f` returns (or panics). Nothing of the
 /// arithmetic changes: which thread takes a block never changes a value. With one thread,
 /// `f` just runs.
+///
+/// After [`SPINS`] polls without work a waiting thread also yields its core to the OS
+/// between polls. Without that, a pool with more threads than free cores (a busy machine,
+/// `RAYON_NUM_THREADS` above the cores) had its waiting threads spin on the cores while a
+/// thread holding a loop's block waited for one: the fast engine on Case1 to 0.5 s took
+/// 60 s with three threads on two cores, against 3–4 s with two.
 pub fn awake<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     if rayon::current_num_threads() < 2 {
         return rayon::scope(|_| f());
@@ -78,9 +89,17 @@ pub fn awake<R: Send>(f: impl FnOnce() -> R + Send) -> R {
             let f = f.lock().ok().and_then(|mut f| f.take());
             return f.map(|f| f());
         }
+        let mut idle = 0u32;
         while !done.load(Ordering::Acquire) {
-            if rayon::yield_now() != Some(rayon::Yield::Executed) {
+            if rayon::yield_now() == Some(rayon::Yield::Executed) {
+                idle = 0;
+            } else if idle < SPINS {
+                idle += 1;
                 std::hint::spin_loop();
+            } else {
+                // no work for a while: let the OS run another thread on this core (with more
+                // threads than free cores, the one holding the loop's last block)
+                std::thread::yield_now();
             }
         }
         None

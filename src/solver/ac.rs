@@ -959,16 +959,34 @@ pub fn ac_end<K: Real>(
     nstart: usize,
     eps: f32,
 ) {
-    use super::kernel_correction::{kc_xsph, KernelCorrection};
     let sums = rates[nstart..].par_iter_mut().zip(&acc[nstart..]);
-    sums.with_min_len(PAR_MIN).for_each(|(r, a)| {
-        r.udot = a.ax;
-        r.wdot = a.az;
-        r.rdot = a.ar;
-        r.xcor = eps * a.ux;
-        r.zcor = eps * a.wx;
-        r.tedot = a.ate;
-    });
+    sums.with_min_len(PAR_MIN)
+        .for_each(|(r, a)| rates_of_sums(r, a, eps));
+    ac_end_correction(p, acc, corr, rates, c, eps);
+}
+
+/// One particle's rates from its pair sums, as `ac_end` sets them (XSPH scaled by `eps`).
+#[inline(always)]
+pub fn rates_of_sums(r: &mut Rates, a: &Acc, eps: f32) {
+    r.udot = a.ax;
+    r.wdot = a.az;
+    r.rdot = a.ar;
+    r.xcor = eps * a.ux;
+    r.zcor = eps * a.wx;
+    r.tedot = a.ate;
+}
+
+/// The last part of `ac_end`, after every particle's [`rates_of_sums`]: the kernel
+/// correction's XSPH (nothing without it).
+pub fn ac_end_correction<K: Real>(
+    p: &[Particle<K>],
+    acc: &[Acc],
+    corr: &mut [Corr],
+    rates: &mut [Rates],
+    c: &PairConsts,
+    eps: f32,
+) {
+    use super::kernel_correction::{kc_xsph, KernelCorrection};
     if c.kcorr == KernelCorrection::Kc {
         kc_xsph(p, acc, corr, rates, c.nb, c.kc.adh, eps);
     }

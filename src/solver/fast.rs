@@ -29,7 +29,9 @@
 //! Shepard and MLS filters, the gate, paddles and wedge. Anything else is refused by
 //! [`check`] before a file is written.
 
-use super::ac::{ac_begin, ac_end, ArrayOp, FluidPairs, Pair, PairConsts};
+use super::ac::{
+    ac_begin, ac_end_correction, rates_of_sums, ArrayOp, FluidPairs, Pair, PairConsts,
+};
 use super::boundary::{pair_sums, prelude_of, FluidPair};
 use super::getdata::Config;
 use super::kernels::{Kernel, KernelConsts};
@@ -123,6 +125,8 @@ pub struct FastEngine {
     slots: Vec<u32>,
     ncx: usize,
     ncz: usize,
+    /// the grid of the last sort
+    grid: Option<Grid>,
     /// the sums of every sorted particle: ax, az, ar, ux, wx, ate, curl_a, curl_b
     out: Vec<[f32; 8]>,
     /// scalar code even where the CPU has AVX2 (`RunOptions::fast_scalar`)
@@ -175,20 +179,122 @@ where
     done.into_inner().unwrap_or(id)
 }
 
-/// `idx` while the sort fills it from all threads: every sorted position is written once, by
-/// the one particle placed there, so no two threads write the same slot.
-struct SortedSlots(*mut u32, usize);
+/// The sorted arrays while the placement fills them from all threads: every sorted position
+/// is written once, by the one particle placed there, so no two threads write the same slot.
+struct SortedSlots {
+    idx: *mut u32,
+    x: *mut f32,
+    z: *mut f32,
+    rec: *mut Rec,
+    bnd: *mut u32,
+    out: *mut [f32; 8],
+    /// the sorted particles (each array holds at least this many)
+    n: usize,
+}
 
-// SAFETY: `put` writes distinct slots from distinct threads (see above); the vector outlives
-// the parallel loop that writes through it.
+// SAFETY: `put` writes distinct slots from distinct threads (see above); the vectors outlive
+// the parallel loop that writes through it and are not resized during it.
 unsafe impl Sync for SortedSlots {}
 
 impl SortedSlots {
+    /// Run particle `i` (`q`) at sorted position `s`.
     #[inline]
-    fn put(&self, s: usize, i: u32) {
-        assert!(s < self.1, "a sorted position past the end");
+    fn put<K: Real>(&self, s: usize, i: usize, q: &Particle<K>, nb: usize) {
+        assert!(s < self.n, "a sorted position past the end");
         // SAFETY: in bounds (checked) and written by this particle only
-        unsafe { *self.0.add(s) = i }
+        unsafe {
+            *self.idx.add(s) = i as u32;
+            *self.x.add(s) = q.x.to_f32();
+            *self.z.add(s) = q.z.to_f32();
+            *self.rec.add(s) = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
+            *self.bnd.add(s) = (i < nb) as u32;
+            *self.out.add(s) = [0.0; 8];
+        }
+    }
+}
+
+/// The bounds of the active particles (x0, z0, x1, z1).
+#[derive(Debug, Clone, Copy)]
+struct Bounds(f32, f32, f32, f32);
+
+/// No particle yet.
+const NO_BOUNDS: Bounds = Bounds(f32::MAX, f32::MAX, f32::MIN, f32::MIN);
+
+impl Bounds {
+    /// With particle `q`, if it is active and its position finite. Plain comparisons (one
+    /// instruction each, no NaN to handle: a value is taken only where x and z are finite).
+    #[inline(always)]
+    fn with<K: Real>(self, q: &Particle<K>) -> Bounds {
+        let Bounds(x0, z0, x1, z1) = self;
+        let (x, z) = (q.x.to_f32(), q.z.to_f32());
+        if q.iflag == 0 || !x.is_finite() || !z.is_finite() {
+            return self;
+        }
+        Bounds(
+            if x < x0 { x } else { x0 },
+            if z < z0 { z } else { z0 },
+            if x > x1 { x } else { x1 },
+            if z > z1 { z } else { z1 },
+        )
+    }
+
+    /// Both bounds together (the same whatever the order: minima and maxima).
+    fn join(a: Bounds, b: Bounds) -> Bounds {
+        Bounds(a.0.min(b.0), a.1.min(b.1), a.2.max(b.2), a.3.max(b.3))
+    }
+}
+
+/// The grid of a sort: its origin (the bounds' lower corner), the inverse of the cell width
+/// and the cells across and up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Grid {
+    cell_w: f32,
+    x0: f64,
+    z0: f64,
+    inv: f64,
+    ncx: usize,
+    ncz: usize,
+}
+
+impl Grid {
+    /// Cells of width `cell_w` over `b` (one cell without particles); more than
+    /// [`MAX_CELLS`] (a run blowing up) and the cells are widened alike in x and z.
+    fn new(b: Bounds, cell_w: f32) -> Grid {
+        let Bounds(mut x0, mut z0, mut x1, mut z1) = b;
+        if x0 > x1 {
+            (x0, x1, z0, z1) = (0.0, 0.0, 0.0, 0.0);
+        }
+        let inv = 1.0 / cell_w as f64;
+        let span = |a: f32, b: f32| ((b as f64 - a as f64) * inv).floor().max(0.0) + 1.0;
+        let (mut sx, mut sz) = (span(x0, x1), span(z0, z1));
+        if sx * sz > MAX_CELLS as f64 {
+            let f = (sx * sz / MAX_CELLS as f64).sqrt();
+            sx = (sx / f).max(1.0);
+            sz = (sz / f).max(1.0);
+        }
+        Grid {
+            cell_w,
+            x0: x0 as f64,
+            z0: z0 as f64,
+            inv,
+            ncx: sx as usize,
+            ncz: sz as usize,
+        }
+    }
+
+    /// The cell of `q` (`u32::MAX`: inactive). The edge cells take any particle beyond them
+    /// (a NaN the first); clamped in f64, the conversion is a plain truncation, without the
+    /// branches of a saturating one.
+    #[inline(always)]
+    fn cell_of<K: Real>(&self, q: &Particle<K>) -> u32 {
+        let (last_x, last_z) = ((self.ncx - 1) as f64, (self.ncz - 1) as f64);
+        let cx = ((q.x.to_f64() - self.x0) * self.inv).max(0.0).min(last_x) as u32;
+        let cz = ((q.z.to_f64() - self.z0) * self.inv).max(0.0).min(last_z) as u32;
+        if q.iflag == 0 {
+            u32::MAX
+        } else {
+            cz * self.ncx as u32 + cx
+        }
     }
 }
 
@@ -277,135 +383,48 @@ impl FastEngine {
     }
 
     /// Counting sort of the active particles by cell, into the arrays (padded by `LANES`
-    /// far-away particles so that a lane group never reads past the end). The bounds, the
-    /// cells, the counting and placement ([`FastEngine::place`]) and the copy into the sorted
-    /// arrays run on all threads; only the prefix over the cells is serial. Afterwards `cell`
-    /// holds every run particle's sorted position (`u32::MAX` for an inactive one).
+    /// far-away particles so that a lane group never reads past the end), in two passes over
+    /// the particles on all threads with a serial prefix over the cells between them:
+    /// - the bounds of the active particles and, in the last sort's grid, every particle's
+    ///   cell and each block's count per cell ([`FastEngine::count`]); only when the bounds
+    ///   give another grid (the first sort, a wall that moved the bounds, a particle beyond
+    ///   them) are the cells counted again in the new one;
+    /// - the placement ([`FastEngine::place`]): each particle's sorted position, and its
+    ///   values copied there.
+    ///
+    /// Afterwards `cell` holds every run particle's sorted position (`u32::MAX` for an
+    /// inactive one).
     pub(crate) fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
-        // plain comparisons (one instruction each, no NaN to handle: a value is taken only
-        // where x and z are finite)
-        let bounds = |(x0, z0, x1, z1): (f32, f32, f32, f32), q: &Particle<K>| {
-            let (x, z) = (q.x.to_f32(), q.z.to_f32());
-            if q.iflag == 0 || !x.is_finite() || !z.is_finite() {
-                return (x0, z0, x1, z1);
-            }
-            (
-                if x < x0 { x } else { x0 },
-                if z < z0 { z } else { z0 },
-                if x > x1 { x } else { x1 },
-                if z > z1 { z } else { z1 },
-            )
-        };
-        let none = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
-        let (mut x0, mut z0, mut x1, mut z1) = p
-            .par_iter()
-            .with_min_len(PAR_MIN)
-            .fold(|| none, bounds)
-            .reduce(
-                || none,
-                |a, b| (a.0.min(b.0), a.1.min(b.1), a.2.max(b.2), a.3.max(b.3)),
-            );
-        if x0 > x1 {
-            (x0, x1, z0, z1) = (0.0, 0.0, 0.0, 0.0);
-        }
-        let inv = 1.0 / cell_w as f64;
-        let span = |a: f32, b: f32| ((b as f64 - a as f64) * inv).floor().max(0.0) + 1.0;
-        let (mut sx, mut sz) = (span(x0, x1), span(z0, z1));
-        if sx * sz > MAX_CELLS as f64 {
-            let f = (sx * sz / MAX_CELLS as f64).sqrt();
-            sx = (sx / f).max(1.0);
-            sz = (sz / f).max(1.0);
-        }
-        let (ncx, ncz) = (sx as usize, sz as usize);
-        let (x0, z0) = (x0 as f64, z0 as f64);
-        self.ncx = ncx;
-        self.ncz = ncz;
-        let ncell = ncx * ncz;
-        // the edge cells take any particle beyond them (a NaN the first); clamped in f64, the
-        // conversion is a plain truncation, without the branches of a saturating one
-        let (last_x, last_z, w) = ((ncx - 1) as f64, (ncz - 1) as f64, ncx as u32);
-        self.place(p, ncell, move |q| {
-            let cx = ((q.x.to_f64() - x0) * inv).max(0.0).min(last_x) as u32;
-            let cz = ((q.z.to_f64() - z0) * inv).max(0.0).min(last_z) as u32;
-            if q.iflag == 0 {
-                u32::MAX
-            } else {
-                cz * w + cx
-            }
-        });
-        let n = self.idx.len();
-        let m = n + LANES;
-        for v in [&mut self.x, &mut self.z] {
-            v.clear();
-            v.resize(m, 0.0);
-        }
-        self.rec.clear();
-        self.rec.resize(m, Rec::default());
-        self.bnd.clear();
-        self.bnd.resize(m, 0);
-        // the sweep's sums, set to zero in the copy below
-        self.out.resize(n, [0.0; 8]);
-        // far away from everything, so that padding lanes never pass the distance test
-        self.x[n..].fill(f32::MAX);
-        self.z[n..].fill(f32::MAX);
-        for r in &mut self.rec[n..] {
-            r.0[REC_RHO] = 1.0;
-        }
-        self.x[..n]
-            .par_iter_mut()
-            .zip(&mut self.z[..n])
-            .zip(&mut self.out[..n])
-            .zip(&mut self.rec[..n])
-            .zip(&mut self.bnd[..n])
-            .zip(&self.idx)
-            .with_min_len(PAR_MIN)
-            .for_each(|(((((x, z), o), r), b), &i)| {
-                let q = &p[i as usize];
-                *x = q.x.to_f32();
-                *z = q.z.to_f32();
-                *o = [0.0; 8];
-                *r = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
-                *b = ((i as usize) < nb) as u32;
-            });
-    }
-
-    /// The stable counting sort of the run particles by their cell, `cell_of` (`u32::MAX`:
-    /// inactive): `start` of every cell, `idx` (the run index of every sorted position) and,
-    /// in `cell`, every particle's sorted position. The particles are cut into one block per
-    /// thread; each block finds and counts its particles' cells, the blocks' counts give
-    /// every block its first position in every cell (the blocks in particle order), and each
-    /// block places its own particles: a particle's position is the one a single pass in
-    /// particle order gives it, whatever the number of blocks.
-    fn place<K, C>(&mut self, p: &[Particle<K>], ncell: usize, cell_of: C)
-    where
-        K: Real,
-        C: Fn(&Particle<K>) -> u32 + Sync,
-    {
         let np = p.len();
-        let blocks = (np / PAR_MIN).clamp(1, rayon::current_num_threads());
-        let len = np.div_ceil(blocks).max(1);
-        let counts = &mut self.counts;
-        counts.clear();
-        counts.resize(blocks * ncell, 0);
-        self.cell.clear();
+        let len = np
+            .div_ceil((np / PAR_MIN).clamp(1, rayon::current_num_threads()))
+            .max(1);
+        // the chunks of `len` particles, each with its own block of counts (none without
+        // particles)
+        let blocks = np.div_ceil(len);
+        // every entry of `cell`, `slots`, `start` and `idx` is written below, and each block
+        // zeroes its own counts: resized only, none filled serially
         self.cell.resize(np, u32::MAX);
-        self.cell
-            .par_chunks_mut(len)
-            .zip(p.par_chunks(len))
-            .zip(counts.par_chunks_mut(ncell))
-            .for_each(|((cells, ps), c)| {
-                for (k, q) in cells.iter_mut().zip(ps) {
-                    *k = cell_of(q);
-                    if *k != u32::MAX {
-                        c[*k as usize] += 1;
-                    }
-                }
-            });
+        let last = self.grid.filter(|g| g.cell_w == cell_w);
+        let bounds = match &last {
+            Some(g) => self.count(p, len, blocks, g, true),
+            None => p
+                .par_iter()
+                .with_min_len(PAR_MIN)
+                .fold(|| NO_BOUNDS, |b, q| b.with(q))
+                .reduce(|| NO_BOUNDS, Bounds::join),
+        };
+        let grid = Grid::new(bounds, cell_w);
+        if last != Some(grid) {
+            self.count(p, len, blocks, &grid, false);
+        }
+        self.grid = Some(grid);
+        self.ncx = grid.ncx;
+        self.ncz = grid.ncz;
+        let ncell = grid.ncx * grid.ncz;
         // every cell's first position, and each block's first position in it (after the
         // cell's earlier blocks): one serial pass over the cells, the blocks' counts in order
-        self.start.clear();
         self.start.resize(ncell + 1, 0);
-        self.slots.clear();
         self.slots.resize(blocks * ncell, 0);
         let mut next = 0u32;
         for k in 0..ncell {
@@ -416,26 +435,96 @@ impl FastEngine {
             }
         }
         self.start[ncell] = next;
+        let n = next as usize;
+        let m = n + LANES;
+        // every sorted entry is written by the placement: the arrays are only resized (no
+        // serial fill of what it overwrites), the padding set
+        self.idx.resize(n, 0);
+        self.x.resize(m, 0.0);
+        self.z.resize(m, 0.0);
+        self.rec.resize(m, Rec::default());
+        self.bnd.resize(m, 0);
+        // the sweep's sums, set to zero by the placement
+        self.out.resize(n, [0.0; 8]);
+        // far away from everything, so that padding lanes never pass the distance test
+        self.x[n..].fill(f32::MAX);
+        self.z[n..].fill(f32::MAX);
+        self.bnd[n..].fill(0);
+        for r in &mut self.rec[n..] {
+            *r = Rec::default();
+            r.0[REC_RHO] = 1.0;
+        }
+        self.place(p, nb, len, ncell);
+    }
+
+    /// The cell of every particle of `p` in `grid` (`u32::MAX`: inactive) into `cell`, and
+    /// each block of `len` particles' count per cell into its block of `counts`; with
+    /// `bounds`, also the bounds of the active particles (else none).
+    fn count<K: Real>(
+        &mut self,
+        p: &[Particle<K>],
+        len: usize,
+        blocks: usize,
+        grid: &Grid,
+        bounds: bool,
+    ) -> Bounds {
+        let ncell = grid.ncx * grid.ncz;
+        self.counts.resize(blocks * ncell, 0);
+        self.cell
+            .par_chunks_mut(len)
+            .zip(p.par_chunks(len))
+            .zip(self.counts.par_chunks_mut(ncell))
+            .map(|((cells, ps), c)| {
+                c.fill(0);
+                let mut b = NO_BOUNDS;
+                for (k, q) in cells.iter_mut().zip(ps) {
+                    if bounds {
+                        b = b.with(q);
+                    }
+                    *k = grid.cell_of(q);
+                    if *k != u32::MAX {
+                        c[*k as usize] += 1;
+                    }
+                }
+                b
+            })
+            .reduce(|| NO_BOUNDS, Bounds::join)
+    }
+
+    /// The placement of the stable counting sort: each block takes, for every particle in
+    /// particle order, the next position of its cell from the block's `slots` (the prefix
+    /// gave every block its first position in every cell, after the cell's earlier blocks),
+    /// so a particle's position is the one a single pass in particle order gives it, whatever
+    /// the number of blocks. The position goes into `cell`; the particle's run index, f32
+    /// values and boundary flag go to that position of the sorted arrays, its sums there are
+    /// zeroed.
+    fn place<K: Real>(&mut self, p: &[Particle<K>], nb: usize, len: usize, ncell: usize) {
+        let n = self.idx.len();
+        let dst = SortedSlots {
+            idx: self.idx.as_mut_ptr(),
+            x: self.x.as_mut_ptr(),
+            z: self.z.as_mut_ptr(),
+            rec: self.rec.as_mut_ptr(),
+            bnd: self.bnd.as_mut_ptr(),
+            out: self.out.as_mut_ptr(),
+            n,
+        };
         self.cell
             .par_chunks_mut(len)
             .zip(self.slots.par_chunks_mut(ncell))
-            .for_each(|(cells, next)| {
-                for k in cells.iter_mut().filter(|k| **k != u32::MAX) {
+            .enumerate()
+            .for_each(|(b, (cells, next))| {
+                let first = b * len;
+                for (i, k) in (first..).zip(cells.iter_mut()) {
+                    if *k == u32::MAX {
+                        continue;
+                    }
                     let s = next[*k as usize];
                     next[*k as usize] += 1;
                     *k = s;
+                    dst.put(s as usize, i, &p[i], nb);
                 }
             });
-        let n = self.start[ncell] as usize;
-        self.idx.clear();
-        self.idx.resize(n, 0);
-        let idx = SortedSlots(self.idx.as_mut_ptr(), n);
-        self.cell
-            .par_iter()
-            .enumerate()
-            .with_min_len(PAR_MIN)
-            .filter(|(_, &s)| s != u32::MAX)
-            .for_each(|(i, &s)| idx.put(s as usize, i as u32));
     }
 
     /// `ac_main` in the fast layout: the same start and end, the pair sums of the two-phase sweep. Returns
@@ -459,26 +548,35 @@ impl FastEngine {
         let mut out = std::mem::take(&mut self.out);
         let view = View { e: self, c, vort };
         let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
-        // back into the run's order, on all threads (`cell` now holds the sorted positions)
+        debug_assert!(acc.len() == p.len() && rates.len() == p.len());
+        // back into the run's order, and `ac_end`'s rates from them, in one pass on all
+        // threads (`cell` now holds the sorted positions; an inactive particle keeps the
+        // sums `ac_begin` cleared)
         acc.par_iter_mut()
+            .zip(rates.par_iter_mut())
             .zip(&self.cell)
+            .enumerate()
             .with_min_len(PAR_MIN)
-            .filter(|(_, &s)| s != u32::MAX)
-            .for_each(|(a, &s)| {
-                let o = &out[s as usize];
-                a.ax = o[0];
-                a.az = o[1];
-                a.ar = o[2];
-                a.ux = o[3];
-                a.wx = o[4];
-                a.ate = o[5];
-                if vort {
-                    a.curl_a = o[6];
-                    a.curl_b = o[7];
+            .for_each(|(i, ((a, r), &s))| {
+                if s != u32::MAX {
+                    let o = &out[s as usize];
+                    a.ax = o[0];
+                    a.az = o[1];
+                    a.ar = o[2];
+                    a.ux = o[3];
+                    a.wx = o[4];
+                    a.ate = o[5];
+                    if vort {
+                        a.curl_a = o[6];
+                        a.curl_b = o[7];
+                    }
+                }
+                if i >= nstart {
+                    rates_of_sums(r, a, eps);
                 }
             });
         self.out = out;
-        ac_end(p, acc, &mut [], rates, c, nstart, eps);
+        ac_end_correction(p, acc, &mut [], rates, c, eps);
         (if vd > visc_dt { vd } else { visc_dt }, evals)
     }
 }
@@ -1089,6 +1187,97 @@ impl FastEngine {
             z: &self.z,
             rec: &self.rec,
             bnd: &self.bnd,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `n` particles at pseudo-random positions in `[0, w] x [0, h]`, the first two at the
+    /// corners (they set the bounds), every seventh after them lost.
+    fn scatter(n: usize, w: f32, h: f32, seed: u64) -> Vec<Particle<f32>> {
+        let mut s = seed;
+        let mut next = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 40) as f32 / (1u64 << 24) as f32
+        };
+        (0..n)
+            .map(|i| {
+                let (x, z) = match i {
+                    0 => (0.0, 0.0),
+                    1 => (w, h),
+                    _ => (w * next(), h * next()),
+                };
+                Particle {
+                    x,
+                    z,
+                    rho: 1000.0 + i as f32,
+                    iflag: (i < 2 || i % 7 != 3) as i32,
+                    ..Default::default()
+                }
+            })
+            .collect()
+    }
+
+    /// What a sort leaves that the sweep reads: the sorted indices, the cells' starts, the
+    /// sorted positions, x and rho in sorted order, the grid's size.
+    type Layout = (
+        Vec<u32>,
+        Vec<u32>,
+        Vec<u32>,
+        Vec<f32>,
+        Vec<f32>,
+        (usize, usize),
+    );
+
+    fn layout(e: &FastEngine) -> Layout {
+        let rho = e.rec.iter().map(|r| r.0[REC_RHO]).collect();
+        (
+            e.idx.clone(),
+            e.start.clone(),
+            e.cell.clone(),
+            e.x.clone(),
+            rho,
+            (e.ncx, e.ncz),
+        )
+    }
+
+    #[test]
+    fn a_sort_on_the_last_grid_equals_a_fresh_sort() {
+        let a = scatter(5000, 2.0, 1.0, 1);
+        // the same bounds, the particles moved: the last grid is reused
+        let b = scatter(5000, 2.0, 1.0, 2);
+        // other bounds: the grid changes, the cells are counted again
+        let c = scatter(4000, 3.0, 0.5, 3);
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            pool.install(|| {
+                let mut reused = FastEngine::new(true);
+                for (q, cell_w) in [(&a, 0.05), (&b, 0.05), (&c, 0.05), (&a, 0.07)] {
+                    reused.sort(q, 100, cell_w);
+                    let mut fresh = FastEngine::new(true);
+                    fresh.sort(q, 100, cell_w);
+                    assert_eq!(layout(&reused), layout(&fresh), "{threads} threads");
+                    // a stable sort: every active particle once, by cell, in particle order
+                    let active = q.iter().filter(|p| p.iflag != 0).count();
+                    assert_eq!(fresh.idx.len(), active);
+                    for (i, &s) in fresh.cell.iter().enumerate() {
+                        if q[i].iflag == 0 {
+                            assert_eq!(s, u32::MAX);
+                        } else {
+                            assert_eq!(fresh.idx[s as usize] as usize, i);
+                            assert_eq!(fresh.bnd[s as usize], (i < 100) as u32);
+                        }
+                    }
+                }
+            });
         }
     }
 }

@@ -123,10 +123,8 @@ pub struct FastEngine {
     counts: Vec<u32>,
     /// each block's next sorted position in every cell, laid out as `counts`
     slots: Vec<u32>,
-    ncx: usize,
-    ncz: usize,
-    /// the grid of the last sort
-    grid: Option<Grid>,
+    /// the grid of the last sort (none before the first: a cell width of 0)
+    grid: Grid,
     /// the sums of every sorted particle: ax, az, ar, ux, wx, ate, curl_a, curl_b
     out: Vec<[f32; 8]>,
     /// scalar code even where the CPU has AVX2 (`RunOptions::fast_scalar`)
@@ -246,7 +244,7 @@ impl Bounds {
 
 /// The grid of a sort: its origin (the bounds' lower corner), the inverse of the cell width
 /// and the cells across and up.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct Grid {
     cell_w: f32,
     x0: f64,
@@ -319,10 +317,10 @@ impl FastEngine {
     /// (empty on the top row).
     #[inline(always)]
     fn stencil(&self, k: usize) -> (usize, (usize, usize)) {
-        let (ncx, st) = (self.ncx, &self.start);
+        let (ncx, st) = (self.grid.ncx, &self.start);
         let (r, cx) = (k / ncx, k % ncx);
         let east = st[(k + 2).min(r * ncx + ncx)] as usize;
-        let above = if r + 1 < self.ncz {
+        let above = if r + 1 < self.grid.ncz {
             let up = (r + 1) * ncx;
             let (a, b) = (up + cx.saturating_sub(1), up + (cx + 2).min(ncx));
             (st[a] as usize, st[b] as usize)
@@ -347,7 +345,7 @@ impl FastEngine {
         F: Fn(usize, usize, &mut [T]) -> R + Sync,
         J: Fn(R, R) -> R + Sync,
     {
-        let (ncx, ncz) = (self.ncx, self.ncz);
+        let (ncx, ncz) = (self.grid.ncx, self.grid.ncz);
         let row_start = |r: usize| self.start[(r * ncx).min(ncx * ncz)] as usize;
         let mut acc = id;
         for phase in 0..2 {
@@ -405,7 +403,7 @@ impl FastEngine {
         // every entry of `cell`, `slots`, `start` and `idx` is written below, and each block
         // zeroes its own counts: resized only, none filled serially
         self.cell.resize(np, u32::MAX);
-        let last = self.grid.filter(|g| g.cell_w == cell_w);
+        let last = (self.grid.cell_w == cell_w).then_some(self.grid);
         let bounds = match &last {
             Some(g) => self.count(p, len, blocks, g, true),
             None => p
@@ -418,9 +416,7 @@ impl FastEngine {
         if last != Some(grid) {
             self.count(p, len, blocks, &grid, false);
         }
-        self.grid = Some(grid);
-        self.ncx = grid.ncx;
-        self.ncz = grid.ncz;
+        self.grid = grid;
         let ncell = grid.ncx * grid.ncz;
         // every cell's first position, and each block's first position in it (after the
         // cell's earlier blocks): one serial pass over the cells, the blocks' counts in order
@@ -594,7 +590,7 @@ impl<K: Real> FluidPairs<K> for FastEngine {
     {
         let mut sorted: Vec<O::S> = self.idx.par_iter().map(|&i| data[i as usize]).collect();
         let row = |r: usize, off: usize, s: &mut [O::S]| {
-            for k in r * self.ncx..(r + 1) * self.ncx {
+            for k in r * self.grid.ncx..(r + 1) * self.grid.ncx {
                 let (east, above) = self.stencil(k);
                 for a in self.start[k] as usize..self.start[k + 1] as usize {
                     if self.bnd[a] != 0 {
@@ -682,7 +678,7 @@ impl View<'_> {
     ) -> (f32, u64) {
         let e = self.e;
         let reach2 = self.c.kc.reach2;
-        let ncx = e.ncx;
+        let ncx = e.grid.ncx;
         // the padding particle, far from everything: it fills the lanes after the last neighbour
         let pad = e.idx.len() as u32;
         let mut nbr = Listed::default();
@@ -1242,7 +1238,7 @@ mod tests {
             e.cell.clone(),
             e.x.clone(),
             rho,
-            (e.ncx, e.ncz),
+            (e.grid.ncx, e.grid.ncz),
         )
     }
 

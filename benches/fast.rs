@@ -3,7 +3,9 @@
 //!
 //! 1. Case1 (5123 particles) to 0.5 s: golden Case1 short's deck with its end time set to
 //!    `SPHYSICS_BENCH_TMAX` (default 0.5 s), generated once; every run (and the Fortran) reads
-//!    the same generated files. Seconds, ratios, particle-steps/s, nanoseconds per interaction
+//!    the same generated files. The engines: parity, fast, and fast-avx2 (the fast engine in
+//!    AVX2 at most, [`Simd::Avx2`]: what a CPU without AVX-512 runs; the same code as `fast`
+//!    where the CPU has no AVX-512). Seconds, ratios, particle-steps/s, nanoseconds per interaction
 //!    (each pair counted once, as the parity engine counts it). The runs are repeated in
 //!    rounds (`SPHYSICS_BENCH_REPEAT`, default 3), each round every engine once, the Fortran
 //!    right after the fast engine's all-thread run; every ratio is taken within a round, and
@@ -19,11 +21,12 @@
 //! Environment: `SPHYSICS_GOLDEN` (default `../shared/golden`), `SPHYSICS_FORTRAN_BIN` (a
 //! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_TMAX` (the Case1 runs' end time, s),
 //! `SPHYSICS_BENCH_STEPS` (cut the Case1 runs), `SPHYSICS_BENCH_REPEAT` (rounds of the Case1
-//! runs),
+//! runs), `SPHYSICS_BENCH_ENGINES` (the Case1 engines to run, comma-separated, of `parity`,
+//! `fast-avx2` and `fast`; default all three),
 //! `SPHYSICS_BENCH_TANK` (comma-separated particle counts, default `10000,100000,1000000`;
 //! `0` to skip the tank).
 
-use sphysics::solver::fast::Engine;
+use sphysics::solver::fast::{Engine, Simd};
 use sphysics::solver::{run_with_stats, RunOptions, RunStats};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -88,10 +91,12 @@ fn timed(dir: &Path, threads: usize, opts: &RunOptions) -> (f64, RunStats) {
     )
 }
 
-fn name(e: Engine) -> &'static str {
-    match e {
-        Engine::Parity => "parity",
-        Engine::Fast => "fast",
+fn name(e: Engine, simd: Simd) -> &'static str {
+    match (e, simd) {
+        (Engine::Parity, _) => "parity",
+        (Engine::Fast, Simd::Avx2) => "fast-avx2",
+        (Engine::Fast, Simd::Scalar) => "fast-scalar",
+        (Engine::Fast, Simd::Best) => "fast",
     }
 }
 
@@ -106,23 +111,37 @@ fn case1_round(
     cut: &str,
 ) -> std::collections::BTreeMap<(&'static str, usize), f64> {
     let mut t = std::collections::BTreeMap::new();
+    let engines = [
+        (Engine::Parity, Simd::Best),
+        (Engine::Fast, Simd::Avx2),
+        (Engine::Fast, Simd::Best),
+    ];
+    let only = std::env::var("SPHYSICS_BENCH_ENGINES").ok();
     for threads in [1, all] {
-        for e in [Engine::Parity, Engine::Fast] {
-            if t.contains_key(&(name(e), threads)) {
+        for (e, simd) in engines {
+            let name = name(e, simd);
+            if only
+                .as_ref()
+                .is_some_and(|o| !o.split(',').any(|n| n == name))
+            {
                 continue;
             }
-            let dir = prepare(src, &format!("{}{threads}", name(e)));
+            if t.contains_key(&(name, threads)) {
+                continue;
+            }
+            let dir = prepare(src, &format!("{name}{threads}"));
             let opts = RunOptions {
                 quiet: true,
                 checkpoint: false,
                 max_steps: steps,
                 engine: e,
+                fast_simd: simd,
                 ..Default::default()
             };
             let (secs, st) = timed(&dir, threads, &opts);
             println!(
-                "  {:6} {threads} thread(s): {:.3} s, {} steps of {} particles, {:.3e} particle-steps/s, {:.1} ns per interaction ({} interactions), {} bytes/particle",
-                name(e),
+                "  {:9} {threads} thread(s): {:.3} s, {} steps of {} particles, {:.3e} particle-steps/s, {:.1} ns per interaction ({} interactions), {} bytes/particle",
+                name,
                 secs,
                 st.steps,
                 st.np,
@@ -131,7 +150,7 @@ fn case1_round(
                 st.pairs,
                 st.bytes / st.np.max(1)
             );
-            t.insert((name(e), threads), secs);
+            t.insert((name, threads), secs);
             let _ = std::fs::remove_dir_all(&dir);
         }
     }
@@ -218,6 +237,14 @@ fn main() {
                 r("parity", all, "fast", all),
             ),
             (format!("fast 1 -> {all_t}"), r("fast", 1, "fast", all)),
+            (
+                "fast-avx2/fast, 1 thread".to_string(),
+                r("fast-avx2", 1, "fast", 1),
+            ),
+            (
+                format!("fast-avx2/fast, {all_t}"),
+                r("fast-avx2", all, "fast", all),
+            ),
             (
                 format!("parity 1 -> {all_t}"),
                 r("parity", 1, "parity", all),

@@ -22,7 +22,7 @@
 
 use sphysics::analysis::run::{Frame, RunDir};
 use sphysics::analysis::surface::{self, SurfaceOptions};
-use sphysics::solver::fast::Engine;
+use sphysics::solver::fast::{Engine, Simd};
 use sphysics::solver::{run, RunOptions};
 use std::path::{Path, PathBuf};
 
@@ -231,10 +231,11 @@ fn fast_is_the_same_bytes_on_one_and_two_threads() {
 
 #[test]
 fn fast_scalar_code_is_the_same_bytes_as_the_vector_code() {
-    // the scalar path is what a CPU without AVX2 runs; where the CPU has AVX2 the default run
-    // takes the vector path, and both evaluate the same f32 operations in the same order
+    // the scalar path is what a CPU without AVX2 runs; where the CPU has AVX2 (or AVX-512) the
+    // default run takes the vector path, and both evaluate the same f32 operations in the
+    // same order
     let scalar = RunOptions {
-        fast_scalar: true,
+        fast_simd: Simd::Scalar,
         ..opts(Engine::Fast)
     };
     same_bytes(
@@ -242,6 +243,23 @@ fn fast_scalar_code_is_the_same_bytes_as_the_vector_code() {
         |a| run(a, &opts(Engine::Fast)).unwrap(),
         |b| run(b, &scalar).unwrap(),
         "the scalar fast engine differs from the vector one",
+    );
+}
+
+#[test]
+fn fast_avx2_code_is_the_same_bytes_as_the_widest_code() {
+    // a CPU with AVX2 but not AVX-512 runs the eight-lane chunks only; where the CPU has
+    // AVX-512 the default run evaluates sixteen lanes at a time and must add the same sums in
+    // the same order (on a CPU without AVX-512 both runs take the same path)
+    let avx2 = RunOptions {
+        fast_simd: Simd::Avx2,
+        ..opts(Engine::Fast)
+    };
+    same_bytes(
+        ["widest", "avx2"],
+        |a| run(a, &opts(Engine::Fast)).unwrap(),
+        |b| run(b, &avx2).unwrap(),
+        "the AVX2 fast engine differs from the widest vector code",
     );
 }
 

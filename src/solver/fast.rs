@@ -52,8 +52,24 @@ pub enum Engine {
     Fast,
 }
 
-/// Padding particles after the sorted ones.
+/// The vector code the fast engine's sweep may use. Every choice evaluates the same `f32`
+/// operations in the same order for every particle, so all give the same bytes; the choice
+/// is for tests and for measuring.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Simd {
+    /// the widest the CPU has: AVX-512 (the pairs sixteen at a time), else AVX2, else scalar
+    #[default]
+    Best,
+    /// AVX2 at most (the pairs eight at a time)
+    Avx2,
+    /// scalar code on any CPU
+    Scalar,
+}
+
+/// Padding particles after the sorted ones, and the lanes of a chunk of pairs in AVX2.
 const LANES: usize = 8;
+/// The lanes of a chunk of pairs in AVX-512: two chunks of [`LANES`].
+const WIDE: usize = 2 * LANES;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
 const MAX_CELLS: usize = 1 << 22;
 
@@ -127,8 +143,8 @@ pub struct FastEngine {
     grid: Grid,
     /// the sums of every sorted particle: ax, az, ar, ux, wx, ate, curl_a, curl_b
     out: Vec<[f32; 8]>,
-    /// scalar code even where the CPU has AVX2 (`RunOptions::fast_scalar`)
-    scalar: bool,
+    /// the vector code the sweep may use (`RunOptions::fast_simd`)
+    simd: Simd,
 }
 
 /// `row(r, off, sums)` for every task of one phase of [`FastEngine::by_rows`], the tasks with
@@ -304,10 +320,10 @@ struct View<'a> {
 }
 
 impl FastEngine {
-    /// An empty layout; `scalar`: never the AVX2 code.
-    pub fn new(scalar: bool) -> Self {
+    /// An empty layout whose sweep uses at most the vector code `simd`.
+    pub fn new(simd: Simd) -> Self {
         FastEngine {
-            scalar,
+            simd,
             ..Default::default()
         }
     }
@@ -380,7 +396,7 @@ impl FastEngine {
             + self.out.capacity() * 32
     }
 
-    /// Counting sort of the active particles by cell, into the arrays (padded by `LANES`
+    /// Counting sort of the active particles by cell, into the arrays (padded by `WIDE`
     /// far-away particles so that a lane group never reads past the end), in two passes over
     /// the particles on all threads with a serial prefix over the cells between them:
     /// - the bounds of the active particles and, in the last sort's grid, every particle's
@@ -432,7 +448,7 @@ impl FastEngine {
         }
         self.start[ncell] = next;
         let n = next as usize;
-        let m = n + LANES;
+        let m = n + WIDE;
         // every sorted entry is written by the placement: the arrays are only resized (no
         // serial fill of what it overwrites), the padding set
         self.idx.resize(n, 0);
@@ -631,21 +647,28 @@ impl View<'_> {
     /// `visc_dt` candidate and the number of interacting pairs.
     fn sweep<Kern: Kernel, Visc: Viscosity>(&self, out: &mut [[f32; 8]]) -> (f32, u64) {
         #[cfg(target_arch = "x86_64")]
-        let avx2 = !self.e.scalar
+        let avx2 = self.e.simd != Simd::Scalar
             && std::is_x86_feature_detected!("avx2")
             && std::is_x86_feature_detected!("popcnt");
+        #[cfg(target_arch = "x86_64")]
+        let avx512 = avx2 && self.e.simd == Simd::Best && std::is_x86_feature_detected!("avx512f");
         #[cfg(not(target_arch = "x86_64"))]
         let avx2 = false;
         self.e.by_rows(
             out,
             (f32::MIN, 0),
             |r, off, slice| {
+                #[cfg(target_arch = "x86_64")]
+                if avx512 {
+                    // SAFETY: the CPU has AVX-512F, AVX2 and POPCNT (checked above)
+                    return unsafe { self.row_avx512::<Kern, Visc>(r, off, slice) };
+                }
                 if avx2 {
                     #[cfg(target_arch = "x86_64")]
                     // SAFETY: the CPU has AVX2 and POPCNT (checked above)
                     return unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) };
                 }
-                self.row::<Kern, Visc>(r, off, slice, false)
+                self.row::<Kern, Visc>(r, off, slice, false, false)
             },
             |a, b| (a.0.max(b.0), a.1 + b.1),
         )
@@ -659,15 +682,28 @@ impl View<'_> {
         off: usize,
         out: &mut [[f32; 8]],
     ) -> (f32, u64) {
-        self.row::<Kern, Visc>(r, off, out, true)
+        self.row::<Kern, Visc>(r, off, out, true, false)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,popcnt,avx512f")]
+    unsafe fn row_avx512<Kern: Kernel, Visc: Viscosity>(
+        &self,
+        r: usize,
+        off: usize,
+        out: &mut [[f32; 8]],
+    ) -> (f32, u64) {
+        self.row::<Kern, Visc>(r, off, out, true, true)
     }
 
     /// The pairs of home row `r`: for every particle, the later particles of its own cell and
     /// those of the cell East of it (one run of the sorted arrays), then the three cells
     /// above it (another run). The candidates inside the reach are listed first (their
-    /// indices only), then evaluated eight at a time in vector lanes; the home particle's
-    /// sums stay in the lanes until its last neighbour, the neighbours' are added one by one.
-    /// `out[k]` holds sorted particle `off + k`.
+    /// indices only), then evaluated eight at a time in vector lanes (`wide`, AVX-512:
+    /// sixteen at a time while more than eight are left, as two chunks of eight whose sums
+    /// are added in the same order); the home particle's sums stay in the lanes until its
+    /// last neighbour, the neighbours' are added one by one. `out[k]` holds sorted particle
+    /// `off + k`. `avx2` and `wide` may be set only where the CPU has them.
     #[inline(always)]
     fn row<Kern: Kernel, Visc: Viscosity>(
         &self,
@@ -675,6 +711,7 @@ impl View<'_> {
         off: usize,
         out: &mut [[f32; 8]],
         avx2: bool,
+        wide: bool,
     ) -> (f32, u64) {
         let e = self.e;
         let reach2 = self.c.kc.reach2;
@@ -684,7 +721,19 @@ impl View<'_> {
         let mut nbr = Listed::default();
         let (xs, zs, bs) = (&e.x[..], &e.z[..], &e.bnd[..]);
         let cols = e.columns();
-        let (mut vd, mut evals) = (f32::MIN, 0u64);
+        let mut evals = 0u64;
+        // the chunks' neighbour sums (each chunk writes all of them) and the largest `visc_dt`
+        // candidates of the whole row, lane by lane (a maximum, so in any order)
+        let mut sums = LaneSums {
+            nbr: [[0.0; LANES]; 8],
+            vd: [f32::MIN; LANES],
+            home: [[0.0; LANES]; 8],
+        };
+        let mut wide_sums = LaneSums {
+            nbr: [[0.0; WIDE]; 8],
+            vd: [f32::MIN; WIDE],
+            home: [[0.0; WIDE]; 8],
+        };
         for cx in 0..ncx {
             let k = r * ncx + cx;
             let (ha, hb) = (e.start[k] as usize, e.start[k + 1] as usize);
@@ -704,9 +753,18 @@ impl View<'_> {
                         continue;
                     }
                     #[cfg(target_arch = "x86_64")]
+                    if wide {
+                        // SAFETY: AVX-512F is checked by `sweep`; the columns are padded by
+                        // WIDE and `nbr` has room for WIDE past the last candidate
+                        n = unsafe {
+                            list_avx512(xs, zs, bs, a, b, (xi, zi, bi), reach2, &mut nbr, n)
+                        };
+                        continue;
+                    }
+                    #[cfg(target_arch = "x86_64")]
                     if avx2 {
                         // SAFETY: AVX2 and POPCNT are checked by `sweep`; the columns are padded
-                        // by LANES and `nbr` has room for LANES past the last candidate
+                        // by WIDE and `nbr` has room for WIDE past the last candidate
                         n = unsafe {
                             list_avx2(xs, zs, bs, a, b, (xi, zi, bi), reach2, &mut nbr, n)
                         };
@@ -725,18 +783,44 @@ impl View<'_> {
                 if n == 0 {
                     continue;
                 }
-                let home = Home {
+                let hm = Home {
                     c: self.c,
                     vort: self.vort,
                     pi: sorted_particle(cols.particle(i)),
                     bi,
                 };
-                let mut sums = LaneSums {
-                    home: [[0.0; LANES]; 8],
-                    nbr: [[0.0; LANES]; 8],
-                    vd: [f32::MIN; LANES],
-                };
-                for s0 in (0..n).step_by(LANES) {
+                let mut home = [[0.0f32; LANES]; 8];
+                let mut s0 = 0;
+                while s0 < n {
+                    #[cfg(target_arch = "x86_64")]
+                    if wide && n - s0 > LANES {
+                        let idx: &[u32; WIDE] = nbr.idx[s0..s0 + WIDE].try_into().expect("padded");
+                        // SAFETY: the CPU has AVX-512F and AVX2 (`wide` is set only then); the
+                        // indices are sorted particles or the padding particle, all inside
+                        // every padded column, and the live ones are in this row's write range
+                        unsafe {
+                            let mut lanes = Lanes::<WIDE>::zero();
+                            for half in 0..2 {
+                                let at = half * LANES;
+                                let part: &[u32; LANES] =
+                                    idx[at..at + LANES].try_into().expect("a half");
+                                fill_lanes_avx2(&cols, part, self.vort, &mut lanes, at);
+                            }
+                            lanes.c[0].copy_from_slice(&nbr.dx[s0..s0 + WIDE]);
+                            lanes.c[1].copy_from_slice(&nbr.dz[s0..s0 + WIDE]);
+                            pairs_avx512::<Kern, Visc>(&hm, &lanes, &mut home, &mut wide_sums);
+                            add_halves_avx512(&wide_sums.home, &mut home);
+                            for half in 0..2 {
+                                let at = half * LANES;
+                                let part: &[u32; LANES] =
+                                    idx[at..at + LANES].try_into().expect("a half");
+                                let live = (n - s0 - at).min(LANES);
+                                scatter_avx2(&wide_sums.nbr, at, part, live, off, out);
+                            }
+                        }
+                        s0 += WIDE;
+                        continue;
+                    }
                     let idx: &[u32; LANES] = nbr.idx[s0..s0 + LANES].try_into().expect("padded");
                     #[cfg(target_arch = "x86_64")]
                     // SAFETY: AVX2 is checked by `sweep`; the indices are sorted particles or
@@ -754,17 +838,18 @@ impl View<'_> {
                         #[cfg(target_arch = "x86_64")]
                         // SAFETY: the CPU has AVX2 (checked by `sweep`)
                         unsafe {
-                            pairs_avx2::<Kern, Visc>(&home, &lanes, &mut sums)
+                            pairs_avx2::<Kern, Visc>(&hm, &lanes, &mut home, &mut sums)
                         };
                     } else {
-                        pairs::<Kern, Visc>(&home, &lanes, &mut sums);
+                        pairs::<Kern, Visc, LANES>(&hm, &lanes, &mut home, &mut sums);
                     }
                     let live = &idx[..(n - s0).min(LANES)];
+                    s0 += LANES;
                     #[cfg(target_arch = "x86_64")]
                     if avx2 {
                         // SAFETY: AVX2 is checked by `sweep`; every live index is a sorted
                         // particle of this row's write range
-                        unsafe { scatter_avx2(&sums.nbr, idx, live.len(), off, out) };
+                        unsafe { scatter_avx2(&sums.nbr, 0, idx, live.len(), off, out) };
                         continue;
                     }
                     for (l, &j) in live.iter().enumerate() {
@@ -773,13 +858,17 @@ impl View<'_> {
                         }
                     }
                 }
-                for (o, s) in out[i - off].iter_mut().zip(&sums.home) {
+                for (o, s) in out[i - off].iter_mut().zip(&home) {
                     *o += lane_sum(s);
                 }
-                vd = sums.vd.iter().fold(vd, |a, &b| a.max(b));
                 evals += n as u64;
             }
         }
+        let vd = sums
+            .vd
+            .iter()
+            .chain(&wide_sums.vd)
+            .fold(f32::MIN, |a, &b| a.max(b));
         (vd, evals)
     }
 }
@@ -790,13 +879,22 @@ fn lane_sum(s: &[f32; LANES]) -> f32 {
     ((s[0] + s[4]) + (s[2] + s[6])) + ((s[1] + s[5]) + (s[3] + s[7]))
 }
 
-/// Eight neighbours of one home particle, copied into lanes.
-#[derive(Clone, Copy, Default)]
-struct Lanes {
+/// `N` neighbours of one home particle, copied into lanes.
+#[derive(Clone, Copy)]
+struct Lanes<const N: usize> {
     /// the columns of [`Columns`], lane by lane, but for the first two: the differences
     /// `xi - xj` and `zi - zj` the listing computed ([`Listed`])
-    c: [[f32; LANES]; NCOL],
-    bnd: [u32; LANES],
+    c: [[f32; N]; NCOL],
+    bnd: [u32; N],
+}
+
+impl<const N: usize> Lanes<N> {
+    fn zero() -> Self {
+        Lanes {
+            c: [[0.0; N]; NCOL],
+            bnd: [0; N],
+        }
+    }
 }
 
 /// The home particle of [`pairs`], with what its pairs read besides the lanes.
@@ -838,30 +936,56 @@ impl Listed {
     }
 }
 
-/// What [`pairs`] adds into: the home particle's sums lane by lane, the neighbours' sums of
-/// the latest chunk (ax, az, ar, ux, wx, ate, curl_a, curl_b, sum by sum, so the lanes
-/// vectorise), and the largest `visc_dt` candidate per lane.
-struct LaneSums {
-    home: [[f32; LANES]; 8],
-    nbr: [[f32; LANES]; 8],
-    vd: [f32; LANES],
+/// What [`pairs`] writes for a chunk of `N` lanes: the neighbours' sums (ax, az, ar, ux, wx,
+/// ate, curl_a, curl_b, sum by sum, so the lanes vectorise), and the largest `visc_dt`
+/// candidate per lane so far.
+struct LaneSums<const N: usize> {
+    nbr: [[f32; N]; 8],
+    vd: [f32; N],
+    /// the home particle's sums of the chunk, where it is wider than eight lanes
+    home: [[f32; N]; 8],
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn pairs_avx2<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut LaneSums) {
-    pairs::<Kern, Visc>(h, ln, sums)
+unsafe fn pairs_avx2<Kern: Kernel, Visc: Viscosity>(
+    h: &Home<'_>,
+    ln: &Lanes<LANES>,
+    home: &mut [[f32; LANES]; 8],
+    sums: &mut LaneSums<LANES>,
+) {
+    pairs::<Kern, Visc, LANES>(h, ln, home, sums)
 }
 
-/// The pairs of the home particle with the eight particles of `ln`, one per lane (the
-/// compiler turns the loop into 8-wide instructions). The home particle's sums are added
-/// into `sums.home`, the neighbours' written into `sums.nbr`; a lane outside the reach (the
-/// padding) adds zero.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+unsafe fn pairs_avx512<Kern: Kernel, Visc: Viscosity>(
+    h: &Home<'_>,
+    ln: &Lanes<WIDE>,
+    home: &mut [[f32; LANES]; 8],
+    sums: &mut LaneSums<WIDE>,
+) {
+    pairs::<Kern, Visc, WIDE>(h, ln, home, sums)
+}
+
+/// The pairs of the home particle with the `N` particles of `ln`, one per lane (the compiler
+/// turns the loop into N-wide instructions). In a chunk of eight the home particle's sums are
+/// added into `home`; in a wider one they are written into `sums.home`, for
+/// [`add_halves_avx512`] to add; the neighbours' are written into `sums.nbr`. A lane outside
+/// the reach (the padding) gives zero.
 #[inline(always)]
-fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut LaneSums) {
+fn pairs<Kern: Kernel, Visc: Viscosity, const N: usize>(
+    h: &Home<'_>,
+    ln: &Lanes<N>,
+    home: &mut [[f32; LANES]; 8],
+    sums: &mut LaneSums<N>,
+) {
     let (pi, bi, vort) = (&h.pi, h.bi, h.vort);
-    let (hs, js, vd) = (&mut sums.home, &mut sums.nbr, &mut sums.vd);
+    let (js, vd) = (&mut sums.nbr, &mut sums.vd);
+    // the home particle's sums of this chunk lane by lane, where the chunk is wider than `home`
+    let hs = &mut sums.home;
     // a local copy, so that every constant is known to be readable in every lane
     let c = *h.c;
     let reach2 = c.kc.reach2;
@@ -869,7 +993,7 @@ fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut Lan
     // the vorticity test of pair_sums reads only whether each index is below nb
     let side = |b: u32| if b != 0 { 0 } else { c.nb };
     let side_i = side(bi);
-    for l in 0..LANES {
+    for l in 0..N {
         let pj = sorted_particle(std::array::from_fn(|k| ln.c[k][l]));
         let (drx, drz) = (ln.c[0][l], ln.c[1][l]);
         let rr2 = drx * drx + drz * drz;
@@ -903,7 +1027,11 @@ fn pairs<Kern: Kernel, Visc: Viscosity>(h: &Home<'_>, ln: &Lanes, sums: &mut Lan
             aj.ax, aj.az, aj.ar, aj.ux, aj.wx, aj.ate, aj.curl_a, aj.curl_b,
         ];
         for q in 0..8 {
-            hs[q][l] += pick(si[q], 0.0);
+            if N == LANES {
+                home[q][l % LANES] += pick(si[q], 0.0);
+            } else {
+                hs[q][l] = pick(si[q], 0.0);
+            }
             js[q][l] = pick(sj[q], 0.0);
         }
         vd[l] = vd[l].max(pick(v, f32::MIN));
@@ -967,8 +1095,8 @@ fn sorted_particle([x, z, u, w, rho, p, pm, cs, pr, pvol]: [f32; NCOL]) -> Parti
 /// The records and boundary flags of the sorted particles `idx` copied into lanes (the
 /// first two lanes, the differences, are the listing's).
 #[inline(always)]
-fn lanes_of(cols: &Columns<'_>, idx: &[u32; LANES]) -> Lanes {
-    let mut ln = Lanes::default();
+fn lanes_of(cols: &Columns<'_>, idx: &[u32; LANES]) -> Lanes<LANES> {
+    let mut ln = Lanes::zero();
     for (l, &j) in idx.iter().enumerate() {
         let j = j as usize;
         for (lane, v) in ln.c[2..].iter_mut().zip(&cols.rec[j].0) {
@@ -1057,8 +1185,83 @@ unsafe fn list_avx2(
     n
 }
 
-/// The neighbours' sums of one chunk added into their rows of `out`: `nbr[q][l]` into
-/// `out[idx[l] - off][q]` for the first `live` lanes. The 8 x 8 block is transposed in
+/// `home[q][l] += t[q][l]`, then `home[q][l] += t[q][8 + l]`: a chunk of sixteen lanes'
+/// home sums added as two chunks of eight add them (the same two additions in the same
+/// order), in registers.
+///
+/// # Safety
+/// The CPU has AVX-512F.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+unsafe fn add_halves_avx512(t: &[[f32; WIDE]; 8], home: &mut [[f32; LANES]; 8]) {
+    use std::arch::x86_64::*;
+    for (h, t) in home.iter_mut().zip(t) {
+        let v = _mm512_loadu_ps(t.as_ptr());
+        let lo = _mm512_castps512_ps256(v);
+        let hi = _mm256_castpd_ps(_mm512_extractf64x4_pd::<1>(_mm512_castps_pd(v)));
+        let sum = _mm256_add_ps(_mm256_add_ps(_mm256_loadu_ps(h.as_ptr()), lo), hi);
+        _mm256_storeu_ps(h.as_mut_ptr(), sum);
+    }
+}
+
+/// [`list_avx2`] in AVX-512, sixteen candidates at a time: the same distance test, the
+/// candidates inside the reach compressed (in their order) into `nbr` from `n` on. Returns the
+/// new count.
+///
+/// # Safety
+/// The CPU has AVX-512F; the columns hold `b + WIDE` particles or more; each of `nbr`'s lists
+/// holds `n + (b - a) + WIDE` entries or more.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn list_avx512(
+    xs: &[f32],
+    zs: &[f32],
+    bs: &[u32],
+    a: usize,
+    b: usize,
+    (xi, zi, bi): (f32, f32, u32),
+    reach2: f32,
+    nbr: &mut Listed,
+    mut n: usize,
+) -> usize {
+    use std::arch::x86_64::*;
+    debug_assert!(b + WIDE <= xs.len() && b + WIDE <= zs.len() && b + WIDE <= bs.len());
+    debug_assert!(n + (b - a) + WIDE <= nbr.len());
+    let (vx, vz) = (_mm512_set1_ps(xi), _mm512_set1_ps(zi));
+    let (vr, vtiny) = (_mm512_set1_ps(reach2), _mm512_set1_ps(1.0e-18));
+    let vb = _mm512_set1_epi32(bi as i32);
+    let iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    let mut j = a;
+    while j < b {
+        let drx = _mm512_sub_ps(vx, _mm512_loadu_ps(xs.as_ptr().add(j)));
+        let drz = _mm512_sub_ps(vz, _mm512_loadu_ps(zs.as_ptr().add(j)));
+        let rr2 = _mm512_add_ps(_mm512_mul_ps(drx, drx), _mm512_mul_ps(drz, drz));
+        let inside = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(rr2, vr)
+            & _mm512_cmp_ps_mask::<_CMP_GT_OQ>(rr2, vtiny);
+        let bj = _mm512_loadu_epi32(bs.as_ptr().add(j) as *const i32);
+        // not both boundary particles: (bi & bj) == 0
+        let mut m = inside & _mm512_testn_epi32_mask(vb, bj);
+        if b - j < WIDE {
+            m &= ((1u32 << (b - j)) - 1) as __mmask16;
+        }
+        let idx = _mm512_add_epi32(_mm512_set1_epi32(j as i32), iota);
+        _mm512_storeu_epi32(
+            nbr.idx.as_mut_ptr().add(n) as *mut i32,
+            _mm512_maskz_compress_epi32(m, idx),
+        );
+        let (pdx, pdz) = (nbr.dx.as_mut_ptr().add(n), nbr.dz.as_mut_ptr().add(n));
+        _mm512_storeu_ps(pdx, _mm512_maskz_compress_ps(m, drx));
+        _mm512_storeu_ps(pdz, _mm512_maskz_compress_ps(m, drz));
+        n += m.count_ones() as usize;
+        j += WIDE;
+    }
+    n
+}
+
+/// The neighbours' sums of one chunk of eight added into their rows of `out`: `nbr[q][at + l]`
+/// into `out[idx[l] - off][q]` for the first `live` lanes. The 8 x 8 block is transposed in
 /// registers so that each neighbour's eight sums are added with one vector addition; every
 /// element receives the same single addition as in the scalar loop, so the bytes are the
 /// same. All eight lanes are written, the lanes past `live` into a scratch row, so that the
@@ -1070,15 +1273,17 @@ unsafe fn list_avx2(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn scatter_avx2(
-    nbr: &[[f32; LANES]; 8],
+unsafe fn scatter_avx2<const N: usize>(
+    nbr: &[[f32; N]; 8],
+    at: usize,
     idx: &[u32; LANES],
     live: usize,
     off: usize,
     out: &mut [[f32; 8]],
 ) {
     use std::arch::x86_64::*;
-    let rows: [__m256; 8] = std::array::from_fn(|q| _mm256_loadu_ps(nbr[q].as_ptr()));
+    debug_assert!(at + LANES <= N);
+    let rows: [__m256; 8] = std::array::from_fn(|q| _mm256_loadu_ps(nbr[q][at..].as_ptr()));
     // column l of the block: the eight sums of neighbour l
     let col = transpose8(rows);
     debug_assert!(live <= LANES);
@@ -1095,30 +1300,50 @@ unsafe fn scatter_avx2(
     }
 }
 
-/// [`lanes_of`] in AVX2: where the pairs sum the vorticity (`vort`, the only term that
-/// reads it), the boundary flag gathered (one instruction), the eight records loaded and
-/// transposed into their eight lanes.
+/// [`lanes_of`] in AVX2.
 ///
 /// # Safety
 /// The CPU has AVX2, and every index of `idx` is below the length of every column.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn lanes_of_avx2(cols: &Columns<'_>, idx: &[u32; LANES], vort: bool) -> Lanes {
+unsafe fn lanes_of_avx2(cols: &Columns<'_>, idx: &[u32; LANES], vort: bool) -> Lanes<LANES> {
+    let mut ln = Lanes::zero();
+    fill_lanes_avx2(cols, idx, vort, &mut ln, 0);
+    ln
+}
+
+/// Lanes `at..at + 8` of `ln` from the sorted particles `idx`, in AVX2: where the pairs sum
+/// the vorticity (`vort`, the only term that reads it), the boundary flag gathered (one
+/// instruction), the eight records loaded and transposed into their eight lanes (the first
+/// two columns, the differences, are the listing's).
+///
+/// # Safety
+/// The CPU has AVX2, every index of `idx` is below the length of every column, and
+/// `at + 8 <= N`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn fill_lanes_avx2<const N: usize>(
+    cols: &Columns<'_>,
+    idx: &[u32; LANES],
+    vort: bool,
+    ln: &mut Lanes<N>,
+    at: usize,
+) {
     use std::arch::x86_64::*;
     debug_assert!(idx.iter().all(|&j| (j as usize) < cols.rec.len()));
+    debug_assert!(at + LANES <= N);
     let vi = _mm256_loadu_si256(idx.as_ptr() as *const __m256i);
-    let mut ln = Lanes::default();
     if vort {
-        ln.bnd = gather8_u32(cols.bnd, vi);
+        ln.bnd[at..at + LANES].copy_from_slice(&gather8_u32(cols.bnd, vi));
     }
     let rec = cols.rec.as_ptr();
     let rows: [__m256; 8] =
         std::array::from_fn(|l| _mm256_load_ps((*rec.add(idx[l] as usize)).0.as_ptr()));
     for (lane, v) in ln.c[2..].iter_mut().zip(transpose8(rows)) {
-        _mm256_storeu_ps(lane.as_mut_ptr(), v);
+        _mm256_storeu_ps(lane[at..].as_mut_ptr(), v);
     }
-    ln
 }
 
 /// The 8 x 8 transposition of `r` (row q, lane l into row l, lane q).
@@ -1255,10 +1480,10 @@ mod tests {
                 .build()
                 .expect("a pool");
             pool.install(|| {
-                let mut reused = FastEngine::new(true);
+                let mut reused = FastEngine::new(Simd::Scalar);
                 for (q, cell_w) in [(&a, 0.05), (&b, 0.05), (&c, 0.05), (&a, 0.07)] {
                     reused.sort(q, 100, cell_w);
-                    let mut fresh = FastEngine::new(true);
+                    let mut fresh = FastEngine::new(Simd::Scalar);
                     fresh.sort(q, 100, cell_w);
                     assert_eq!(layout(&reused), layout(&fresh), "{threads} threads");
                     // a stable sort: every active particle once, by cell, in particle order

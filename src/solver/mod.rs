@@ -79,9 +79,9 @@ pub struct RunOptions {
     pub on_output: Option<OutputHook>,
     /// the parity engine (default) or the fast one
     pub engine: fast::Engine,
-    /// the fast engine in scalar code on any CPU (what it runs where the CPU has no AVX2), so
-    /// that tests can compare it with the vector code
-    pub fast_scalar: bool,
+    /// the widest vector code the fast engine may use (`Best` but in tests, which compare
+    /// the AVX2 and scalar code a CPU without AVX-512 or AVX2 runs with the default)
+    pub fast_simd: fast::Simd,
 }
 
 /// A callback told the name and simulation time of each particle file once it is written.
@@ -109,7 +109,7 @@ impl Default for RunOptions {
             quiet: false,
             on_output: None,
             engine: fast::Engine::Parity,
-            fast_scalar: false,
+            fast_simd: fast::Simd::Best,
         }
     }
 }
@@ -231,7 +231,7 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
     let mut sim = Sim::<K>::start(dir, opts)?;
     if opts.engine == fast::Engine::Fast {
         fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
-        sim.fast = Some(Box::new(fast::FastEngine::new(opts.fast_scalar)));
+        sim.fast = Some(Box::new(fast::FastEngine::new(opts.fast_simd)));
         sim.st.drop_parity_only();
         // the parity engine's cell lists: the fast engine sorts its own layout
         sim.grid.lists = Default::default();

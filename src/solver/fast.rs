@@ -15,7 +15,10 @@
 //!   branch), then evaluated eight at a time in vector lanes (AVX2 where the CPU has it: the
 //!   differences loaded from the listing, the flag gathered when the vorticity needs it, the
 //!   records loaded and transposed), the particle's own sums kept in the lanes until its
-//!   last neighbour, the neighbours' sums transposed back and added one vector each;
+//!   last neighbour, the neighbours' sums transposed back and added one vector each; where
+//!   the CPU has AVX-512, the candidates are listed sixteen at a time and the pairs evaluated
+//!   sixteen at a time while more than eight neighbours are left, every sum receiving the
+//!   same additions in the same order as in chunks of eight ([`Simd`]);
 //! - the rows of cells are swept in two phases, the even rows on all threads at once, then the
 //!   odd ones: a home row writes only into itself and the row above, so rows swept together
 //!   never touch the same particle (no atomics, no locks), and every particle receives its

@@ -69,9 +69,10 @@ pub enum Simd {
     Scalar,
 }
 
-/// Padding particles after the sorted ones, and the lanes of a chunk of pairs in AVX2.
+/// The lanes of a chunk of pairs (and of the listing's tests) in AVX2.
 const LANES: usize = 8;
-/// The lanes of a chunk of pairs in AVX-512: two chunks of [`LANES`].
+/// The lanes of a chunk of pairs (and of the listing's tests) in AVX-512, two chunks of
+/// [`LANES`]; and the padding particles after the sorted ones.
 const WIDE: usize = 2 * LANES;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
 const MAX_CELLS: usize = 1 << 22;

@@ -717,6 +717,8 @@ impl View<'_> {
         avx2: bool,
         wide: bool,
     ) -> (f32, u64) {
+        // the wide chunks exist on x86-64 only
+        debug_assert!(!wide || cfg!(target_arch = "x86_64"));
         let e = self.e;
         let reach2 = self.c.kc.reach2;
         let ncx = e.grid.ncx;

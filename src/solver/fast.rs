@@ -69,6 +69,37 @@ pub enum Simd {
     Scalar,
 }
 
+/// The code the sweep runs: [`Simd`] as far as the CPU has it (found once, at the start).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+enum Code {
+    #[default]
+    Scalar,
+    /// AVX2 and POPCNT
+    Avx2,
+    /// AVX-512F besides AVX2 and POPCNT
+    Avx512,
+}
+
+impl Code {
+    /// The widest code both `simd` allows and the CPU has.
+    fn of(simd: Simd) -> Code {
+        #[cfg(target_arch = "x86_64")]
+        {
+            let avx2 = simd != Simd::Scalar
+                && std::is_x86_feature_detected!("avx2")
+                && std::is_x86_feature_detected!("popcnt");
+            if avx2 && simd == Simd::Best && std::is_x86_feature_detected!("avx512f") {
+                return Code::Avx512;
+            }
+            if avx2 {
+                return Code::Avx2;
+            }
+        }
+        let _ = simd;
+        Code::Scalar
+    }
+}
+
 /// The lanes of a chunk of pairs (and of the listing's tests) in AVX2.
 const LANES: usize = 8;
 /// The lanes of a chunk of pairs (and of the listing's tests) in AVX-512, two chunks of
@@ -147,8 +178,8 @@ pub struct FastEngine {
     grid: Grid,
     /// the sums of every sorted particle: ax, az, ar, ux, wx, ate, curl_a, curl_b
     out: Vec<[f32; 8]>,
-    /// the vector code the sweep may use (`RunOptions::fast_simd`)
-    simd: Simd,
+    /// the code the sweep runs, resolved once from `RunOptions::fast_simd` and the CPU
+    code: Code,
 }
 
 /// `row(r, off, sums)` for every task of one phase of [`FastEngine::by_rows`], the tasks with
@@ -327,7 +358,7 @@ impl FastEngine {
     /// An empty layout whose sweep uses at most the vector code `simd`.
     pub fn new(simd: Simd) -> Self {
         FastEngine {
-            simd,
+            code: Code::of(simd),
             ..Default::default()
         }
     }
@@ -650,29 +681,18 @@ impl View<'_> {
     /// [`FastEngine::by_rows`] (the same bytes on any number of threads). Returns the largest
     /// `visc_dt` candidate and the number of interacting pairs.
     fn sweep<Kern: Kernel, Visc: Viscosity>(&self, out: &mut [[f32; 8]]) -> (f32, u64) {
-        #[cfg(target_arch = "x86_64")]
-        let avx2 = self.e.simd != Simd::Scalar
-            && std::is_x86_feature_detected!("avx2")
-            && std::is_x86_feature_detected!("popcnt");
-        #[cfg(target_arch = "x86_64")]
-        let avx512 = avx2 && self.e.simd == Simd::Best && std::is_x86_feature_detected!("avx512f");
-        #[cfg(not(target_arch = "x86_64"))]
-        let avx2 = false;
+        let code = self.e.code;
         self.e.by_rows(
             out,
             (f32::MIN, 0),
-            |r, off, slice| {
+            |r, off, slice| match code {
                 #[cfg(target_arch = "x86_64")]
-                if avx512 {
-                    // SAFETY: the CPU has AVX-512F, AVX2 and POPCNT (checked above)
-                    return unsafe { self.row_avx512::<Kern, Visc>(r, off, slice) };
-                }
-                if avx2 {
-                    #[cfg(target_arch = "x86_64")]
-                    // SAFETY: the CPU has AVX2 and POPCNT (checked above)
-                    return unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) };
-                }
-                self.row::<Kern, Visc>(r, off, slice, false, false)
+                // SAFETY: the CPU has AVX-512F, AVX2 and POPCNT (`Code::of`)
+                Code::Avx512 => unsafe { self.row_avx512::<Kern, Visc>(r, off, slice) },
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: the CPU has AVX2 and POPCNT (`Code::of`)
+                Code::Avx2 => unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) },
+                _ => self.row::<Kern, Visc>(r, off, slice, false, false),
             },
             |a, b| (a.0.max(b.0), a.1 + b.1),
         )
@@ -760,7 +780,7 @@ impl View<'_> {
                     }
                     #[cfg(target_arch = "x86_64")]
                     if wide {
-                        // SAFETY: AVX-512F is checked by `sweep`; the columns are padded by
+                        // SAFETY: AVX-512F is checked by `Code::of`; the columns are padded by
                         // WIDE and `nbr` has room for WIDE past the last candidate
                         n = unsafe {
                             list_avx512(xs, zs, bs, a, b, (xi, zi, bi), reach2, &mut nbr, n)
@@ -769,8 +789,8 @@ impl View<'_> {
                     }
                     #[cfg(target_arch = "x86_64")]
                     if avx2 {
-                        // SAFETY: AVX2 and POPCNT are checked by `sweep`; the columns are padded
-                        // by WIDE and `nbr` has room for WIDE past the last candidate
+                        // SAFETY: AVX2 and POPCNT are checked by `Code::of`; the columns are
+                        // padded by WIDE and `nbr` has room for WIDE past the last candidate
                         n = unsafe {
                             list_avx2(xs, zs, bs, a, b, (xi, zi, bi), reach2, &mut nbr, n)
                         };
@@ -815,7 +835,6 @@ impl View<'_> {
                             lanes.c[0].copy_from_slice(&nbr.dx[s0..s0 + WIDE]);
                             lanes.c[1].copy_from_slice(&nbr.dz[s0..s0 + WIDE]);
                             pairs_avx512::<Kern, Visc>(&hm, &lanes, &mut home, &mut wide_sums);
-                            add_halves_avx512(&wide_sums.home, &mut home);
                             for half in 0..2 {
                                 let at = half * LANES;
                                 let part: &[u32; LANES] =
@@ -829,7 +848,7 @@ impl View<'_> {
                     }
                     let idx: &[u32; LANES] = nbr.idx[s0..s0 + LANES].try_into().expect("padded");
                     #[cfg(target_arch = "x86_64")]
-                    // SAFETY: AVX2 is checked by `sweep`; the indices are sorted particles or
+                    // SAFETY: AVX2 is checked by `Code::of`; the indices are sorted particles or
                     // the padding particle, all inside every padded column
                     let mut lanes = if avx2 {
                         unsafe { lanes_of_avx2(&cols, idx, self.vort) }
@@ -842,7 +861,7 @@ impl View<'_> {
                     lanes.c[1].copy_from_slice(&nbr.dz[s0..s0 + LANES]);
                     if avx2 {
                         #[cfg(target_arch = "x86_64")]
-                        // SAFETY: the CPU has AVX2 (checked by `sweep`)
+                        // SAFETY: the CPU has AVX2 (checked by `Code::of`)
                         unsafe {
                             pairs_avx2::<Kern, Visc>(&hm, &lanes, &mut home, &mut sums)
                         };
@@ -853,7 +872,7 @@ impl View<'_> {
                     s0 += LANES;
                     #[cfg(target_arch = "x86_64")]
                     if avx2 {
-                        // SAFETY: AVX2 is checked by `sweep`; every live index is a sorted
+                        // SAFETY: AVX2 is checked by `Code::of`; every live index is a sorted
                         // particle of this row's write range
                         unsafe { scatter_avx2(&sums.nbr, 0, idx, live.len(), off, out) };
                         continue;
@@ -973,14 +992,15 @@ unsafe fn pairs_avx512<Kern: Kernel, Visc: Viscosity>(
     home: &mut [[f32; LANES]; 8],
     sums: &mut LaneSums<WIDE>,
 ) {
-    pairs::<Kern, Visc, WIDE>(h, ln, home, sums)
+    pairs::<Kern, Visc, WIDE>(h, ln, home, sums);
+    add_halves_avx512(&sums.home, home);
 }
 
 /// The pairs of the home particle with the `N` particles of `ln`, one per lane (the compiler
 /// turns the loop into N-wide instructions). In a chunk of eight the home particle's sums are
-/// added into `home`; in a wider one they are written into `sums.home`, for
-/// [`add_halves_avx512`] to add; the neighbours' are written into `sums.nbr`. A lane outside
-/// the reach (the padding) gives zero.
+/// added into `home`; in a wider one they are written into `sums.home`, which
+/// [`pairs_avx512`] then adds into `home` ([`add_halves_avx512`]); the neighbours' are written
+/// into `sums.nbr`. A lane outside the reach (the padding) gives zero.
 #[inline(always)]
 fn pairs<Kern: Kernel, Visc: Viscosity, const N: usize>(
     h: &Home<'_>,

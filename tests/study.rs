@@ -255,3 +255,22 @@ fn a_limit_that_means_nothing_is_refused_at_its_line() {
     }
     assert!(!d.join("out").exists(), "a refused study wrote its folder");
 }
+
+#[test]
+fn a_plan_that_varies_nothing_runs_the_deck_once_and_says_so_on_its_chart() {
+    let d = setup("novary");
+    std::fs::write(
+        d.join("plan.toml"),
+        "deck = \"dambreak_tiny.txt\"\nengine = \"fast\"\n[vary]\n",
+    )
+    .unwrap();
+    sphysics(&d, &["study", "plan.toml", "--out", "out"]);
+    let out = d.join("out");
+    let (head, rows) = read_csv(&out.join("results.csv"));
+    assert_eq!(rows.len(), 1, "{rows:?}");
+    assert_eq!(rows[0][col(&head, "outcome")], "completed");
+    check_images(&out);
+    // the stability chart's axis, which no varied answer names
+    let svg = std::fs::read_to_string(out.join("stability.svg")).unwrap();
+    assert!(svg.contains("no answer varied"), "stability.svg");
+}

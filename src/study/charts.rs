@@ -455,7 +455,11 @@ impl GridAxes {
             ),
             None => (empty.clone(), empty, String::new()),
         };
-        let (xs, xs_named, xname) = axis(0, Vec::new());
+        let (xs, xs_named, mut xname) = axis(0, Vec::new());
+        if plan.vary.is_empty() {
+            // one run, the deck as written: say so instead of leaving the axis untitled
+            xname = "no answer varied: the deck as written".to_string();
+        }
         let (ys, ys_named, yname) = axis(1, vec![String::new()]);
         GridAxes {
             xs,

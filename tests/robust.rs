@@ -416,3 +416,39 @@ fn beach_slope_outside_0_to_90_is_refused() {
         assert!(!d.join("case").exists(), "slope {v}: files were written");
     }
 }
+
+/// A checkpoint cut short (a copy in part, a full disk) is refused by `--resume` as such, on
+/// one line naming the file and its length, and nothing of the run's files changes.
+#[test]
+fn resume_from_a_checkpoint_cut_short_says_so() {
+    let d = generated("ckpt-cut", &tiny());
+    let o = sphysics(&d, ["run", "."]);
+    assert!(o.status.success(), "{}", err(&o));
+    let ckpt = d.join("sphysics.ckpt");
+    let whole = std::fs::read(&ckpt).unwrap();
+    for keep in [1000, whole.len() - 3] {
+        std::fs::write(&ckpt, &whole[..keep]).unwrap();
+        let before: Vec<(String, Vec<u8>)> = names(&d)
+            .into_iter()
+            .map(|n| {
+                let b = std::fs::read(d.join(&n)).unwrap_or_default();
+                (n, b)
+            })
+            .collect();
+        let e = refused(&d, &["run", ".", "--resume"], "cut short");
+        assert!(
+            e.contains(
+                "sphysics.ckpt: a complete checkpoint of this run, found one that ends after"
+            ) && e.contains(&format!("{keep} bytes")),
+            "{e}"
+        );
+        let after: Vec<(String, Vec<u8>)> = names(&d)
+            .into_iter()
+            .map(|n| {
+                let b = std::fs::read(d.join(&n)).unwrap_or_default();
+                (n, b)
+            })
+            .collect();
+        assert_eq!(before, after, "a refused resume changed the run's files");
+    }
+}

@@ -162,8 +162,26 @@ impl<K: Real> Sim<K> {
         self.out.write(CKPT_NAME, &self.checkpoint_bytes())
     }
 
-    /// Restores the state saved by [`Sim::checkpoint_bytes`] into a freshly started run.
+    /// Restores the state saved by [`Sim::checkpoint_bytes`] into a freshly started run. A
+    /// checkpoint that ends before its last record (a file cut short or copied in part) is
+    /// refused as such, naming its length.
     pub fn restore_checkpoint(&mut self, data: &[u8]) -> anyhow::Result<()> {
+        self.restore_checkpoint_records(data).map_err(|e| {
+            let cut = e
+                .downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::UnexpectedEof);
+            if cut {
+                anyhow::anyhow!(
+                    "{CKPT_NAME}: a complete checkpoint of this run, found one that ends after {} bytes, in the middle of a record (cut short?); run again without --resume",
+                    data.len()
+                )
+            } else {
+                e
+            }
+        })
+    }
+
+    fn restore_checkpoint_records(&mut self, data: &[u8]) -> anyhow::Result<()> {
         let f = || format!("{CKPT_NAME}: a checkpoint of this run");
         let mut r = CkptReader::new(data).with_context(f)?;
         let v = r.i32()?;

@@ -101,8 +101,8 @@ PART file a failed run wrote stays in its folder. A completed run that needed mo
 times the steps of its baseline is flagged `crawling`.
 
 Examples:
-  sphysics study inputs/kernels_spacings.toml --out study_kernels --target 0.05
-  sphysics study inputs/stability_dambreak.toml --out study_stability --max-wall 1800
+  sphysics study inputs/study_kernels_cruchaga.toml --out study_kernels --target 0.005
+  sphysics study inputs/study_stability_dambreak.toml --out study_stability --max-wall 1800
   sphysics study plan.toml --out s --emit-jobs | parallel     # then:
   sphysics study plan.toml --out s --collect";
 

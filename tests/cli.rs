@@ -397,3 +397,33 @@ fn gen_without_the_paddle_file_writes_nothing() {
         assert_eq!(names(&d), ["Case7.txt"], "{args:?} wrote files");
     }
 }
+
+/// Every file of the project a help text names (`inputs/...`, `docs/...`) exists, so that an
+/// example can be run as printed.
+#[test]
+fn help_texts_name_only_files_that_exist() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut named = 0;
+    for cmd in [
+        "", "gen", "run", "case", "study", "surface", "front", "compare", "vtu", "plot",
+    ] {
+        let args: Vec<&str> = [cmd, "--help"]
+            .into_iter()
+            .filter(|a| !a.is_empty())
+            .collect();
+        let h = help(&args);
+        for word in h.split(|c: char| c.is_whitespace() || "`'\"(),;".contains(c)) {
+            for dir in ["inputs/", "docs/"] {
+                if let Some(at) = word.find(dir) {
+                    let path = word[at..].trim_end_matches(['.', ':']);
+                    assert!(
+                        root.join(path).exists(),
+                        "`sphysics {cmd} --help` names {path}, which does not exist"
+                    );
+                    named += 1;
+                }
+            }
+        }
+    }
+    assert!(named >= 2, "the help texts name {named} project files");
+}

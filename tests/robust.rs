@@ -417,6 +417,17 @@ fn beach_slope_outside_0_to_90_is_refused() {
     }
 }
 
+/// Every file of `d` with its bytes, by name.
+fn contents(d: &Path) -> Vec<(String, Vec<u8>)> {
+    names(d)
+        .into_iter()
+        .map(|n| {
+            let b = std::fs::read(d.join(&n)).unwrap_or_default();
+            (n, b)
+        })
+        .collect()
+}
+
 /// A checkpoint cut short (a copy in part, a full disk) is refused by `--resume` as such, on
 /// one line naming the file and its length, and nothing of the run's files changes.
 #[test]
@@ -428,13 +439,7 @@ fn resume_from_a_checkpoint_cut_short_says_so() {
     let whole = std::fs::read(&ckpt).unwrap();
     for keep in [1000, whole.len() - 3] {
         std::fs::write(&ckpt, &whole[..keep]).unwrap();
-        let before: Vec<(String, Vec<u8>)> = names(&d)
-            .into_iter()
-            .map(|n| {
-                let b = std::fs::read(d.join(&n)).unwrap_or_default();
-                (n, b)
-            })
-            .collect();
+        let before = contents(&d);
         let e = refused(&d, &["run", ".", "--resume"], "cut short");
         assert!(
             e.contains(
@@ -442,13 +447,10 @@ fn resume_from_a_checkpoint_cut_short_says_so() {
             ) && e.contains(&format!("{keep} bytes")),
             "{e}"
         );
-        let after: Vec<(String, Vec<u8>)> = names(&d)
-            .into_iter()
-            .map(|n| {
-                let b = std::fs::read(d.join(&n)).unwrap_or_default();
-                (n, b)
-            })
-            .collect();
-        assert_eq!(before, after, "a refused resume changed the run's files");
+        assert_eq!(
+            before,
+            contents(&d),
+            "a refused resume changed the run's files"
+        );
     }
 }

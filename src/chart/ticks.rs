@@ -4,9 +4,10 @@
 
 /// Tick values for a log axis over `lo..hi` (both positive): whole decades when there are at
 /// least three of them in the range (one in `k` when there are more than eight), else
-/// 1, 2, 5 × 10^k, else 1, 2, ..., 9 × 10^k, else (a range narrower than about a factor 1.3)
-/// round, evenly spaced values. Every tick lies in the range; empty for a range that is not
-/// positive and finite.
+/// 1, 2, 5 × 10^k, else 1, 2, ..., 9 × 10^k, else (a range narrower than about a factor 1.3,
+/// or one where those ticks leave more than [`MAX_END_GAP`] of the axis at either end without
+/// a label, as 8, 9, 10 on an axis from 7.7 to 16) round, evenly spaced values. Every tick
+/// lies in the range; empty for a range that is not positive and finite.
 pub fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
     // checked before min/max, which drop a NaN
     if !(lo.is_finite() && hi.is_finite()) {
@@ -23,7 +24,7 @@ pub fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
     ];
     for (k, m) in mantissas.iter().enumerate() {
         let t = in_decades(lo, hi, m);
-        if t.len() >= 3 {
+        if t.len() >= 3 && covers(&t, lo, hi) {
             if k == 0 && t.len() > 8 {
                 let every = t.len().div_ceil(8);
                 return t.into_iter().step_by(every).collect();
@@ -31,7 +32,27 @@ pub fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
             return t;
         }
     }
-    linear_ticks(lo, hi, 4)
+    // at least four round values where they fit (a step of 1, 2 or 5 × 10^k can skip from
+    // two ticks to five as the count asked for grows)
+    (5..=8)
+        .map(|n| linear_ticks(lo, hi, n))
+        .find(|t| t.len() >= 4)
+        .unwrap_or_else(|| linear_ticks(lo, hi, 8))
+}
+
+/// The largest share of a log axis that may lie beyond its first or its last tick.
+pub const MAX_END_GAP: f64 = 0.4;
+
+/// Whether ticks `t` (ascending, inside `lo..hi`) leave at most [`MAX_END_GAP`] of the log
+/// axis unlabelled at either end.
+fn covers(t: &[f64], lo: f64, hi: f64) -> bool {
+    let span = (hi / lo).ln();
+    match (t.first(), t.last()) {
+        (Some(a), Some(b)) if span > 0.0 => {
+            (a / lo).ln() <= MAX_END_GAP * span && (hi / b).ln() <= MAX_END_GAP * span
+        }
+        _ => false,
+    }
 }
 
 /// The light grid lines of a log axis: 1, 2, ..., 9 × 10^k inside the range.
@@ -174,6 +195,11 @@ mod tests {
         );
         let (_, l) = check(1.0e5, 1.4e5);
         assert!(l.len() >= 3, "{l:?}");
+        // two runs of 11.7 s and 12.4 s: 8, 9, 10 alone would leave 11-16 unlabelled
+        let (t, l) = check(7.7, 16.0);
+        assert_eq!(l, ["8", "10", "12", "14", "16"], "{t:?}");
+        let (t, l) = check(7.2, 17.6);
+        assert_eq!(l, ["8", "10", "12", "14", "16"], "{t:?}");
     }
 
     #[test]

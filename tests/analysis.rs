@@ -81,9 +81,10 @@ fn still_water_stays_at_its_depth_in_every_interior_bin() {
     let p = surface::profiles(&dir, &surface::SurfaceOptions::default()).unwrap();
     assert_eq!(
         p.len(),
-        5,
-        "IPART and 4 PART files (the solver stops before t = tmax)"
+        6,
+        "IPART, 4 PART files (the solver stops before t = tmax) and EPART"
     );
+    assert_eq!(p[5].time, 0.1, "EPART stands for tmax");
     let dx = 0.01;
     for prof in &p {
         let mut interior = 0;
@@ -109,15 +110,22 @@ fn still_water_stays_at_its_depth_in_every_interior_bin() {
     let csv = ok(sphysics(&["surface", dir.to_str().unwrap()]));
     let t = Table::parse("surface", &csv).unwrap();
     assert_eq!(t.columns, ["time", "x", "h"]);
-    assert_eq!(surface::from_table(&t).unwrap().len(), 5);
+    assert_eq!(surface::from_table(&t).unwrap().len(), 6);
     // a run compared with itself has no error
     let (_, c) = compare_with(&dir, "s.csv", &csv, None);
     assert_eq!(c.columns, ["time", "n", "rmse", "error_norm"]);
-    assert_eq!(c.rows.len(), 5);
+    assert_eq!(c.rows.len(), 6);
     assert!(c
         .rows
         .iter()
         .all(|r| r.values[1] >= 31.0 && r.values[2] == 0.0));
+    // an EPART whose run has not reached tmax (DT ends earlier: a fresh run under way, the
+    // EPART left by an earlier one) is not a frame
+    let dt = std::fs::read_to_string(dir.join("DT")).unwrap();
+    let head: String = dt.lines().take(2).map(|l| format!("{l}\n")).collect();
+    std::fs::write(dir.join("DT"), head).unwrap();
+    let p = surface::profiles(&dir, &surface::SurfaceOptions::default()).unwrap();
+    assert_eq!(p.len(), 5, "EPART taken before its run reached tmax");
 }
 
 #[test]
@@ -132,7 +140,13 @@ fn the_initial_column_is_a_step_and_the_front_moves_out() {
     }
     // the front: 0.15 m at t = 0, then moving right; the height at the wall falls
     let f = front::fronts(&dir, &front::FrontOptions::default()).unwrap();
-    assert_eq!(f.len(), 10, "IPART and PART_0001..0009 (0.01 s apart)");
+    assert_eq!(
+        f.len(),
+        11,
+        "IPART, PART_0001..0009 (0.01 s apart), EPART at tmax"
+    );
+    assert_eq!(f[10].time, 0.1, "EPART stands for tmax");
+    assert!(f[10].front >= f[9].front - 1e-3, "{:?}", f[10]);
     assert!((f[0].front - 0.15).abs() < 1e-6 && (f[0].height - 0.15).abs() < 1e-6);
     assert!(f[9].front > 0.2 && f[9].height < 0.14, "{:?}", f[9]);
     assert!(f.windows(2).all(|w| w[1].front >= w[0].front - 1e-3));
@@ -149,14 +163,17 @@ fn the_initial_column_is_a_step_and_the_front_moves_out() {
     let t10 = 0.09 * (2.0 * 9.81 / 0.15f64).sqrt();
     assert!((t.rows[9].values[0] - t10).abs() < 1e-8);
 
-    // against Martin & Moyce (1952): the rows inside T <= 1.03 are compared
+    // against Martin & Moyce (1952): the rows inside the run, T <= 1.14 (EPART at 0.1 s), are
+    // compared
+    let t_end = 0.1 * (2.0 * 9.81 / 0.15f64).sqrt();
+    assert!((t.rows[10].values[0] - t_end).abs() < 1e-8);
     let Some(mm) = validation("martin_moyce_1952_front_n2_2.csv") else {
         return;
     };
     let (out, c) = compare_with(&dir, "front.csv", &csv, Some(&mm));
     assert_eq!(c.columns, ["time", "result", "reference", "rel_error"]);
     let reference = front::from_table(&Table::read(&mm).unwrap()).unwrap();
-    let inside: Vec<_> = reference.rows.iter().filter(|r| r.time <= t10).collect();
+    let inside: Vec<_> = reference.rows.iter().filter(|r| r.time <= t_end).collect();
     assert_eq!(c.rows.len(), inside.len());
     for (row, r) in c.rows.iter().zip(inside) {
         assert_eq!((row.values[0], row.values[2]), (r.time, r.front));

@@ -20,7 +20,7 @@ pub struct RunDir {
 /// One particle file and the instant it stands for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frame {
-    /// 0 for IPART, k for PART_k
+    /// 0 for IPART and EPART, k for PART_k
     pub index: usize,
     /// output instant (s)
     pub time: f64,
@@ -136,7 +136,8 @@ impl RunDir {
         decimal(self.indat.times.out)
     }
 
-    /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist.
+    /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist, then EPART at
+    /// `tmax` when the run has reached it ([`RunDir::epart_frame`]).
     pub fn frames(&self) -> Vec<Frame> {
         let mut v = Vec::new();
         let ipart = self.dir.join("IPART");
@@ -159,7 +160,42 @@ impl RunDir {
                 path: p,
             });
         }
+        let last = v.last().map(|f| f.time);
+        if let Some(f) = self.epart_frame(last) {
+            v.push(f);
+        }
         v
+    }
+
+    /// EPART as the frame of instant `tmax`, the end of the run. A run with `tmax = N·out`
+    /// writes PART_0001 … PART_(N−1) and leaves the state at `tmax` in EPART only (the step that
+    /// would write PART_N ends the loop). Taken when the run has reached `tmax` (the last DT
+    /// record at or after it: a fresh run rewrites DT, so an EPART an earlier run left behind
+    /// is not taken while the new one runs) and `tmax` lies more than half an output interval
+    /// after the last frame `last` (else the two would stand for nearly one instant).
+    fn epart_frame(&self, last: Option<f64>) -> Option<Frame> {
+        let path = self.dir.join("EPART");
+        if !path.is_file() {
+            return None;
+        }
+        let tmax = decimal(self.indat.times.tmax);
+        if let Some(t) = last {
+            if !(tmax > t + 0.5 * self.out()) {
+                return None;
+            }
+        }
+        let dt = std::fs::read_to_string(self.dir.join("DT")).ok()?;
+        let end: f64 = dt
+            .lines()
+            .rev()
+            .find_map(|l| l.split_whitespace().next()?.parse().ok())?;
+        // the last step ends at or after tmax; its time, written in single precision, may
+        // round below it by a few ulps
+        (end >= tmax * (1.0 - 1e-6)).then_some(Frame {
+            index: 0,
+            time: tmax,
+            path,
+        })
     }
 
     /// Reads one particle file.

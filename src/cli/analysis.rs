@@ -9,7 +9,8 @@ pub const SURFACE_ABOUT: &str =
     "Free-surface profile h(x) at every output time of a run (CSV time,x,h)";
 pub const SURFACE_LONG: &str = "\
 Free-surface profile h(x) at every output time of a run folder (IPART at time 0, then PART_k at
-trec_ini + k*out, read with INDAT's np, nb, dx and output interval). CSV header `time,x,h`
+trec_ini + k*out, then EPART at tmax once the run has reached it; read with INDAT's np, nb, dx
+and output times). CSV header `time,x,h`
 (s, m, m), one line per bin and time, on stdout or into --out.
 
 Method: bins of width --bin (default: the particle spacing dx) centred on the multiples of the
@@ -21,7 +22,8 @@ deck's coordinates: the depth in a tank whose floor is at z = 0); a bin without 
 pub const FRONT_ABOUT: &str =
     "Surge front and water height at the left wall at every output time (CSV time,front,height)";
 pub const FRONT_LONG: &str = "\
-Surge front and water height at the left wall at every output time of a run folder. CSV header
+Surge front and water height at the left wall at every output time of a run folder (IPART,
+PART_k, then EPART at tmax once the run has reached it, as for `sphysics surface`). CSV header
 `time,front,height` (s, m, m), on stdout or into --out.
 
 front: the largest x of the body of water, the largest set of fluid particles connected by

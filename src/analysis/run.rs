@@ -180,7 +180,7 @@ impl RunDir {
         }
         let tmax = decimal(self.indat.times.tmax);
         if let Some(t) = last {
-            if !(tmax > t + 0.5 * self.out()) {
+            if tmax <= t + 0.5 * self.out() {
                 return None;
             }
         }

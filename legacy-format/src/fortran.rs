@@ -134,7 +134,7 @@ fn e_w_d<T: Into<f64> + LowerExp + Copy>(x: T, w: usize, d: usize) -> String {
 }
 
 /// Appends `E16.8` of a REAL(4) to `out` (the same text as [`e16_8_f32`]). Most values take
-/// [`e16_8_digits_f32`]'s arithmetic path; zeros, non-finite values and the rare values whose
+/// `e16_8_digits_f32`'s arithmetic path; zeros, non-finite values and the rare values whose
 /// ninth digit lies within 1e-6 of a tie take Rust's exact `{:e}`.
 pub fn push_e16_8_f32(out: &mut String, x: f32) {
     let Some((digits, e)) = e16_8_digits_f32(x) else {

@@ -137,7 +137,7 @@ impl RunDir {
     }
 
     /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist, then EPART at
-    /// `tmax` when the run has reached it ([`RunDir::epart_frame`]).
+    /// `tmax` when the run has reached it (`RunDir::epart_frame`).
     pub fn frames(&self) -> Vec<Frame> {
         let mut v = Vec::new();
         let ipart = self.dir.join("IPART");

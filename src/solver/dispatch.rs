@@ -1,4 +1,4 @@
-//! Turns a run's [`Options`](super::config::Options) into the monomorphised time loop: the
+//! Turns a run's [`Options`] into the monomorphised time loop: the
 //! position kind, the kernel, the viscosity and the boundary treatment are type parameters of
 //! the engine ([`super::engine::Parity`], or [`super::engine::Fast`] with `--engine fast`);
 //! the integrator, the kernel correction and the

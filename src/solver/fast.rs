@@ -24,8 +24,8 @@
 //!   never touch the same particle (no atomics, no locks), and every particle receives its
 //!   sums in an order fixed by the sorted layout, so the files are the same bytes on any
 //!   number of threads;
-//! - a pair term is the parity engine's own formula ([`super::boundary::prelude_of`],
-//!   [`super::boundary::pair_sums`], the kernel's `eval`, the viscosity's `pair`).
+//! - a pair term is the parity engine's own formula (`boundary::prelude_of`,
+//!   `boundary::pair_sums`, the kernel's `eval`, the viscosity's `pair`).
 //!
 //! Options: Dalrymple's boundary (IBC = 2) without floating bodies, kernels 1, 2, 3, 5 and 6,
 //! artificial and laminar viscosity, predictor–corrector and symplectic steps, any EoS, the
@@ -633,7 +633,7 @@ impl<K: Real> FluidPairs<K> for FastEngine {
     /// later particles of the home cell and the cell East of it, then the three cells above),
     /// the distances from the run's own positions, in their precision, as the parity engine's
     /// sweep computes them. The sums are kept in sorted order while the rows are swept in the
-    /// two phases of [`FastEngine::by_rows`], on all threads, then put back in the run's order.
+    /// two phases of `FastEngine::by_rows`, on all threads, then put back in the run's order.
     fn sweep_into<Kern, O>(&self, p: &[Particle<K>], kc: &KernelConsts, data: &mut [O::S], op: &O)
     where
         Kern: Kernel,

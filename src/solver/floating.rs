@@ -1,7 +1,7 @@
 //! Floating bodies with Monaghan's repulsive boundary (IBC = 1) in the plain (non-Riemann)
 //! build: the pair interaction of `celij/self_BC_Monaghan_FloatingBodies_2D.f`, whose `self`
 //! and `celij` differ in two terms, with the repulsive force and friction of
-//! `monaghanBC_FloatingBodies_2D.f` ([`super::boundary::monaghan_bc_fb`]).
+//! `monaghanBC_FloatingBodies_2D.f` (`boundary::monaghan_bc_fb`).
 //!
 //! The rigid-body update is [`super::moving::RigidBodies::apply`]; the Dalrymple floating-body
 //! pair is [`super::boundary::DalrympleFloating`], the conservative one

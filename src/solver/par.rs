@@ -66,7 +66,7 @@ const SPINS: u32 = 128;
 /// arithmetic changes: which thread takes a block never changes a value. With one thread,
 /// `f` just runs.
 ///
-/// After [`SPINS`] polls without work a waiting thread also yields its core to the OS
+/// After `SPINS` polls without work a waiting thread also yields its core to the OS
 /// between polls. Without that, a pool with more threads than free cores (a busy machine,
 /// `RAYON_NUM_THREADS` above the cores) had its waiting threads spin on the cores while a
 /// thread holding a loop's block waited for one: the fast engine on Case1 to 0.5 s took

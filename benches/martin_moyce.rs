@@ -41,6 +41,15 @@ fn main() -> anyhow::Result<()> {
     let gen = base.join("gen");
     std::fs::create_dir_all(&gen)?;
     sphysics::gen::generate(&case, &root.join("inputs"), &gen, &mut std::io::sink())?;
+    let opts = FrontOptions {
+        scale: Some(A),
+        any_particle: true,
+        link: None,
+    };
+    let shifted = CompareOptions {
+        shift_time: true,
+        ..Default::default()
+    };
     let mut scores = Vec::new();
     for (name, engine) in [("parity", Engine::Parity), ("fast", Engine::Fast)] {
         let dir = base.join(name);
@@ -59,18 +68,9 @@ fn main() -> anyhow::Result<()> {
             },
         )?;
         let secs = t0.elapsed().as_secs_f64();
-        let opts = FrontOptions {
-            scale: Some(A),
-            any_particle: true,
-            link: None,
-        };
         let result = Fronts {
             scaled: true,
             rows: fronts(&dir, &opts)?,
-        };
-        let shifted = CompareOptions {
-            shift_time: true,
-            ..Default::default()
         };
         let c = compare_fronts(&result, &reference, &shifted)?;
         if engine == Engine::Parity {

@@ -1,8 +1,8 @@
-//! What SPHYSICS_2D writes while it runs: the DT header and lines, ENERGY records, the
-//! `Floating_Bodies.RESTART` text, sph.out's fixed lines, and the project's own full-precision
-//! binary checkpoint (`sphysics.ckpt`), which is not a legacy file.
+//! What SPHYSICS_2D writes while it runs (and, for DT, how its lines read back): the DT header
+//! and lines, ENERGY records, the `Floating_Bodies.RESTART` text, sph.out's fixed lines, and the
+//! project's own full-precision binary checkpoint (`sphysics.ckpt`), which is not a legacy file.
 
-use crate::fortran::{e16_8_f32, list_record, Item};
+use crate::fortran::{e16_8_f32, list_record, FortranReal, Item};
 use byteorder::{LittleEndian, ReadBytesExt, WriteBytesExt};
 use std::io::{self, Read, Write};
 
@@ -22,6 +22,19 @@ pub fn dt_line(time: f32, dt_1: f32, dt_2: f32, dt_new: f32) -> String {
             Item::R4(dt_new)
         ])
     )
+}
+
+/// The data lines of DT (`time dt_1 dt_2 dt_new`, list-directed), the header left out.
+pub fn dt_rows(text: &str) -> Vec<[f32; 4]> {
+    text.lines()
+        .filter_map(|l| {
+            let v: Vec<f32> = l
+                .split_whitespace()
+                .map(f32::parse_field)
+                .collect::<Option<_>>()?;
+            (v.len() == 4).then(|| [v[0], v[1], v[2], v[3]])
+        })
+        .collect()
 }
 
 /// One ENERGY record, `(7e16.8)`: time, Ek, Ep, TE of the fluid, then of the boundary.

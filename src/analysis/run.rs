@@ -185,10 +185,7 @@ impl RunDir {
             }
         }
         let dt = std::fs::read_to_string(self.dir.join("DT")).ok()?;
-        let end: f64 = dt
-            .lines()
-            .rev()
-            .find_map(|l| l.split_whitespace().next()?.parse().ok())?;
+        let end = f64::from(legacy_format::runfiles::dt_rows(&dt).last()?[0]);
         // the last step ends at or after tmax; its time, written in single precision, may
         // round below it by a few ulps
         (end >= tmax * (1.0 - 1e-6)).then_some(Frame {

@@ -16,6 +16,7 @@
 use anyhow::{bail, Context};
 use legacy_format::indat::Indat;
 use legacy_format::part::PartRecord;
+pub use legacy_format::runfiles::dt_rows;
 use legacy_format::sidefiles::FloatingBodiesFile;
 use legacy_format::FortranReal;
 use std::collections::HashMap;
@@ -301,19 +302,6 @@ pub fn output_times(dir: &Path, dt_in_order: bool) -> anyhow::Result<HashMap<Str
         times.extend(sph_out_times(&read_text(&p)?));
     }
     Ok(times)
-}
-
-/// The data lines of DT (`time dt_1 dt_2 dt_new`, list-directed), the header left out.
-pub fn dt_rows(text: &str) -> Vec<[f32; 4]> {
-    text.lines()
-        .filter_map(|l| {
-            let v: Vec<f32> = l
-                .split_whitespace()
-                .map(f32::parse_field)
-                .collect::<Option<_>>()?;
-            (v.len() == 4).then(|| [v[0], v[1], v[2], v[3]])
-        })
-        .collect()
 }
 
 /// The times sph.out gives: the `time, dt` line after a line naming `PART_nnnn` is that file's

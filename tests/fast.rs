@@ -307,3 +307,90 @@ fn fast_refuses_what_it_lacks_before_writing() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Deck answers by line: `(deck line, answer)`.
+type Answers = &'static [(usize, &'static str)];
+
+/// `inputs/dambreak_tiny.txt` with answers replaced (`(deck line, new answer)`) and lines
+/// inserted after others (`(deck line, answer)`), generated into a scratch folder `tag`.
+fn tiny_variant(tag: &str, set: &[(usize, &str)], insert: &[(usize, &str)]) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("inputs/dambreak_tiny.txt")).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    for &(n, v) in set {
+        let note = lines[n - 1].split_once(' ').map_or("", |(_, r)| r);
+        lines[n - 1] = format!("{v} {note}");
+    }
+    for &(n, v) in insert.iter().rev() {
+        lines.insert(n, v.to_string());
+    }
+    let case = sphysics::legacy_format::deck::parse_deck(tag, &lines.join("\n")).unwrap();
+    let d = std::env::temp_dir().join(format!("sphysics-fast-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    sphysics::gen::generate(&case, &root.join("inputs"), &d, &mut std::io::sink()).unwrap();
+    d
+}
+
+/// Every option the fast engine lacks, one deck answer changed at a time: refused before any
+/// file is written, the message naming the option and its INDAT line (the line numbers of
+/// `sphysics::legacy_format::indat`: the kernel correction is on line 40).
+#[test]
+fn fast_refuses_each_option_it_lacks_by_name_and_line() {
+    let cases: [(&str, Answers, Answers, &str); 7] = [
+        (
+            "verlet",
+            &[(3, "2")],
+            &[(3, "40")],
+            "INDAT line 2: time stepping i_algorithm = 2",
+        ),
+        (
+            "beeman",
+            &[(3, "4")],
+            &[],
+            "INDAT line 2: time stepping i_algorithm = 4",
+        ),
+        (
+            "sps",
+            &[(6, "3"), (7, "1.0e-6")],
+            &[],
+            "INDAT line 4: viscosity i_viscos = 3",
+        ),
+        (
+            "repulsive",
+            &[(12, "1"), (13, "0")],
+            &[],
+            "INDAT line 5: boundary IBC = 1",
+        ),
+        (
+            "periodic",
+            &[(19, "1,0,0")],
+            &[],
+            "INDAT line 6: x-periodic",
+        ),
+        (
+            "kc1",
+            &[(5, "1")],
+            &[],
+            "INDAT line 40: kernel correction i_kernelcorrection = 1",
+        ),
+        (
+            "kc2",
+            &[(5, "2")],
+            &[],
+            "INDAT line 40: kernel correction i_kernelcorrection = 2",
+        ),
+    ];
+    for (tag, set, insert, want) in cases {
+        let d = tiny_variant(&format!("refuse-{tag}"), set, insert);
+        let e = run(&d, &opts(Engine::Fast)).unwrap_err().to_string();
+        assert!(
+            e.contains(want) && e.contains("use the default engine"),
+            "{tag}: {e}"
+        );
+        for f in ["DT", "ENERGY", "PART_0001", "sph.out"] {
+            assert!(!d.join(f).exists(), "{tag}: {f} written by a refused run");
+        }
+        let _ = std::fs::remove_dir_all(&d);
+    }
+}

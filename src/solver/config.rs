@@ -13,12 +13,14 @@ use legacy_format::deck::{
 use legacy_format::indat::Indat;
 
 /// The INDAT line of each option (INDAT holds one value per line, in the order of [`Indat`]).
-mod line {
+pub(crate) mod line {
     pub const I_KERNEL: usize = 1;
     pub const I_ALGORITHM: usize = 2;
     pub const I_DENSITY_FILTER: usize = 3;
     pub const I_VISCOS: usize = 4;
     pub const IBC: usize = 5;
+    /// the first of the three `i_periodicOBs` lines (x, y, z)
+    pub const I_PERIODIC_OBS: usize = 6;
     pub const I_EOS: usize = 10;
     pub const I_KERNEL_CORRECTION: usize = 40;
     pub const I_RIEMANN_SOLVER: usize = 41;

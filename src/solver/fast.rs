@@ -36,6 +36,7 @@ use super::ac::{
     ac_begin, ac_end_correction, rates_of_sums, ArrayOp, FluidPairs, Pair, PairConsts,
 };
 use super::boundary::{pair_sums, prelude_of, FluidPair};
+use super::config::line;
 use super::getdata::Config;
 use super::kernels::{Kernel, KernelConsts};
 use super::par::PAR_MIN;
@@ -115,11 +116,11 @@ pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
         bail!("{what} is not in the fast engine; use the default engine (leave out --engine fast)")
     };
     // an INDAT option the engine does not evaluate: its line, name and value (and `note`)
-    let option = |line: u32, name: &str, value: i32, note: &str| {
+    let option = |line: usize, name: &str, value: i32, note: &str| {
         refuse(format!("INDAT line {line}: {name} = {value}{note}"))
     };
     if !matches!(ind.i_kernel, 1 | 2 | 3 | 5 | 6) {
-        return option(1, "kernel i_kernel", ind.i_kernel, "");
+        return option(line::I_KERNEL, "kernel i_kernel", ind.i_kernel, "");
     }
     if !matches!(ind.i_algorithm, 1 | 3) {
         let name = match ind.i_algorithm {
@@ -128,25 +129,30 @@ pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
             _ => "unknown",
         };
         let note = format!(" ({name})");
-        return option(2, "time stepping i_algorithm", ind.i_algorithm, &note);
+        let a = ind.i_algorithm;
+        return option(line::I_ALGORITHM, "time stepping i_algorithm", a, &note);
     }
     if !matches!(ind.i_viscos, 1 | 2) {
-        return option(4, "viscosity i_viscos", ind.i_viscos, " (laminar + SPS)");
+        let note = " (laminar + SPS)";
+        return option(line::I_VISCOS, "viscosity i_viscos", ind.i_viscos, note);
     }
     if ind.ibc != 2 {
         let note = " (Monaghan's repulsive boundary)";
-        return option(5, "boundary IBC", ind.ibc, note);
+        return option(line::IBC, "boundary IBC", ind.ibc, note);
     }
     if cfg.periodic_x {
-        return refuse("INDAT line 6: x-periodic boundaries (i_periodicOBs(1) = 1)".into());
+        let l = line::I_PERIODIC_OBS;
+        return refuse(format!(
+            "INDAT line {l}: x-periodic boundaries (i_periodicOBs(1) = 1)"
+        ));
     }
     if ind.i_kernel_correction != 0 {
-        let k = ind.i_kernel_correction;
-        return option(38, "kernel correction i_kernelcorrection", k, "");
+        let (l, k) = (line::I_KERNEL_CORRECTION, ind.i_kernel_correction);
+        return option(l, "kernel correction i_kernelcorrection", k, "");
     }
     if ind.i_riemann_solver != 0 {
-        let r = ind.i_riemann_solver;
-        return option(39, "Riemann solver iRiemannSolver", r, "");
+        let (l, r) = (line::I_RIEMANN_SOLVER, ind.i_riemann_solver);
+        return option(l, "Riemann solver iRiemannSolver", r, "");
     }
     if floating_bodies {
         return refuse("Floating_Bodies.txt: floating bodies".into());

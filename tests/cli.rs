@@ -427,3 +427,27 @@ fn help_texts_name_only_files_that_exist() {
     }
     assert!(named >= 2, "the help texts name {named} project files");
 }
+
+// ---- the fast engine on a double-precision deck -------------------------------------------
+
+/// A double-precision deck (`kind_XZ = 8`) runs with `--engine fast` and says at its start that
+/// pair distances are taken in f32; a single-precision one runs without that warning.
+#[test]
+fn fast_engine_warns_of_f32_distances_on_a_double_deck() {
+    let d = scratch("fast-double");
+    let warning = "sphysics: warning: double-precision positions (kind_XZ = 8)";
+    for (name, answer, warned) in [("single", "1", false), ("double", "2", true)] {
+        std::fs::write(
+            d.join(format!("{name}.txt")),
+            with_line(38, &format!("{answer}   precision of particle positions")),
+        )
+        .unwrap();
+        let dir = format!("run-{name}");
+        let deck = format!("{name}.txt");
+        let o = sphysics(&d, ["case", &deck, "--dir", &dir, "--engine", "fast"]);
+        let e = stderr(&o);
+        assert!(o.status.success(), "{name}: {e}");
+        assert_eq!(e.contains(warning), warned, "{name}: stderr {e:?}");
+        assert!(d.join(&dir).join("EPART").is_file(), "{name}: no EPART");
+    }
+}

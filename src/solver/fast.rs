@@ -109,6 +109,14 @@ const WIDE: usize = 2 * LANES;
 /// More cells than this (a run blowing up) and the outermost particles share edge cells.
 const MAX_CELLS: usize = 1 << 22;
 
+/// What a double-precision run (`kind_XZ = 8`) keeps and gives up in the fast engine: the run's
+/// positions, velocities and the time integration stay in f64, but the sweep takes each pair's
+/// distance from the sorted f32 copies of the positions, where the parity engine subtracts the
+/// f64 positions first. Printed as a warning at the start of such a run.
+pub const DOUBLE_POSITIONS: &str = "double-precision positions (kind_XZ = 8): the fast engine \
+    integrates them in f64 but takes pair distances from f32 copies; for f64 pair distances use \
+    the default engine (leave out --engine fast)";
+
 /// Refuses, before any file is written, the options the fast engine does not evaluate.
 pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
     let ind = &cfg.ind;

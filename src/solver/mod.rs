@@ -231,6 +231,9 @@ fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> 
     let mut sim = Sim::<K>::start(dir, opts)?;
     if opts.engine == fast::Engine::Fast {
         fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
+        if K::KIND == 8 {
+            eprintln!("sphysics: warning: {}", fast::DOUBLE_POSITIONS);
+        }
         sim.fast = Some(Box::new(fast::FastEngine::new(opts.fast_simd)));
         sim.st.drop_parity_only();
         // the parity engine's cell lists: the fast engine sorts its own layout

@@ -451,3 +451,48 @@ fn fast_engine_warns_of_f32_distances_on_a_double_deck() {
         assert!(d.join(&dir).join("EPART").is_file(), "{name}: no EPART");
     }
 }
+
+/// `case --engine fast` on a deck with an option the fast engine lacks (a kernel correction) is
+/// refused in one line naming the option, before the generator's files are written: the
+/// folder's INDAT and IPART from an earlier case stay as they were, and no new file appears.
+#[test]
+fn case_with_the_fast_engine_refuses_before_generating() {
+    let d = scratch("fast-refused-case");
+    std::fs::write(d.join("tiny.txt"), tiny_deck()).unwrap();
+    let o = sphysics(&d, ["case", "tiny.txt", "--dir", "run"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let run = d.join("run");
+    let before: Vec<(String, Vec<u8>)> = names(&run)
+        .into_iter()
+        .map(|n| {
+            let b = std::fs::read(run.join(&n)).unwrap();
+            (n, b)
+        })
+        .collect();
+    std::fs::write(
+        d.join("tiny.txt"),
+        with_line(5, "1   kernel correction: 1 = kernel correction"),
+    )
+    .unwrap();
+    let o = sphysics(&d, ["case", "tiny.txt", "--dir", "run", "--engine", "fast"]);
+    assert_fails(
+        &o,
+        1,
+        &[
+            "INDAT line 40",
+            "kernel correction",
+            "use the default engine",
+        ],
+    );
+    let after: Vec<(String, Vec<u8>)> = names(&run)
+        .into_iter()
+        .map(|n| {
+            let b = std::fs::read(run.join(&n)).unwrap();
+            (n, b)
+        })
+        .collect();
+    assert!(
+        before == after,
+        "the refused case changed the folder's files"
+    );
+}

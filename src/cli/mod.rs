@@ -276,6 +276,28 @@ fn same_folder(a: &Path, b: &Path) -> bool {
     }
 }
 
+/// The fast engine's check of options ([`sphysics::solver::fast::check_options`]) on a case
+/// generated in memory: its INDAT, and whether its Floating_Bodies.txt asks for floating bodies.
+fn check_fast(g: &sphysics::gen::Generated) -> anyhow::Result<()> {
+    let file = |name: &str| {
+        g.files
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, b)| String::from_utf8_lossy(b).into_owned())
+    };
+    let indat = file("INDAT").context("the generator wrote no INDAT")?;
+    let ind = legacy_format::indat::Indat::parse("INDAT", &indat)?;
+    let bodies = match file("Floating_Bodies.txt") {
+        Some(t) => {
+            legacy_format::sidefiles::FloatingBodiesFile::<f64>::parse("Floating_Bodies.txt", &t)?
+                .first_answer
+                == 1
+        }
+        None => false,
+    };
+    sphysics::solver::fast::check_options(&ind, bodies)
+}
+
 /// `sphysics case DECK [--dir DIR] [--vtu] [--max-particles N] [--engine E]`: gen, then run, in
 /// the deck's folder (or DIR).
 pub fn case(
@@ -297,7 +319,17 @@ pub fn case(
         .unwrap_or_else(|| deck.dir.clone());
     let created = make_dir(&run_dir)?;
     let mut log = Vec::new();
-    if let Err(e) = sphysics::gen::generate(&case, &deck.dir, &run_dir, &mut log) {
+    // generated in memory and, for the fast engine, its options checked before a file is
+    // written: a refused deck leaves the folder's INDAT and IPART as they were
+    let mut text = String::new();
+    let written = sphysics::gen::generate_in_memory(&case, &deck.dir, &mut text).and_then(|g| {
+        log.extend_from_slice(text.as_bytes());
+        if engine == Engine::Fast {
+            check_fast(&g)?;
+        }
+        sphysics::gen::write_generated(&g, &run_dir, &mut log)
+    });
+    if let Err(e) = written {
         unmake_dir(&created);
         return Err(e);
     }

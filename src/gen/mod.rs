@@ -64,7 +64,12 @@ pub fn generate(
     let mut text = String::new();
     let r = generate_in_memory(case, deck_dir, &mut text);
     log.write_all(text.as_bytes())?;
-    let g = r?;
+    write_generated(&r?, out_dir, log)
+}
+
+/// Writes every file of a case generated in memory into `out_dir` (each whole or not at all),
+/// naming each in `log`, and ends the log with the particle counts.
+pub fn write_generated(g: &Generated, out_dir: &Path, log: &mut dyn Write) -> anyhow::Result<()> {
     for (name, bytes) in &g.files {
         let path = out_dir.join(name);
         legacy_format::atomic::write_atomic(&path, bytes)

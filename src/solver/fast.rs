@@ -44,6 +44,7 @@ use super::particles::{Acc, Particle, Rates};
 use super::real::Real;
 use super::viscosity::Viscosity;
 use anyhow::bail;
+use legacy_format::indat::Indat;
 use rayon::prelude::*;
 
 /// The engine `run`, `case` and `study` use.
@@ -119,7 +120,13 @@ pub const DOUBLE_POSITIONS: &str = "double-precision positions (kind_XZ = 8): th
 
 /// Refuses, before any file is written, the options the fast engine does not evaluate.
 pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
-    let ind = &cfg.ind;
+    check_options(&cfg.ind, floating_bodies)
+}
+
+/// [`check`] on INDAT's options and the first answer of Floating_Bodies.txt (1: floating
+/// bodies): what `sphysics case --engine fast` asks of a case generated in memory, before it
+/// writes the case's files.
+pub fn check_options(ind: &Indat, floating_bodies: bool) -> anyhow::Result<()> {
     let refuse = |what: String| -> anyhow::Result<()> {
         bail!("{what} is not in the fast engine; use the default engine (leave out --engine fast)")
     };
@@ -148,7 +155,8 @@ pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
         let note = " (Monaghan's repulsive boundary)";
         return option(line::IBC, "boundary IBC", ind.ibc, note);
     }
-    if cfg.periodic_x {
+    // the x flag of i_periodicOBs, as `getdata` reads it into `Config::periodic_x`
+    if ind.i_periodic_obs[0] == 1 {
         let l = line::I_PERIODIC_OBS;
         return refuse(format!(
             "INDAT line {l}: x-periodic boundaries (i_periodicOBs(1) = 1)"

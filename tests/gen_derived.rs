@@ -271,6 +271,17 @@ fn refused_options_are_errors() {
             ],
             "obstacle",
         ),
+        (
+            // the trapezoid's last side, (2.4, 4.0) to (2.6, 0.0), is continued to z = -0.4:
+            // SPHYSICSgen_2D stops in position_check (particle 846, cell number < 1)
+            "trapezoid side continued below the bed",
+            1,
+            &[(
+                22,
+                &["1", "2", "2.0,0.0", "2.2,4.0", "2.4,4.0", "2.6,0.0", "0"],
+            )],
+            "position_check",
+        ),
     ];
     for (what, n, edits, needle) in cases {
         let text = deck(&g, *n, edits);

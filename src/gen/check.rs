@@ -1,5 +1,7 @@
 //! `position_check`: warns about particles closer than 0.1·dx and 0.1·dz to each other.
-//! Warnings only; the Fortran's cell-capacity stops are not limits here.
+//! Warnings only; the Fortran's cell-capacity stops are not limits here. Its stop on a
+//! particle outside its checking grid is kept ([`off_check_grid`]): the Fortran writes no
+//! IPART for such a deck.
 
 use super::state::State;
 use std::collections::HashMap;
@@ -42,6 +44,25 @@ pub(crate) fn close_pairs(st: &State, dx: f64, dz: f64) -> Vec<(i32, i32)> {
     }
     out.sort_unstable();
     out
+}
+
+/// `divide_dr_check` (called by `position_check`) puts each particle, in index order, in a
+/// cell of the checking grid: cells 2h wide from x = z = -4h, `ncx` columns up to `vlx`, the
+/// linear cell number `icell + (kcell - 1)·ncx` (single precision, `int` truncating toward
+/// 0). A number below 1, a particle far below (z <= -6h) or left of the container, stops the
+/// Fortran ("ii.lt.1") before IPART is written. Returns the first such particle (1-based).
+pub(crate) fn off_check_grid(st: &State, h: f32, vlx: f32) -> Option<usize> {
+    let one_over_2h = 1.0f32 / (2.0 * h);
+    let xgc_min = 0.0f32 - 4.0 * h;
+    let zgc_min = xgc_min;
+    let ncx = ((vlx - xgc_min) * one_over_2h) as i64 + 1;
+    (0..st.xp.len()).find_map(|k| {
+        let dxp = (st.xp[k] - xgc_min as f64) as f32;
+        let dzp = (st.zp[k] - zgc_min as f64) as f32;
+        let icell = (dxp * one_over_2h) as i64 + 1;
+        let kcell = (dzp * one_over_2h) as i64 + 1;
+        (icell + (kcell - 1) * ncx < 1).then_some(k + 1)
+    })
 }
 
 impl State {

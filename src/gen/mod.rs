@@ -14,6 +14,8 @@
 //! - the Fortran's fixed capacities (particles per position-check cell, array sizes, 40 floating
 //!   bodies, 2 trapezoids) are not limits: a third trapezoid is handled correctly, where the
 //!   Fortran overwrites the first one's corners;
+//! - a particle off `position_check`'s grid (far left of or below the container, e.g. a
+//!   trapezoid side continued below the bed) stops the Fortran before IPART; it is refused here.
 //!
 //! Where the Fortran stops only after writing INDAT/IPART (Verlet or Beeman, or SPS viscosity,
 //! with the conservative Riemann solver: its SPHYSICS.mak writer refuses them), this port stops
@@ -139,6 +141,15 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
         None => geometry_spacing(&case.geometry),
     };
     let lattice = ext_spacing.map(|e| e.2).unwrap_or(case.lattice);
+    let h = constants::smoothing_length(case.coefficient, dx, dz);
+    if let Some(k) = check::off_check_grid(st, h, vlx) {
+        bail!(
+            "particle {k} at (x, z) = ({}, {}) lies far left of or below the container: \
+             SPHYSICSgen_2D stops on it in position_check (cell number < 1) and writes no IPART",
+            st.xp[k - 1],
+            st.zp[k - 1]
+        );
+    }
     st.position_check(dx, dz);
     let external = ext_spacing.is_some();
     st.logln(format!(

@@ -2,18 +2,21 @@
 //! (with the deck's line numbers), and by `run` on INDAT's values (with INDAT's line numbers).
 //!
 //! The rules are plain functions over values ([`cfl_number`], [`filter_interval`],
-//! [`time_step`], [`smoothing`], [`spacing`], [`output_interval`], [`placement`]), so that any
+//! [`time_step`], [`smoothing`], [`spacing`], [`end_time`], [`output_step`], [`sound_speed`],
+//! [`output_interval`], [`placement`]), so that any
 //! typed configuration can call them. Each says what it expected when the value is refused;
 //! [`deck`] and [`indat`] put the file, the line and the prompt in front.
 //!
 //! What SPHysics does with the refused values: a CFL number of 0 makes every variable time
 //! step 0, a filter interval of 0 or less divides by zero (`mod(itime, ndt_FilterPerform)`), a
 //! fixed time step of 0 never advances time, an `h` of 0 divides by zero in every kernel, a
-//! spacing of 0 or less fills no lattice (or an endless one), and fluid placed wholly outside
-//! the container falls out of it at the first steps.
+//! spacing of 0 or less fills no lattice (or an endless one), an output interval of 0 writes a
+//! PART file every step, a still water depth or sound speed coefficient of 0 leaves no speed of
+//! sound, and fluid placed wholly outside the container falls out of it at the first steps.
 
 use legacy_format::deck::{
-    BoundaryKind, BoxFluid, Case, DeckLines, DensityFilter, FillRegion, Geometry, RiemannSolver,
+    BoundaryKind, BoxFluid, Case, DeckLines, DensityFilter, EquationOfState, FillRegion, Geometry,
+    RiemannSolver,
 };
 use legacy_format::indat::Indat;
 use legacy_format::FormatError;
@@ -82,6 +85,39 @@ pub fn beach_slope(beta_deg: f32) -> Result<(), Refusal> {
         return Err("a slope of 0 or more and below 90 degrees".into());
     }
     Ok(())
+}
+
+/// `tmax`: an end time of 0 or more (a negative one runs no step).
+pub fn end_time(tmax: f32) -> Result<(), Refusal> {
+    if !(tmax.is_finite() && tmax >= 0.0) {
+        return Err("an end time tmax of 0 or more".into());
+    }
+    Ok(())
+}
+
+/// `out`: an output interval > 0. SPHysics writes a PART file at the first step at or after
+/// each multiple of `out`, so an interval of 0 or less writes one at every step (tens of
+/// thousands of files in a long run).
+pub fn output_step(out: f32) -> Result<(), Refusal> {
+    positive(
+        out as f64,
+        "an output interval out > 0 (0 or less writes a PART file at every step)",
+    )
+}
+
+/// `tmax` and `out` as one deck line answers them: [`end_time`], then [`output_step`].
+pub fn output_times(tmax: f32, out: f32) -> Result<(), Refusal> {
+    end_time(tmax)?;
+    output_step(out)
+}
+
+/// `h_SWL` and `coef` of the Tait and Morris equations of state: both > 0. The speed of sound
+/// is coef·sqrt(g·h_SWL): a depth of 0 makes it 0 (no pressure at all), a negative one NaN, and
+/// a coefficient of 0 divides by zero in the generator's densities (infinite in IPART).
+pub fn sound_speed(h_swl: f32, coef: f32) -> Result<(), (bool, Refusal)> {
+    let why = "(the speed of sound coef*sqrt(g*h_SWL) must be > 0)";
+    positive(h_swl as f64, &format!("a still water depth > 0 {why}")).map_err(|w| (true, w))?;
+    positive(coef as f64, &format!("a coefficient > 0 {why}")).map_err(|w| (false, w))
 }
 
 /// `tmax`, `out`: a warning when no PART file would be written (tmax < out).
@@ -201,8 +237,29 @@ pub fn deck(case: &Case, lines: &DeckLines) -> Result<Warnings, FormatError> {
         }
         fluid(case, lines, vlx as f64, vlz as f64, &mut warnings)?;
     }
-    if let Some(w) = output_interval(case.times.tmax, case.times.out) {
+    let (tmax, out) = (case.times.tmax, case.times.out);
+    output_times(tmax, out).map_err(refused(
+        lines,
+        "End time tmax, output interval out",
+        format!("{tmax}, {out}"),
+    ))?;
+    if let Some(w) = output_interval(tmax, out) {
         warnings.push(warn_at(lines, "End time tmax, output interval out", 0, w));
+    }
+    if let EquationOfState::Tait { coef } | EquationOfState::Morris { coef } = case.eos {
+        sound_speed(case.h_swl, coef).map_err(|(depth, w)| {
+            if depth {
+                at(
+                    lines,
+                    "Still water depth h_SWL",
+                    0,
+                    w,
+                    case.h_swl.to_string(),
+                )
+            } else {
+                at(lines, "Sound speed coefficient", 0, w, coef.to_string())
+            }
+        })?;
     }
     time_step(case.dt, case.ivar_dt).map_err(refused(
         lines,
@@ -327,6 +384,7 @@ pub mod indat_line {
     pub const IVAR_DT: usize = 29;
     pub const DT: usize = 30;
     pub const TMAX: usize = 31;
+    pub const OUT: usize = 32;
     pub const CFL_NUMBER: usize = 38;
     pub const I_RIEMANN_SOLVER: usize = 41;
     pub const NDT_FILTER_PERFORM: usize = 46;
@@ -364,6 +422,9 @@ pub fn indat(file: &str, ind: &Indat) -> Result<Warnings, FormatError> {
     })?;
     cfl_number(ind.cfl_number)
         .map_err(|w| bad(l::CFL_NUMBER, "CFL_number", w, ind.cfl_number.to_string()))?;
+    let (tmax, out) = (ind.times.tmax, ind.times.out);
+    end_time(tmax).map_err(|w| bad(l::TMAX, "tmax", w, tmax.to_string()))?;
+    output_step(out).map_err(|w| bad(l::OUT, "out", w, out.to_string()))?;
     Ok(output_interval(ind.times.tmax, ind.times.out)
         .map(|w| format!("{file}:{}: {w}", l::TMAX))
         .into_iter()
@@ -387,6 +448,13 @@ mod tests {
         assert!(smoothing(0.0).is_err());
         assert!(spacing(0.01, -0.01).is_err());
         assert!(output_interval(0.1, 0.2).is_some());
+        assert!(output_times(-1.0, 0.1).is_err());
+        assert!(output_times(0.0, 0.1).is_ok());
+        assert!(output_times(0.1, 0.0).is_err());
+        assert!(output_times(0.1, -0.1).is_err());
+        assert!(sound_speed(0.0, 20.0).is_err_and(|(depth, _)| depth));
+        assert!(sound_speed(0.1, 0.0).is_err_and(|(depth, _)| !depth));
+        assert!(sound_speed(0.1, 20.0).is_ok());
         assert!(output_interval(0.2, 0.2).is_none());
     }
 

@@ -2,7 +2,8 @@
 //! they did.
 //!
 //! - One validation for `gen`, `case` and `run`: CFL = 0, ndt_FilterPerform <= 0, a fixed
-//!   time step of 0, an `h` coefficient of 0, dx <= 0 and fluid outside the container are
+//!   time step of 0, an `h` coefficient of 0, dx <= 0, out <= 0, tmax < 0, a speed of sound of 0
+//!   (h_SWL or coef <= 0), reals beyond single precision and fluid outside the container are
 //!   refused with `deck.txt:LINE: "<prompt>" ...` (INDAT's line for `run`) before any file is
 //!   written; fluid cut by a wall is a warning with its line. Every golden deck and every deck
 //!   of `inputs/` passes.
@@ -128,6 +129,93 @@ fn gen_refuses_spacing_with_its_line() {
     gen_refuses("dz", 17, "0.01,-0.01", &["\"Spacing dx,dz\"", "dz > 0"]);
 }
 
+/// An output interval of 0 or less (a PART file at every step) and a negative end time are
+/// refused; tmax < out stays a warning.
+#[test]
+fn gen_refuses_output_interval_zero_and_negative_tmax() {
+    gen_refuses(
+        "out0",
+        30,
+        "0.02,0",
+        &[
+            "\"End time tmax, output interval out\"",
+            "out > 0",
+            "0.02, 0",
+        ],
+    );
+    gen_refuses("outneg", 30, "0.02,-0.005", &["out > 0"]);
+    gen_refuses(
+        "tmaxneg",
+        30,
+        "-1,0.005",
+        &["an end time tmax of 0 or more", "-1, 0.005"],
+    );
+}
+
+/// The Tait equation of state needs a speed of sound coef*sqrt(g*h_SWL) > 0: a depth of 0 ran
+/// without any pressure, a coefficient of 0 wrote infinite densities into IPART.
+#[test]
+fn gen_refuses_a_speed_of_sound_of_zero() {
+    gen_refuses(
+        "hswl0",
+        10,
+        "0",
+        &["\"Still water depth h_SWL\"", "a still water depth > 0"],
+    );
+    gen_refuses(
+        "hswlneg",
+        10,
+        "-0.15",
+        &["a still water depth > 0", "-0.15"],
+    );
+    gen_refuses(
+        "coef0",
+        11,
+        "0",
+        &["\"Sound speed coefficient\"", "a coefficient > 0"],
+    );
+}
+
+/// A real beyond single precision became infinite in INDAT ("Infinity"), which `run` then
+/// refused to read: the deck is refused at its line instead, showing the value as written.
+#[test]
+fn gen_refuses_reals_beyond_single_precision() {
+    gen_refuses(
+        "trec",
+        31,
+        "1e300",
+        &[
+            "\"First output time trec_ini\"",
+            "single precision",
+            "\"1e300\"",
+        ],
+    );
+    gen_refuses(
+        "alpha",
+        7,
+        "-1e39",
+        &["\"Artificial viscosity alpha\"", "\"-1e39\""],
+    );
+}
+
+/// A deck saved with a byte-order mark (Windows editors) reads as the same deck.
+#[test]
+fn a_deck_with_a_byte_order_mark_reads_as_without() {
+    let d = with_deck("bom", &format!("\u{feff}{}", tiny()));
+    std::fs::write(d.join("plain.txt"), tiny()).unwrap();
+    for (deck, out) in [("deck.txt", "a"), ("plain.txt", "b")] {
+        let o = sphysics(&d, ["gen", deck, "--dir", out]);
+        assert!(o.status.success(), "{deck}: {}", err(&o));
+    }
+    for f in ["INDAT", "IPART"] {
+        assert_eq!(
+            std::fs::read(d.join("a").join(f)).unwrap(),
+            std::fs::read(d.join("b").join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}
+
 #[test]
 fn gen_refuses_fluid_outside_the_container() {
     gen_refuses("outside", 27, "0.5,0.6", &["fluid inside the container"]);
@@ -244,6 +332,16 @@ fn run_refuses_bad_indat_before_writing() {
         (38, "  0.0000000E+00", "CFL_number"),
         (25, "  0.0000000E+00", "h expects"),
         (22, "-1.0000000E-02", "dx expects"),
+        (
+            31,
+            "  -1.00000000    ",
+            "tmax expects an end time tmax of 0 or more",
+        ),
+        (
+            32,
+            "   0.00000000    ",
+            "out expects an output interval out > 0",
+        ),
     ] {
         let d = generated(&format!("indat{n}"), &tiny());
         let before = names(&d);
@@ -253,6 +351,24 @@ fn run_refuses_bad_indat_before_writing() {
             e.starts_with(&format!("sphysics: INDAT:{n}: {what}")),
             "{e}"
         );
+        assert_eq!(names(&d), before, "run wrote files before refusing");
+    }
+}
+
+/// An INDAT or IPART that is not text is refused with the line and the byte where the text
+/// stops, before anything is written.
+#[test]
+fn run_names_the_line_of_a_binary_file() {
+    for f in ["INDAT", "IPART"] {
+        let d = generated(&format!("binary-{f}"), &tiny());
+        std::fs::write(d.join(f), b"  5\n\xc3\x28 binary").unwrap();
+        let before = names(&d);
+        let e = refused(
+            &d,
+            &["run", "."],
+            &format!("{f}: cannot read: line 2: expected text (UTF-8), found byte 0xc3"),
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
         assert_eq!(names(&d), before, "run wrote files before refusing");
     }
 }
@@ -451,6 +567,45 @@ fn resume_from_a_checkpoint_cut_short_says_so() {
             before,
             contents(&d),
             "a refused resume changed the run's files"
+        );
+    }
+}
+
+/// A deck restart whose RESTART record names no PART file a run can have (ngrab -3 read as
+/// PART_****, ngrab 0) is refused at the record, before anything is written.
+#[test]
+fn restart_record_naming_no_part_file_is_refused_at_its_line() {
+    let d = generated("restart-ngrab", &tiny());
+    let o = sphysics(&d, ["run", "."]);
+    assert!(o.status.success(), "{}", err(&o));
+    assert_eq!(
+        std::fs::read_to_string(d.join("INDAT"))
+            .unwrap()
+            .lines()
+            .nth(36)
+            .unwrap()
+            .trim(),
+        "0",
+        "INDAT line 37 is i_restartRun"
+    );
+    indat_set(&d, 37, "           1");
+    for ngrab in ["      -3", "       0"] {
+        std::fs::write(
+            d.join("RESTART"),
+            format!("     100  0.10000000E-01{ngrab}  0.10000000E-03\n"),
+        )
+        .unwrap();
+        let before = contents(&d);
+        let e = refused(
+            &d,
+            &["run", "."],
+            "RESTART:1: ngrab (columns 25-32) expects the number of the last PART file, 1 to 9999, found",
+        );
+        assert!(e.trim_end().ends_with(ngrab.trim()), "{e}");
+        assert_eq!(
+            before,
+            contents(&d),
+            "a refused restart changed the run's files"
         );
     }
 }

@@ -131,7 +131,10 @@ pub struct ListReader<'a> {
 }
 
 impl<'a> ListReader<'a> {
+    /// A reader of `text`, named `file` in its errors. A byte-order mark at the start (an
+    /// editor on Windows writes one) is not part of the first value.
     pub fn new(file: impl Into<String>, text: &'a str) -> Self {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         ListReader {
             file: file.into(),
             lines: text.lines().collect(),

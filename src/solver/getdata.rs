@@ -84,7 +84,7 @@ pub struct Loaded<K> {
 
 fn read(dir: &Path, name: &str) -> anyhow::Result<String> {
     let p = dir.join(name);
-    std::fs::read_to_string(&p).with_context(|| format!("{}: cannot read", p.display()))
+    legacy_format::read_text(&p).with_context(|| format!("{}: cannot read", p.display()))
 }
 
 /// Kernel constants for `i_kernel`, and the sph.out lines.
@@ -330,7 +330,7 @@ fn start_point(dir: &Path, ind: &Indat) -> anyhow::Result<StartPoint> {
     };
     if ind.i_restart_run >= 1 {
         let path = dir.join("RESTART");
-        let text = std::fs::read_to_string(&path).with_context(|| {
+        let text = legacy_format::read_text(&path).with_context(|| {
             format!(
                 "{}: i_restartRun = {} needs the RESTART record of an earlier run",
                 path.display(),
@@ -338,6 +338,15 @@ fn start_point(dir: &Path, ind: &Indat) -> anyhow::Result<StartPoint> {
             )
         })?;
         let r = RestartRecord::parse("RESTART", &text)?;
+        // the restart reads PART_<ngrab>, written with I4: a number no PART file can have
+        // (PART_**** for -3) is the record's error, not a missing file's
+        if r.itime > 0 && !(1..=9999).contains(&r.ngrab) {
+            bail!(
+                "{}:1: ngrab (columns 25-32) expects the number of the last PART file, 1 to 9999, found {}",
+                path.display(),
+                r.ngrab
+            );
+        }
         if r.itime > 0 {
             start = StartPoint {
                 itime: r.itime,

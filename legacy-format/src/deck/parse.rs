@@ -168,6 +168,18 @@ impl<'a> Deck<'a> {
                     format!("{tok:?}"),
                 ));
             }
+            // a real beyond single precision (1e300) would become infinite in the REAL
+            // variables and in INDAT, which no run can read back
+            if *ty == Ty::Real
+                && f64::parse_field(tok).is_some_and(|v| !(v.abs() <= f32::MAX as f64))
+            {
+                return Err(FormatError::new(
+                    self.r.file(),
+                    line,
+                    format!("{label:?} expects reals of magnitude up to 3.4e38 (single precision)"),
+                    format!("{tok:?}"),
+                ));
+            }
         }
         Ok(Rec { label, line, toks })
     }

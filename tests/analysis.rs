@@ -224,3 +224,119 @@ fn errors_are_one_line_with_file_and_line() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("INDAT") && e.lines().count() == 1, "{e}");
 }
+
+/// `sphysics ARGS` refused with exit status 1 and one stderr line holding every one of `says`;
+/// the line.
+fn refused(args: &[&str], says: &[&str]) -> String {
+    let o = sphysics(args);
+    let e = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+    assert_eq!(e.lines().count(), 1, "{args:?}: {e}");
+    for s in says {
+        assert!(e.contains(s), "{args:?}: {s:?} not in {e}");
+    }
+    e
+}
+
+/// A bin width that would cut the tank into billions of bins (from `--bin`, or from INDAT's dx
+/// when no `--bin` is given) is refused with the numbers, instead of allocating terabytes.
+#[test]
+fn a_bin_width_too_fine_is_refused() {
+    let dir = case("fine-bins", &tiny_with(&[]));
+    let d = dir.to_str().unwrap();
+    refused(
+        &["surface", d, "--bin", "1e-12"],
+        &[
+            "--bin 1e-12: at most 1000000 bins across the tank, found",
+            d,
+        ],
+    );
+    let indat = dir.join("INDAT");
+    let text = std::fs::read_to_string(&indat).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[21].trim(), "1.0000000E-02", "INDAT line 22 is dx");
+    let mut cut: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+    cut[21] = "1.0000000E-12".into();
+    std::fs::write(&indat, cut.join("\n") + "\n").unwrap();
+    refused(
+        &["surface", d],
+        &[
+            "INDAT:22: dx = 1e-12 as the bin width (no --bin given)",
+            "at most 1000000 bins",
+        ],
+    );
+    // a --bin fits again
+    ok(sphysics(&["surface", d, "--bin", "0.01"]));
+}
+
+/// A `--scale` so small that the non-dimensional columns overflow is refused, not written as
+/// `inf` and `NaN`.
+#[test]
+fn a_scale_that_overflows_is_refused() {
+    let dir = case("tiny-scale", &tiny_with(&[]));
+    refused(
+        &["front", dir.to_str().unwrap(), "--scale", "1e-310"],
+        &["--scale expects a length that leaves T, Z and H finite, found 1e-310"],
+    );
+}
+
+/// CSV files for `compare`: a byte-order mark is read past; a header alone, surface times that
+/// go back, and files without a time in common are refused naming the files.
+#[test]
+fn compare_reads_a_bom_and_names_the_files_it_refuses() {
+    let d = scratch("compare-odd");
+    let path = |n: &str| d.join(n).display().to_string();
+    let write = |n: &str, t: &str| std::fs::write(d.join(n), t).unwrap();
+    write("f.csv", "time,front\n0,0.15\n0.01,0.16\n");
+    write("bom.csv", "\u{feff}time,front\r\n0,0.15\r\n0.01,0.17\r\n");
+    let out = ok(sphysics(&["compare", &path("bom.csv"), &path("f.csv")]));
+    assert!(
+        out.starts_with("time,result,reference,rel_error\n"),
+        "{out}"
+    );
+    write("head.csv", "time,front\n");
+    refused(
+        &["compare", &path("head.csv"), &path("f.csv")],
+        &[&format!(
+            "{}:1: rows of fronts after the header, found the header alone",
+            path("head.csv")
+        )],
+    );
+    write("far.csv", "time,front\n100,0.15\n200,0.16\n");
+    refused(
+        &["compare", &path("f.csv"), &path("far.csv")],
+        &[
+            &format!(
+                "{} against {}: a reference time within the result's times (0 to 0.01)",
+                path("f.csv"),
+                path("far.csv")
+            ),
+            "found none among the reference's 2 times (100 to 200)",
+        ],
+    );
+    write("s.csv", "time,x,h\n0,0,0.1\n0.01,0,0.1\n0,0.01,0.1\n");
+    refused(
+        &["compare", &path("s.csv"), &path("s.csv")],
+        &[&format!(
+            "{}:4: ascending times (the rows of one time together), found 0 after 0.01",
+            path("s.csv")
+        )],
+    );
+}
+
+/// A particle file that is not text (a binary file in its place) is refused with its line and
+/// the byte found, by every tool that reads it.
+#[test]
+fn a_binary_particle_file_names_its_line() {
+    let dir = case("binary", &tiny_with(&[]));
+    let mut bytes = b"  0.0\n  0.1\n".to_vec();
+    bytes.extend([0x8f, 0xff, 0x00, 0x41]);
+    std::fs::write(dir.join("PART_0002"), &bytes).unwrap();
+    let d = dir.to_str().unwrap();
+    for tool in ["surface", "front"] {
+        refused(
+            &[tool, d],
+            &["PART_0002: cannot read: line 3: expected text (UTF-8), found byte 0x8f"],
+        );
+    }
+}

@@ -222,3 +222,24 @@ fn bad_requests_are_one_line() {
     assert!(err.contains("i_vort = 1"), "{err}");
     assert!(!root.join("plots/PART_0001_vorticity.png").exists());
 }
+
+/// `--all` on a folder without any particle file is an error, as `--frame` is, not a success
+/// that wrote nothing.
+#[test]
+fn all_without_particle_files_is_an_error() {
+    let root = run_dir().parent().unwrap().join("only-indat");
+    let _ = std::fs::remove_dir_all(&root);
+    std::fs::create_dir_all(&root).unwrap();
+    std::fs::copy(run_dir().join("INDAT"), root.join("INDAT")).unwrap();
+    let o = sphysics(&["plot", root.to_str().unwrap(), "--all"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(
+        err.trim_end(),
+        format!(
+            "sphysics: {}: no particle file (IPART, PART_nnnn, EPART) to plot",
+            root.display()
+        )
+    );
+    assert!(!root.join("plots").exists(), "plot wrote its folder");
+}

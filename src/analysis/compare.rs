@@ -231,9 +231,15 @@ pub fn compare_fronts(
     }
     let (rows, left_out) = front_rows(&result.rows, &reference.rows, 0.0);
     if rows.is_empty() {
+        let span = |r: &[FrontRow]| match (r.first(), r.last()) {
+            (Some(a), Some(b)) => format!("{} to {}", a.time, b.time),
+            _ => "none".to_string(),
+        };
         bail!(
-            "no reference time lies within the result's times ({} left out)",
-            left_out
+            "a reference time within the result's times ({}) with a front other than 0, found none among the reference's {} times ({})",
+            span(&result.rows),
+            left_out,
+            span(&reference.rows)
         );
     }
     let rms0 = rms(&rows);

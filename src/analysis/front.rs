@@ -12,7 +12,7 @@
 //! g = 9.81 m/s², and the CSV header is `T,Z,H` instead of `time,front,height`.
 
 use super::run::{RunDir, Snapshot};
-use super::table::{line, Table};
+use super::table::{line, short, Table};
 use anyhow::Result;
 use legacy_format::FormatError;
 use std::path::Path;
@@ -95,7 +95,23 @@ pub fn fronts(dir: &Path, opts: &FrontOptions) -> Result<Vec<FrontRow>> {
     let dx = run.dx();
     run.map_frames(|s| {
         let r = front_of(s, dx, opts);
-        Ok(opts.scale.map_or(r, |a| scaled(r, a)))
+        match opts.scale {
+            None => Ok(r),
+            Some(a) => {
+                let t = scaled(r, a);
+                // a length so small that T, Z or H overflow (1e-310 m) scales nothing
+                anyhow::ensure!(
+                    t.time.is_finite() && t.front.is_finite() && t.height.is_finite(),
+                    "--scale expects a length that leaves T, Z and H finite, found {} (t = {} s, front = {} m make T = {}, Z = {})",
+                    short(a),
+                    r.time,
+                    r.front,
+                    t.time,
+                    t.front
+                );
+                Ok(t)
+            }
+        }
     })
 }
 
@@ -135,6 +151,7 @@ pub fn from_table(t: &Table) -> std::result::Result<Fronts, FormatError> {
         )
     };
     let ih = t.column(if scaled { &["H"] } else { &["height"] });
+    t.need_rows("fronts")?;
     let mut rows: Vec<FrontRow> = Vec::with_capacity(t.rows.len());
     for r in &t.rows {
         let time = r.values[it];

@@ -90,11 +90,14 @@ pub fn inside_walls(
 impl RunDir {
     /// Reads `DIR/INDAT`.
     pub fn open(dir: &Path) -> Result<RunDir> {
+        if dir.exists() && !dir.is_dir() {
+            bail!("{}: not a folder (give the run's folder)", dir.display());
+        }
         if !dir.is_dir() {
             bail!("{}: no such folder", dir.display());
         }
         let p = dir.join("INDAT");
-        let text = std::fs::read_to_string(&p)
+        let text = legacy_format::read_text(&p)
             .with_context(|| format!("{}: cannot read (is this a case folder?)", p.display()))?;
         let indat = Indat::parse(&p.display().to_string(), &text)?;
         if indat.np <= 0 || indat.nb < 0 || indat.nb > indat.np {
@@ -199,7 +202,7 @@ impl RunDir {
     pub fn read(&self, f: &Frame) -> Result<Snapshot> {
         let name = f.path.display().to_string();
         let text =
-            std::fs::read_to_string(&f.path).with_context(|| format!("{name}: cannot read"))?;
+            legacy_format::read_text(&f.path).with_context(|| format!("{name}: cannot read"))?;
         let np = self.indat.np as usize;
         let nb = self.indat.nb as usize;
         let recs = legacy_format::part::parse::<f64>(&name, &text, np)?;
@@ -218,6 +221,14 @@ impl RunDir {
         &self,
         f: impl Fn(&Snapshot) -> Result<T> + Sync + Send,
     ) -> Result<Vec<T>> {
+        self.map_frames_at(|s, _| f(s))
+    }
+
+    /// [`RunDir::map_frames`] with the particle file each snapshot was read from.
+    pub fn map_frames_at<T: Send>(
+        &self,
+        f: impl Fn(&Snapshot, &Path) -> Result<T> + Sync + Send,
+    ) -> Result<Vec<T>> {
         let frames = self.frames();
         if frames.is_empty() {
             bail!(
@@ -227,7 +238,7 @@ impl RunDir {
         }
         frames
             .par_iter()
-            .map(|fr| self.read(fr).and_then(|s| f(&s)))
+            .map(|fr| self.read(fr).and_then(|s| f(&s, &fr.path)))
             .collect()
     }
 }

@@ -10,7 +10,7 @@
 //! there and a still water filled to z = H gives h = H); a bin without water has h = 0.
 
 use super::run::{RunDir, Snapshot};
-use super::table::{line, Table};
+use super::table::{line, short, Table};
 use anyhow::Result;
 use legacy_format::FormatError;
 use std::path::Path;
@@ -77,10 +77,13 @@ pub fn water(fluid: &[[f64; 2]], link: f64, min_neighbours: usize) -> Vec<bool> 
         .collect()
 }
 
-/// The bins of a snapshot: index of the first centre and count. Centres are the multiples of
-/// `w` (the fluid lattice of the decks), from the left-most wall particle to the right-most
-/// one (the fluid's extent when there are no wall particles).
-fn bins(s: &Snapshot, w: f64) -> (i64, usize) {
+/// The most bins one profile may have. A tank 1000 spacings long has a thousand; a bin width
+/// of 1e-12 m across a 0.3 m tank would ask for 3e11 (terabytes, and as many CSV lines).
+pub const MAX_BINS: usize = 1_000_000;
+
+/// The x range the bins of a snapshot span: the wall particles' (the fluid's when there are no
+/// wall particles); `None` without finite positions.
+fn bin_span(s: &Snapshot) -> Option<(f64, f64)> {
     let src = if s.boundary.is_empty() {
         &s.fluid
     } else {
@@ -88,11 +91,27 @@ fn bins(s: &Snapshot, w: f64) -> (i64, usize) {
     };
     let lo = src.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min);
     let hi = src.iter().map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max);
-    if !lo.is_finite() || !hi.is_finite() {
-        return (0, 0);
+    (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
+}
+
+/// How many bins of width `w` the span `lo..hi` takes, counted in f64 (no integer overflow for
+/// any width or position).
+fn bin_count(lo: f64, hi: f64, w: f64) -> f64 {
+    (hi / w).round() - (lo / w).round() + 1.0
+}
+
+/// The bins of a snapshot: index of the first centre and count. Centres are the multiples of
+/// `w` (the fluid lattice of the decks), from the left-most wall particle to the right-most
+/// one (the fluid's extent when there are no wall particles). More than [`MAX_BINS`] give none
+/// ([`profiles`] refuses them first, with the numbers).
+fn bins(s: &Snapshot, w: f64) -> (i64, usize) {
+    match bin_span(s) {
+        Some((lo, hi)) if bin_count(lo, hi, w) <= MAX_BINS as f64 => {
+            let a = (lo / w).round() as i64;
+            (a, bin_count(lo, hi, w) as usize)
+        }
+        _ => (0, 0),
     }
-    let (a, b) = ((lo / w).round() as i64, (hi / w).round() as i64);
-    (a, (b - a + 1) as usize)
 }
 
 /// The profile of one snapshot, `dx` being the run's particle spacing.
@@ -102,8 +121,9 @@ pub fn profile(s: &Snapshot, dx: f64, opts: &SurfaceOptions) -> Profile {
     let mut h = vec![f64::NEG_INFINITY; n];
     let ok = water(&s.fluid, opts.link.unwrap_or(1.5 * dx), opts.min_neighbours);
     for (p, _) in s.fluid.iter().zip(&ok).filter(|(_, &ok)| ok) {
-        let i = (p[0] / w).round() as i64 - i0;
-        if i >= 0 && (i as usize) < n {
+        // in f64: a particle far out (a run blowing up) is no bin, not an overflow
+        let i = (p[0] / w).round() - i0 as f64;
+        if i >= 0.0 && i < n as f64 {
             let i = i as usize;
             h[i] = h[i].max(p[1]);
         }
@@ -117,11 +137,41 @@ pub fn profile(s: &Snapshot, dx: f64, opts: &SurfaceOptions) -> Profile {
     }
 }
 
+/// Refuses a bin width that cuts the snapshot of `frame` into more than [`MAX_BINS`] bins:
+/// `--bin`'s value, or INDAT's dx (`indat`, its line 22) when no `--bin` was given.
+fn check_bins(s: &Snapshot, frame: &Path, indat: &Path, dx: f64, bin: Option<f64>) -> Result<()> {
+    let w = bin.unwrap_or(dx);
+    let Some((lo, hi)) = bin_span(s) else {
+        return Ok(());
+    };
+    let n = bin_count(lo, hi, w);
+    if n <= MAX_BINS as f64 {
+        return Ok(());
+    }
+    let width = match bin {
+        Some(b) => format!("--bin {}", short(b)),
+        None => format!(
+            "{}:{}: dx = {} as the bin width (no --bin given)",
+            indat.display(),
+            crate::validate::indat_line::DX,
+            short(dx)
+        ),
+    };
+    anyhow::bail!(
+        "{width}: at most {MAX_BINS} bins across the tank, found {n:.3e} bins from x = {lo} to {hi} m in {} (give a wider --bin)",
+        frame.display()
+    )
+}
+
 /// The profile at every output instant of the run in `dir` (IPART first, at time 0).
 pub fn profiles(dir: &Path, opts: &SurfaceOptions) -> Result<Vec<Profile>> {
     let run = RunDir::open(dir)?;
     let dx = run.dx();
-    run.map_frames(|s| Ok(profile(s, dx, opts)))
+    let indat = dir.join("INDAT");
+    run.map_frames_at(|s, frame| {
+        check_bins(s, frame, &indat, dx, opts.bin)?;
+        Ok(profile(s, dx, opts))
+    })
 }
 
 /// The CSV text: header `time,x,h`, one line per bin and instant.
@@ -143,9 +193,19 @@ pub fn from_table(t: &Table) -> std::result::Result<Vec<Profile>, FormatError> {
         t.need(&["x"], "position")?,
         t.need(&["h"], "surface elevation")?,
     );
+    t.need_rows("profile points")?;
     let mut out: Vec<Profile> = Vec::new();
     for r in &t.rows {
         let (time, x, h) = (r.values[it], r.values[ix], r.values[ih]);
+        // a new profile starts at a later time than the last one
+        if let Some(p) = out.last().filter(|p| time < p.time) {
+            return Err(FormatError::new(
+                &t.file,
+                r.line,
+                "ascending times (the rows of one time together)",
+                format!("{time} after {}", p.time),
+            ));
+        }
         match out.last_mut() {
             Some(p) if p.time == time => {
                 if x <= *p.x.last().unwrap_or(&f64::NEG_INFINITY) {

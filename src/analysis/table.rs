@@ -30,7 +30,8 @@ impl Table {
     /// Reads a CSV file.
     pub fn read(path: &Path) -> Result<Table> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).with_context(|| format!("{name}: cannot read"))?;
+        let text =
+            legacy_format::read_text(path).with_context(|| format!("{name}: cannot read"))?;
         Ok(Table::parse(&name, &text)?)
     }
 
@@ -40,6 +41,8 @@ impl Table {
         // The files are plain comma-separated numbers, never quoted, so each line is split
         // here: the csv crate's reader skips comment and empty lines without counting them,
         // which would put every message on the wrong line.
+        // a byte-order mark (spreadsheets write one) is not part of the first column's name
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut table: Option<Table> = None;
         for (k, raw) in text.lines().enumerate() {
             let line = k + 1;
@@ -101,6 +104,19 @@ impl Table {
         })
     }
 
+    /// Refuses a table without data rows (a header alone): `what` names the rows expected.
+    pub fn need_rows(&self, what: &str) -> std::result::Result<(), FormatError> {
+        if self.rows.is_empty() {
+            return Err(FormatError::new(
+                &self.file,
+                self.header_line,
+                format!("rows of {what} after the header"),
+                "the header alone",
+            ));
+        }
+        Ok(())
+    }
+
     /// The index of the first column named like one of `names` (case-insensitive).
     pub fn column(&self, names: &[&str]) -> Option<usize> {
         names
@@ -132,6 +148,15 @@ pub fn num(v: f64) -> String {
     }
     let r: f64 = format!("{v:.8e}").parse().unwrap_or(v);
     format!("{r}")
+}
+
+/// A number for a message, as a person would write it: `1e-12`, not `0.000000000001`.
+pub fn short(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e15).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 /// One CSV line of numbers.
@@ -186,6 +211,15 @@ mod tests {
         );
         let e = Table::parse("r.csv", "1,2\n").unwrap_err();
         assert!(e.to_string().starts_with("r.csv:1: a header line"), "{e}");
+    }
+
+    #[test]
+    fn message_numbers() {
+        assert_eq!(short(1e-12), "1e-12");
+        assert_eq!(short(1e-310), "1e-310");
+        assert_eq!(short(0.01), "0.01");
+        assert_eq!(short(-3.0), "-3");
+        assert_eq!(short(2e20), "2e20");
     }
 
     #[test]

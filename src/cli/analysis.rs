@@ -1,7 +1,7 @@
 //! `sphysics surface`, `sphysics front`, `sphysics compare`: thin wrappers of
 //! `sphysics::analysis` (the methods are described there and in docs/analysis.md).
 
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use sphysics::analysis::{compare, front, surface, table};
 use std::path::{Path, PathBuf};
 
@@ -113,7 +113,10 @@ pub struct CompareArgs {
 fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>> {
     match v {
         Some(x) if !(x > 0.0 && x.is_finite()) => {
-            bail!("{name} expects a positive length, found {x}")
+            bail!(
+                "{name} expects a positive length, found {}",
+                table::short(x)
+            )
         }
         _ => Ok(v),
     }
@@ -149,7 +152,7 @@ fn is_surface(t: &table::Table) -> bool {
 pub fn compare(a: &CompareArgs) -> Result<()> {
     if let Some(m) = a.max_shift {
         if !(m >= 0.0 && m.is_finite()) {
-            bail!("--max-shift expects a time >= 0, found {m}");
+            bail!("--max-shift expects a time >= 0, found {}", table::short(m));
         }
     }
     let (res, reference) = (
@@ -161,13 +164,15 @@ pub fn compare(a: &CompareArgs) -> Result<()> {
         max_shift: a.max_shift,
         time_tol: None,
     };
+    // what the two files hold together (no time in common, ...) is said of both files
+    let both = || format!("{} against {}", a.result.display(), a.reference.display());
     let (csv, summary) = if is_surface(&res) || is_surface(&reference) {
         let (r, e) = (surface::from_table(&res)?, surface::from_table(&reference)?);
-        let c = compare::compare_surfaces(&r, &e, &opts)?;
+        let c = compare::compare_surfaces(&r, &e, &opts).with_context(both)?;
         (compare::surfaces_csv(&c), compare::surfaces_summary(&c))
     } else {
         let (r, e) = (front::from_table(&res)?, front::from_table(&reference)?);
-        let c = compare::compare_fronts(&r, &e, &opts)?;
+        let c = compare::compare_fronts(&r, &e, &opts).with_context(both)?;
         (compare::fronts_csv(&c), compare::fronts_summary(&c))
     };
     table::emit(a.out.as_deref(), &csv)?;

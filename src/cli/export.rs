@@ -164,6 +164,10 @@ pub fn plot(args: &PlotArgs) -> anyhow::Result<()> {
                 }
                 with
             }
+            None if frames.is_empty() => bail!(
+                "{}: no particle file (IPART, PART_nnnn, EPART) to plot",
+                dir.display()
+            ),
             None => frames,
         };
         for f in &chosen {

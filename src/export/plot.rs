@@ -626,7 +626,7 @@ where
 
 /// The ENERGY records (`time, Ek, Ep, TE` of the fluid, then of the boundary).
 fn energy_rows(path: &Path) -> anyhow::Result<Vec<[f64; 7]>> {
-    let text = std::fs::read_to_string(path)
+    let text = legacy_format::read_text(path)
         .with_context(|| format!("{}: cannot read", path.display()))?;
     let mut rows = Vec::new();
     for (n, l) in text.lines().enumerate() {
@@ -739,7 +739,7 @@ pub fn energy_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
 pub fn dt_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
     let p = dir.join("DT");
     let text =
-        std::fs::read_to_string(&p).with_context(|| format!("{}: cannot read", p.display()))?;
+        legacy_format::read_text(&p).with_context(|| format!("{}: cannot read", p.display()))?;
     let rows = dt_rows(&text);
     if rows.is_empty() {
         bail!(

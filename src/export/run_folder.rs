@@ -97,6 +97,9 @@ fn read_text(p: &Path) -> anyhow::Result<String> {
 impl RunFolder {
     /// Reads INDAT and `Floating_Bodies.txt` of the run in `dir`.
     pub fn open(dir: &Path) -> anyhow::Result<Self> {
+        if dir.exists() && !dir.is_dir() {
+            bail!("{}: not a folder (give the run's folder)", dir.display());
+        }
         if !dir.is_dir() {
             bail!("{}: no such folder", dir.display());
         }

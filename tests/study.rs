@@ -274,3 +274,95 @@ fn a_plan_that_varies_nothing_runs_the_deck_once_and_says_so_on_its_chart() {
     let svg = std::fs::read_to_string(out.join("stability.svg")).unwrap();
     assert!(svg.contains("no answer varied"), "stability.svg");
 }
+
+/// Plans no run could start from are refused before anything is written, on one line naming
+/// the plan's line (and the deck's line where a run's deck is refused).
+#[test]
+fn a_plan_no_run_could_start_from_is_refused_at_its_line() {
+    let d = setup("refused");
+    let head = "deck = \"dambreak_tiny.txt\"\n[vary]\n";
+    // the base deck as the plan names it, beside the plan
+    let deck = "./dambreak_tiny.txt";
+    for (vary, says) in [
+        // the deck's own checks, as `sphysics case` makes them
+        (
+            "kernel = [5]\n\"CFL number\" = [0.2, 0]\n".to_string(),
+            format!("plan.toml:4: [vary] \"CFL number\" = \"0\" (run 2): {deck}:34: \"CFL number\" expects a Courant number > 0"),
+        ),
+        (
+            "\"dx, dz\" = [\"1e-9,1e-9\"]\n".to_string(),
+            format!("plan.toml:3: [vary] \"dx, dz\" = \"1e-9,1e-9\" (run 1): {deck}:17: \"Spacing dx,dz\" asks for about"),
+        ),
+        (
+            "kernel = [4]\n".to_string(),
+            format!("plan.toml:3: [vary] \"kernel\" = \"4\" (run 1): {deck}:2: \"Kernel\" expects 1 (Gaussian)"),
+        ),
+        // values that cannot stand for one answer
+        (
+            "kernel = [3, 3]\n".to_string(),
+            "plan.toml:3: [vary] \"kernel\" expects different values, found \"3\" twice".to_string(),
+        ),
+        (
+            "kernel = [\"3\\n5\"]\n".to_string(),
+            "plan.toml:3: [vary] \"kernel\" expects values of one deck line each, found \"3\\n5\"".to_string(),
+        ),
+        (
+            "\"kernel + alpha\" = [[\"5 + 3\", 0.1]]\n".to_string(),
+            "plan.toml:3: [vary] \"kernel + alpha\" expects 2 answers without \" + \" in them".to_string(),
+        ),
+        // two keys on one deck line: the later one would silently win
+        (
+            "kernel = [3]\n\"line 2\" = [5]\n".to_string(),
+            "plan.toml:4: [vary] \"line 2\" expects a deck line no other key varies, found deck line 2, which \"kernel\" (plan.toml:3) already varies".to_string(),
+        ),
+        (
+            "\"kernel + kernel\" = [[3, 5]]\n".to_string(),
+            "plan.toml:3: [vary] \"kernel + kernel\" expects a deck line no other key varies, found deck line 2, which this key already varies".to_string(),
+        ),
+        // a reference file that cannot be read, named with its line in the plan
+        (
+            "kernel = [5]\n[score]\nfront = \"missing.csv\"\ntimes = [0.01]\n".to_string(),
+            "plan.toml:5: the [score] reference: ./missing.csv: cannot read".to_string(),
+        ),
+        // more runs than could ever be checked
+        (
+            format!("alpha = [{}]\n\"CFL number\" = [{}]\n", (1..=400).map(|k| format!("{}.0e-3", k)).collect::<Vec<_>>().join(", "), (1..=400).map(|k| format!("{}.0e-3", k)).collect::<Vec<_>>().join(", ")),
+            "plan.toml: [vary] expects at most 100000 runs, found 1.600e5 (400 x 400 values)".to_string(),
+        ),
+    ] {
+        std::fs::write(d.join("plan.toml"), format!("{head}{vary}")).unwrap();
+        let o = common::sphysics(&d, ["study", "plan.toml", "--out", "out"]);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{vary}: {e}");
+        assert_eq!(e.lines().count(), 1, "{vary}: {e}");
+        assert!(e.starts_with(&format!("sphysics: {says}")), "{vary}:\n{e}\nexpected: {says}");
+        assert!(!d.join("out").exists(), "{vary}: a refused plan wrote its folder");
+    }
+    std::fs::write(d.join("plan.toml"), format!("{head}kernel = [3]\n")).unwrap();
+    let o = common::sphysics(&d, ["study", "plan.toml", "--out", "out", "--jobs", "0"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(
+        e.trim_end(),
+        "sphysics: --jobs expects 1 or more runs at once, found 0"
+    );
+    assert!(!d.join("out").exists());
+}
+
+/// A scored time after the end of every run would leave every error empty without a word: it
+/// is a warning with the plan's line.
+#[test]
+fn a_scored_time_after_every_run_is_a_warning() {
+    let d = setup("late-score");
+    std::fs::write(
+        d.join("plan.toml"),
+        "deck = \"dambreak_tiny.txt\"\n[vary]\nkernel = [5]\n[score]\nsurface = \"finest\"\ntimes = [0.01, 100]\n",
+    )
+    .unwrap();
+    let o = sphysics(&d, &["study", "plan.toml", "--out", "out", "--emit-jobs"]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(
+        e.trim_end(),
+        "sphysics: warning: plan.toml:6: [score] time 100 s lies after the end of every run (tmax 0.02 s at most): not scored"
+    );
+}

@@ -82,8 +82,11 @@ A name that fits several different prompts, or a repeated one without [N], is an
 lists the candidates with their deck lines. A value must hold as many values as the line takes
 (\"0.01,0.01\" for dx, dz); the rest of the deck line (its comment) is kept. Varying an answer
 that opens or closes other prompts (a filter switched on, another rectangle) is not supported:
-vary the lines that exist in the base deck. Every combination's deck is parsed before any run
-starts; a bad value is reported with the plan's line and the deck's line.
+vary the lines that exist in the base deck. A key's values must differ, each on one deck line,
+and no two keys may vary one deck line. Every combination's deck is parsed and checked as
+`sphysics case` checks it (a CFL number of 0, a spacing too fine for the memory, ...) before any
+run starts; a bad value is reported with the plan's line and the deck's line. A plan makes at
+most 100000 runs.
 
 SCORES
 With surface = ..., the column surface_rmse_tT is the RMSE (m) of the run's free surface
@@ -154,6 +157,9 @@ pub fn study(a: &StudyArgs) -> anyhow::Result<()> {
     }
     if let Some(t) = a.target.filter(|t| !(*t >= 0.0 && t.is_finite())) {
         anyhow::bail!("--target expects an error >= 0, found {t}");
+    }
+    if a.jobs == Some(0) {
+        anyhow::bail!("--jobs expects 1 or more runs at once, found 0");
     }
     if let Some(w) = a.max_wall.filter(|w| !(*w > 0.0 && w.is_finite())) {
         anyhow::bail!("--max-wall expects a positive number of seconds, found {w}");

@@ -4,8 +4,9 @@
 //! deck grammar before any file is written, so a bad value is reported as `file:line:` at once.
 
 use anyhow::{bail, Context};
-use legacy_format::deck::{parse_deck_answers, Answer, Case};
+use legacy_format::deck::{parse_deck_answers, parse_deck_lines, Answer, Case};
 use legacy_format::listread::split_values;
+use legacy_format::FormatError;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -39,7 +40,12 @@ struct ScoreFile {
 impl ScoreFile {
     /// The `[score]` table checked: one reference (a file beside the plan, or "finest"),
     /// scored times >= 0, and a scale only for a non-dimensional front file.
-    fn checked(self, dir: &Path, loc: &str) -> anyhow::Result<Score> {
+    fn checked(self, dir: &Path, loc: &str, at: &dyn Fn(&str) -> String) -> anyhow::Result<Score> {
+        let key_at = at(if self.front.is_some() {
+            "front"
+        } else {
+            "surface"
+        });
         let reference = match (self.front, self.surface) {
             (Some(f), None) if f == "finest" => Reference::Finest { front: true },
             (Some(f), None) => Reference::Front(dir.join(f)),
@@ -71,6 +77,7 @@ impl ScoreFile {
             reference,
             times: self.times,
             scale: self.scale,
+            at: key_at,
         })
     }
 }
@@ -159,6 +166,9 @@ pub struct Score {
     pub times: Vec<f64>,
     /// the column width a (m) of a non-dimensional front reference: T = t·sqrt(2g/a), Z = x/a
     pub scale: Option<f64>,
+    /// `plan.toml:LINE` of the reference's key (`front = ...` or `surface = ...`), for the
+    /// errors of the file it names
+    pub at: String,
 }
 
 /// Where a varied key goes.
@@ -172,6 +182,10 @@ pub enum Target {
     /// the `--engine` of the run
     Engine,
 }
+
+/// The most runs a plan may make (each run's deck is parsed and checked when the plan is
+/// read, so a plan of 1e12 combinations would never start).
+pub const MAX_RUNS: usize = 100_000;
 
 /// What joins the answers of one value of a joint key (`"dx, dz + XXmin, XXmax"`).
 pub const JOINT: &str = " + ";
@@ -437,7 +451,7 @@ impl Plan {
     /// Reads and checks a plan: the base deck, every key and every combination's deck.
     pub fn load(path: &Path) -> anyhow::Result<Plan> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path)
+        let text = legacy_format::read_text(path)
             .with_context(|| format!("{name}: cannot read the study plan"))?;
         let pf: PlanFile = toml::from_str(&text).map_err(|e| {
             let line = e
@@ -472,6 +486,9 @@ impl Plan {
         };
         check_engine(&engine, at("engine", ""))?;
         let mut vary = Vec::new();
+        // the plan's line of each key, and the deck lines the keys vary (line, key, plan line)
+        let mut locs: Vec<String> = Vec::new();
+        let mut taken: Vec<(usize, String, String)> = Vec::new();
         for (key, v) in &pf.vary {
             let loc = at(key, "[vary]");
             let items = match v {
@@ -494,6 +511,16 @@ impl Plan {
                     value_text(it)
                 };
                 match text {
+                    Some(s) if s.contains(['\n', '\r']) => bail!(
+                        "{loc}: [vary] {key:?} expects values of one deck line each, found {s:?}"
+                    ),
+                    Some(s) if names.len() > 1 && s.split(JOINT).count() != names.len() => bail!(
+                        "{loc}: [vary] {key:?} expects {} answers without {JOINT:?} in them (it joins the answers), found {it}",
+                        names.len()
+                    ),
+                    Some(s) if values.contains(&s) => bail!(
+                        "{loc}: [vary] {key:?} expects different values, found {s:?} twice"
+                    ),
                     Some(s) => values.push(s),
                     None if names.len() > 1 => bail!(
                         "{loc}: [vary] {key:?} varies {} answers together and expects lists of {} numbers or strings, found {it}",
@@ -528,6 +555,25 @@ impl Plan {
                 }
                 Target::Answer(a)
             };
+            let lines: Vec<usize> = match &target {
+                Target::Answer(a) => vec![a.line],
+                Target::Answers(all) => all.iter().map(|a| a.line).collect(),
+                Target::Engine => Vec::new(),
+            };
+            for (k, line) in lines.iter().enumerate() {
+                let earlier = taken.iter().find(|(l, _, _)| l == line);
+                if lines[..k].contains(line) || earlier.is_some() {
+                    let other = earlier.map_or_else(
+                        || "this key already".to_string(),
+                        |(_, other, at)| format!("{other:?} ({at}) already"),
+                    );
+                    bail!(
+                        "{loc}: [vary] {key:?} expects a deck line no other key varies, found deck line {line}, which {other} varies"
+                    );
+                }
+            }
+            taken.extend(lines.into_iter().map(|l| (l, key.clone(), loc.clone())));
+            locs.push(loc);
             vary.push(Varied {
                 key: key.clone(),
                 target,
@@ -536,7 +582,7 @@ impl Plan {
         }
         let score = match pf.score {
             None => None,
-            Some(sf) => Some(sf.checked(dir, &at("[score]", ""))?),
+            Some(sf) => Some(sf.checked(dir, &at("[score]", ""), &|k| at(k, "[score]"))?),
         };
         let deck_name = deck_path
             .file_name()
@@ -551,8 +597,26 @@ impl Plan {
             limits: pf.limits,
             runs: Vec::new(),
         };
-        plan.runs = plan.combinations(&deck_text, &engine, &name)?;
+        plan.runs = plan.combinations(&deck_text, &engine, &name, &locs)?;
         plan.limits.check(&|key| at(key, "[limits]"))?;
+        // a scored time after every run's end scores nothing: said once, here
+        if let Some(score) = &plan.score {
+            let end = plan
+                .runs
+                .iter()
+                .map(|r| r.case.times.tmax)
+                .fold(0.0, f32::max);
+            for t in score
+                .times
+                .iter()
+                .filter(|&&t| t > end as f64 * (1.0 + 1e-6))
+            {
+                eprintln!(
+                    "sphysics: warning: {}: [score] time {t} s lies after the end of every run (tmax {end} s at most): not scored",
+                    at("times", "[score]")
+                );
+            }
+        }
         if let Some(b) = plan.limits.baseline {
             if b < 1 || b > plan.runs.len() {
                 bail!(
@@ -565,14 +629,30 @@ impl Plan {
         Ok(plan)
     }
 
-    /// Every combination of the varied values (the last key varies fastest), each deck parsed.
+    /// Every combination of the varied values (the last key varies fastest), each deck parsed
+    /// and checked as `sphysics case` checks it (the validation and the particle estimate), so
+    /// that a value no run could start from is refused before any run starts. `locs` holds the
+    /// plan's `file:line` of each varied key.
     fn combinations(
         &self,
         deck_text: &str,
         engine: &str,
         plan_name: &str,
+        locs: &[String],
     ) -> anyhow::Result<Vec<RunSpec>> {
-        let total: usize = self.vary.iter().map(|v| v.values.len()).product();
+        let counts: Vec<usize> = self.vary.iter().map(|v| v.values.len()).collect();
+        let total = counts
+            .iter()
+            .try_fold(1usize, |n, &c| n.checked_mul(c))
+            .filter(|&n| n <= MAX_RUNS);
+        let Some(total) = total else {
+            let product: f64 = counts.iter().map(|&c| c as f64).product();
+            let sizes: Vec<String> = counts.iter().map(usize::to_string).collect();
+            bail!(
+                "{plan_name}: [vary] expects at most {MAX_RUNS} runs, found {product:.3e} ({} values)",
+                sizes.join(" x ")
+            );
+        };
         let mut runs = Vec::with_capacity(total);
         for k in 0..total {
             let mut rest = k;
@@ -597,8 +677,9 @@ impl Plan {
                     }
                 }
             }
-            let label = format!("run {} of {plan_name} ({})", k + 1, self.describe(&values));
-            let (case, _) = parse_deck_answers(&label, &text)?;
+            let case = self
+                .checked_deck(&text)
+                .map_err(|e| self.run_error(k + 1, &values, locs, plan_name, e))?;
             runs.push(RunSpec {
                 index: k + 1,
                 values,
@@ -608,6 +689,51 @@ impl Plan {
             });
         }
         Ok(runs)
+    }
+
+    /// A run's deck parsed, validated and estimated as `sphysics case` does it. An error is the
+    /// base deck's line it concerns and the message, which names that file and line.
+    fn checked_deck(&self, text: &str) -> Result<Case, (usize, String)> {
+        let name = self.deck_path.display().to_string();
+        let refused = |e: FormatError| (e.line, e.to_string());
+        let (case, lines) = parse_deck_lines(&name, text).map_err(refused)?;
+        crate::validate::deck(&case, &lines).map_err(refused)?;
+        if let Some(n) = crate::estimate::particles(&case) {
+            let line = lines.line("Spacing dx,dz").unwrap_or(0);
+            let what = format!("{name}:{line}: \"Spacing dx,dz\"");
+            let per =
+                crate::estimate::GEN_BYTES_PER_PARTICLE + crate::estimate::RUN_BYTES_PER_PARTICLE;
+            crate::estimate::check_fits(&what, n, per, None).map_err(|m| (line, m))?;
+        }
+        Ok(case)
+    }
+
+    /// The error of run `run`'s deck (`line`, `msg` as [`Plan::checked_deck`] gives them): at
+    /// the plan's line of the key that varies that deck line (`plan.toml:4: [vary] "CFL
+    /// number" = "0" (run 3): deck.txt:34: ...`), or, when no key varies it, at the plan with
+    /// all the run's values.
+    fn run_error(
+        &self,
+        run: usize,
+        values: &[String],
+        locs: &[String],
+        plan_name: &str,
+        (line, msg): (usize, String),
+    ) -> anyhow::Error {
+        let varies = |t: &Target| match t {
+            Target::Answer(a) => a.line == line,
+            Target::Answers(all) => all.iter().any(|a| a.line == line),
+            Target::Engine => false,
+        };
+        match self.vary.iter().position(|v| line > 0 && varies(&v.target)) {
+            Some(k) => anyhow::anyhow!(
+                "{}: [vary] {:?} = {:?} (run {run}): {msg}",
+                locs[k],
+                self.vary[k].key,
+                values[k]
+            ),
+            None => anyhow::anyhow!("{plan_name}: run {run} ({}): {msg}", self.describe(values)),
+        }
     }
 
     /// `kernel=3, CFL number=0.2`.

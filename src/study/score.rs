@@ -82,9 +82,8 @@ fn load(plan: &Plan) -> anyhow::Result<Option<Loaded>> {
     let Some(score) = &plan.score else {
         return Ok(None);
     };
-    let read = |p: &Path| {
-        Table::read(p).with_context(|| format!("{}: the [score] reference", plan.path.display()))
-    };
+    let read =
+        |p: &Path| Table::read(p).with_context(|| format!("{}: the [score] reference", score.at));
     Ok(Some(match &score.reference {
         Reference::Finest { .. } => Loaded::Finest,
         Reference::Surface(p) => Loaded::Surface(surface::from_table(&read(p)?)?),

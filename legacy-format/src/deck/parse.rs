@@ -170,9 +170,7 @@ impl<'a> Deck<'a> {
             }
             // a real beyond single precision (1e300) would become infinite in the REAL
             // variables and in INDAT, which no run can read back
-            if *ty == Ty::Real
-                && f64::parse_field(tok).is_some_and(|v| !(v.abs() <= f32::MAX as f64))
-            {
+            if *ty == Ty::Real && f64::parse_field(tok).is_some_and(|v| v.abs() > f32::MAX as f64) {
                 return Err(FormatError::new(
                     self.r.file(),
                     line,

@@ -2,7 +2,7 @@
 //! (with the deck's line numbers), and by `run` on INDAT's values (with INDAT's line numbers).
 //!
 //! The rules are plain functions over values ([`cfl_number`], [`filter_interval`],
-//! [`time_step`], [`smoothing`], [`spacing`], [`end_time`], [`output_step`], [`sound_speed`],
+//! [`time_step`], [`smoothing`], [`spacing`], [`output_times`], [`sound_speed`],
 //! [`output_interval`], [`placement`]), so that any
 //! typed configuration can call them. Each says what it expected when the value is refused;
 //! [`deck`] and [`indat`] put the file, the line and the prompt in front.
@@ -10,9 +10,9 @@
 //! What SPHysics does with the refused values: a CFL number of 0 makes every variable time
 //! step 0, a filter interval of 0 or less divides by zero (`mod(itime, ndt_FilterPerform)`), a
 //! fixed time step of 0 never advances time, an `h` of 0 divides by zero in every kernel, a
-//! spacing of 0 or less fills no lattice (or an endless one), an output interval of 0 writes a
-//! PART file every step, a still water depth or sound speed coefficient of 0 leaves no speed of
-//! sound, and fluid placed wholly outside the container falls out of it at the first steps.
+//! spacing of 0 or less fills no lattice (or an endless one), a still water depth or sound
+//! speed coefficient of 0 leaves no speed of sound, and fluid placed wholly outside the
+//! container falls out of it at the first steps.
 
 use legacy_format::deck::{
     BoundaryKind, BoxFluid, Case, DeckLines, DensityFilter, EquationOfState, FillRegion, Geometry,
@@ -87,28 +87,18 @@ pub fn beach_slope(beta_deg: f32) -> Result<(), Refusal> {
     Ok(())
 }
 
-/// `tmax`: an end time of 0 or more (a negative one runs no step).
-pub fn end_time(tmax: f32) -> Result<(), Refusal> {
-    if !(tmax.is_finite() && tmax >= 0.0) {
-        return Err("an end time tmax of 0 or more".into());
+/// `tmax` and `out`: finite numbers (INDAT edited by hand can hold NaN; a deck's reals are
+/// finite by its grammar). Any finite pair runs as SPHysics runs it: an end time below the
+/// interval writes no PART file, an interval of 0 or less one at every step, both warned about
+/// by [`output_interval`].
+pub fn output_times(tmax: f32, out: f32) -> Result<(), Refusal> {
+    if !tmax.is_finite() {
+        return Err("a finite end time tmax".into());
+    }
+    if !out.is_finite() {
+        return Err("a finite output interval out".into());
     }
     Ok(())
-}
-
-/// `out`: an output interval > 0. SPHysics writes a PART file at the first step at or after
-/// each multiple of `out`, so an interval of 0 or less writes one at every step (tens of
-/// thousands of files in a long run).
-pub fn output_step(out: f32) -> Result<(), Refusal> {
-    positive(
-        out as f64,
-        "an output interval out > 0 (0 or less writes a PART file at every step)",
-    )
-}
-
-/// `tmax` and `out` as one deck line answers them: [`end_time`], then [`output_step`].
-pub fn output_times(tmax: f32, out: f32) -> Result<(), Refusal> {
-    end_time(tmax)?;
-    output_step(out)
 }
 
 /// `h_SWL` and `coef` of the Tait and Morris equations of state: both > 0. The speed of sound
@@ -120,8 +110,14 @@ pub fn sound_speed(h_swl: f32, coef: f32) -> Result<(), (bool, Refusal)> {
     positive(coef as f64, &format!("a coefficient > 0 {why}")).map_err(|w| (false, w))
 }
 
-/// `tmax`, `out`: a warning when no PART file would be written (tmax < out).
+/// `tmax`, `out`: a warning when every step writes a PART file (out <= 0: SPHysics writes one at
+/// the first step at or after each multiple of `out`), or when none is written (tmax < out).
 pub fn output_interval(tmax: f32, out: f32) -> Option<String> {
+    if out <= 0.0 {
+        return Some(format!(
+            "the output interval out = {out} is not above 0: the run writes a PART file at every step, as SPHysics does"
+        ));
+    }
     (tmax < out).then(|| {
         format!(
             "tmax = {tmax} is less than the output interval out = {out}: the run writes no PART file, only EPART"
@@ -423,10 +419,11 @@ pub fn indat(file: &str, ind: &Indat) -> Result<Warnings, FormatError> {
     cfl_number(ind.cfl_number)
         .map_err(|w| bad(l::CFL_NUMBER, "CFL_number", w, ind.cfl_number.to_string()))?;
     let (tmax, out) = (ind.times.tmax, ind.times.out);
-    end_time(tmax).map_err(|w| bad(l::TMAX, "tmax", w, tmax.to_string()))?;
-    output_step(out).map_err(|w| bad(l::OUT, "out", w, out.to_string()))?;
-    Ok(output_interval(ind.times.tmax, ind.times.out)
-        .map(|w| format!("{file}:{}: {w}", l::TMAX))
+    output_times(tmax, 1.0).map_err(|w| bad(l::TMAX, "tmax", w, tmax.to_string()))?;
+    output_times(0.0, out).map_err(|w| bad(l::OUT, "out", w, out.to_string()))?;
+    let warned_line = if out <= 0.0 { l::OUT } else { l::TMAX };
+    Ok(output_interval(tmax, out)
+        .map(|w| format!("{file}:{warned_line}: {w}"))
         .into_iter()
         .collect())
 }
@@ -448,10 +445,12 @@ mod tests {
         assert!(smoothing(0.0).is_err());
         assert!(spacing(0.01, -0.01).is_err());
         assert!(output_interval(0.1, 0.2).is_some());
-        assert!(output_times(-1.0, 0.1).is_err());
-        assert!(output_times(0.0, 0.1).is_ok());
-        assert!(output_times(0.1, 0.0).is_err());
-        assert!(output_times(0.1, -0.1).is_err());
+        assert!(output_times(-1.0, 0.1).is_ok());
+        assert!(output_times(0.1, 0.0).is_ok());
+        assert!(output_times(f32::NAN, 0.1).is_err());
+        assert!(output_times(0.1, f32::NAN).is_err());
+        assert!(output_interval(0.1, 0.0).is_some_and(|w| w.contains("every step")));
+        assert!(output_interval(-1.0, 0.1).is_some_and(|w| w.contains("no PART file")));
         assert!(sound_speed(0.0, 20.0).is_err_and(|(depth, _)| depth));
         assert!(sound_speed(0.1, 0.0).is_err_and(|(depth, _)| !depth));
         assert!(sound_speed(0.1, 20.0).is_ok());

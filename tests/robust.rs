@@ -129,27 +129,41 @@ fn gen_refuses_spacing_with_its_line() {
     gen_refuses("dz", 17, "0.01,-0.01", &["\"Spacing dx,dz\"", "dz > 0"]);
 }
 
-/// An output interval of 0 or less (a PART file at every step) and a negative end time are
-/// refused; tmax < out stays a warning.
+/// An output interval of 0 or less and a negative end time run as SPHysics runs them, with a
+/// warning naming the deck's line: out = 0 writes a PART file at every step, tmax < 0 runs no
+/// step and writes no PART file.
 #[test]
-fn gen_refuses_output_interval_zero_and_negative_tmax() {
-    gen_refuses(
-        "out0",
-        30,
-        "0.02,0",
-        &[
-            "\"End time tmax, output interval out\"",
-            "out > 0",
-            "0.02, 0",
-        ],
-    );
-    gen_refuses("outneg", 30, "0.02,-0.005", &["out > 0"]);
-    gen_refuses(
-        "tmaxneg",
-        30,
-        "-1,0.005",
-        &["an end time tmax of 0 or more", "-1, 0.005"],
-    );
+fn output_interval_zero_and_negative_tmax_run_with_a_warning() {
+    for (tag, answer, warning, parts_written) in [
+        (
+            "out0",
+            "0.0005,0",
+            "is not above 0: the run writes a PART file at every step",
+            true,
+        ),
+        (
+            "tmaxneg",
+            "-1,0.005",
+            "tmax = -1 is less than the output interval",
+            false,
+        ),
+    ] {
+        let d = with_deck(tag, &set(&tiny(), 30, answer));
+        let o = sphysics(&d, ["case", "deck.txt", "--dir", "out"]);
+        let e = err(&o);
+        assert!(o.status.success(), "{tag}: {e}");
+        let warned = e
+            .lines()
+            .any(|l| l.starts_with("sphysics: warning: deck.txt:30: ") && l.contains(warning));
+        assert!(warned, "{tag}: {e}");
+        let out = d.join("out");
+        assert!(out.join("EPART").is_file(), "{tag}: no EPART");
+        let parts = names(&out)
+            .iter()
+            .filter(|n| n.starts_with("PART_"))
+            .count();
+        assert_eq!(parts > 0, parts_written, "{tag}: {parts} PART files");
+    }
 }
 
 /// The Tait equation of state needs a speed of sound coef*sqrt(g*h_SWL) > 0: a depth of 0 ran
@@ -332,16 +346,6 @@ fn run_refuses_bad_indat_before_writing() {
         (38, "  0.0000000E+00", "CFL_number"),
         (25, "  0.0000000E+00", "h expects"),
         (22, "-1.0000000E-02", "dx expects"),
-        (
-            31,
-            "  -1.00000000    ",
-            "tmax expects an end time tmax of 0 or more",
-        ),
-        (
-            32,
-            "   0.00000000    ",
-            "out expects an output interval out > 0",
-        ),
     ] {
         let d = generated(&format!("indat{n}"), &tiny());
         let before = names(&d);

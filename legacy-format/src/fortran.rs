@@ -525,7 +525,7 @@ mod tests {
             let b = p.to_bits();
             f32s.extend((b.saturating_sub(3)..b + 4).map(f32::from_bits));
             let q = (10f64.powi(k) * 0.999_999_995) as f32;
-            f32s.extend((q.to_bits() - 3..q.to_bits() + 4).map(f32::from_bits));
+            f32s.extend((q.to_bits().saturating_sub(3)..q.to_bits() + 4).map(f32::from_bits));
         }
         // a million more, every exponent alike
         f32s.extend((0..1_000_000).map(|_| f32::from_bits((next() >> 33) as u32)));

@@ -340,3 +340,24 @@ fn a_binary_particle_file_names_its_line() {
         );
     }
 }
+
+/// `--max-shift` alone asks for the shift: the summary then has its best-shift line, as with
+/// `--shift-time`.
+#[test]
+fn max_shift_implies_shift_time() {
+    let d = scratch("max-shift");
+    let path = |n: &str| d.join(n).display().to_string();
+    let write = |n: &str, t: &str| std::fs::write(d.join(n), t).unwrap();
+    write("r.csv", "time,front\n0,1\n1,2\n2,3\n3,4\n");
+    write("e.csv", "time,front\n0.5,1.6\n1.5,2.6\n2.5,3.6\n");
+    let plain = ok(sphysics(&["compare", &path("r.csv"), &path("e.csv")]));
+    assert!(!plain.contains("best time shift"), "{plain}");
+    let out = ok(sphysics(&[
+        "compare",
+        &path("r.csv"),
+        &path("e.csv"),
+        "--max-shift",
+        "0.2",
+    ]));
+    assert!(out.contains("# best time shift = 0.1"), "{out}");
+}

@@ -50,7 +50,8 @@ reference time inside the result's times, the result front interpolated linearly
 
 The CSV ends with `#` lines: the pooled errors (rmse over all points; rms of rel_error). With
 --shift-time the result is also read at reference time + s, and the best shift s (within half the
-reference's time span, or --max-shift) is reported with its error; the rows then use it.
+reference's time span, or --max-shift, which implies --shift-time) is reported with its error; the
+rows then use it.
 With --out, the summary lines are also printed on stdout.";
 
 /// Options of `sphysics surface`.
@@ -104,7 +105,7 @@ pub struct CompareArgs {
     /// Also find the time shift that minimises the error
     #[arg(long)]
     shift_time: bool,
-    /// Largest time shift tried [default: half the reference's time span]
+    /// Largest time shift tried (implies --shift-time) [default: half the reference's time span]
     #[arg(long, value_name = "T", allow_negative_numbers = true)]
     max_shift: Option<f64>,
 }
@@ -160,7 +161,8 @@ pub fn compare(a: &CompareArgs) -> Result<()> {
         table::Table::read(&a.reference)?,
     );
     let opts = compare::CompareOptions {
-        shift_time: a.shift_time,
+        // a largest shift asks for the shift
+        shift_time: a.shift_time || a.max_shift.is_some(),
         max_shift: a.max_shift,
         time_tol: None,
     };

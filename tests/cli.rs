@@ -398,6 +398,27 @@ fn gen_without_the_paddle_file_writes_nothing() {
     }
 }
 
+/// A paddle motion file that is there but not text is refused at its own path, naming the line
+/// and the byte found (not as a missing file), and nothing is written.
+#[test]
+#[cfg_attr(skip_golden, ignore = "SPHYSICS_SKIP_GOLDEN=1")]
+fn gen_names_a_paddle_file_that_is_not_text() {
+    let g = golden();
+    let d = scratch("paddle_binary");
+    std::fs::copy(g.join("Case7/short/Case7.txt"), d.join("Case7.txt")).unwrap();
+    std::fs::write(d.join(PADDLE_FILE), b"0.0 0.0 0.0\n\x8f\xff\x00\n").unwrap();
+    let o = sphysics(&d, ["gen", "Case7.txt", "--dir", "out"]);
+    assert_fails(
+        &o,
+        1,
+        &[
+            PADDLE_FILE,
+            "line 2: expected text (UTF-8), found byte 0x8f",
+        ],
+    );
+    assert!(!d.join("out").exists(), "gen wrote files");
+}
+
 /// Every file of the project a help text names (`inputs/...`, `docs/...`) exists, so that an
 /// example can be run as printed.
 #[test]

@@ -30,9 +30,16 @@ pub(crate) fn read_ini_pos_vel(
     let name = "INI_POS_VEL";
     let mut found = None;
     for p in find_side_input(deck_dir, name) {
-        if let Ok(t) = std::fs::read_to_string(&p) {
-            found = Some((p, t));
-            break;
+        match legacy_format::read_text(&p) {
+            Ok(t) => {
+                found = Some((p, t));
+                break;
+            }
+            // there but not text: its own error, not a missing file's
+            Err(e) if e.kind() == std::io::ErrorKind::InvalidData => {
+                anyhow::bail!("{}: {e}", p.display())
+            }
+            Err(_) => {}
         }
     }
     let Some((path, text)) = found else {

@@ -23,7 +23,12 @@ pub(crate) fn paddle_start_x(deck_dir: &Path, name: &str) -> anyhow::Result<f32>
     let candidates = find_side_input(deck_dir, name);
     let mut last_err = None;
     for path in &candidates {
-        match std::fs::read_to_string(path) {
+        match legacy_format::read_text(path) {
+            // a file that is there but not text is this file's error, not a missing file's
+            Err(e) if e.kind() == std::io::ErrorKind::InvalidData => anyhow::bail!(
+                "{}: the paddle motion file `{name}` named in the deck: {e}",
+                path.display()
+            ),
             Ok(text) => {
                 let shown = path.display().to_string();
                 let mut r = legacy_format::listread::ListReader::new(shown, &text);

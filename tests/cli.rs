@@ -5,7 +5,7 @@ use std::path::Path;
 use std::process::Output;
 
 mod common;
-use common::{golden, names, sphysics, sphysics_input, tiny_deck, TempDir, GENERATED};
+use common::{contents, golden, names, sphysics, sphysics_input, tiny_deck, TempDir, GENERATED};
 
 /// A fresh scratch folder for one test.
 fn scratch(name: &str) -> TempDir {
@@ -483,13 +483,7 @@ fn case_with_the_fast_engine_refuses_before_generating() {
     let o = sphysics(&d, ["case", "tiny.txt", "--dir", "run"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let run = d.join("run");
-    let before: Vec<(String, Vec<u8>)> = names(&run)
-        .into_iter()
-        .map(|n| {
-            let b = std::fs::read(run.join(&n)).unwrap();
-            (n, b)
-        })
-        .collect();
+    let before = contents(&run);
     std::fs::write(
         d.join("tiny.txt"),
         with_line(5, "1   kernel correction: 1 = kernel correction"),
@@ -505,13 +499,7 @@ fn case_with_the_fast_engine_refuses_before_generating() {
             "use the default engine",
         ],
     );
-    let after: Vec<(String, Vec<u8>)> = names(&run)
-        .into_iter()
-        .map(|n| {
-            let b = std::fs::read(run.join(&n)).unwrap();
-            (n, b)
-        })
-        .collect();
+    let after = contents(&run);
     assert!(
         before == after,
         "the refused case changed the folder's files"

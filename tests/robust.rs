@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 mod common;
-use common::{names, sphysics, tiny_deck as tiny};
+use common::{contents, names, sphysics, tiny_deck as tiny};
 
 fn scratch(name: &str) -> PathBuf {
     common::target_scratch("robust", name)
@@ -535,17 +535,6 @@ fn beach_slope_outside_0_to_90_is_refused() {
         );
         assert!(!d.join("case").exists(), "slope {v}: files were written");
     }
-}
-
-/// Every file of `d` with its bytes, by name.
-fn contents(d: &Path) -> Vec<(String, Vec<u8>)> {
-    names(d)
-        .into_iter()
-        .map(|n| {
-            let b = std::fs::read(d.join(&n)).unwrap_or_default();
-            (n, b)
-        })
-        .collect()
 }
 
 /// A checkpoint cut short (a copy in part, a full disk) is refused by `--resume` as such, on

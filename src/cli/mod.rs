@@ -276,7 +276,7 @@ fn same_folder(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// The fast engine's check of options ([`sphysics::solver::fast::check_options`]) on a case
+/// The fast engine's check of options ([`sphysics::solver::fast::check`]) on a case
 /// generated in memory: its INDAT, and whether its Floating_Bodies.txt asks for floating bodies.
 fn check_fast(g: &sphysics::gen::Generated) -> anyhow::Result<()> {
     let file = |name: &str| {
@@ -295,7 +295,7 @@ fn check_fast(g: &sphysics::gen::Generated) -> anyhow::Result<()> {
         }
         None => false,
     };
-    sphysics::solver::fast::check_options(&ind, bodies)
+    sphysics::solver::fast::check(&ind, bodies)
 }
 
 /// `sphysics case DECK [--dir DIR] [--vtu] [--max-particles N] [--engine E]`: gen, then run, in

@@ -37,7 +37,6 @@ use super::ac::{
 };
 use super::boundary::{pair_sums, prelude_of, FluidPair};
 use super::config::line;
-use super::getdata::Config;
 use super::kernels::{Kernel, KernelConsts};
 use super::par::PAR_MIN;
 use super::particles::{Acc, Particle, Rates};
@@ -118,15 +117,11 @@ pub const DOUBLE_POSITIONS: &str = "double-precision positions (kind_XZ = 8): th
     integrates them in f64 but takes pair distances from f32 copies; for f64 pair distances use \
     the default engine (leave out --engine fast)";
 
-/// Refuses, before any file is written, the options the fast engine does not evaluate.
-pub fn check(cfg: &Config, floating_bodies: bool) -> anyhow::Result<()> {
-    check_options(&cfg.ind, floating_bodies)
-}
-
-/// [`check`] on INDAT's options and the first answer of Floating_Bodies.txt (1: floating
-/// bodies): what `sphysics case --engine fast` asks of a case generated in memory, before it
-/// writes the case's files.
-pub fn check_options(ind: &Indat, floating_bodies: bool) -> anyhow::Result<()> {
+/// Refuses, before any file is written, the options the fast engine does not evaluate: INDAT's
+/// options and the first answer of Floating_Bodies.txt (1: floating bodies). `run` checks the
+/// INDAT it read; `sphysics case --engine fast` the one it generated in memory, before it writes
+/// the case's files.
+pub fn check(ind: &Indat, floating_bodies: bool) -> anyhow::Result<()> {
     let refuse = |what: String| -> anyhow::Result<()> {
         bail!("{what} is not in the fast engine; use the default engine (leave out --engine fast)")
     };
@@ -155,7 +150,7 @@ pub fn check_options(ind: &Indat, floating_bodies: bool) -> anyhow::Result<()> {
         let note = " (Monaghan's repulsive boundary)";
         return option(line::IBC, "boundary IBC", ind.ibc, note);
     }
-    // the x flag of i_periodicOBs, as `getdata` reads it into `Config::periodic_x`
+    // the x flag of i_periodicOBs, as `getdata` reads it into the run's `periodic_x`
     if ind.i_periodic_obs[0] == 1 {
         let l = line::I_PERIODIC_OBS;
         return refuse(format!(

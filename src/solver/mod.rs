@@ -230,7 +230,7 @@ pub fn run_with_stats(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats>
 fn run_kind<K: Real>(dir: &Path, opts: &RunOptions) -> anyhow::Result<RunStats> {
     let mut sim = Sim::<K>::start(dir, opts)?;
     if opts.engine == fast::Engine::Fast {
-        fast::check(&sim.cfg, sim.rigid.file.first_answer == 1)?;
+        fast::check(&sim.cfg.ind, sim.rigid.file.first_answer == 1)?;
         if K::KIND == 8 {
             eprintln!("sphysics: warning: {}", fast::DOUBLE_POSITIONS);
         }

@@ -419,6 +419,17 @@ pub fn names(dir: &Path) -> Vec<String> {
     v
 }
 
+/// Every file of `dir` with its bytes, by name (an unreadable one as empty).
+pub fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    names(dir)
+        .into_iter()
+        .map(|n| {
+            let b = std::fs::read(dir.join(&n)).unwrap_or_default();
+            (n, b)
+        })
+        .collect()
+}
+
 /// Panics with every failure, one a line, when there is any.
 pub fn assert_none(what: &str, errs: &[String]) {
     assert!(

@@ -147,7 +147,9 @@ pub fn classify(message: &str) -> Failure {
     }
 }
 
-/// The first DT line whose new time step is below `fraction` of `dt0`.
+/// The first DT line whose new time step is below `fraction` of `dt0`. The line is read in
+/// f64 (not with `legacy_format::runfiles::dt_rows`, which gives the f32 values) so that the
+/// time recorded in `results.csv` is the decimal DT shows (0.04, not 0.03999999910593033).
 pub fn dt_collapse(dir: &Path, dt0: f64, fraction: f64) -> Option<Failure> {
     let text = std::fs::read_to_string(dir.join("DT")).ok()?;
     let steps = output_steps(dir);

@@ -417,6 +417,39 @@ pub trait FortranReal:
     fn parse_field(s: &str) -> Option<Self> {
         crate::listread::parse_real_f64_text(s).and_then(|t| t.parse::<Self>().ok())
     }
+    /// [`FortranReal::parse_field`], or a non-finite value in one of the spellings gfortran's
+    /// formatted READ takes ([`non_finite_text`]). For the files a run writes, never for its
+    /// inputs.
+    fn parse_field_or_non_finite(s: &str) -> Option<Self> {
+        Self::parse_field(s).or_else(|| non_finite_text(s).and_then(|t| t.parse::<Self>().ok()))
+    }
+}
+
+/// A non-finite value as gfortran writes it into a numeric field, or as its formatted READ
+/// takes it, normalised to the text Rust's `parse` takes (`NaN`, `inf`, `-inf`); `None` for
+/// anything else. gfortran 12 writes `NaN` (never signed), `Infinity` and `-Infinity`, right
+/// justified, in fields of 9 columns or more (`E16.8`, `E18.10`, `ES13.7`, list-directed
+/// items); `Inf` / `-Inf` (and `+Inf` with a sign asked for) in narrower ones. Its READ also
+/// takes either case, a sign on any of them, and `NaN(…)` with a payload of letters and
+/// digits.
+pub fn non_finite_text(s: &str) -> Option<&'static str> {
+    let t = s.trim_matches(' ');
+    let (neg, body) = match t.as_bytes().first()? {
+        b'-' => (true, &t[1..]),
+        b'+' => (false, &t[1..]),
+        _ => (false, t),
+    };
+    let lower = body.to_ascii_lowercase();
+    if lower == "inf" || lower == "infinity" {
+        return Some(if neg { "-inf" } else { "inf" });
+    }
+    let payload = lower.strip_prefix("nan")?;
+    let ok = payload.is_empty()
+        || payload
+            .strip_prefix('(')
+            .and_then(|p| p.strip_suffix(')'))
+            .is_some_and(|p| p.bytes().all(|c| c.is_ascii_alphanumeric()));
+    ok.then_some("NaN")
 }
 
 impl FortranReal for f32 {
@@ -454,6 +487,73 @@ mod tests {
             list_record(&[Item::I(1), Item::I(2)]),
             "           1           2"
         );
+    }
+
+    #[test]
+    fn non_finite_spellings_read_only_where_asked() {
+        // the fields gfortran 12 wrote for 0/0, 1/0 and -1/0 in E16.8, E18.10, ES13.7, E5.1
+        // and list-directed REAL(4) and REAL(8) items
+        for (field, want) in [
+            ("             NaN", "NaN"),
+            ("        Infinity", "inf"),
+            ("       -Infinity", "-inf"),
+            ("               NaN", "NaN"),
+            ("         -Infinity", "-inf"),
+            ("     Infinity", "inf"),
+            ("  Inf", "inf"),
+            (" -Inf", "-inf"),
+            ("                      NaN", "NaN"),
+            // what its formatted READ also takes
+            ("nan", "NaN"),
+            ("-NaN", "NaN"),
+            ("+inf", "inf"),
+            ("INFINITY", "inf"),
+            ("-iNf", "-inf"),
+            ("   NaN(123)", "NaN"),
+            ("NaN()", "NaN"),
+        ] {
+            assert_eq!(non_finite_text(field), Some(want), "{field:?}");
+        }
+        for field in [
+            "",
+            "  ",
+            "infinite",
+            "Infinityx",
+            "in",
+            "NaN(1",
+            "NaN 1",
+            "1.0",
+        ] {
+            assert_eq!(non_finite_text(field), None, "{field:?}");
+        }
+        assert!(f32::parse_field_or_non_finite("             NaN")
+            .unwrap()
+            .is_nan());
+        assert_eq!(
+            f64::parse_field_or_non_finite("       -Infinity"),
+            Some(f64::NEG_INFINITY)
+        );
+        assert_eq!(
+            f32::parse_field_or_non_finite("  0.15000000E+01"),
+            Some(1.5)
+        );
+        assert_eq!(f32::parse_field_or_non_finite("  0.1500000xE+01"), None);
+        // the readers of inputs keep refusing them
+        for field in ["NaN", "Infinity", "-Infinity", "Inf", "nan"] {
+            assert_eq!(f32::parse_field(field), None, "{field:?}");
+            assert_eq!(f64::parse_field(field), None, "{field:?}");
+        }
+    }
+
+    #[test]
+    fn non_finite_values_are_written_as_gfortran_writes_them() {
+        assert_eq!(e16_8_f32(f32::NAN), "             NaN");
+        assert_eq!(e16_8_f32(f32::INFINITY), "        Infinity");
+        assert_eq!(e16_8_f64(f64::NEG_INFINITY), "       -Infinity");
+        assert_eq!(e18_10_f64(f64::NAN), "               NaN");
+        assert_eq!(es13_7(f64::INFINITY), "     Infinity");
+        assert_eq!(list_r4(f32::NEG_INFINITY), "       -Infinity");
+        assert_eq!(list_r8(f64::NAN), "                      NaN");
     }
 
     #[test]

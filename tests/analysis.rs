@@ -361,3 +361,93 @@ fn max_shift_implies_shift_time() {
     ]));
     assert!(out.contains("# best time shift = 0.1"), "{out}");
 }
+
+/// A run that went unstable writes `NaN`, `Infinity` and `-Infinity` into its PART files (as
+/// gfortran writes them). `surface` and `front` leave out the particles with a non-finite
+/// position, with one warning naming the file, how many and the first, and give what they give
+/// on that file without those particles; a non-finite density alone leaves a particle in.
+#[test]
+fn particles_with_a_non_finite_position_are_left_out() {
+    use sphysics::analysis::run::RunDir;
+    let dir = case("non-finite", &tiny_with(&[]));
+    let run = RunDir::open(&dir).unwrap();
+    let frames = run.frames();
+    let k = frames.iter().position(|f| f.index == 2).unwrap();
+    let part = dir.join("PART_0002");
+    let (np, nb) = (run.indat.np as usize, run.indat.nb as usize);
+    let recs = legacy_format::part::parse::<f64>(
+        "PART_0002",
+        &std::fs::read_to_string(&part).unwrap(),
+        np,
+    )
+    .unwrap();
+    // the fluid particle furthest right (the front) and the highest one (the column's height)
+    let by = |f: fn(&legacy_format::part::PartRecord<f64>) -> f64| {
+        (nb..np)
+            .max_by(|&a, &b| f(&recs[a]).total_cmp(&f(&recs[b])))
+            .unwrap()
+    };
+    let (right, top) = (by(|r| r.x), by(|r| r.z));
+    let other = (nb..np).find(|&i| i != right && i != top).unwrap();
+    assert_ne!(right, top);
+    let before = run.read(&frames[k]).unwrap();
+    let mut without = before.clone();
+    let gone = [[recs[right].x, recs[right].z], [recs[top].x, recs[top].z]];
+    without.fluid.retain(|p| !gone.contains(p));
+    assert_eq!(without.fluid.len() + 2, before.fluid.len());
+
+    common::put_non_finite(
+        &part,
+        &[
+            (right + 1, 0, "Infinity"),
+            (right + 1, 4, "-Infinity"),
+            (top + 1, 1, "NaN"),
+            (other + 1, 4, "NaN"),
+            (other + 1, 5, "Infinity"),
+        ],
+    );
+    let (dx, sopts, fopts) = (
+        run.dx(),
+        surface::SurfaceOptions::default(),
+        front::FrontOptions::default(),
+    );
+    let profiles = surface::profiles(&dir, &sopts).unwrap();
+    assert_eq!(profiles[k], surface::profile(&without, dx, &sopts));
+    assert_ne!(
+        profiles[k],
+        surface::profile(&before, dx, &sopts),
+        "the highest particle sets its bin's height"
+    );
+    let fronts = front::fronts(&dir, &fopts).unwrap();
+    assert_eq!(fronts[k], front::front_of(&without, dx, &fopts));
+    assert_ne!(
+        fronts[k].front,
+        front::front_of(&before, dx, &fopts).front,
+        "the rightmost particle is the front"
+    );
+
+    let first = right.min(top) + 1;
+    let field = if first == right + 1 {
+        "field 1 x = Infinity"
+    } else {
+        "field 2 z = NaN"
+    };
+    let want = format!(
+        "sphysics: warning: {}: 2 particles with a non-finite position (the first: line {first}, {field}): left out",
+        part.display()
+    );
+    for cmd in ["surface", "front"] {
+        let o = sphysics(&[cmd, dir.to_str().unwrap()]);
+        assert!(
+            o.status.success(),
+            "{cmd}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert_eq!(common::warnings(&o), [want.clone()], "{cmd}");
+    }
+    // the CLI's numbers are those of the library
+    let csv = ok(sphysics(&["front", dir.to_str().unwrap()]));
+    let t = Table::parse("front", &csv).unwrap();
+    let rows = front::from_table(&t).unwrap().rows;
+    assert!((rows[k].front - fronts[k].front).abs() < 1e-6, "{csv}");
+}

@@ -74,14 +74,21 @@ pub struct NonFinite {
     pub field: usize,
     /// that field's value
     pub value: f64,
+    /// whether the records counted are those with a non-finite x or z ([`NonFinite::position`])
+    /// rather than those with any non-finite field
+    pub position: bool,
 }
 
 impl NonFinite {
-    /// The records of `recs` that `bad` picks (`None` when it picks none).
-    pub fn find<K: FortranReal>(
-        recs: &[PartRecord<K>],
-        bad: impl Fn(&PartRecord<K>) -> bool,
-    ) -> Option<NonFinite> {
+    /// The records of `recs` with a non-finite position (`position`) or any non-finite field.
+    fn find<K: FortranReal>(recs: &[PartRecord<K>], position: bool) -> Option<NonFinite> {
+        let bad = |r: &PartRecord<K>| {
+            if position {
+                !r.position_is_finite()
+            } else {
+                r.first_non_finite().is_some()
+            }
+        };
         let mut hit = recs.iter().enumerate().filter(|(_, r)| bad(r));
         let (i, r) = hit.next()?;
         let field = r.first_non_finite().unwrap_or(0);
@@ -90,29 +97,32 @@ impl NonFinite {
             line: i + 1,
             field,
             value: r.values()[field],
+            position,
         })
     }
 
     /// The records with any non-finite field.
     pub fn any_field<K: FortranReal>(recs: &[PartRecord<K>]) -> Option<NonFinite> {
-        Self::find(recs, |r| r.first_non_finite().is_some())
+        Self::find(recs, false)
     }
 
     /// The records with a non-finite x or z.
     pub fn position<K: FortranReal>(recs: &[PartRecord<K>]) -> Option<NonFinite> {
-        Self::find(recs, |r| !r.position_is_finite())
+        Self::find(recs, true)
     }
 }
 
 impl std::fmt::Display for NonFinite {
-    /// `3 particles with a non-finite field (the first: line 12, field 5 rho = NaN)`
+    /// `3 particles with a non-finite field (the first: line 12, field 5 rho = NaN)`, or
+    /// `... with a non-finite position (...)`
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let v = crate::fortran::e16_8_f64(self.value);
         write!(
             f,
-            "{} particle{} with a non-finite field (the first: line {}, field {} {} = {})",
+            "{} particle{} with a non-finite {} (the first: line {}, field {} {} = {})",
             self.count,
             if self.count == 1 { "" } else { "s" },
+            if self.position { "position" } else { "field" },
             self.line,
             self.field + 1,
             FIELDS[self.field],
@@ -254,5 +264,16 @@ mod tests {
         assert_eq!((nf.count, nf.line, nf.field), (1, 2, 4));
         assert!(nf.to_string().ends_with("field 5 rho = NaN)"), "{nf}");
         assert_eq!(NonFinite::position(&r), None);
+        let both = parse_output::<f64>(
+            "PART_0002",
+            &format!("{text}\n{}", TEXT.lines().nth(1).unwrap()),
+            2,
+        )
+        .unwrap();
+        assert_eq!(
+            NonFinite::position(&both).unwrap().to_string(),
+            "1 particle with a non-finite position (the first: line 2, field 1 x = Infinity)"
+        );
+        assert_eq!(NonFinite::any_field(&both).unwrap().count, 2);
     }
 }

@@ -7,6 +7,7 @@
 
 use anyhow::{bail, Context, Result};
 use legacy_format::indat::Indat;
+use legacy_format::part::{NonFinite, PartRecord};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -205,10 +206,14 @@ impl RunDir {
             legacy_format::read_text(&f.path).with_context(|| format!("{name}: cannot read"))?;
         let np = self.indat.np as usize;
         let nb = self.indat.nb as usize;
-        let recs = legacy_format::part::parse::<f64>(&name, &text, np)?;
-        let pos = |r: &legacy_format::part::PartRecord<f64>| [r.x, r.z];
-        let boundary: Vec<[f64; 2]> = recs[..nb].iter().map(pos).collect();
-        let fluid = inside_walls(&boundary, recs[nb..].iter().map(pos), self.dx());
+        let recs = legacy_format::part::parse_output::<f64>(&name, &text, np)?;
+        // a particle with a non-finite x or z (a run that went unstable) is left out
+        if let Some(nf) = NonFinite::position(&recs) {
+            eprintln!("sphysics: warning: {name}: {nf}: left out");
+        }
+        let pos = |r: &PartRecord<f64>| r.position_is_finite().then_some([r.x, r.z]);
+        let boundary: Vec<[f64; 2]> = recs[..nb].iter().filter_map(pos).collect();
+        let fluid = inside_walls(&boundary, recs[nb..].iter().filter_map(pos), self.dx());
         Ok(Snapshot {
             time: f.time,
             boundary,

@@ -11,11 +11,12 @@
 //! name, then renamed into place.
 
 use super::run_folder::{
-    dt_rows, Frame, RunFolder, KIND_FIXED, KIND_FLOATING, KIND_FLUID, KIND_MOVING,
+    dt_rows, warn_non_finite, Frame, RunFolder, KIND_FIXED, KIND_FLOATING, KIND_FLUID, KIND_MOVING,
 };
 use crate::analysis::run::WallBox;
 use crate::chart::{self, FONT};
 use anyhow::{anyhow, bail, Context};
+use legacy_format::part::{NonFinite, PartRecord};
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -163,8 +164,12 @@ const MOVING_COLOUR: RGBColor = RGBColor(190, 90, 20);
 const FLOATING_COLOUR: RGBColor = RGBColor(200, 30, 30);
 
 /// The field's values per particle (fluid and boundary alike).
-fn field_values(run: &RunFolder, frame: &Frame, field: Field) -> anyhow::Result<Vec<f64>> {
-    let p = run.particles(&frame.name)?;
+fn field_values(
+    run: &RunFolder,
+    frame: &Frame,
+    p: &[PartRecord<f64>],
+    field: Field,
+) -> anyhow::Result<Vec<f64>> {
     Ok(match field {
         Field::Pressure => p.iter().map(|r| r.p as f64).collect(),
         Field::Density => p.iter().map(|r| r.rho as f64).collect(),
@@ -196,17 +201,30 @@ pub fn frame_png(
     out: &Path,
 ) -> anyhow::Result<()> {
     let parts = run.particles(&frame.name)?;
-    let values = field_values(run, frame, field)?;
+    let values = field_values(run, frame, &parts, field)?;
+    // a particle with a non-finite field (a run that went unstable) is left out of the
+    // picture, wall or fluid; so is a fluid particle whose colouring value is not finite
+    let clean: Vec<bool> = parts
+        .iter()
+        .map(|r| r.first_non_finite().is_none())
+        .collect();
+    warn_non_finite(
+        &run.path(&frame.name),
+        NonFinite::any_field(&parts),
+        "left out of the picture",
+    );
     let dx = run.indat.dx.abs().max(run.indat.dz.abs());
+    let wall = |i: usize| run.kinds[i] != KIND_FLUID && clean[i];
     // lost particles (parked outside the tank by the solver) are neither drawn nor framed
     let walls = WallBox::of(
         (0..run.np)
-            .filter(|&i| run.kinds[i] != KIND_FLUID)
+            .filter(|&i| wall(i))
             .map(|i| [parts[i].x, parts[i].z]),
     );
     let shown = |i: usize| walls.is_none_or(|b| b.holds([parts[i].x, parts[i].z], dx));
-    let fluid = |i: usize| run.kinds[i] == KIND_FLUID && shown(i);
-    let framed = |i: usize| run.kinds[i] != KIND_FLUID || fluid(i);
+    let fluid =
+        |i: usize| run.kinds[i] == KIND_FLUID && clean[i] && values[i].is_finite() && shown(i);
+    let framed = |i: usize| wall(i) || fluid(i);
     let Some(xr) = finite_range((0..run.np).filter(|&i| framed(i)).map(|i| parts[i].x)) else {
         bail!("{}: no finite position", run.path(&frame.name).display());
     };
@@ -295,7 +313,7 @@ pub fn frame_png(
             chart
                 .draw_series(
                     (0..run.np)
-                        .filter(|&i| run.kinds[i] == kind)
+                        .filter(|&i| run.kinds[i] == kind && clean[i])
                         .map(|i| Circle::new(at(i), radius, c.filled())),
                 )
                 .map_err(plot_err)?;

@@ -15,7 +15,7 @@
 
 use anyhow::{bail, Context};
 use legacy_format::indat::Indat;
-use legacy_format::part::PartRecord;
+use legacy_format::part::{NonFinite, PartRecord};
 pub use legacy_format::runfiles::dt_rows;
 use legacy_format::sidefiles::FloatingBodiesFile;
 use legacy_format::FortranReal;
@@ -201,11 +201,13 @@ impl RunFolder {
         Ok(frames)
     }
 
-    /// Reads the np records of the particle file `name`.
+    /// Reads the np records of the particle file `name`. A field may hold a non-finite value
+    /// (`NaN`, `Infinity`, `-Infinity`, as gfortran writes them when a run goes unstable):
+    /// [`NonFinite::any_field`] tells which records do, [`warn_non_finite`] says so.
     pub fn particles(&self, name: &str) -> anyhow::Result<Particles> {
         let p = self.path(name);
         let text = read_text(&p)?;
-        Ok(legacy_format::part::parse::<f64>(
+        Ok(legacy_format::part::parse_output::<f64>(
             &p.display().to_string(),
             &text,
             self.np,
@@ -243,7 +245,7 @@ impl RunFolder {
                     self.np
                 );
             };
-            match f32::parse_field(l.trim()) {
+            match f32::parse_field_or_non_finite(l.trim()) {
                 Some(x) => v.push(x),
                 None => bail!(
                     "{}:{n}: a vorticity value (E16.8), found {:?}",
@@ -253,6 +255,15 @@ impl RunFolder {
             }
         }
         Ok(Some(v))
+    }
+}
+
+/// One `sphysics: warning:` line on stderr for a particle file with non-finite values:
+/// `PATH: N particles with a non-finite field (the first: line L, field K NAME = NaN): DONE`,
+/// `done` saying what the command does with them. Nothing when `nf` is `None`.
+pub fn warn_non_finite(path: &Path, nf: Option<NonFinite>, done: &str) {
+    if let Some(nf) = nf {
+        eprintln!("sphysics: warning: {}: {nf}: {done}", path.display());
     }
 }
 

@@ -12,7 +12,7 @@
 use super::run_folder::{Frame, RunFolder};
 use anyhow::Context;
 use legacy_format::atomic::write_atomic;
-use legacy_format::part::PartRecord;
+use legacy_format::part::{NonFinite, PartRecord};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -236,6 +236,11 @@ fn vtu_folder(dir: &Path) -> anyhow::Result<PathBuf> {
 /// Writes `vtu/NAME.vtu` for the particle file `name` of the run; returns its file name.
 pub fn write_frame(run: &RunFolder, name: &str) -> anyhow::Result<String> {
     let p = run.particles(name)?;
+    super::run_folder::warn_non_finite(
+        &run.path(name),
+        NonFinite::any_field(&p),
+        "written as they are (NaN, Inf or -Inf in the .vtu)",
+    );
     let v = run.vorticity(name)?;
     let file = format!("{name}.vtu");
     let path = vtu_folder(&run.dir)?.join(&file);

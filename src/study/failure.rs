@@ -226,8 +226,8 @@ pub fn lost_particles(dir: &Path, fluid: u64, max_lost: f64) -> Option<Failure> 
     })
 }
 
-/// The first PART file (in order) with a density outside the band; `out`, `trec_ini` give the
-/// times of the PART files.
+/// The first PART file (in order) with a density outside the band (a NaN or infinite density,
+/// as gfortran writes them, is outside it); `out`, `trec_ini` give the times of the PART files.
 pub fn density_out_of_band(
     dir: &Path,
     np: usize,
@@ -244,7 +244,7 @@ pub fn density_out_of_band(
         let Ok(text) = std::fs::read_to_string(dir.join(&name)) else {
             break;
         };
-        let Ok(recs) = legacy_format::part::parse::<f64>(&name, &text, np) else {
+        let Ok(recs) = legacy_format::part::parse_output::<f64>(&name, &text, np) else {
             break;
         };
         if let Some((i, r)) = recs

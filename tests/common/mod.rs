@@ -439,3 +439,25 @@ pub fn assert_none(what: &str, errs: &[String]) {
         errs.join("\n")
     );
 }
+
+/// Rewrites fields of the particle file `path` (`7E16.8` records) with text as gfortran writes
+/// a non-finite value: each `(particle, field, text)` (particle 1-based, field 0-based in
+/// x, z, u, w, rho, p, m order) puts `text` right-justified into that field's 16 columns.
+pub fn put_non_finite(path: &Path, edits: &[(usize, usize, &str)]) {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    for &(particle, field, value) in edits {
+        let a = 16 * field;
+        lines[particle - 1].replace_range(a..a + 16, &format!("{value:>16}"));
+    }
+    std::fs::write(path, lines.join("\n") + "\n").unwrap();
+}
+
+/// The `sphysics: warning:` lines of a command's stderr.
+pub fn warnings(o: &Output) -> Vec<String> {
+    String::from_utf8_lossy(&o.stderr)
+        .lines()
+        .filter(|l| l.starts_with("sphysics: warning:"))
+        .map(str::to_string)
+        .collect()
+}

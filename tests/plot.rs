@@ -243,3 +243,52 @@ fn all_without_particle_files_is_an_error() {
     );
     assert!(!root.join("plots").exists(), "plot wrote its folder");
 }
+
+/// A PART file holding gfortran's `NaN` and `Infinity` (a run that went unstable) still makes
+/// a picture: those particles are left out, with one warning naming the file, the count and
+/// the first.
+#[test]
+fn particles_with_non_finite_fields_are_left_out_of_the_picture() {
+    let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("plot-non-finite");
+    let _ = std::fs::remove_dir_all(&root);
+    let run = root.join("run");
+    case_into(&tiny_deck_path(), &run, &[]);
+    let part = run.join("PART_0002");
+    common::put_non_finite(
+        &part,
+        &[
+            (250, 0, "Infinity"),
+            (250, 1, "NaN"),
+            (320, 5, "NaN"),
+            (3, 1, "-Infinity"),
+        ],
+    );
+    for field in ["pressure", "speed"] {
+        let o = sphysics(&[
+            "plot",
+            run.to_str().unwrap(),
+            "--frame",
+            "2",
+            "--field",
+            field,
+        ]);
+        ok(&o, "sphysics plot");
+        assert_eq!(
+            common::warnings(&o),
+            [format!(
+                "sphysics: warning: {}: 3 particles with a non-finite field (the first: line 3, field 2 z = -Infinity): left out of the picture",
+                part.display()
+            )]
+        );
+        let png = run.join(format!("plots/PART_0002_{field}.png"));
+        assert_eq!(png_size(&png), (1280, 720));
+    }
+    // the untouched frames give no warning
+    let o = sphysics(&["plot", run.to_str().unwrap(), "--frame", "1"]);
+    ok(&o, "sphysics plot");
+    assert!(
+        common::warnings(&o).is_empty(),
+        "{:?}",
+        common::warnings(&o)
+    );
+}

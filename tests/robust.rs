@@ -602,3 +602,34 @@ fn restart_record_naming_no_part_file_is_refused_at_its_line() {
         );
     }
 }
+
+/// The readers of a run's inputs refuse gfortran's non-finite spellings (which the readers of
+/// its outputs take) with the file and the line, before anything is written.
+#[test]
+fn run_refuses_non_finite_numbers_in_indat_and_ipart() {
+    for (n, v) in [(30, "             NaN"), (38, "        Infinity")] {
+        let d = generated(&format!("indat-nan{n}"), &tiny());
+        let before = names(&d);
+        indat_set(&d, n, v);
+        let e = refused(&d, &["run", "."], &format!("INDAT:{n}:"));
+        assert!(e.contains(v.trim()), "{e}");
+        assert_eq!(names(&d), before, "run wrote files before refusing");
+    }
+    for (field, v) in [(4, "NaN"), (0, "-Infinity")] {
+        let d = generated(&format!("ipart-nan{field}"), &tiny());
+        let before = names(&d);
+        common::put_non_finite(&d.join("IPART"), &[(3, field, v)]);
+        let e = refused(
+            &d,
+            &["run", "."],
+            &format!(
+                "IPART:3: 7E16.8 record: field {} (columns {}-{}) expects a real, found \"{v:>16}\"",
+                field + 1,
+                16 * field + 1,
+                16 * field + 16
+            ),
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
+        assert_eq!(names(&d), before, "run wrote files before refusing");
+    }
+}

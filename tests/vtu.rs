@@ -137,3 +137,44 @@ fn a_folder_that_is_no_run_is_one_line_and_exit_1() {
     );
     assert!(!d.join("vtu").exists(), "nothing is written");
 }
+
+/// A PART file holding gfortran's `NaN`, `Infinity` and `-Infinity` (a run that went unstable)
+/// is converted with those values as they are (meshio reads them back equal, NaN for NaN), and
+/// `sphysics vtu` warns once for that file with the count and the first such particle.
+#[test]
+fn non_finite_values_are_written_as_they_are_with_a_warning() {
+    let root = scratch("non-finite");
+    let d = root.join("run");
+    case_into(&common::tiny_deck_path(), &d, &[]);
+    let part = d.join("PART_0003");
+    common::put_non_finite(
+        &part,
+        &[
+            (300, 0, "Infinity"),
+            (300, 1, "NaN"),
+            (300, 5, "-Infinity"),
+            (12, 4, "NaN"),
+            (301, 2, "-Infinity"),
+        ],
+    );
+    let o = sphysics(&["vtu", d.to_str().unwrap()]);
+    ok(&o, "sphysics vtu");
+    assert_eq!(
+        common::warnings(&o),
+        [format!(
+            "sphysics: warning: {}: 3 particles with a non-finite field (the first: line 12, field 5 rho = NaN): written as they are (NaN, Inf or -Inf in the .vtu)",
+            part.display()
+        )]
+    );
+    let bytes = std::fs::read(d.join("vtu/PART_0003.vtu")).unwrap();
+    let has = |v: &[u8]| bytes.windows(v.len()).any(|w| w == v);
+    assert!(
+        has(&f64::INFINITY.to_le_bytes()),
+        "x = Infinity in the points"
+    );
+    assert!(
+        has(&f32::NEG_INFINITY.to_le_bytes()),
+        "-Infinity in a field"
+    );
+    check(&python(), &d);
+}

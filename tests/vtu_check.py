@@ -69,14 +69,15 @@ def vtk_same(path, m):
     g = r.GetOutput()
     if g.GetNumberOfPoints() != len(m.points) or g.GetNumberOfCells() != len(m.points):
         fail(f"{path}: VTK reads {g.GetNumberOfPoints()} points, {g.GetNumberOfCells()} cells")
-    if not np.array_equal(vtk_to_numpy(g.GetPoints().GetData()), m.points):
+    if not np.array_equal(vtk_to_numpy(g.GetPoints().GetData()), m.points, equal_nan=True):
         fail(f"{path}: VTK reads other points")
     pd = g.GetPointData()
     names = sorted(pd.GetArrayName(k) for k in range(pd.GetNumberOfArrays()))
     if names != sorted(m.point_data):
         fail(f"{path}: VTK reads the fields {names}, meshio {sorted(m.point_data)}")
     for n in names:
-        if not np.array_equal(vtk_to_numpy(pd.GetArray(n)).reshape(m.point_data[n].shape), m.point_data[n]):
+        if not np.array_equal(vtk_to_numpy(pd.GetArray(n)).reshape(m.point_data[n].shape), m.point_data[n],
+                              equal_nan=True):
             fail(f"{path}: VTK reads another {n}")
 
 
@@ -132,7 +133,8 @@ def main():
         pd = m.point_data
 
         def same(what, a, b):
-            if a.shape != b.shape or a.dtype != b.dtype or not np.array_equal(a, b):
+            # a NaN (written by a run that went unstable) must be a NaN in the .vtu
+            if a.shape != b.shape or a.dtype != b.dtype or not np.array_equal(a, b, equal_nan=True):
                 bad = np.flatnonzero(a != b)[:3] if a.shape == b.shape else "shape"
                 fail(f"{f}.vtu: {what} differs from {f} (first particles {bad})")
 

@@ -443,7 +443,7 @@ fn particles_with_a_non_finite_position_are_left_out() {
             "{cmd}: {}",
             String::from_utf8_lossy(&o.stderr)
         );
-        assert_eq!(common::warnings(&o), [want.clone()], "{cmd}");
+        assert_eq!(common::warnings(&o), std::slice::from_ref(&want), "{cmd}");
     }
     // the CLI's numbers are those of the library
     let csv = ok(sphysics(&["front", dir.to_str().unwrap()]));

@@ -280,8 +280,9 @@ fn a_scale_that_overflows_is_refused() {
     );
 }
 
-/// CSV files for `compare`: a byte-order mark is read past; a header alone, surface times that
-/// go back, and files without a time in common are refused naming the files.
+/// CSV files for `compare`: a byte-order mark is read past; a header alone, a surface file
+/// against a front file, surface times that go back, and files without a time in common are
+/// refused naming the files.
 #[test]
 fn compare_reads_a_bom_and_names_the_files_it_refuses() {
     let d = scratch("compare-odd");
@@ -314,6 +315,17 @@ fn compare_reads_a_bom_and_names_the_files_it_refuses() {
             "found none among the reference's 2 times (100 to 200)",
         ],
     );
+    write("s1.csv", "time,x,h\n0,0,0.1\n0,0.01,0.1\n");
+    for (a, b) in [("s1.csv", "f.csv"), ("f.csv", "s1.csv")] {
+        refused(
+            &["compare", &path(a), &path(b)],
+            &[&format!(
+                "{}:1: a surface file (columns time,x,h) to compare with the surface file {}, found header \"time,front\" (compare takes two surface files or two front files)",
+                path("f.csv"),
+                path("s1.csv")
+            )],
+        );
+    }
     write("s.csv", "time,x,h\n0,0,0.1\n0.01,0,0.1\n0,0.01,0.1\n");
     refused(
         &["compare", &path("s.csv"), &path("s.csv")],

@@ -166,6 +166,21 @@ pub fn compare(a: &CompareArgs) -> Result<()> {
         max_shift: a.max_shift,
         time_tol: None,
     };
+    // a surface file against a front file: name the one that is not of the other's kind
+    if is_surface(&res) != is_surface(&reference) {
+        let (s, o) = if is_surface(&res) {
+            (&res, &reference)
+        } else {
+            (&reference, &res)
+        };
+        bail!(
+            "{}:{}: a surface file (columns time,x,h) to compare with the surface file {}, found header {:?} (compare takes two surface files or two front files)",
+            o.file,
+            o.header_line,
+            s.file,
+            o.columns.join(",")
+        );
+    }
     // what the two files hold together (no time in common, ...) is said of both files
     let both = || format!("{} against {}", a.result.display(), a.reference.display());
     let (csv, summary) = if is_surface(&res) || is_surface(&reference) {

@@ -11,7 +11,8 @@
 //! step 0, a filter interval of 0 or less divides by zero (`mod(itime, ndt_FilterPerform)`), a
 //! fixed time step of 0 never advances time, an `h` of 0 divides by zero in every kernel, a
 //! spacing of 0 or less fills no lattice (or an endless one), a still water depth or sound
-//! speed coefficient of 0 leaves no speed of sound, and fluid placed wholly outside the
+//! speed coefficient of 0 leaves no speed of sound, the ideal-gas equation of state leaves
+//! B = 0 and infinite densities in IPART ([`ideal_gas`]), and fluid placed wholly outside the
 //! container falls out of it at the first steps.
 
 use legacy_format::deck::{
@@ -108,6 +109,17 @@ pub fn sound_speed(h_swl: f32, coef: f32) -> Result<(), (bool, Refusal)> {
     let why = "(the speed of sound coef*sqrt(g*h_SWL) must be > 0)";
     positive(h_swl as f64, &format!("a still water depth > 0 {why}")).map_err(|w| (true, w))?;
     positive(coef as f64, &format!("a coefficient > 0 {why}")).map_err(|w| (false, w))
+}
+
+/// The ideal-gas equation of state (`i_EoS` = 2) in a deck: SPHYSICSgen_2D reads TE0 in place
+/// of the sound speed coefficient and never sets B, so B stays 0 and the hydrostatic density it
+/// gives every fluid particle, rho0·(1 + rho0·g·(Zref − z)/B)^(1/γ), divides by zero: IPART
+/// holds infinite and NaN densities, pressures and masses, and SPHYSICS_2D, given them, stops
+/// at its first step with NaN positions. No deck avoids it (every fill region goes through that
+/// density), so the deck is refused. `run` still runs the ideal gas on an INDAT and IPART made
+/// otherwise with finite values, as SPHYSICS_2D does.
+pub fn ideal_gas() -> Refusal {
+    "1 (Tait) or 3 (Morris): with 2, the ideal gas, SPHysics' generator leaves B = 0 and writes the infinite hydrostatic densities that divide by it into IPART (SPHYSICS_2D then stops at its first step with NaN positions)".to_string()
 }
 
 /// `tmax`, `out`: a warning when every step writes a PART file (out <= 0: SPHysics writes one at
@@ -241,6 +253,15 @@ pub fn deck(case: &Case, lines: &DeckLines) -> Result<Warnings, FormatError> {
     ))?;
     if let Some(w) = output_interval(tmax, out) {
         warnings.push(warn_at(lines, "End time tmax, output interval out", 0, w));
+    }
+    if let EquationOfState::IdealGas { .. } = case.eos {
+        return Err(at(
+            lines,
+            "Equation of state",
+            0,
+            ideal_gas(),
+            "2 (the ideal gas)".to_string(),
+        ));
     }
     if let EquationOfState::Tait { coef } | EquationOfState::Morris { coef } = case.eos {
         sound_speed(case.h_swl, coef).map_err(|(depth, w)| {

@@ -190,6 +190,28 @@ fn gen_refuses_a_speed_of_sound_of_zero() {
     );
 }
 
+/// The ideal-gas equation of state: SPHysics' generator leaves B = 0 and writes infinite
+/// densities into IPART, which no solver can start from; the deck is refused at its line.
+#[test]
+fn gen_refuses_the_ideal_gas_deck() {
+    let deck = tiny();
+    let line = deck
+        .lines()
+        .position(|l| l.to_ascii_lowercase().contains("equation of state"))
+        .expect("the tiny deck names its equation-of-state line")
+        + 1;
+    gen_refuses(
+        "idealgas",
+        line,
+        "2",
+        &[
+            "\"Equation of state\" expects 1 (Tait) or 3 (Morris)",
+            "leaves B = 0",
+            "found 2 (the ideal gas)",
+        ],
+    );
+}
+
 /// A real beyond single precision became infinite in INDAT ("Infinity"), which `run` then
 /// refused to read: the deck is refused at its line instead, showing the value as written.
 #[test]

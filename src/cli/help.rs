@@ -67,7 +67,8 @@ given when the answer above them asks for them.
    6  viscosity           1 artificial, 2 laminar, 3 laminar + SPS turbulence
    7  its value           alpha (viscosity 1) or kinematic viscosity nu in m2/s (2 and 3)
    8  vorticity           1 writes VORT_nnnn beside each PART_nnnn, 0 not
-   9  equation of state   1 Tait, 2 ideal gas, 3 Morris
+   9  equation of state   1 Tait, 2 ideal gas, 3 Morris (2 is refused: SPHysics' generator
+                          leaves B = 0 and writes infinite densities into IPART)
   10  h_SWL               still-water depth (m), scales the speed of sound
   11  Tait, Morris:       coef: speed of sound as a multiple of sqrt(g*h_SWL)
       ideal gas:          TE0: initial thermal energy

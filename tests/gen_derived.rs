@@ -215,6 +215,26 @@ fn derived_decks_generate_with_the_fortran_counts() {
         if ibc1 && count_lines(&dir.join("NORMALS.init")) != nb as usize {
             errs.push(format!("{name}: NORMALS.init does not hold nb records"));
         }
+        // the options known from the deck alone are the INDAT and Floating_Bodies.txt written
+        let case = legacy_format::deck::parse_deck(name, &text).unwrap();
+        let opts = sphysics::gen::options(&case).unwrap();
+        let mut indat = opts.indat.clone();
+        (indat.np, indat.nb, indat.nbf) = (np, nb, nbf);
+        if indat.to_text() != std::fs::read_to_string(dir.join("INDAT")).unwrap() {
+            errs.push(format!(
+                "{name}: gen::options gives another INDAT than the one written"
+            ));
+        }
+        let bodies = std::fs::read_to_string(dir.join("Floating_Bodies.txt")).unwrap();
+        let first = legacy_format::sidefiles::FloatingBodiesFile::<f64>::parse("FB", &bodies)
+            .unwrap()
+            .first_answer;
+        if opts.floating_bodies != (first == 1) {
+            errs.push(format!(
+                "{name}: gen::options says floating bodies {}, Floating_Bodies.txt answers {first}",
+                opts.floating_bodies
+            ));
+        }
         let restart = text.lines().next().unwrap().trim_start().starts_with('2');
         if restart != dir.join("RESTART").exists() {
             errs.push(format!(

@@ -41,6 +41,7 @@ use constants::Derived;
 use legacy_format::deck::{
     BeachGeometry, BoxFluid, BoxGeometry, Case, Geometry, Objects, Obstacle, Precision,
 };
+use legacy_format::indat::Indat;
 use state::{nint, Consts, Region, State};
 use std::io::Write;
 use std::path::Path;
@@ -105,9 +106,9 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
     let d = Derived::new(case)?;
     log_options(st, &d);
 
-    let no_objects = Objects::default();
     let mut ext_spacing = None;
-    let (vlx, vlz, periodic, objects, wedge_answer) = match &case.geometry {
+    let (vlx, vlz, periodic, objects) = outline(&case.geometry);
+    match &case.geometry {
         Geometry::Box(bx) => {
             st.logln(format!(
                 "BOX {} x {}, dx = {}, dz = {}",
@@ -116,7 +117,6 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
             let size = (bx.vlx, bx.vlz, bx.dx, bx.dz);
             let c = tank_consts(&d, case, size, bx.periodic, None)?;
             gen_box(st, &c, bx, deck_dir)?;
-            (bx.vlx, bx.vlz, bx.periodic, &bx.objects, 0)
         }
         Geometry::Beach(be) => {
             st.logln(format!(
@@ -126,7 +126,6 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
             let size = (be.vlx, be.vlz, be.dx, be.dz);
             let c = tank_consts(&d, case, size, be.periodic, Some(be.vlx1))?;
             gen_beach(st, &c, be, deck_dir)?;
-            (be.vlx, be.vlz, be.periodic, &be.objects, be.wedge_answer)
         }
         Geometry::External => {
             let (ext, shown) = external::read_ini_pos_vel(st, deck_dir)?;
@@ -138,9 +137,8 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
             let spacing = (ext.dx, ext.dz, ext.lattice);
             let c = consts(&d, case.h_swl, spacing, [0; 3], 3, 0.0);
             st.external_pressures(&c);
-            (0.0, 0.0, [0; 3], &no_objects, 0)
         }
-    };
+    }
     let (dx, dz) = match ext_spacing {
         Some((dx, dz, _)) => (dx, dz),
         None => geometry_spacing(&case.geometry),
@@ -156,7 +154,6 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
         );
     }
     st.position_check(dx, dz);
-    let external = ext_spacing.is_some();
     st.logln(format!(
         "  lattice {}, h = {}",
         name(lattice, &[(1, "SC"), (2, "BCC")]),
@@ -197,7 +194,7 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
     if d.i_restart_run == 2 {
         files.push(("RESTART".into(), output::restart_text(case.dt).into_bytes()));
     }
-    if !external {
+    if let Some((objects, wedge_answer)) = objects {
         object_files(st, objects, wedge_answer, &mut files);
     }
     let kind = match case.precision {
@@ -220,6 +217,46 @@ fn run(case: &Case, deck_dir: &Path, st: &mut State) -> anyhow::Result<Generated
         nbfm: st.nbfm,
     };
     Ok(g)
+}
+
+/// The tank of a geometry as INDAT and the side files give it: its size `vlx`, `vlz`, its
+/// periodicity, and its moving objects with the sliding-wedge answer (`None` for a geometry
+/// read from INI_POS_VEL, which has no tank and writes no side file of objects).
+fn outline(g: &Geometry) -> (f32, f32, [i32; 3], Option<(&Objects, i32)>) {
+    match g {
+        Geometry::Box(bx) => (bx.vlx, bx.vlz, bx.periodic, Some((&bx.objects, 0))),
+        Geometry::Beach(be) => {
+            let objects = Some((&be.objects, be.wedge_answer));
+            (be.vlx, be.vlz, be.periodic, objects)
+        }
+        Geometry::External => (0.0, 0.0, [0; 3], None),
+    }
+}
+
+/// The options a run of `case` reads, known from the deck alone: [`options`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// INDAT as [`generate_in_memory`] writes it, but for what depends on the particles: np, nb
+    /// and nbf are 0, and a geometry read from INI_POS_VEL keeps the deck's lattice and a
+    /// spacing (and so h) of 0
+    pub indat: Indat,
+    /// whether Floating_Bodies.txt asks for floating bodies (its first answer is 1)
+    pub floating_bodies: bool,
+}
+
+/// The options of `case` as the generator writes them into INDAT and Floating_Bodies.txt,
+/// without generating a particle or reading a side input: what a check of a run's options
+/// (such as [`crate::solver::fast::check`]) needs, at the cost of a few assignments. The
+/// generator's own refusals of option combinations are not made here.
+pub fn options(case: &Case) -> anyhow::Result<Options> {
+    let d = Derived::new(case)?;
+    let (vlx, vlz, periodic, objects) = outline(&case.geometry);
+    let (dx, dz) = geometry_spacing(&case.geometry);
+    let indat = constants::indat(case, &d, &State::default(), vlx, vlz, periodic, dx, dz);
+    Ok(Options {
+        indat,
+        floating_bodies: objects.is_some_and(|(o, _)| o.floating_answer == 1),
+    })
 }
 
 /// `v (its name)`, the name looked up in `names` (`?` when not there).

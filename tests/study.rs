@@ -366,3 +366,128 @@ fn a_scored_time_after_every_run_is_a_warning() {
         "sphysics: warning: plan.toml:6: [score] time 100 s lies after the end of every run (tmax 0.02 s at most): not scored"
     );
 }
+
+/// The tiny deck with its deck line `line` (1-based) replaced by `by` (several lines for one).
+fn tiny_with(line: usize, by: &[&str]) -> String {
+    let mut lines: Vec<String> = common::tiny_deck().lines().map(String::from).collect();
+    assert!(
+        line >= 1 && line <= lines.len(),
+        "the tiny deck has no line {line}"
+    );
+    lines.splice(line - 1..line, by.iter().map(|s| s.to_string()));
+    lines.join("\n") + "\n"
+}
+
+/// The tiny deck with the laminar + SPS viscosity (i_viscos = 3), which the fast engine lacks.
+fn sps_deck() -> String {
+    assert!(common::tiny_deck()
+        .lines()
+        .nth(5)
+        .unwrap()
+        .contains("viscosity model"));
+    tiny_with(
+        6,
+        &["3                   viscosity model: 3 = laminar + SPS"],
+    )
+}
+
+/// The tiny deck with one floating body, which the fast engine lacks.
+fn floating_deck() -> String {
+    assert!(common::tiny_deck()
+        .lines()
+        .nth(23)
+        .unwrap()
+        .contains("floating bodies"));
+    tiny_with(
+        24,
+        &[
+            "1                   floating bodies: one",
+            "1                   its shape: 1 = rectangle",
+            "0.04,0.04           its size x, z (m)",
+            "1.0                 its specific weight",
+            "0.2,0.01            its lower left corner x, z (m)",
+            "0.0,0.0             shift of its centre of gravity (m)",
+            "0.0,0.0             its initial velocity u, w (m/s)",
+            "0.0,0.0             its initial angle and rotation rate",
+            "0.2                 its friction coefficient",
+            "0                   another floating body: no",
+        ],
+    )
+}
+
+/// A run on the fast engine whose deck has an option that engine lacks is refused with the
+/// plan, before any run and before any file is written: one line at the plan's line of what
+/// asks for it (the varied answer, else the varied engine, else the plan's `engine`), the run,
+/// and the fast engine's own message naming the option.
+#[test]
+fn a_fast_engine_plan_on_an_option_it_lacks_is_refused_before_any_run() {
+    let d = setup("fast-refused");
+    std::fs::write(d.join("sps.txt"), sps_deck()).unwrap();
+    std::fs::write(d.join("floating.txt"), floating_deck()).unwrap();
+    let sps = "INDAT line 4: viscosity i_viscos = 3 (laminar + SPS) is not in the fast engine; use the default engine";
+    let fast = "deck = \"dambreak_tiny.txt\"\nengine = \"fast\"\n[vary]\n";
+    for (plan, says) in [
+        // the plan's engine, a deck the fast engine lacks an option of
+        (
+            "deck = \"sps.txt\"\nengine = \"fast\"\n[vary]\nkernel = [3, 5]\n".to_string(),
+            format!("plan.toml:2: engine = \"fast\" (run 1: kernel=3): {sps}"),
+        ),
+        // the engine varied: only its fast runs are refused
+        (
+            "deck = \"sps.txt\"\n[vary]\nkernel = [3, 5]\nengine = [\"parity\", \"fast\"]\n"
+                .to_string(),
+            format!("plan.toml:4: [vary] \"engine\" = \"fast\" (run 2): {sps}"),
+        ),
+        // a varied answer asks for what the fast engine lacks
+        (
+            format!("{fast}kernel = [3, 5]\nviscosity = [1, 3]\n"),
+            format!("plan.toml:5: [vary] \"viscosity\" = \"3\" (run 2): {sps}"),
+        ),
+        (
+            format!("{fast}\"time integration\" = [1, 4]\n"),
+            "plan.toml:4: [vary] \"time integration\" = \"4\" (run 2): INDAT line 2: time stepping i_algorithm = 4 (Beeman) is not in the fast engine".to_string(),
+        ),
+        (
+            format!("{fast}\"periodic x, y, z\" = [\"0,0,0\", \"1,0,0\"]\n"),
+            "plan.toml:4: [vary] \"periodic x, y, z\" = \"1,0,0\" (run 2): INDAT line 6: x-periodic boundaries (i_periodicOBs(1) = 1) is not in the fast engine".to_string(),
+        ),
+        (
+            format!("{fast}\"line 5\" = [0, 1]\n"),
+            "plan.toml:4: [vary] \"line 5\" = \"1\" (run 2): INDAT line 40: kernel correction i_kernelcorrection = 1 is not in the fast engine".to_string(),
+        ),
+        // floating bodies, from the deck's Floating_Bodies.txt answer
+        (
+            "deck = \"floating.txt\"\nengine = \"fast\"\n[vary]\n".to_string(),
+            "plan.toml:2: engine = \"fast\" (run 1): Floating_Bodies.txt: floating bodies is not in the fast engine; use the default engine".to_string(),
+        ),
+    ] {
+        std::fs::write(d.join("plan.toml"), &plan).unwrap();
+        for args in [&["--out", "out"][..], &["--out", "out", "--only", "1"]] {
+            let o = common::sphysics(&d, [&["study", "plan.toml"][..], args].concat());
+            let e = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(1), "{plan}: {e}");
+            assert_eq!(e.lines().count(), 1, "{plan}: {e}");
+            assert!(
+                e.starts_with(&format!("sphysics: {says}")),
+                "{plan}:\n{e}\nexpected: {says}"
+            );
+            assert!(!d.join("out").exists(), "{plan}: a refused plan wrote its folder");
+        }
+    }
+    // the same decks on the default engine, or a plan's engine varied to the default only, are
+    // not the fast engine's to refuse
+    for plan in [
+        "deck = \"sps.txt\"\n[vary]\nkernel = [3, 5]\n",
+        "deck = \"sps.txt\"\nengine = \"fast\"\n[vary]\nengine = [\"parity\"]\n",
+        "deck = \"floating.txt\"\nengine = \"parity\"\n[vary]\n",
+    ] {
+        std::fs::write(d.join("plan.toml"), plan).unwrap();
+        let o = sphysics(&d, &["study", "plan.toml", "--out", "out", "--emit-jobs"]);
+        let runs = if plan.contains("kernel") { 2 } else { 1 };
+        assert_eq!(
+            String::from_utf8_lossy(&o.stdout).lines().count(),
+            runs,
+            "{plan}"
+        );
+    }
+}

@@ -85,8 +85,10 @@ that opens or closes other prompts (a filter switched on, another rectangle) is 
 vary the lines that exist in the base deck. A key's values must differ, each on one deck line,
 and no two keys may vary one deck line. Every combination's deck is parsed and checked as
 `sphysics case` checks it (a CFL number of 0, a spacing too fine for the memory, ...) before any
-run starts; a bad value is reported with the plan's line and the deck's line. A plan makes at
-most 100000 runs.
+run starts; a bad value is reported with the plan's line and the deck's line. A run on the fast
+engine whose deck has an option that engine lacks (those `sphysics case --engine fast` refuses)
+refuses the plan too, with the fast engine's message, at the line of the varied answer or of the
+engine. A plan makes at most 100000 runs.
 
 SCORES
 With surface = ..., the column surface_rmse_tT is the RMSE (m) of the run's free surface

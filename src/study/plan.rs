@@ -1,7 +1,8 @@
 //! A study plan: the TOML file `sphysics study PLAN` reads. It names a base deck, the deck
 //! answers to vary (by the prompt's name), what to score against, and the limits that turn an
 //! unhealthy run into a classified failure. Every combination's deck is derived and parsed by the
-//! deck grammar before any file is written, so a bad value is reported as `file:line:` at once.
+//! deck grammar (and, for a run on the fast engine, its options checked by that engine) before
+//! any file is written, so a bad value is reported as `file:line:` at once.
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{parse_deck_answers, parse_deck_lines, Answer, Case};
@@ -181,6 +182,28 @@ pub enum Target {
     Answers(Vec<Answer>),
     /// the `--engine` of the run
     Engine,
+}
+
+impl Target {
+    /// Sets `val`, a value of a key with this target, on a run's deck `text` or its engine `eng`.
+    fn apply(&self, val: &str, text: &mut String, eng: &mut String) {
+        match self {
+            Target::Engine => *eng = val.to_string(),
+            Target::Answer(a) => *text = replace_answer(text, a, val),
+            Target::Answers(all) => {
+                for (a, part) in all.iter().zip(val.split(JOINT)) {
+                    *text = replace_answer(text, a, part);
+                }
+            }
+        }
+    }
+}
+
+/// The fast engine's check of a run's options ([`crate::solver::fast::check`]) on the INDAT and
+/// floating-body answer the generator would write for `case`, known without its particles.
+fn fast_check(case: &Case) -> anyhow::Result<()> {
+    let o = crate::gen::options(case)?;
+    crate::solver::fast::check(&o.indat, o.floating_bodies)
 }
 
 /// The most runs a plan may make (each run's deck is parsed and checked when the plan is
@@ -597,7 +620,8 @@ impl Plan {
             limits: pf.limits,
             runs: Vec::new(),
         };
-        plan.runs = plan.combinations(&deck_text, &engine, &name, &locs)?;
+        let engine_at = at("engine", "");
+        plan.runs = plan.combinations(&deck_text, &engine, &name, &locs, &engine_at)?;
         plan.limits.check(&|key| at(key, "[limits]"))?;
         // a scored time after every run's end scores nothing: said once, here
         if let Some(score) = &plan.score {
@@ -630,15 +654,17 @@ impl Plan {
     }
 
     /// Every combination of the varied values (the last key varies fastest), each deck parsed
-    /// and checked as `sphysics case` checks it (the validation and the particle estimate), so
-    /// that a value no run could start from is refused before any run starts. `locs` holds the
-    /// plan's `file:line` of each varied key.
+    /// and checked as `sphysics case` checks it (the validation, the particle estimate and, for
+    /// a run on the fast engine, that engine's options), so that a value no run could start
+    /// from is refused before any run starts. `locs` holds the plan's `file:line` of each
+    /// varied key, `engine_at` that of the plan's `engine`.
     fn combinations(
         &self,
         deck_text: &str,
         engine: &str,
         plan_name: &str,
         locs: &[String],
+        engine_at: &str,
     ) -> anyhow::Result<Vec<RunSpec>> {
         let counts: Vec<usize> = self.vary.iter().map(|v| v.values.len()).collect();
         let total = counts
@@ -667,19 +693,17 @@ impl Plan {
             for (v, &i) in self.vary.iter().zip(&pick) {
                 let val = &v.values[i];
                 values.push(val.clone());
-                match &v.target {
-                    Target::Engine => eng = val.clone(),
-                    Target::Answer(a) => text = replace_answer(&text, a, val),
-                    Target::Answers(all) => {
-                        for (a, part) in all.iter().zip(val.split(JOINT)) {
-                            text = replace_answer(&text, a, part);
-                        }
-                    }
-                }
+                v.target.apply(val, &mut text, &mut eng);
             }
             let case = self
                 .checked_deck(&text)
                 .map_err(|e| self.run_error(k + 1, &values, locs, plan_name, e))?;
+            if eng == "fast" {
+                if let Err(e) = fast_check(&case) {
+                    let at = (locs, engine_at);
+                    return Err(self.fast_error(k + 1, &values, at, deck_text, &format!("{e:#}")));
+                }
+            }
             runs.push(RunSpec {
                 index: k + 1,
                 values,
@@ -733,6 +757,50 @@ impl Plan {
                 values[k]
             ),
             None => anyhow::anyhow!("{plan_name}: run {run} ({}): {msg}", self.describe(values)),
+        }
+    }
+
+    /// The fast engine's refusal `msg` of run `run`, at the plan's line of what asks for it: the
+    /// varied answer whose value alone, on the base deck `deck_text`, is refused (`plan.toml:4:
+    /// [vary] "viscosity" = "3" (run 2): INDAT line 4: ...`), else the varied `engine` key, else
+    /// the plan's `engine` line with the run's values. `at` holds the plan's `file:line` of each
+    /// varied key and of `engine`.
+    fn fast_error(
+        &self,
+        run: usize,
+        values: &[String],
+        (locs, engine_at): (&[String], &str),
+        deck_text: &str,
+        msg: &str,
+    ) -> anyhow::Error {
+        let name = self.deck_path.display().to_string();
+        let refused = |text: &str| {
+            parse_deck_lines(&name, text).is_ok_and(|(case, _)| fast_check(&case).is_err())
+        };
+        let alone = |k: usize| {
+            let (mut text, mut eng) = (deck_text.to_string(), String::new());
+            self.vary[k].target.apply(&values[k], &mut text, &mut eng);
+            refused(&text)
+        };
+        let answer = (0..self.vary.len())
+            .filter(|&k| self.vary[k].target != Target::Engine)
+            .find(|&k| alone(k))
+            .filter(|_| !refused(deck_text));
+        let engine = self.vary.iter().position(|v| v.target == Target::Engine);
+        match answer.or(engine) {
+            Some(k) => anyhow::anyhow!(
+                "{}: [vary] {:?} = {:?} (run {run}): {msg}",
+                locs[k],
+                self.vary[k].key,
+                values[k]
+            ),
+            None if values.is_empty() => {
+                anyhow::anyhow!("{engine_at}: engine = \"fast\" (run {run}): {msg}")
+            }
+            None => anyhow::anyhow!(
+                "{engine_at}: engine = \"fast\" (run {run}: {}): {msg}",
+                self.describe(values)
+            ),
         }
     }
 

@@ -292,3 +292,45 @@ fn particles_with_non_finite_fields_are_left_out_of_the_picture() {
         common::warnings(&o)
     );
 }
+
+/// A VORT file holding `NaN` or `Infinity` for some particles: the fluid ones among them are
+/// left out of the vorticity picture, with one warning naming the VORT file and counting only
+/// those (a wall particle's vorticity colours nothing); the vorticity-free pictures say nothing.
+#[test]
+fn non_finite_vorticity_is_left_out_with_a_warning_on_the_vort_file() {
+    let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("plot-non-finite-vort");
+    let _ = std::fs::remove_dir_all(&root);
+    let run = root.join("run");
+    common::copy_files(run_dir(), &run);
+    let indat = std::fs::read_to_string(run.join("INDAT")).unwrap();
+    let nb = legacy_format::indat::Indat::parse("INDAT", &indat)
+        .unwrap()
+        .nb as usize;
+    let vort = run.join("VORT_0001");
+    common::put_non_finite(
+        &vort,
+        &[(1, 0, "NaN"), (nb + 3, 0, "Infinity"), (nb + 7, 0, "NaN")],
+    );
+    let args = ["plot", run.to_str().unwrap(), "--frame", "1"];
+    let o = sphysics(&[&args[..], &["--field", "vorticity"]].concat());
+    ok(&o, "sphysics plot --field vorticity");
+    assert_eq!(
+        common::warnings(&o),
+        [format!(
+            "sphysics: warning: {}: 2 vorticity values not finite (the first: line {} = Infinity): left out of the picture",
+            vort.display(),
+            nb + 3
+        )]
+    );
+    assert_eq!(
+        png_size(&run.join("plots/PART_0001_vorticity.png")),
+        (1280, 720)
+    );
+    let o = sphysics(&args);
+    ok(&o, "sphysics plot");
+    assert!(
+        common::warnings(&o).is_empty(),
+        "{:?}",
+        common::warnings(&o)
+    );
+}

@@ -178,3 +178,25 @@ fn non_finite_values_are_written_as_they_are_with_a_warning() {
     );
     check(&python(), &d);
 }
+
+/// A VORT file holding `NaN` or `Infinity`: the values go into the .vtu's vorticity as they
+/// are, with one warning naming the VORT file, the count and the first.
+#[test]
+fn non_finite_vorticity_is_written_as_it_is_with_a_warning() {
+    let root = scratch("non-finite-vort");
+    let deck = vorticity_deck(&root);
+    let d = root.join("run");
+    case_into(&deck, &d, &[]);
+    let vort = d.join("VORT_0001");
+    common::put_non_finite(&vort, &[(5, 0, "-Infinity"), (40, 0, "NaN")]);
+    let o = sphysics(&["vtu", d.to_str().unwrap()]);
+    ok(&o, "sphysics vtu");
+    assert_eq!(
+        common::warnings(&o),
+        [format!(
+            "sphysics: warning: {}: 2 vorticity values not finite (the first: line 5 = -Infinity): written as they are (NaN, Inf or -Inf in the .vtu)",
+            vort.display()
+        )]
+    );
+    check(&python(), &d);
+}

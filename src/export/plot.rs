@@ -11,7 +11,8 @@
 //! name, then renamed into place.
 
 use super::run_folder::{
-    dt_rows, warn_non_finite, Frame, RunFolder, KIND_FIXED, KIND_FLOATING, KIND_FLUID, KIND_MOVING,
+    dt_rows, warn_non_finite, warn_non_finite_values, Frame, RunFolder, KIND_FIXED, KIND_FLOATING,
+    KIND_FLUID, KIND_MOVING,
 };
 use crate::analysis::run::WallBox;
 use crate::chart::{self, FONT};
@@ -213,6 +214,13 @@ pub fn frame_png(
         NonFinite::any_field(&parts),
         "left out of the picture",
     );
+    // the fluid particles' vorticity the VORT file gives as NaN or Infinity are left out too
+    // (the others are finite: pressure and density are fields, the speed is computed in f64)
+    if let (Field::Vorticity, Some(vort)) = (field, run.vorticity_file(&frame.name)) {
+        let coloured = (0..run.np).filter(|&i| run.kinds[i] == KIND_FLUID && clean[i]);
+        let values = coloured.map(|i| (i + 1, values[i]));
+        warn_non_finite_values(&vort, "vorticity", values, "left out of the picture");
+    }
     let dx = run.indat.dx.abs().max(run.indat.dz.abs());
     let wall = |i: usize| run.kinds[i] != KIND_FLUID && clean[i];
     // lost particles (parked outside the tank by the solver) are neither drawn nor framed

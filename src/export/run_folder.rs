@@ -267,6 +267,29 @@ pub fn warn_non_finite(path: &Path, nf: Option<NonFinite>, done: &str) {
     }
 }
 
+/// One `sphysics: warning:` line on stderr for the non-finite values among `values` (line in
+/// the file `path`, value) of a file of one value per particle, such as a VORT file:
+/// `PATH: N vorticity values not finite (the first: line L = NaN): DONE`. Nothing when all are
+/// finite.
+pub fn warn_non_finite_values(
+    path: &Path,
+    what: &str,
+    values: impl Iterator<Item = (usize, f64)>,
+    done: &str,
+) {
+    let mut bad = values.filter(|(_, v)| !v.is_finite());
+    if let Some((line, v)) = bad.next() {
+        let n = 1 + bad.count();
+        let v = legacy_format::fortran::e16_8_f64(v);
+        eprintln!(
+            "sphysics: warning: {}: {n} {what} value{} not finite (the first: line {line} = {}): {done}",
+            path.display(),
+            if n == 1 { "" } else { "s" },
+            v.trim()
+        );
+    }
+}
+
 /// Per particle 0..nb: its floating body (1-based) or 0, from `Floating_Bodies.txt`.
 fn body_numbers(dir: &Path, nb: usize) -> anyhow::Result<Vec<i32>> {
     let p = dir.join("Floating_Bodies.txt");

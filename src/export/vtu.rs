@@ -242,6 +242,11 @@ pub fn write_frame(run: &RunFolder, name: &str) -> anyhow::Result<String> {
         "written as they are (NaN, Inf or -Inf in the .vtu)",
     );
     let v = run.vorticity(name)?;
+    if let (Some(v), Some(vort)) = (&v, run.vorticity_file(name)) {
+        let values = v.iter().enumerate().map(|(i, &x)| (i + 1, x as f64));
+        let done = "written as they are (NaN, Inf or -Inf in the .vtu)";
+        super::run_folder::warn_non_finite_values(&vort, "vorticity", values, done);
+    }
     let file = format!("{name}.vtu");
     let path = vtu_folder(&run.dir)?.join(&file);
     write_atomic(&path, &vtu_bytes(run, &p, v.as_deref()))

@@ -99,8 +99,15 @@ impl Table {
                 }
             }
         }
+        // no header: an empty file, or one of blank and `#` lines only (named after its last)
         table.ok_or_else(|| {
-            FormatError::new(file, 0, "a header line of column names", "no data lines")
+            let lines = text.lines().count();
+            let found = if lines == 0 {
+                "an empty file"
+            } else {
+                "end of file (only blank and # lines)"
+            };
+            FormatError::new(file, lines.max(1), "a header line of column names", found)
         })
     }
 
@@ -211,6 +218,16 @@ mod tests {
         );
         let e = Table::parse("r.csv", "1,2\n").unwrap_err();
         assert!(e.to_string().starts_with("r.csv:1: a header line"), "{e}");
+        let e = Table::parse("r.csv", "").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "r.csv:1: a header line of column names, found an empty file"
+        );
+        let e = Table::parse("r.csv", "# a note\n\n").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "r.csv:2: a header line of column names, found end of file (only blank and # lines)"
+        );
     }
 
     #[test]

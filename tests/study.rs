@@ -367,6 +367,48 @@ fn a_scored_time_after_every_run_is_a_warning() {
     );
 }
 
+/// `sphysics study plan.toml` on `plan` refused with one line starting with `start` and holding
+/// `says`, before any folder is written.
+fn plan_refused(d: &Path, plan: &str, start: &str, says: &str) {
+    std::fs::write(d.join("plan.toml"), plan).unwrap();
+    let o = common::sphysics(d, ["study", "plan.toml", "--out", "out"]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{plan}: {e}");
+    assert_eq!(e.lines().count(), 1, "{plan}: {e}");
+    assert!(e.starts_with(start), "{plan}: {e}");
+    assert!(e.contains(says), "{plan}: {says:?} not in {e}");
+    assert!(
+        !d.join("out").exists(),
+        "{plan}: a refused study wrote its folder"
+    );
+}
+
+/// A TOML error whose place is the start of a line (an unknown key, a duplicate key or table)
+/// was reported one line early.
+#[test]
+fn a_toml_error_at_the_start_of_a_line_names_that_line() {
+    let d = setup("toml-lines");
+    let deck = "deck = \"dambreak_tiny.txt\"\n";
+    plan_refused(
+        &d,
+        &format!("{deck}\n\nbar = 1\n"),
+        "sphysics: plan.toml:4:",
+        "`bar`",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}{deck}"),
+        "sphysics: plan.toml:2:",
+        "duplicate key",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}[score]\nsurface = \"finest\"\ntimes = [0.01]\nfoo = 1\n"),
+        "sphysics: plan.toml:5:",
+        "unknown field `foo`",
+    );
+}
+
 /// The tiny deck with its deck line `line` (1-based) replaced by `by` (several lines for one).
 fn tiny_with(line: usize, by: &[&str]) -> String {
     let mut lines: Vec<String> = common::tiny_deck().lines().map(String::from).collect();

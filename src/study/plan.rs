@@ -476,19 +476,21 @@ impl Plan {
         let name = path.display().to_string();
         let text = legacy_format::read_text(path)
             .with_context(|| format!("{name}: cannot read the study plan"))?;
-        let pf: PlanFile = toml::from_str(&text).map_err(|e| {
+        // the line of a span's start: a span at the start of line N follows N - 1 newlines
+        let toml_error = |e: toml::de::Error| {
             let line = e
                 .span()
-                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
                 .unwrap_or(1);
             anyhow::anyhow!("{name}:{line}: {}", e.message())
-        })?;
+        };
+        let at = |key: &str, table: &str| format!("{name}:{}", key_line(&text, key, table));
+        let pf: PlanFile = toml::from_str(&text).map_err(toml_error)?;
         let dir = path
             .parent()
             .filter(|d| !d.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
         let deck_path = dir.join(&pf.deck);
-        let at = |key: &str, table: &str| format!("{name}:{}", key_line(&text, key, table));
         let deck_bytes = std::fs::read(&deck_path).with_context(|| {
             format!(
                 "{}: cannot read the base deck {}",

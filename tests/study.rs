@@ -383,6 +383,33 @@ fn plan_refused(d: &Path, plan: &str, start: &str, says: &str) {
     );
 }
 
+/// A list where the [limits] or [score] table belongs was taken as the table's fields in
+/// order (`limits = [10, 0.5]`: max_wall 10, dt_fraction 0.5), and a density band of three
+/// values lost its third: both ran.
+#[test]
+fn a_list_for_a_table_or_a_long_density_band_is_refused() {
+    let d = setup("shapes");
+    let deck = "deck = \"dambreak_tiny.txt\"\n";
+    plan_refused(
+        &d,
+        &format!("{deck}limits = [10, 0.5]\n"),
+        "sphysics: plan.toml:2: limits expects a table",
+        "found [10, 0.5]",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}\nscore = [\"finest\", \"x\", [0.01], 1.0]\n"),
+        "sphysics: plan.toml:3: score expects a table",
+        "found [",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}[limits]\ncrawl = 2.0\ndensity_band = [0.5, 1.5, 2.0]\n"),
+        "sphysics: plan.toml:4: [limits] density_band expects [low, high]",
+        "found 3 values",
+    );
+}
+
 /// A TOML error whose place is the start of a line (an unknown key, a duplicate key or table)
 /// was reported one line early.
 #[test]

@@ -470,6 +470,28 @@ fn check_count(loc: &str, key: &str, a: &Answer, s: &str) -> anyhow::Result<()> 
     Ok(())
 }
 
+/// The shapes serde would let through: a list for the `[score]` or `[limits]` table (taken as
+/// its fields in order) and a `density_band` of more than two values (toml drops the rest).
+fn check_shapes(raw: &toml::Table, at: &dyn Fn(&str, &str) -> String) -> anyhow::Result<()> {
+    for key in ["score", "limits"] {
+        if let Some(v) = raw.get(key).filter(|v| !v.is_table()) {
+            bail!(
+                "{}: {key} expects a table ([{key}] with its keys), found {v}",
+                at(key, "")
+            );
+        }
+    }
+    let band = raw.get("limits").and_then(|l| l.get("density_band"));
+    if let Some(b) = band.and_then(|b| b.as_array()).filter(|b| b.len() != 2) {
+        bail!(
+            "{}: [limits] density_band expects [low, high], found {} values",
+            at("density_band", "[limits]"),
+            b.len()
+        );
+    }
+    Ok(())
+}
+
 impl Plan {
     /// Reads and checks a plan: the base deck, every key and every combination's deck.
     pub fn load(path: &Path) -> anyhow::Result<Plan> {
@@ -485,6 +507,8 @@ impl Plan {
             anyhow::anyhow!("{name}:{line}: {}", e.message())
         };
         let at = |key: &str, table: &str| format!("{name}:{}", key_line(&text, key, table));
+        let raw: toml::Table = toml::from_str(&text).map_err(toml_error)?;
+        check_shapes(&raw, &at)?;
         let pf: PlanFile = toml::from_str(&text).map_err(toml_error)?;
         let dir = path
             .parent()

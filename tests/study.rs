@@ -436,6 +436,27 @@ fn a_toml_error_at_the_start_of_a_line_names_that_line() {
     );
 }
 
+/// A front reference of the other kind than `scale` says was refused without the plan's line.
+#[test]
+fn a_front_reference_at_odds_with_scale_names_the_plan_line() {
+    let d = setup("scale-kind");
+    std::fs::write(d.join("tz.csv"), "T,Z\n0.5,1.2\n1.0,1.5\n").unwrap();
+    std::fs::write(d.join("tf.csv"), "time,front\n0.01,0.16\n0.02,0.17\n").unwrap();
+    let head = "deck = \"dambreak_tiny.txt\"\n[score]\ntimes = [0.01]\n";
+    plan_refused(
+        &d,
+        &format!("{head}front = \"tz.csv\"\n"),
+        "sphysics: plan.toml:4: [score] front = ",
+        "expects scale = a",
+    );
+    plan_refused(
+        &d,
+        &format!("{head}front = \"tf.csv\"\nscale = 0.05\n"),
+        "sphysics: plan.toml:4: [score] scale is for a non-dimensional front file",
+        "tf.csv",
+    );
+}
+
 /// The tiny deck with its deck line `line` (1-based) replaced by `by` (several lines for one).
 fn tiny_with(line: usize, by: &[&str]) -> String {
     let mut lines: Vec<String> = common::tiny_deck().lines().map(String::from).collect();

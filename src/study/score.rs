@@ -91,13 +91,13 @@ fn load(plan: &Plan) -> anyhow::Result<Option<Loaded>> {
             let f = front::from_table(&read(p)?)?;
             match (f.scaled, score.scale) {
                 (true, None) => bail!(
-                    "{}: the front reference is non-dimensional (T,Z): give [score] scale = a, the column width (m), in {}",
-                    p.display(),
-                    plan.path.display()
+                    "{}: [score] front = {} is non-dimensional (T,Z) and expects scale = a, the column width (m), found none",
+                    score.at,
+                    p.display()
                 ),
                 (false, Some(_)) => bail!(
-                    "{}: [score] scale is for a non-dimensional front file (T,Z), found a dimensional one (time,front) in {}",
-                    plan.path.display(),
+                    "{}: [score] scale is for a non-dimensional front file (T,Z), found a dimensional one (time,front): {}",
+                    score.at,
                     p.display()
                 ),
                 _ => Loaded::Front(f),

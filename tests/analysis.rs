@@ -353,6 +353,33 @@ fn a_binary_particle_file_names_its_line() {
     }
 }
 
+/// A folder named PART_0002 is refused by name, not passed over: surface and front read it
+/// (they stopped at it and left the later instants out), vtu and plot list it (they skipped its
+/// instant in PART.pvd and --all).
+#[test]
+fn a_folder_named_as_a_particle_file_is_refused() {
+    let dir = case("part_folder", &tiny_with(&[]));
+    std::fs::remove_file(dir.join("PART_0002")).unwrap();
+    std::fs::create_dir(dir.join("PART_0002")).unwrap();
+    let d = dir.to_str().unwrap();
+    let out = dir.join("x.csv");
+    let o = out.to_str().unwrap();
+    for tool in ["surface", "front"] {
+        refused(&[tool, d, "--out", o], &["PART_0002: cannot read"]);
+        assert!(!out.exists(), "{tool} wrote its CSV");
+    }
+    let plots = dir.join("plots");
+    let p = plots.to_str().unwrap();
+    refused(
+        &["vtu", d],
+        &["PART_0002: expected a particle file, found a folder"],
+    );
+    refused(
+        &["plot", d, "--all", "--out", p],
+        &["PART_0002: expected a particle file, found a folder"],
+    );
+}
+
 /// `--max-shift` alone asks for the shift: the summary then has its best-shift line, as with
 /// `--shift-time`.
 #[test]

@@ -140,12 +140,14 @@ impl RunDir {
         decimal(self.indat.times.out)
     }
 
-    /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist, then EPART at
+    /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist (a folder of such a
+    /// name is taken, and its reading fails), then EPART at
     /// `tmax` when the run has reached it (`RunDir::epart_frame`).
     pub fn frames(&self) -> Vec<Frame> {
         let mut v = Vec::new();
         let ipart = self.dir.join("IPART");
-        if ipart.is_file() {
+        // a folder of that name is read, and refused, rather than passed over
+        if ipart.exists() {
             v.push(Frame {
                 index: 0,
                 time: 0.0,
@@ -155,7 +157,7 @@ impl RunDir {
         let (t0, out) = (decimal(self.indat.times.trec_ini), self.out());
         for k in 1..=9999 {
             let p = self.dir.join(format!("PART_{k:04}"));
-            if !p.is_file() {
+            if !p.exists() {
                 break;
             }
             v.push(Frame {

@@ -157,10 +157,18 @@ impl RunFolder {
         let entries = std::fs::read_dir(&self.dir)
             .with_context(|| format!("{}: cannot list the folder", self.dir.display()))?;
         for e in entries.filter_map(|e| e.ok()) {
+            let name = e.file_name().to_string_lossy().into_owned();
             if !e.path().is_file() {
+                // a folder named as a particle file would leave its instant out unsaid
+                let particle = part_number(&name).is_some() || name == "IPART" || name == "EPART";
+                if particle && e.path().is_dir() {
+                    bail!(
+                        "{}: expected a particle file, found a folder",
+                        e.path().display()
+                    );
+                }
                 continue;
             }
-            let name = e.file_name().to_string_lossy().into_owned();
             if let Some(n) = part_number(&name) {
                 parts.push((n, name));
             } else if name == "EPART" {

@@ -398,6 +398,8 @@ pub mod indat_line {
     pub const DZ: usize = 24;
     pub const H: usize = 25;
     pub const NP: usize = 26;
+    pub const NB: usize = 27;
+    pub const NBF: usize = 28;
     pub const IVAR_DT: usize = 29;
     pub const DT: usize = 30;
     pub const TMAX: usize = 31;
@@ -405,6 +407,33 @@ pub mod indat_line {
     pub const CFL_NUMBER: usize = 38;
     pub const I_RIEMANN_SOLVER: usize = 41;
     pub const NDT_FILTER_PERFORM: usize = 46;
+}
+
+/// INDAT's particle counts: np >= 1 and 0 <= nbf <= nb <= np, or an error at the line of the
+/// first count out of place; `file` names INDAT.
+pub fn indat_counts(file: &str, ind: &Indat) -> Result<(), FormatError> {
+    use crate::validate::indat_line as l;
+    let (np, nb, nbf) = (ind.np, ind.nb, ind.nbf);
+    let at = |line: usize, expected: &str| {
+        let found = format!("np = {np}, nb = {nb}, nbf = {nbf}");
+        Err(FormatError::new(file, line, expected, found))
+    };
+    if np < 1 {
+        return at(
+            l::NP,
+            "np expects 1 or more particles (0 <= nbf <= nb <= np)",
+        );
+    }
+    if !(0..=np).contains(&nb) {
+        return at(l::NB, "nb expects 0 <= nb <= np (the boundary particles)");
+    }
+    if !(0..=nb).contains(&nbf) {
+        return at(
+            l::NBF,
+            "nbf expects 0 <= nbf <= nb (the fixed boundary particles)",
+        );
+    }
+    Ok(())
 }
 
 /// Checks INDAT's values as [`deck`] checks the deck's; `file` names INDAT in messages.

@@ -438,6 +438,32 @@ fn indat_claiming_more_particles_than_ipart_is_refused() {
     );
 }
 
+/// Particle counts out of place (np < 1, nb > np, nbf > nb) are refused at their INDAT line by
+/// run, surface, front and vtu (they named INDAT without a line).
+#[test]
+fn indat_particle_counts_out_of_place_name_their_line() {
+    for (n, v, what) in [
+        (26, "           0", "np expects 1 or more"),
+        (27, "         369", "nb expects 0 <= nb <= np"),
+        (28, "         144", "nbf expects 0 <= nbf <= nb"),
+    ] {
+        let d = generated(&format!("counts{n}"), &tiny());
+        let before = names(&d);
+        indat_set(&d, n, v);
+        for args in [
+            &["run", "."][..],
+            &["surface", "."],
+            &["front", "."],
+            &["vtu", "."],
+        ] {
+            let e = refused(&d, args, what);
+            assert!(e.contains(&format!("INDAT:{n}: {what}")), "{args:?}: {e}");
+            assert_eq!(e.lines().count(), 1, "{args:?}: {e}");
+        }
+        assert_eq!(names(&d), before, "a refusal wrote files");
+    }
+}
+
 #[test]
 fn tmax_below_out_warns() {
     let d = generated("tmax", &set(&tiny(), 30, "0.004,0.005"));

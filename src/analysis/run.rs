@@ -101,14 +101,7 @@ impl RunDir {
         let text = legacy_format::read_text(&p)
             .with_context(|| format!("{}: cannot read (is this a case folder?)", p.display()))?;
         let indat = Indat::parse(&p.display().to_string(), &text)?;
-        if indat.np <= 0 || indat.nb < 0 || indat.nb > indat.np {
-            bail!(
-                "{}: np and nb expect 0 <= nb <= np and np > 0, found np = {}, nb = {}",
-                p.display(),
-                indat.np,
-                indat.nb
-            );
-        }
+        crate::validate::indat_counts(&p.display().to_string(), &indat)?;
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negation also refuses NaN spacings
         let bad = !(indat.dx > 0.0) || !(indat.dz > 0.0);
         if bad {

@@ -105,20 +105,7 @@ impl RunFolder {
         }
         let ip = indat_in(dir, "give the folder of a run", "case")?;
         let indat = Indat::parse(&ip.display().to_string(), &read_text(&ip)?)?;
-        if indat.np < 1
-            || indat.nb < 0
-            || indat.nbf < 0
-            || indat.nbf > indat.nb
-            || indat.nb > indat.np
-        {
-            bail!(
-                "{}: np = {}, nb = {}, nbf = {}: expected 0 <= nbf <= nb <= np and np >= 1",
-                ip.display(),
-                indat.np,
-                indat.nb,
-                indat.nbf
-            );
-        }
+        crate::validate::indat_counts(&ip.display().to_string(), &indat)?;
         let (np, nb, nbf) = (indat.np as usize, indat.nb as usize, indat.nbf as usize);
         let mut kinds = vec![KIND_FLUID; np];
         kinds[..nbf].fill(KIND_FIXED);

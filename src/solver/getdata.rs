@@ -713,13 +713,6 @@ fn read_indat(dir: &Path, log: &mut Log) -> anyhow::Result<(Indat, Options)> {
         log.both(&list_record(&[Item::S(n), Item::I(v)]));
     }
     log.blank_print();
-    if ind.np < 1 || ind.nb < 0 || ind.nb > ind.np || ind.nbf < 0 || ind.nbf > ind.nb {
-        bail!(
-            "INDAT: np = {}, nb = {}, nbf = {}: expected 0 <= nbf <= nb <= np and np >= 1",
-            ind.np,
-            ind.nb,
-            ind.nbf
-        );
-    }
+    crate::validate::indat_counts("INDAT", &ind)?;
     Ok((ind, options))
 }

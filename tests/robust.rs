@@ -464,6 +464,39 @@ fn indat_particle_counts_out_of_place_name_their_line() {
     }
 }
 
+/// A device or a pipe that never ends (/dev/zero) as the deck, the plan, a CSV or on stdin is
+/// refused after MAX_STREAM_BYTES instead of a buffer that grows until the memory runs out.
+#[test]
+fn an_endless_stream_is_refused_not_read_to_the_end_of_memory() {
+    if !Path::new("/dev/zero").exists() {
+        return;
+    }
+    let d = scratch("endless");
+    for args in [
+        &["gen", "/dev/zero", "--dir", "out"][..],
+        &["study", "/dev/zero", "--out", "out"],
+        &["compare", "/dev/zero", "/dev/zero"],
+    ] {
+        let e = refused(&d, args, "/dev/zero: cannot read");
+        assert!(
+            e.contains("expected at most 256 MiB from a pipe or a device"),
+            "{args:?}: {e}"
+        );
+        assert_eq!(e.lines().count(), 1, "{args:?}: {e}");
+    }
+    let o = common::sphysics_command(&d, ["gen", "--dir", "out"])
+        .stdin(std::fs::File::open("/dev/zero").unwrap())
+        .output()
+        .unwrap();
+    let e = err(&o);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(
+        e.contains("<stdin>: cannot read the deck: expected at most"),
+        "{e}"
+    );
+    assert!(!d.join("out").exists(), "a refusal wrote its folder");
+}
+
 #[test]
 fn tmax_below_out_warns() {
     let d = generated("tmax", &set(&tiny(), 30, "0.004,0.005"));

@@ -9,7 +9,7 @@ pub mod study;
 
 use anyhow::{bail, Context};
 pub use sphysics::solver::fast::Engine;
-use std::io::{IsTerminal, Read, Write};
+use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -99,7 +99,7 @@ fn read_deck(p: &Path) -> anyhow::Result<Deck> {
     if p.is_dir() {
         bail!("{}: is a folder, not a deck", p.display());
     }
-    let bytes = match std::fs::read(p) {
+    let bytes = match legacy_format::read_bytes(p) {
         Ok(b) => b,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             bail!("{}: deck not found", p.display())
@@ -115,14 +115,12 @@ fn read_deck(p: &Path) -> anyhow::Result<Deck> {
 }
 
 fn read_stdin_deck() -> anyhow::Result<Deck> {
-    let mut stdin = std::io::stdin();
+    let stdin = std::io::stdin();
     if stdin.is_terminal() {
         eprintln!("sphysics: reading the deck from stdin, end it with Ctrl-D (or: sphysics gen CaseN.txt)");
     }
-    let mut bytes = Vec::new();
-    stdin
-        .read_to_end(&mut bytes)
-        .context("<stdin>: cannot read the deck")?;
+    let bytes =
+        legacy_format::read_stream(stdin.lock()).context("<stdin>: cannot read the deck")?;
     Ok(Deck {
         name: "<stdin>".to_string(),
         text: String::from_utf8_lossy(&bytes).into_owned(),

@@ -90,7 +90,8 @@ pub fn indat_in(dir: &Path, advice: &str, command: &str) -> anyhow::Result<PathB
 }
 
 fn read_text(p: &Path) -> anyhow::Result<String> {
-    let b = std::fs::read(p).with_context(|| format!("{}: cannot read", p.display()))?;
+    let b =
+        legacy_format::read_bytes(p).with_context(|| format!("{}: cannot read", p.display()))?;
     Ok(String::from_utf8_lossy(&b).into_owned())
 }
 

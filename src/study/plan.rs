@@ -515,7 +515,7 @@ impl Plan {
             .filter(|d| !d.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
         let deck_path = dir.join(&pf.deck);
-        let deck_bytes = std::fs::read(&deck_path).with_context(|| {
+        let deck_bytes = legacy_format::read_bytes(&deck_path).with_context(|| {
             format!(
                 "{}: cannot read the base deck {}",
                 at("deck", ""),

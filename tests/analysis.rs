@@ -380,6 +380,33 @@ fn a_folder_named_as_a_particle_file_is_refused() {
     );
 }
 
+/// A run with out = 0 (a PART file every step) had every PART file timed 0 by surface and front,
+/// a CSV compare then refused; now INDAT's out is refused at its line, and so is a spacing of 0
+/// (which named INDAT without a line).
+#[test]
+fn an_output_interval_of_0_or_a_spacing_of_0_is_refused_at_its_indat_line() {
+    let dir = case("out0", &tiny_with(&[("simulated time", "0.004,0")]));
+    let d = dir.to_str().unwrap();
+    for tool in ["surface", "front"] {
+        refused(
+            &[tool, d],
+            &["INDAT:32: out expects an output interval > 0", "found 0"],
+        );
+    }
+    let p = dir.join("INDAT");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut lines: Vec<&str> = text.lines().collect();
+    lines[31] = "   5.0E-03";
+    lines[21] = "   0.0";
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
+    for tool in ["surface", "front"] {
+        refused(
+            &[tool, d],
+            &["INDAT:22: dx expects a positive spacing, found 0"],
+        );
+    }
+}
+
 /// `--max-shift` alone asks for the shift: the summary then has its best-shift line, as with
 /// `--shift-time`.
 #[test]

@@ -102,15 +102,24 @@ impl RunDir {
             .with_context(|| format!("{}: cannot read (is this a case folder?)", p.display()))?;
         let indat = Indat::parse(&p.display().to_string(), &text)?;
         crate::validate::indat_counts(&p.display().to_string(), &indat)?;
-        #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negation also refuses NaN spacings
-        let bad = !(indat.dx > 0.0) || !(indat.dz > 0.0);
-        if bad {
-            bail!(
-                "{}: dx and dz expect positive spacings, found dx = {}, dz = {}",
-                p.display(),
-                indat.dx,
-                indat.dz
-            );
+        use crate::validate::indat_line as l;
+        let at = |line: usize, expected: &str, found: String| {
+            legacy_format::FormatError::new(p.display().to_string(), line, expected, found)
+        };
+        let out = indat.times.out;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negations also refuse NaN
+        let bad = [!(indat.dx > 0.0), !(indat.dz > 0.0), !(out > 0.0)];
+        if bad[0] {
+            return Err(at(l::DX, "dx expects a positive spacing", indat.dx.to_string()).into());
+        }
+        if bad[1] {
+            return Err(at(l::DZ, "dz expects a positive spacing", indat.dz.to_string()).into());
+        }
+        // PART_k is read as the instant t0 + k·out: with out = 0 (a PART file every step)
+        // every one would be t0
+        if bad[2] {
+            let expected = "out expects an output interval > 0 to time the PART files by (a run with out <= 0 writes one every step; `sphysics vtu` reads their times from sph.out)";
+            return Err(at(l::OUT, expected, out.to_string()).into());
         }
         Ok(RunDir {
             dir: dir.to_path_buf(),

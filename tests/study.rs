@@ -457,6 +457,26 @@ fn a_front_reference_at_odds_with_scale_names_the_plan_line() {
     );
 }
 
+/// The warning that "finest" scores nothing names the plan's line of the reference key.
+#[test]
+fn finest_with_nothing_finer_warns_at_its_plan_line() {
+    let d = setup("finest-alone");
+    std::fs::write(
+        d.join("plan.toml"),
+        "deck = \"dambreak_tiny.txt\"\n[vary]\nkernel = [5]\n[score]\nsurface = \"finest\"\ntimes = [0.01]\n",
+    )
+    .unwrap();
+    let o = sphysics(&d, &["study", "plan.toml", "--out", "out"]);
+    let w = common::warnings(&o);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].starts_with(
+            "sphysics: warning: plan.toml:5: [score] \"finest\": no run has a finer spacing"
+        ),
+        "{w:?}"
+    );
+}
+
 /// The tiny deck with its deck line `line` (1-based) replaced by `by` (several lines for one).
 fn tiny_with(line: usize, by: &[&str]) -> String {
     let mut lines: Vec<String> = common::tiny_deck().lines().map(String::from).collect();

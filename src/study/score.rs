@@ -238,8 +238,9 @@ fn finest_runs(plan: &Plan, out: &Path, rows: &[Row]) -> HashMap<usize, usize> {
         }
     }
     if map.is_empty() && !done.is_empty() {
+        let at = plan.score.as_ref().map_or("", |s| s.at.as_str());
         eprintln!(
-            "sphysics: warning: [score] \"finest\": no run has a finer spacing than another with the same other settings (vary \"dx, dz\"): nothing scored"
+            "sphysics: warning: {at}: [score] \"finest\": no run has a finer spacing than another with the same other settings (vary \"dx, dz\"): nothing scored"
         );
     }
     map

@@ -407,6 +407,21 @@ fn an_output_interval_of_0_or_a_spacing_of_0_is_refused_at_its_indat_line() {
     }
 }
 
+/// A CSV header naming a column twice (`time,front,TIME`) was read by its first column, the
+/// other ignored; it is refused at the header's line.
+#[test]
+fn a_column_named_twice_is_refused_at_the_header() {
+    let d = scratch("twice");
+    let (a, b) = (d.join("a.csv"), d.join("b.csv"));
+    std::fs::write(&a, "time,front\n0,0.1\n0.1,0.2\n").unwrap();
+    std::fs::write(&b, "# reference\ntime,front,TIME\n0.05,0.15,7\n").unwrap();
+    let e = refused(
+        &["compare", a.to_str().unwrap(), b.to_str().unwrap()],
+        &["b.csv:2: a header line of different column names, found \"TIME\" twice"],
+    );
+    assert!(e.contains("time,front,TIME"), "{e}");
+}
+
 /// `--max-shift` alone asks for the shift: the summary then has its best-shift line, as with
 /// `--shift-time`.
 #[test]

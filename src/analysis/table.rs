@@ -65,6 +65,19 @@ impl Table {
                             format!("{:?}", rec.join(",")),
                         ));
                     }
+                    // a column named twice: the tools would read the first and ignore the other
+                    let twice = columns
+                        .iter()
+                        .enumerate()
+                        .find(|(k, c)| columns[..*k].iter().any(|d| d.eq_ignore_ascii_case(c)));
+                    if let Some((_, c)) = twice {
+                        return Err(FormatError::new(
+                            file,
+                            line,
+                            "a header line of different column names",
+                            format!("{c:?} twice in {:?}", rec.join(",")),
+                        ));
+                    }
                     table = Some(Table {
                         file: file.to_string(),
                         columns,

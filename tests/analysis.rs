@@ -353,6 +353,75 @@ fn a_binary_particle_file_names_its_line() {
     }
 }
 
+/// A folder named PART_0002 is refused by name, not passed over: surface and front read it
+/// (they stopped at it and left the later instants out), vtu and plot list it (they skipped its
+/// instant in PART.pvd and --all).
+#[test]
+fn a_folder_named_as_a_particle_file_is_refused() {
+    let dir = case("part_folder", &tiny_with(&[]));
+    std::fs::remove_file(dir.join("PART_0002")).unwrap();
+    std::fs::create_dir(dir.join("PART_0002")).unwrap();
+    let d = dir.to_str().unwrap();
+    let out = dir.join("x.csv");
+    let o = out.to_str().unwrap();
+    for tool in ["surface", "front"] {
+        refused(&[tool, d, "--out", o], &["PART_0002: cannot read"]);
+        assert!(!out.exists(), "{tool} wrote its CSV");
+    }
+    let plots = dir.join("plots");
+    let p = plots.to_str().unwrap();
+    refused(
+        &["vtu", d],
+        &["PART_0002: expected a particle file, found a folder"],
+    );
+    refused(
+        &["plot", d, "--all", "--out", p],
+        &["PART_0002: expected a particle file, found a folder"],
+    );
+}
+
+/// A run with out = 0 (a PART file every step) had every PART file timed 0 by surface and front,
+/// a CSV compare then refused; now INDAT's out is refused at its line, and so is a spacing of 0
+/// (which named INDAT without a line).
+#[test]
+fn an_output_interval_of_0_or_a_spacing_of_0_is_refused_at_its_indat_line() {
+    let dir = case("out0", &tiny_with(&[("simulated time", "0.004,0")]));
+    let d = dir.to_str().unwrap();
+    for tool in ["surface", "front"] {
+        refused(
+            &[tool, d],
+            &["INDAT:32: out expects an output interval > 0", "found 0"],
+        );
+    }
+    let p = dir.join("INDAT");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let mut lines: Vec<&str> = text.lines().collect();
+    lines[31] = "   5.0E-03";
+    lines[21] = "   0.0";
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
+    for tool in ["surface", "front"] {
+        refused(
+            &[tool, d],
+            &["INDAT:22: dx expects a positive spacing, found 0"],
+        );
+    }
+}
+
+/// A CSV header naming a column twice (`time,front,TIME`) was read by its first column, the
+/// other ignored; it is refused at the header's line.
+#[test]
+fn a_column_named_twice_is_refused_at_the_header() {
+    let d = scratch("twice");
+    let (a, b) = (d.join("a.csv"), d.join("b.csv"));
+    std::fs::write(&a, "time,front\n0,0.1\n0.1,0.2\n").unwrap();
+    std::fs::write(&b, "# reference\ntime,front,TIME\n0.05,0.15,7\n").unwrap();
+    let e = refused(
+        &["compare", a.to_str().unwrap(), b.to_str().unwrap()],
+        &["b.csv:2: a header line of different column names, found \"TIME\" twice"],
+    );
+    assert!(e.contains("time,front,TIME"), "{e}");
+}
+
 /// `--max-shift` alone asks for the shift: the summary then has its best-shift line, as with
 /// `--shift-time`.
 #[test]

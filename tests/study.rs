@@ -367,6 +367,116 @@ fn a_scored_time_after_every_run_is_a_warning() {
     );
 }
 
+/// `sphysics study plan.toml` on `plan` refused with one line starting with `start` and holding
+/// `says`, before any folder is written.
+fn plan_refused(d: &Path, plan: &str, start: &str, says: &str) {
+    std::fs::write(d.join("plan.toml"), plan).unwrap();
+    let o = common::sphysics(d, ["study", "plan.toml", "--out", "out"]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{plan}: {e}");
+    assert_eq!(e.lines().count(), 1, "{plan}: {e}");
+    assert!(e.starts_with(start), "{plan}: {e}");
+    assert!(e.contains(says), "{plan}: {says:?} not in {e}");
+    assert!(
+        !d.join("out").exists(),
+        "{plan}: a refused study wrote its folder"
+    );
+}
+
+/// A list where the [limits] or [score] table belongs was taken as the table's fields in
+/// order (`limits = [10, 0.5]`: max_wall 10, dt_fraction 0.5), and a density band of three
+/// values lost its third: both ran.
+#[test]
+fn a_list_for_a_table_or_a_long_density_band_is_refused() {
+    let d = setup("shapes");
+    let deck = "deck = \"dambreak_tiny.txt\"\n";
+    plan_refused(
+        &d,
+        &format!("{deck}limits = [10, 0.5]\n"),
+        "sphysics: plan.toml:2: limits expects a table",
+        "found [10, 0.5]",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}\nscore = [\"finest\", \"x\", [0.01], 1.0]\n"),
+        "sphysics: plan.toml:3: score expects a table",
+        "found [",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}[limits]\ncrawl = 2.0\ndensity_band = [0.5, 1.5, 2.0]\n"),
+        "sphysics: plan.toml:4: [limits] density_band expects [low, high]",
+        "found 3 values",
+    );
+}
+
+/// A TOML error whose place is the start of a line (an unknown key, a duplicate key or table)
+/// was reported one line early.
+#[test]
+fn a_toml_error_at_the_start_of_a_line_names_that_line() {
+    let d = setup("toml-lines");
+    let deck = "deck = \"dambreak_tiny.txt\"\n";
+    plan_refused(
+        &d,
+        &format!("{deck}\n\nbar = 1\n"),
+        "sphysics: plan.toml:4:",
+        "`bar`",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}{deck}"),
+        "sphysics: plan.toml:2:",
+        "duplicate key",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}[score]\nsurface = \"finest\"\ntimes = [0.01]\nfoo = 1\n"),
+        "sphysics: plan.toml:5:",
+        "unknown field `foo`",
+    );
+}
+
+/// A front reference of the other kind than `scale` says was refused without the plan's line.
+#[test]
+fn a_front_reference_at_odds_with_scale_names_the_plan_line() {
+    let d = setup("scale-kind");
+    std::fs::write(d.join("tz.csv"), "T,Z\n0.5,1.2\n1.0,1.5\n").unwrap();
+    std::fs::write(d.join("tf.csv"), "time,front\n0.01,0.16\n0.02,0.17\n").unwrap();
+    let head = "deck = \"dambreak_tiny.txt\"\n[score]\ntimes = [0.01]\n";
+    plan_refused(
+        &d,
+        &format!("{head}front = \"tz.csv\"\n"),
+        "sphysics: plan.toml:4: [score] front = ",
+        "expects scale = a",
+    );
+    plan_refused(
+        &d,
+        &format!("{head}front = \"tf.csv\"\nscale = 0.05\n"),
+        "sphysics: plan.toml:4: [score] scale is for a non-dimensional front file",
+        "tf.csv",
+    );
+}
+
+/// The warning that "finest" scores nothing names the plan's line of the reference key.
+#[test]
+fn finest_with_nothing_finer_warns_at_its_plan_line() {
+    let d = setup("finest-alone");
+    std::fs::write(
+        d.join("plan.toml"),
+        "deck = \"dambreak_tiny.txt\"\n[vary]\nkernel = [5]\n[score]\nsurface = \"finest\"\ntimes = [0.01]\n",
+    )
+    .unwrap();
+    let o = sphysics(&d, &["study", "plan.toml", "--out", "out"]);
+    let w = common::warnings(&o);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].starts_with(
+            "sphysics: warning: plan.toml:5: [score] \"finest\": no run has a finer spacing"
+        ),
+        "{w:?}"
+    );
+}
+
 /// The tiny deck with its deck line `line` (1-based) replaced by `by` (several lines for one).
 fn tiny_with(line: usize, by: &[&str]) -> String {
     let mut lines: Vec<String> = common::tiny_deck().lines().map(String::from).collect();

@@ -101,23 +101,25 @@ impl RunDir {
         let text = legacy_format::read_text(&p)
             .with_context(|| format!("{}: cannot read (is this a case folder?)", p.display()))?;
         let indat = Indat::parse(&p.display().to_string(), &text)?;
-        if indat.np <= 0 || indat.nb < 0 || indat.nb > indat.np {
-            bail!(
-                "{}: np and nb expect 0 <= nb <= np and np > 0, found np = {}, nb = {}",
-                p.display(),
-                indat.np,
-                indat.nb
-            );
+        crate::validate::indat_counts(&p.display().to_string(), &indat)?;
+        use crate::validate::indat_line as l;
+        let at = |line: usize, expected: &str, found: String| {
+            legacy_format::FormatError::new(p.display().to_string(), line, expected, found)
+        };
+        let out = indat.times.out;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negations also refuse NaN
+        let bad = [!(indat.dx > 0.0), !(indat.dz > 0.0), !(out > 0.0)];
+        if bad[0] {
+            return Err(at(l::DX, "dx expects a positive spacing", indat.dx.to_string()).into());
         }
-        #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negation also refuses NaN spacings
-        let bad = !(indat.dx > 0.0) || !(indat.dz > 0.0);
-        if bad {
-            bail!(
-                "{}: dx and dz expect positive spacings, found dx = {}, dz = {}",
-                p.display(),
-                indat.dx,
-                indat.dz
-            );
+        if bad[1] {
+            return Err(at(l::DZ, "dz expects a positive spacing", indat.dz.to_string()).into());
+        }
+        // PART_k is read as the instant t0 + k·out: with out = 0 (a PART file every step)
+        // every one would be t0
+        if bad[2] {
+            let expected = "out expects an output interval > 0 to time the PART files by (a run with out <= 0 writes one every step; `sphysics vtu` reads their times from sph.out)";
+            return Err(at(l::OUT, expected, out.to_string()).into());
         }
         Ok(RunDir {
             dir: dir.to_path_buf(),
@@ -140,12 +142,14 @@ impl RunDir {
         decimal(self.indat.times.out)
     }
 
-    /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist, then EPART at
+    /// IPART at time 0, then PART_0001, PART_0002, ... as long as they exist (a folder of such a
+    /// name is taken, and its reading fails), then EPART at
     /// `tmax` when the run has reached it (`RunDir::epart_frame`).
     pub fn frames(&self) -> Vec<Frame> {
         let mut v = Vec::new();
         let ipart = self.dir.join("IPART");
-        if ipart.is_file() {
+        // a folder of that name is read, and refused, rather than passed over
+        if ipart.exists() {
             v.push(Frame {
                 index: 0,
                 time: 0.0,
@@ -155,7 +159,7 @@ impl RunDir {
         let (t0, out) = (decimal(self.indat.times.trec_ini), self.out());
         for k in 1..=9999 {
             let p = self.dir.join(format!("PART_{k:04}"));
-            if !p.is_file() {
+            if !p.exists() {
                 break;
             }
             v.push(Frame {

@@ -90,7 +90,8 @@ pub fn indat_in(dir: &Path, advice: &str, command: &str) -> anyhow::Result<PathB
 }
 
 fn read_text(p: &Path) -> anyhow::Result<String> {
-    let b = std::fs::read(p).with_context(|| format!("{}: cannot read", p.display()))?;
+    let b =
+        legacy_format::read_bytes(p).with_context(|| format!("{}: cannot read", p.display()))?;
     Ok(String::from_utf8_lossy(&b).into_owned())
 }
 
@@ -105,20 +106,7 @@ impl RunFolder {
         }
         let ip = indat_in(dir, "give the folder of a run", "case")?;
         let indat = Indat::parse(&ip.display().to_string(), &read_text(&ip)?)?;
-        if indat.np < 1
-            || indat.nb < 0
-            || indat.nbf < 0
-            || indat.nbf > indat.nb
-            || indat.nb > indat.np
-        {
-            bail!(
-                "{}: np = {}, nb = {}, nbf = {}: expected 0 <= nbf <= nb <= np and np >= 1",
-                ip.display(),
-                indat.np,
-                indat.nb,
-                indat.nbf
-            );
-        }
+        crate::validate::indat_counts(&ip.display().to_string(), &indat)?;
         let (np, nb, nbf) = (indat.np as usize, indat.nb as usize, indat.nbf as usize);
         let mut kinds = vec![KIND_FLUID; np];
         kinds[..nbf].fill(KIND_FIXED);
@@ -157,10 +145,18 @@ impl RunFolder {
         let entries = std::fs::read_dir(&self.dir)
             .with_context(|| format!("{}: cannot list the folder", self.dir.display()))?;
         for e in entries.filter_map(|e| e.ok()) {
+            let name = e.file_name().to_string_lossy().into_owned();
             if !e.path().is_file() {
+                // a folder named as a particle file would leave its instant out unsaid
+                let particle = part_number(&name).is_some() || name == "IPART" || name == "EPART";
+                if particle && e.path().is_dir() {
+                    bail!(
+                        "{}: expected a particle file, found a folder",
+                        e.path().display()
+                    );
+                }
                 continue;
             }
-            let name = e.file_name().to_string_lossy().into_owned();
             if let Some(n) = part_number(&name) {
                 parts.push((n, name));
             } else if name == "EPART" {

@@ -601,3 +601,31 @@ fn a_fast_engine_plan_on_an_option_it_lacks_is_refused_before_any_run() {
         );
     }
 }
+
+/// With the engine varied, results.csv has one `engine` column (the varied value's), not a
+/// second of the same name; without, the plan's engine has its own column.
+#[test]
+fn a_varied_engine_is_one_column_of_results() {
+    let d = setup("engine-column");
+    for (plan, want) in [
+        (
+            "deck = \"dambreak_tiny.txt\"\n[vary]\nengine = [\"parity\", \"fast\"]\n",
+            ["parity", "fast"].as_slice(),
+        ),
+        (
+            "deck = \"dambreak_tiny.txt\"\nengine = \"fast\"\n[vary]\nkernel = [5]\n",
+            ["fast"].as_slice(),
+        ),
+    ] {
+        std::fs::write(d.join("plan.toml"), plan).unwrap();
+        let _ = std::fs::remove_dir_all(d.join("out"));
+        sphysics(&d, &["study", "plan.toml", "--out", "out"]);
+        let (head, rows) = read_csv(&d.join("out/results.csv"));
+        let engines = head.iter().filter(|h| *h == "engine").count();
+        assert_eq!(engines, 1, "{plan}: {head:?}");
+        let e = col(&head, "engine");
+        let got: Vec<&str> = rows.iter().map(|r| r[e].as_str()).collect();
+        assert_eq!(got, want, "{plan}");
+        assert!(rows.iter().all(|r| r.len() == head.len()), "{plan}");
+    }
+}

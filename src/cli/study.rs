@@ -10,8 +10,8 @@ Run a study: every combination of the answers a plan varies, each generated and 
 folder DIR/run_K/ (K from 1, the last [vary] key changing fastest) as a separate `sphysics case`
 process, so that a run that crashes or runs away is a result, not the end of the study. Then:
 
-  DIR/results.csv        one row per run: run, the varied values, engine, particles, steps,
-                         time_reached_s, tmax_s, wall_s, cpu_s, particle_steps,
+  DIR/results.csv        one row per run: run, the varied values, engine (when not varied),
+                         particles, steps, time_reached_s, tmax_s, wall_s, cpu_s, particle_steps,
                          interactions_per_s, peak_mem_mb, threads, outcome (completed or failed),
                          failure, fail_time_s, fail_step, fail_particle, cause, flag, and with a
                          [score] table one error column per scored time and `error` (their mean)

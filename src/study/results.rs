@@ -1,7 +1,7 @@
 //! Gathering the runs of a study: their records, the flags that need the whole study (a run
 //! that crawls against its baseline), the scores, `results.csv` and `summary.txt`.
 
-use super::plan::Plan;
+use super::plan::{Plan, Target};
 use super::runner::{self, Record};
 use super::score::Scores;
 use anyhow::Context;
@@ -104,8 +104,12 @@ fn opt<T: ToString>(v: Option<T>) -> String {
 pub fn table(plan: &Plan, rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
     let mut head: Vec<String> = vec!["run".into()];
     head.extend(plan.vary.iter().map(|v| v.key.clone()));
+    // a varied engine has its column among the varied values: not a second one of that name
+    let engine_varied = plan.vary.iter().any(|v| v.target == Target::Engine);
+    if !engine_varied {
+        head.push("engine".into());
+    }
     for h in [
-        "engine",
         "particles",
         "steps",
         "time_reached_s",
@@ -145,8 +149,10 @@ pub fn table(plan: &Plan, rows: &[Row]) -> (Vec<String>, Vec<Vec<String>>) {
         let c = &r.rec;
         let mut v: Vec<String> = vec![c.run.to_string()];
         v.extend(c.values.iter().cloned());
+        if !engine_varied {
+            v.push(c.engine.clone());
+        }
         v.extend([
-            c.engine.clone(),
             c.particles.to_string(),
             c.steps.to_string(),
             // the solver's times are single precision: print them as such

@@ -131,7 +131,7 @@ fn gen_refuses_spacing_with_its_line() {
 
 /// An output interval of 0 or less and a negative end time run as SPHysics runs them, with a
 /// warning naming the deck's line: out = 0 writes a PART file at every step, tmax < 0 runs no
-/// step and writes no PART file.
+/// step and writes no PART file. `case` says it once, `run` at INDAT's line.
 #[test]
 fn output_interval_zero_and_negative_tmax_run_with_a_warning() {
     for (tag, answer, warning, parts_written) in [
@@ -156,6 +156,9 @@ fn output_interval_zero_and_negative_tmax_run_with_a_warning() {
             .lines()
             .any(|l| l.starts_with("sphysics: warning: deck.txt:30: ") && l.contains(warning));
         assert!(warned, "{tag}: {e}");
+        // said once, at the deck's line: not again for the INDAT just made from it
+        let times = e.lines().filter(|l| l.contains(warning)).count();
+        assert_eq!(times, 1, "{tag}: {e}");
         let out = d.join("out");
         assert!(out.join("EPART").is_file(), "{tag}: no EPART");
         let parts = names(&out)
@@ -163,6 +166,19 @@ fn output_interval_zero_and_negative_tmax_run_with_a_warning() {
             .filter(|n| n.starts_with("PART_"))
             .count();
         assert_eq!(parts > 0, parts_written, "{tag}: {parts} PART files");
+        // `run` on that folder says it at INDAT's line (out's, or tmax's)
+        let o = sphysics(&out, ["run"]);
+        let e = err(&o);
+        assert!(o.status.success(), "{tag}: {e}");
+        let at = format!(
+            "sphysics: warning: INDAT:{}: ",
+            if tag == "out0" { 32 } else { 31 }
+        );
+        let at_indat = e
+            .lines()
+            .filter(|l| l.starts_with(&at) && l.contains(warning))
+            .count();
+        assert_eq!(at_indat, 1, "{tag}: {e}");
     }
 }
 

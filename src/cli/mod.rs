@@ -206,6 +206,18 @@ pub fn engine(name: &str) -> Engine {
 
 /// `sphysics run [DIR] [--resume] [--vtu] [--engine E]`.
 pub fn run(dir: Option<&Path>, resume: bool, vtu: bool, engine: Engine) -> anyhow::Result<()> {
+    run_in(dir, resume, vtu, engine, false)
+}
+
+/// [`run`]; `indat_warned`: INDAT was just generated from a deck whose warnings were given at
+/// the deck's lines (`case`), so its own are not repeated.
+fn run_in(
+    dir: Option<&Path>,
+    resume: bool,
+    vtu: bool,
+    engine: Engine,
+    indat_warned: bool,
+) -> anyhow::Result<()> {
     let dir = dir.unwrap_or(Path::new("."));
     check_run_dir(dir)?;
     let on_output = if vtu {
@@ -217,6 +229,7 @@ pub fn run(dir: Option<&Path>, resume: bool, vtu: bool, engine: Engine) -> anyho
         resume,
         on_output,
         engine,
+        indat_warned,
         ..Default::default()
     };
     let before = sphysics::solver::tidy::snapshot(dir);
@@ -364,7 +377,7 @@ pub fn case(
             log_path.display()
         );
     }
-    run(Some(&run_dir), false, vtu, engine)
+    run_in(Some(&run_dir), false, vtu, engine, true)
 }
 
 #[cfg(test)]

@@ -99,9 +99,9 @@ pub fn kernel_consts(i_kernel: i32, h: f32, pi: f32) -> Option<(KernelConsts, Ve
     })
 }
 
-/// Reads INDAT and everything it points to.
-pub fn getdata<K: Real>(dir: &Path, log: &mut Log) -> anyhow::Result<Loaded<K>> {
-    let (ind, options) = read_indat(dir, log)?;
+/// Reads INDAT and everything it points to; INDAT's warnings go to stderr when `warn`.
+pub fn getdata<K: Real>(dir: &Path, log: &mut Log, warn: bool) -> anyhow::Result<Loaded<K>> {
+    let (ind, options) = read_indat(dir, log, warn)?;
     let dx0 = ind.dx0_f32();
     let dy0 = ind.dy0_f32();
     let dz0 = ind.dz0_f32();
@@ -687,11 +687,12 @@ fn wall_constants(log: &mut Log, ind: &Indat) -> (f32, f32, f32) {
     (vnorm_mass, one_over_beta_coef2, one_over_beta_coef)
 }
 
-/// INDAT, validated (warnings on stderr), with the options it selects and the periodicity
-/// lines of sph.out.
-fn read_indat(dir: &Path, log: &mut Log) -> anyhow::Result<(Indat, Options)> {
+/// INDAT, validated (its warnings on stderr when `warn`), with the options it selects and the
+/// periodicity lines of sph.out.
+fn read_indat(dir: &Path, log: &mut Log, warn: bool) -> anyhow::Result<(Indat, Options)> {
     let mut ind = Indat::parse("INDAT", &read(dir, "INDAT")?)?;
-    for w in crate::validate::indat("INDAT", &ind)? {
+    let warnings = crate::validate::indat("INDAT", &ind)?;
+    for w in warnings.iter().filter(|_| warn) {
         eprintln!("sphysics: warning: {w}");
     }
     if let Some(w) = crate::validate::inert_riemann(ind.i_riemann_solver, ind.ibc) {

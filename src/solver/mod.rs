@@ -82,6 +82,9 @@ pub struct RunOptions {
     /// the widest vector code the fast engine may use (`Best` but in tests, which compare
     /// the AVX2 and scalar code a CPU without AVX-512 or AVX2 runs with the default)
     pub fast_simd: fast::Simd,
+    /// INDAT's warnings (`validate::indat`) were given already, at the lines of the deck it was
+    /// just generated from (`sphysics case`): not repeated for INDAT
+    pub indat_warned: bool,
 }
 
 /// A callback told the name and simulation time of each particle file once it is written.
@@ -110,6 +113,7 @@ impl Default for RunOptions {
             on_output: None,
             engine: fast::Engine::Parity,
             fast_simd: fast::Simd::Best,
+            indat_warned: false,
         }
     }
 }

@@ -100,7 +100,7 @@ impl<K: Real> Sim<K> {
             log.out(l);
         }
         log.out("  ");
-        let ld = getdata::<K>(dir, &mut log)?;
+        let ld = getdata::<K>(dir, &mut log, !opts.indat_warned)?;
         let cfg = ld.cfg;
         let o = cfg.options;
         let conservative = matches!(o.riemann, RiemannSolver::Conservative { .. });

@@ -532,3 +532,40 @@ fn particles_with_a_non_finite_position_are_left_out() {
     let rows = front::from_table(&t).unwrap().rows;
     assert!((rows[k].front - fronts[k].front).abs() < 1e-6, "{csv}");
 }
+
+/// A PART file missing from the middle of the numbering (deleted or moved): surface and front
+/// stop before it, as they did, but now say which later files that leaves out.
+#[test]
+fn a_gap_in_the_part_files_is_a_warning() {
+    let dir = case("part_gap", &tiny_with(&[]));
+    let d = dir.to_str().unwrap();
+    let full = ok(sphysics(&["front", d]));
+    assert!(
+        dir.join("PART_0003").is_file(),
+        "the tiny run writes PART_0003"
+    );
+    std::fs::remove_file(dir.join("PART_0002")).unwrap();
+    for tool in ["surface", "front"] {
+        let o = sphysics(&[tool, d]);
+        assert!(o.status.success(), "{tool}");
+        assert_eq!(
+            common::warnings(&o),
+            [format!(
+                "sphysics: warning: {}: not found, so the particle file after it, PART_0003, is left out",
+                dir.join("PART_0002").display()
+            )],
+            "{tool}"
+        );
+    }
+    // the front file keeps IPART and PART_0001 (and EPART, the state at tmax)
+    let gap = ok(sphysics(&["front", d]));
+    let rows = |t: &str| t.lines().filter(|l| !l.starts_with('#')).count();
+    assert!(rows(&gap) < rows(&full), "{gap}\n{full}");
+    std::fs::copy(dir.join("PART_0001"), dir.join("PART_0002")).unwrap();
+    let o = sphysics(&["front", d]);
+    assert!(
+        common::warnings(&o).is_empty(),
+        "{:?}",
+        common::warnings(&o)
+    );
+}

@@ -160,6 +160,7 @@ impl RunDir {
         for k in 1..=9999 {
             let p = self.dir.join(format!("PART_{k:04}"));
             if !p.exists() {
+                self.warn_gap(k);
                 break;
             }
             v.push(Frame {
@@ -173,6 +174,37 @@ impl RunDir {
             v.push(f);
         }
         v
+    }
+
+    /// One `sphysics: warning:` line when PART_`missing` is missing but later PART files are
+    /// there (one was deleted or moved): the frames stop before the gap, so those are left out.
+    fn warn_gap(&self, missing: usize) {
+        let Ok(entries) = std::fs::read_dir(&self.dir) else {
+            return;
+        };
+        let mut later: Vec<usize> = entries
+            .filter_map(|e| e.ok())
+            .filter_map(|e| {
+                let name = e.file_name();
+                let digits = name.to_str()?.strip_prefix("PART_")?.to_string();
+                let n: usize = (digits.len() == 4 && digits.bytes().all(|b| b.is_ascii_digit()))
+                    .then(|| digits.parse().ok())??;
+                (n > missing).then_some(n)
+            })
+            .collect();
+        later.sort_unstable();
+        let which = match later.as_slice() {
+            [] => return,
+            [one] => format!("the particle file after it, PART_{one:04}, is"),
+            [first, .., last] => format!(
+                "the {} particle files after it, PART_{first:04} to PART_{last:04}, are",
+                later.len()
+            ),
+        };
+        eprintln!(
+            "sphysics: warning: {}: not found, so {which} left out",
+            self.dir.join(format!("PART_{missing:04}")).display()
+        );
     }
 
     /// EPART as the frame of instant `tmax`, the end of the run. A run with `tmax = N·out`

@@ -367,6 +367,28 @@ fn a_scored_time_after_every_run_is_a_warning() {
     );
 }
 
+/// A scored time between the output instants of every run would leave its error empty without
+/// a word: it is a warning with the plan's line; a time that one run writes is not.
+#[test]
+fn a_scored_time_no_run_writes_is_a_warning() {
+    let d = setup("between-score");
+    let plan = |vary: &str| {
+        format!("deck = \"dambreak_tiny.txt\"\n[vary]\n{vary}\n[score]\nsurface = \"finest\"\ntimes = [0, 0.01, 0.0125, 0.02, 100]\n")
+    };
+    for (vary, between) in [
+        ("kernel = [5]", true),
+        ("\"tmax, out\" = [\"0.02,0.005\", \"0.02,0.0025\"]", false),
+    ] {
+        std::fs::write(d.join("plan.toml"), plan(vary)).unwrap();
+        let o = sphysics(&d, &["study", "plan.toml", "--out", "out", "--emit-jobs"]);
+        let mut want = vec!["sphysics: warning: plan.toml:6: [score] time 100 s lies after the end of every run (tmax 0.02 s at most): not scored".to_string()];
+        if between {
+            want.push("sphysics: warning: plan.toml:6: [score] time 0.0125 s is no output instant of any run (IPART at 0, PART_k at trec_ini + k*out, EPART at tmax): not scored".to_string());
+        }
+        assert_eq!(common::warnings(&o), want, "{vary}");
+    }
+}
+
 /// `sphysics study plan.toml` on `plan` refused with one line starting with `start` and holding
 /// `says`, before any folder is written.
 fn plan_refused(d: &Path, plan: &str, start: &str, says: &str) {

@@ -50,7 +50,9 @@ THE PLAN (TOML)
                                     # or front/surface = \"finest\": the completed run with the
                                     # finest spacing among those with the same other values
   times = [0.1, 0.2, 0.3]           # s: the scored times, one error column each in results.csv;
-                                    # their mean is the error of the chart and of --target
+                                    # their mean is the error of the chart and of --target;
+                                    # output instants of the runs (0, trec_ini + k*out, tmax),
+                                    # else a warning
   scale = 0.057                     # m, only for a T,Z front file: the column width a, the run
                                     # read at T = t*sqrt(2g/a) with Z = front/a
   [limits]                          # optional, defaults shown

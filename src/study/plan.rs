@@ -206,6 +206,28 @@ fn fast_check(case: &Case) -> anyhow::Result<()> {
     crate::solver::fast::check(&o.indat, o.floating_bodies)
 }
 
+/// Whether `t` (s) is an instant that `surface` and `front` give for a run of `times`: IPART's
+/// 0, a PART file's trec_ini + k·out (k >= 1, up to tmax) or EPART's tmax, to the tolerance the
+/// scores match times with (1e-6 relative).
+fn is_output_instant(t: f64, times: &legacy_format::indat::OutputTimes) -> bool {
+    use crate::analysis::run::decimal;
+    let tol = 1e-6 * (1.0 + t.abs());
+    let (t0, out, tmax) = (
+        decimal(times.trec_ini),
+        decimal(times.out),
+        decimal(times.tmax),
+    );
+    if t.abs() <= tol || (t - tmax).abs() <= tol {
+        return true;
+    }
+    // out <= 0 writes a PART file at every step, which surface and front refuse to time
+    if out <= 0.0 {
+        return false;
+    }
+    let k = ((t - t0) / out).round();
+    k >= 1.0 && (t0 + k * out - t).abs() <= tol && t <= tmax + tol
+}
+
 /// The most runs a plan may make (each run's deck is parsed and checked when the plan is
 /// read, so a plan of 1e12 combinations would never start).
 pub const MAX_RUNS: usize = 100_000;
@@ -663,6 +685,19 @@ impl Plan {
             {
                 eprintln!(
                     "sphysics: warning: {}: [score] time {t} s lies after the end of every run (tmax {end} s at most): not scored",
+                    at("times", "[score]")
+                );
+            }
+            // nor does one between the output instants of every run
+            for t in score.times.iter().filter(|&&t| {
+                t <= end as f64 * (1.0 + 1e-6)
+                    && !plan
+                        .runs
+                        .iter()
+                        .any(|r| is_output_instant(t, &r.case.times))
+            }) {
+                eprintln!(
+                    "sphysics: warning: {}: [score] time {t} s is no output instant of any run (IPART at 0, PART_k at trec_ini + k*out, EPART at tmax): not scored",
                     at("times", "[score]")
                 );
             }

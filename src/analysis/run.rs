@@ -185,10 +185,7 @@ impl RunDir {
         let mut later: Vec<usize> = entries
             .filter_map(|e| e.ok())
             .filter_map(|e| {
-                let name = e.file_name();
-                let digits = name.to_str()?.strip_prefix("PART_")?.to_string();
-                let n: usize = (digits.len() == 4 && digits.bytes().all(|b| b.is_ascii_digit()))
-                    .then(|| digits.parse().ok())??;
+                let n = crate::export::run_folder::part_number(e.file_name().to_str()?)? as usize;
                 (n > missing).then_some(n)
             })
             .collect();

@@ -569,3 +569,63 @@ fn a_gap_in_the_part_files_is_a_warning() {
         common::warnings(&o)
     );
 }
+
+/// An `--out` naming a file the command reads (the compared CSVs, the run folder's INDAT or a
+/// PART file, or a link to one) is refused before anything is written, and the file is kept.
+#[test]
+fn an_out_file_that_is_an_input_is_refused() {
+    let dir = case("out_is_input", &tiny_with(&[]));
+    let d = dir.to_str().unwrap();
+    let front = dir.join("front.csv");
+    let f = front.to_str().unwrap();
+    ok(sphysics(&["front", d, "--out", f]));
+    let kept = std::fs::read(&front).unwrap();
+    refused(
+        &["compare", f, f, "--out", f],
+        &[&format!("{f}: --out names {f}, which this command reads")],
+    );
+    let link = dir.join("link.csv");
+    std::os::unix::fs::symlink(&front, &link).unwrap();
+    refused(
+        &["compare", f, f, "--out", link.to_str().unwrap()],
+        &["link.csv: --out names", "which this command reads"],
+    );
+    assert_eq!(std::fs::read(&front).unwrap(), kept, "front.csv kept");
+    for (tool, name) in [
+        ("front", "INDAT"),
+        ("surface", "PART_0002"),
+        ("front", "EPART"),
+    ] {
+        let p = dir.join(name);
+        let before = std::fs::read(&p).unwrap();
+        let o = p.to_str().unwrap();
+        refused(
+            &[tool, d, "--out", o],
+            &[&format!("{o}: --out names {o}, which this command reads")],
+        );
+        assert_eq!(std::fs::read(&p).unwrap(), before, "{name} kept");
+    }
+    // another file of the folder is written
+    ok(sphysics(&[
+        "surface",
+        d,
+        "--out",
+        dir.join("s.csv").to_str().unwrap(),
+    ]));
+}
+
+/// A negative value in exponent form reaches the value check (clap took `-1e-300` for an
+/// option).
+#[test]
+fn a_negative_length_in_exponent_form_is_refused_by_its_check() {
+    let dir = case("negative_exponent", &tiny_with(&[]));
+    let d = dir.to_str().unwrap();
+    refused(
+        &["surface", d, "--bin", "-1e-300"],
+        &["--bin expects a positive length, found -1e-300"],
+    );
+    refused(
+        &["front", d, "--scale", "-2E-3"],
+        &["--scale expects a positive length, found -0.002"],
+    );
+}

@@ -127,6 +127,22 @@ impl RunDir {
         })
     }
 
+    /// The files of the folder `dir` that `surface` and `front` read: INDAT, DT, IPART, EPART and
+    /// every `PART_nnnn` there (an `--out` must be none of them).
+    pub fn input_files(dir: &Path) -> Vec<PathBuf> {
+        let mut v: Vec<PathBuf> = ["INDAT", "DT", "IPART", "EPART"]
+            .iter()
+            .map(|n| dir.join(n))
+            .collect();
+        if let Ok(entries) = std::fs::read_dir(dir) {
+            v.extend(entries.filter_map(|e| e.ok()).filter_map(|e| {
+                let name = e.file_name();
+                crate::export::run_folder::part_number(name.to_str()?).map(|_| e.path())
+            }));
+        }
+        v
+    }
+
     /// Particle spacing in x (m).
     pub fn dx(&self) -> f64 {
         self.indat.dx

@@ -7,6 +7,25 @@ use legacy_format::FormatError;
 use std::io::Write;
 use std::path::Path;
 
+/// Refuses an `--out` file that is one of `inputs`, the files the command reads (or a link to
+/// one): writing the result there would replace what it is computed from. An `out` that does not
+/// exist yet is none of them.
+pub fn ensure_not_input<'a>(out: &Path, inputs: impl IntoIterator<Item = &'a Path>) -> Result<()> {
+    let Ok(o) = std::fs::canonicalize(out) else {
+        return Ok(());
+    };
+    for i in inputs {
+        if std::fs::canonicalize(i).is_ok_and(|c| c == o) {
+            bail!(
+                "{}: --out names {}, which this command reads; give another file for the result",
+                out.display(),
+                i.display()
+            );
+        }
+    }
+    Ok(())
+}
+
 /// A numeric table read from a CSV file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {

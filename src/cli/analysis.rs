@@ -63,10 +63,10 @@ pub struct SurfaceArgs {
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Bin width in m [default: the particle spacing dx]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     bin: Option<f64>,
     /// Neighbour radius in m [default: 1.5 dx]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     link: Option<f64>,
     /// Fewest fluid neighbours within --link for a particle to count as water
     #[arg(long, value_name = "N", default_value_t = 2)]
@@ -82,13 +82,13 @@ pub struct FrontArgs {
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Non-dimensional output with the column width a in m (header T,Z,H)
-    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
     scale: Option<f64>,
     /// The front is the largest x of any fluid particle, connected or not
     #[arg(long)]
     any_particle: bool,
     /// Link radius of the connected fluid in m [default: 1.5 dx]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     link: Option<f64>,
 }
 
@@ -106,7 +106,7 @@ pub struct CompareArgs {
     #[arg(long)]
     shift_time: bool,
     /// Largest time shift tried (implies --shift-time) [default: half the reference's time span]
-    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
     max_shift: Option<f64>,
 }
 
@@ -125,6 +125,10 @@ fn positive(name: &str, v: Option<f64>) -> Result<Option<f64>> {
 
 /// `sphysics surface DIR`.
 pub fn surface(a: &SurfaceArgs) -> Result<()> {
+    if let Some(o) = &a.out {
+        let inputs = sphysics::analysis::run::RunDir::input_files(&a.dir);
+        table::ensure_not_input(o, inputs.iter().map(|p| p.as_path()))?;
+    }
     let opts = surface::SurfaceOptions {
         bin: positive("--bin", a.bin)?,
         link: positive("--link", a.link)?,
@@ -136,6 +140,10 @@ pub fn surface(a: &SurfaceArgs) -> Result<()> {
 
 /// `sphysics front DIR`.
 pub fn front(a: &FrontArgs) -> Result<()> {
+    if let Some(o) = &a.out {
+        let inputs = sphysics::analysis::run::RunDir::input_files(&a.dir);
+        table::ensure_not_input(o, inputs.iter().map(|p| p.as_path()))?;
+    }
     let opts = front::FrontOptions {
         scale: positive("--scale", a.scale)?,
         any_particle: a.any_particle,
@@ -155,6 +163,9 @@ pub fn compare(a: &CompareArgs) -> Result<()> {
         if !(m >= 0.0 && m.is_finite()) {
             bail!("--max-shift expects a time >= 0, found {}", table::short(m));
         }
+    }
+    if let Some(o) = &a.out {
+        table::ensure_not_input(o, [a.result.as_path(), a.reference.as_path()])?;
     }
     let (res, reference) = (
         table::Table::read(&a.result)?,

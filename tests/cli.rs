@@ -200,6 +200,12 @@ fn run_names_the_missing_file() {
     let o = sphysics(&d, ["run", "nowhere"]);
     assert_fails(&o, 1, &["nowhere", "no such folder"]);
     assert!(names(&d).is_empty());
+    // a folder named INDAT is said to be one, by run, vtu and plot alike
+    std::fs::create_dir(d.join("INDAT")).unwrap();
+    for args in [&["run"][..], &["vtu", "."], &["plot", ".", "--series"]] {
+        let o = sphysics(&d, args);
+        assert_fails(&o, 1, &["INDAT: a folder, expected the INDAT file"]);
+    }
 }
 
 #[test]

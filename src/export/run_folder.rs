@@ -79,6 +79,14 @@ pub struct RunFolder {
 /// and the `sphysics` subcommand `command` that writes one.
 pub fn indat_in(dir: &Path, advice: &str, command: &str) -> anyhow::Result<PathBuf> {
     let ip = dir.join("INDAT");
+    // a folder of that name is not the file a run reads, and "not found" would mislead
+    if ip.is_dir() {
+        bail!(
+            "{}: a folder, expected the INDAT file; {advice} (sphysics {command} DECK --dir {})",
+            ip.display(),
+            dir.display()
+        );
+    }
     if !ip.is_file() {
         bail!(
             "{}: not found; {advice} (sphysics {command} DECK --dir {})",

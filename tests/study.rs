@@ -384,9 +384,52 @@ fn a_scored_time_no_run_writes_is_a_warning() {
         let mut want = vec!["sphysics: warning: plan.toml:6: [score] time 100 s lies after the end of every run (tmax 0.02 s at most): not scored".to_string()];
         if between {
             want.push("sphysics: warning: plan.toml:6: [score] time 0.0125 s is no output instant of any run (IPART at 0, PART_k at trec_ini + k*out, EPART at tmax): not scored".to_string());
+        } else {
+            // written by the run with out = 0.0025 only: the other's score at it stays empty
+            want.push("sphysics: warning: plan.toml:6: [score] time 0.0125 s is no output instant of 1 of the 2 runs (run 1), whose score at it stays empty".to_string());
         }
         assert_eq!(common::warnings(&o), want, "{vary}");
     }
+}
+
+/// A `[vary]` key written as a sub-table, a value of the wrong type and a reference file with
+/// the wrong columns are refused at the plan's line, naming the key (serde named the line only;
+/// the sub-table was reported at line 1, the reference's columns at the CSV's line only).
+#[test]
+fn a_sub_table_a_wrong_type_and_a_bad_reference_name_the_plan_line() {
+    let d = setup("plan-lines");
+    let deck = "deck = \"dambreak_tiny.txt\"\n";
+    plan_refused(
+        &d,
+        &format!("{deck}\n[vary]\nalpha = [0.1]\n\n[vary.kernel]\na = 1\n"),
+        "sphysics: plan.toml:6: [vary] \"kernel\" expects a non-empty list of values",
+        "found { a = 1 }",
+    );
+    plan_refused(
+        &d,
+        "deck = 3\n",
+        "sphysics: plan.toml:1: deck: invalid type: integer `3`",
+        "expected a string",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}[limits]\ncrawl = 2.0\nmax_wall = \"x\"\n"),
+        "sphysics: plan.toml:4: max_wall: invalid type: string \"x\"",
+        "expected f64",
+    );
+    plan_refused(
+        &d,
+        &format!("{deck}[score]\nfront = {{ reference = \"r.csv\" }}\n"),
+        "sphysics: plan.toml:3: front: invalid type: map",
+        "expected a string",
+    );
+    std::fs::write(d.join("r.csv"), "a,b\n1,2\n").unwrap();
+    plan_refused(
+        &d,
+        &format!("{deck}[score]\nfront = \"r.csv\"\ntimes = [0.01]\n"),
+        "sphysics: plan.toml:3: the [score] reference: ",
+        "r.csv:1: a column time or t (time), found header \"a,b\"",
+    );
 }
 
 /// `sphysics study plan.toml` on `plan` refused with one line starting with `start` and holding

@@ -52,7 +52,7 @@ THE PLAN (TOML)
   times = [0.1, 0.2, 0.3]           # s: the scored times, one error column each in results.csv;
                                     # their mean is the error of the chart and of --target;
                                     # output instants of the runs (0, trec_ini + k*out, tmax),
-                                    # else a warning
+                                    # else a warning (naming the runs when some write it)
   scale = 0.057                     # m, only for a T,Z front file: the column width a, the run
                                     # read at T = t*sqrt(2g/a) with Z = front/a
   [limits]                          # optional, defaults shown
@@ -122,10 +122,10 @@ pub struct StudyArgs {
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Error bound for summary.txt's cheapest run
-    #[arg(long, value_name = "ERROR", allow_negative_numbers = true)]
+    #[arg(long, value_name = "ERROR", allow_hyphen_values = true)]
     target: Option<f64>,
     /// Cut a run after this many wall seconds (recorded as cut_max_wall)
-    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
     max_wall: Option<f64>,
     /// Runs at once [default: the number of cores]
     #[arg(long, value_name = "N")]

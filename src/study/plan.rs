@@ -428,8 +428,29 @@ fn value_text(v: &toml::Value) -> Option<String> {
     }
 }
 
-/// The line of `plan_text` where `key` is written (1-based; 1 when it cannot be told).
+/// The key whose value starts at byte `at` of `text`: the name before the last `=` on that
+/// line (after a `{` or `,` of an inline table), unquoted; None when there is none.
+fn key_before(text: &str, at: usize) -> Option<String> {
+    let head = &text[text[..at].rfind('\n').map_or(0, |i| i + 1)..at];
+    let lhs = &head[..head.rfind('=')?];
+    let k = lhs[lhs.rfind(['{', ',']).map_or(0, |i| i + 1)..].trim();
+    let k = k.trim_matches(['"', '\'']);
+    (!k.is_empty()).then(|| k.to_string())
+}
+
+/// The line of `plan_text` where `key` is written (1-based; 1 when it cannot be told): the
+/// first line starting with it after the header `after` (`[vary]`), or the header of its own
+/// sub-table (`[vary.key]`).
 fn key_line(plan_text: &str, key: &str, after: &str) -> usize {
+    let table = after.trim_matches(['[', ']']);
+    let unquoted = |l: &str| l.replace(['"', '\'', ' ', '\t'], "");
+    if !table.is_empty() {
+        let header = unquoted(&format!("[{table}.{key}]"));
+        let bare = |l: &str| unquoted(l.split('#').next().unwrap_or(""));
+        if let Some(i) = plan_text.lines().position(|l| bare(l) == header) {
+            return i + 1;
+        }
+    }
     let start = plan_text
         .lines()
         .position(|l| l.trim_start().starts_with(after))
@@ -522,11 +543,17 @@ impl Plan {
             .with_context(|| format!("{name}: cannot read the study plan"))?;
         // the line of a span's start: a span at the start of line N follows N - 1 newlines
         let toml_error = |e: toml::de::Error| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
+            let start = e.span().map(|s| s.start.min(text.len()));
+            let line = start
+                .map(|s| text[..s].matches('\n').count() + 1)
                 .unwrap_or(1);
-            anyhow::anyhow!("{name}:{line}: {}", e.message())
+            // serde's "invalid type: ..., expected ..." names no key: the one the value is for
+            match start.and_then(|s| key_before(&text, s)) {
+                Some(k) if e.message().starts_with("invalid") => {
+                    anyhow::anyhow!("{name}:{line}: {k}: {}", e.message())
+                }
+                _ => anyhow::anyhow!("{name}:{line}: {}", e.message()),
+            }
         };
         let at = |key: &str, table: &str| format!("{name}:{}", key_line(&text, key, table));
         let raw: toml::Table = toml::from_str(&text).map_err(toml_error)?;
@@ -699,6 +726,27 @@ impl Plan {
                 eprintln!(
                     "sphysics: warning: {}: [score] time {t} s is no output instant of any run (IPART at 0, PART_k at trec_ini + k*out, EPART at tmax): not scored",
                     at("times", "[score]")
+                );
+            }
+            // one that some runs write and others do not (another out, tmax or trec_ini)
+            for &t in &score.times {
+                let missing: Vec<usize> = plan
+                    .runs
+                    .iter()
+                    .filter(|r| !is_output_instant(t, &r.case.times))
+                    .map(|r| r.index)
+                    .collect();
+                if missing.is_empty() || missing.len() == plan.runs.len() {
+                    continue;
+                }
+                let shown: Vec<String> = missing.iter().take(8).map(usize::to_string).collect();
+                let more = if missing.len() > 8 { ", ..." } else { "" };
+                eprintln!(
+                    "sphysics: warning: {}: [score] time {t} s is no output instant of {} of the {} runs (run {}{more}), whose score at it stays empty",
+                    at("times", "[score]"),
+                    missing.len(),
+                    plan.runs.len(),
+                    shown.join(", ")
                 );
             }
         }

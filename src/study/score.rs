@@ -82,13 +82,14 @@ fn load(plan: &Plan) -> anyhow::Result<Option<Loaded>> {
     let Some(score) = &plan.score else {
         return Ok(None);
     };
-    let read =
-        |p: &Path| Table::read(p).with_context(|| format!("{}: the [score] reference", score.at));
+    // the plan's line first, then the file's (its reading and its columns alike)
+    let ctx = || format!("{}: the [score] reference", score.at);
+    let read = |p: &Path| Table::read(p).with_context(ctx);
     Ok(Some(match &score.reference {
         Reference::Finest { .. } => Loaded::Finest,
-        Reference::Surface(p) => Loaded::Surface(surface::from_table(&read(p)?)?),
+        Reference::Surface(p) => Loaded::Surface(surface::from_table(&read(p)?).with_context(ctx)?),
         Reference::Front(p) => {
-            let f = front::from_table(&read(p)?)?;
+            let f = front::from_table(&read(p)?).with_context(ctx)?;
             match (f.scaled, score.scale) {
                 (true, None) => bail!(
                     "{}: [score] front = {} is non-dimensional (T,Z) and expects scale = a, the column width (m), found none",

@@ -32,7 +32,10 @@ fn value(i: &str) -> IResult<&str, &str> {
 }
 
 /// Split one line into list-directed value tokens (up to a `/`, which ends the READ).
-/// Returns the tokens and whether a slash terminated the list.
+/// Returns the tokens and whether a slash terminated the list. A null value (a comma that
+/// opens the line or follows another value separator: `1,,2`, `,2`) is an empty token: Fortran
+/// leaves its variable as it was, which no reader here can stand for, so it is refused as a
+/// value (see [`found_value`]).
 pub fn split_values(line: &str) -> (Vec<&str>, bool) {
     let mut out = Vec::new();
     let mut rest = line;
@@ -46,7 +49,9 @@ pub fn split_values(line: &str) -> (Vec<&str>, bool) {
             let _ = r;
             return (out, true);
         }
+        // a value's own comma was taken with it, so a comma here stands for a null value
         if let Some(r) = rest.strip_prefix(',') {
+            out.push(&rest[..0]);
             rest = r;
             continue;
         }
@@ -122,6 +127,16 @@ pub fn parse_real_f64_text(s: &str) -> Option<String> {
     Some(format!("{m}{exp}"))
 }
 
+/// How an error shows a value token `tok` that is not what was expected: quoted, or, for a
+/// null value (an empty item between commas), in words.
+pub fn found_value(tok: &str) -> String {
+    if tok.is_empty() {
+        "a null value (an empty item between commas)".to_string()
+    } else {
+        format!("{tok:?}")
+    }
+}
+
 /// Reads a text file record by record, the way list-directed READs do.
 pub struct ListReader<'a> {
     file: String,
@@ -171,6 +186,7 @@ impl<'a> ListReader<'a> {
 
     /// One READ of `n` values. Fewer values on the line continue onto the next line(s), as
     /// Fortran does; a `/` ends the list early (the missing values are absent from the result).
+    /// A repeat `r*c` stands for `r` values `c`.
     pub fn read(&mut self, n: usize, what: &str) -> Result<Vec<Token<'a>>> {
         let mut out = Vec::with_capacity(n.min(64));
         let start = self.pos + 1;
@@ -187,12 +203,9 @@ impl<'a> ListReader<'a> {
             self.pos += 1;
             let (vals, slash) = split_values(line);
             for v in vals {
-                if out.len() < n {
-                    out.push(Token {
-                        text: v,
-                        line: lineno,
-                    });
-                }
+                let (r, text) = split_repeat(v).unwrap_or((1, v));
+                let r = r.min(n - out.len());
+                out.extend(std::iter::repeat_n(Token { text, line: lineno }, r));
             }
             if slash {
                 break;
@@ -201,11 +214,12 @@ impl<'a> ListReader<'a> {
         Ok(out)
     }
 
-    /// One READ that must be satisfied by a single record: returns the line number and the
-    /// value tokens of the next line, `r*c` repeats expanded. Unlike [`ListReader::read`] it never
+    /// One READ of `n` values that must be satisfied by a single record: returns the line number
+    /// and the value tokens of the next line, `r*c` repeats expanded, at most `n` of them (the
+    /// rest of the record is skipped, as the READ skips it). Unlike [`ListReader::read`] it never
     /// carries on into the following line, so a short line can be reported as such by the caller.
     /// `what` names the prompt in the end-of-file error.
-    pub fn record(&mut self, what: &str) -> Result<(usize, Vec<&'a str>)> {
+    pub fn record(&mut self, n: usize, what: &str) -> Result<(usize, Vec<&'a str>)> {
         let Some(line) = self.lines.get(self.pos) else {
             return Err(FormatError::new(
                 &self.file,
@@ -216,12 +230,11 @@ impl<'a> ListReader<'a> {
         };
         self.pos += 1;
         let (vals, _slash) = split_values(line);
-        let mut out = Vec::with_capacity(vals.len());
+        let mut out = Vec::with_capacity(vals.len().min(n));
         for v in vals {
-            match split_repeat(v) {
-                Some((r, c)) => out.extend(std::iter::repeat_n(c, r)),
-                None => out.push(v),
-            }
+            // a repeat count is the file's text: only as many values as the READ takes
+            let (r, c) = split_repeat(v).unwrap_or((1, v));
+            out.extend(std::iter::repeat_n(c, r.min(n - out.len())));
         }
         Ok((self.pos, out))
     }
@@ -232,7 +245,7 @@ impl<'a> ListReader<'a> {
             &self.file,
             tok.line,
             what.to_string(),
-            format!("{:?}", tok.text),
+            found_value(tok.text),
         )
     }
 
@@ -286,6 +299,9 @@ impl<'a> ListReader<'a> {
                 "\"/\" before any value",
             ));
         };
+        if tok.text.is_empty() {
+            return Err(self.bad(tok, what));
+        }
         let s = tok.text;
         Ok(s.trim_matches(|c| c == '\'' || c == '"').to_string())
     }
@@ -348,19 +364,51 @@ mod tests {
         let text = "1,2 3\tcomment, more\n\n4\n  2*0.5 , 7 / 8\n'a b.dat' x\nlast";
         let mut r = ListReader::new("t", text);
         assert_eq!(
-            r.record("a").unwrap(),
+            r.record(9, "a").unwrap(),
             (1, vec!["1", "2", "3", "comment", "more"])
         );
-        assert_eq!(r.record("b").unwrap(), (2, vec![]));
-        assert_eq!(r.record("c").unwrap(), (3, vec!["4"]));
-        assert_eq!(r.record("d").unwrap(), (4, vec!["0.5", "0.5", "7"]));
-        assert_eq!(r.record("e").unwrap(), (5, vec!["'a b.dat'", "x"]));
-        assert_eq!(r.record("f").unwrap(), (6, vec!["last"]));
-        let e = r.record("\"g\" expects an integer").unwrap_err();
+        assert_eq!(r.record(1, "b").unwrap(), (2, vec![]));
+        assert_eq!(r.record(1, "c").unwrap(), (3, vec!["4"]));
+        assert_eq!(r.record(3, "d").unwrap(), (4, vec!["0.5", "0.5", "7"]));
+        assert_eq!(r.record(2, "e").unwrap(), (5, vec!["'a b.dat'", "x"]));
+        assert_eq!(r.record(1, "f").unwrap(), (6, vec!["last"]));
+        let e = r.record(1, "\"g\" expects an integer").unwrap_err();
         assert_eq!(
             e.to_string(),
             "t:7: \"g\" expects an integer, found end of file"
         );
+    }
+
+    #[test]
+    fn null_values_are_empty_tokens() {
+        assert_eq!(split_values("1,,2").0, vec!["1", "", "2"]);
+        assert_eq!(split_values(" , 2").0, vec!["", "2"]);
+        assert_eq!(split_values("1 , , 2 ,").0, vec!["1", "", "2"]);
+        assert_eq!(split_values("1, 2,").0, vec!["1", "2"]);
+        assert_eq!(
+            split_values("1 2 comment, more").0,
+            vec!["1", "2", "comment", "more"]
+        );
+        let mut r = ListReader::new("INDAT", "0.5,,1\n");
+        let e = r.reals::<f32>(3, "vlx, vlz expects 3 reals").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "INDAT:1: vlx, vlz expects 3 reals, found a null value (an empty item between commas)"
+        );
+        let mut r = ListReader::new("wavemaker", ",x.dat\n");
+        assert!(r.word("a file name").is_err());
+    }
+
+    #[test]
+    fn a_repeat_gives_only_the_values_the_read_takes() {
+        // a count far beyond the line's needs (it once allocated them all and aborted)
+        let mut r = ListReader::new("t", "99999999999*0.03 comment\n2*1 2*2\n");
+        assert_eq!(r.record(2, "dx,dz").unwrap(), (1, vec!["0.03", "0.03"]));
+        assert_eq!(r.reals::<f32>(3, "a, b, c").unwrap(), vec![1.0, 1.0, 2.0]);
+        let mut r = ListReader::new("paddle", "0.0 2*0\n3*1.5 comment\n");
+        assert_eq!(r.reals::<f32>(3, "t, x, u").unwrap(), vec![0.0, 0.0, 0.0]);
+        assert_eq!(r.reals::<f32>(2, "t, x").unwrap(), vec![1.5, 1.5]);
+        assert!(r.at_end());
     }
 
     #[test]

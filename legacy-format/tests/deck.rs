@@ -792,6 +792,23 @@ fn unknown_options() {
 }
 
 #[test]
+fn null_values() {
+    // `0.03,,0.03` gives dz a null value (Fortran keeps the variable as it was): it was read
+    // as dz = 0.03, and `,0.03,0.03` as dx = 0.03
+    refused_as("null_values");
+}
+
+#[test]
+fn a_huge_repeat_count_is_read_as_the_values_the_line_needs() {
+    let Some(d) = box_deck() else { return };
+    // 99999999999*0.03 once expanded into 10^11 values and aborted on the allocation
+    let (a, _) = parse_deck_answers("Case1.txt", &edit(&d, &[(18, &["99999999999*0.03 dx,dz"])]))
+        .expect("the repeat gives dx and dz");
+    let (b, _) = parse_deck_answers("Case1.txt", &d).unwrap();
+    assert_eq!(format!("{a:?}"), format!("{b:?}"));
+}
+
+#[test]
 fn limits_of_the_generator() {
     let Some(d) = box_deck() else { return };
     // at most two trapezoids

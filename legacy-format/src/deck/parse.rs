@@ -8,7 +8,7 @@
 use super::*;
 use crate::error::{FormatError, Result};
 use crate::fortran::FortranReal;
-use crate::listread::{parse_int, ListReader};
+use crate::listread::{found_value, parse_int, ListReader};
 
 /// Parses a deck's text. `file` names it in errors.
 pub fn parse_deck(file: &str, text: &str) -> Result<Case> {
@@ -138,7 +138,7 @@ impl<'a> Deck<'a> {
     /// Reads the next record for prompt `label`, which needs values of kinds `tys`.
     fn rec(&mut self, label: &'static str, tys: &[Ty]) -> Result<Rec<'a>> {
         let expects = format!("{label:?} expects {}", describe(tys));
-        let (line, toks) = self.r.record(&expects)?;
+        let (line, toks) = self.r.record(tys.len(), &expects)?;
         self.answers.push(Answer {
             label,
             line,
@@ -158,15 +158,18 @@ impl<'a> Deck<'a> {
             let ok = match ty {
                 Ty::Int => parse_int(tok).is_some(),
                 Ty::Real => f64::parse_field(tok).is_some(),
-                Ty::Name => true,
+                Ty::Name => !tok.is_empty(),
             };
             if !ok {
-                return Err(FormatError::new(
-                    self.r.file(),
-                    line,
-                    expects,
-                    format!("{tok:?}"),
-                ));
+                // a null value (`0.03,,0.03`) would leave the variable as it was: refused, with
+                // the line, since an empty item alone does not say where it is
+                let found = if tok.is_empty() {
+                    let text: Vec<&str> = self.r.line_text(line).split_whitespace().collect();
+                    format!("{} in {:?}", found_value(tok), text.join(" "))
+                } else {
+                    found_value(tok)
+                };
+                return Err(FormatError::new(self.r.file(), line, expects, found));
             }
             // a real beyond single precision (1e300) would become infinite in the REAL
             // variables and in INDAT, which no run can read back

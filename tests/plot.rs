@@ -334,3 +334,77 @@ fn non_finite_vorticity_is_left_out_with_a_warning_on_the_vort_file() {
         common::warnings(&o)
     );
 }
+
+/// `--series` on a DT with a line of garbage in the middle, or a last line cut short, is
+/// refused at that line, as ENERGY is (both were left out without a word); a line of NaN (a
+/// run that went unstable) is left out with a warning naming it.
+#[test]
+fn series_refuses_a_dt_line_that_is_not_four_reals() {
+    let root = run_dir().parent().unwrap().join("bad-dt");
+    let _ = std::fs::remove_dir_all(&root);
+    std::fs::create_dir_all(&root).unwrap();
+    for f in ["INDAT", "ENERGY"] {
+        std::fs::copy(run_dir().join(f), root.join(f)).unwrap();
+    }
+    let dt = std::fs::read_to_string(run_dir().join("DT")).unwrap();
+    let lines: Vec<&str> = dt.lines().collect();
+    assert!(lines.len() >= 4, "{dt}");
+    let out = root.join("plots");
+    let series = || {
+        sphysics(&[
+            "plot",
+            root.to_str().unwrap(),
+            "--series",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    let p = root.join("DT");
+    // garbage in the middle
+    let mut edited = lines.clone();
+    edited[2] = "garbage here";
+    std::fs::write(&p, edited.join("\n") + "\n").unwrap();
+    let o = series();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(
+        err.trim_end(),
+        format!(
+            "sphysics: {}:3: a DT line `time dt_1 dt_2 dt_new` (4 reals), found \"garbage here\"",
+            p.display()
+        )
+    );
+    assert!(!out.join("DT.png").exists());
+    // the last line cut in its third number
+    let last = lines[lines.len() - 1];
+    let cut = &last[..last.len() - 30];
+    let text = lines[..lines.len() - 1].join("\n") + "\n" + cut;
+    std::fs::write(&p, text).unwrap();
+    let o = series();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.trim_end().ends_with(&format!(
+            "DT:{}: a DT line `time dt_1 dt_2 dt_new` (4 reals), found {:?}",
+            lines.len(),
+            cut.trim()
+        )),
+        "{err}"
+    );
+    assert_eq!(err.lines().count(), 1, "{err}");
+    // a line of NaN: left out, with one warning
+    let mut edited = lines.clone();
+    let nan = "   2.00000000E-02              NaN              NaN              NaN";
+    edited[2] = nan;
+    std::fs::write(&p, edited.join("\n") + "\n").unwrap();
+    let o = series();
+    ok(&o, "plot --series");
+    assert_eq!(
+        common::warnings(&o),
+        [format!(
+            "sphysics: warning: {}:3: 1 line(s) with a non-finite value (the first here): left out of the picture",
+            p.display()
+        )]
+    );
+    assert_eq!(png_size(&out.join("DT.png")), (1280, 720));
+}

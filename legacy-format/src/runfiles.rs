@@ -37,6 +37,37 @@ pub fn dt_rows(text: &str) -> Vec<[f32; 4]> {
         .collect()
 }
 
+/// DT's data lines with their 1-based line numbers, for a reader that shows every line (a plot
+/// of DT): unlike [`dt_rows`], a line that is neither blank, the header nor four reals (a line
+/// of garbage, a last line cut short) is an error at its line. Non-finite values (`NaN`, as a run
+/// that went unstable writes them) are read as such.
+pub fn dt_rows_checked(
+    file: &str,
+    text: &str,
+) -> Result<Vec<(usize, [f32; 4])>, crate::error::FormatError> {
+    let mut rows = Vec::new();
+    for (n, l) in text.lines().enumerate() {
+        let t = l.trim();
+        if t.is_empty() || t == "time dt1 dt2 dt_new" {
+            continue;
+        }
+        let v: Vec<f32> = l
+            .split_whitespace()
+            .map_while(f32::parse_field_or_non_finite)
+            .collect();
+        if v.len() != 4 || l.split_whitespace().count() != 4 {
+            return Err(crate::error::FormatError::new(
+                file,
+                n + 1,
+                "a DT line `time dt_1 dt_2 dt_new` (4 reals)",
+                format!("{t:?}"),
+            ));
+        }
+        rows.push((n + 1, [v[0], v[1], v[2], v[3]]));
+    }
+    Ok(rows)
+}
+
 /// One ENERGY record, `(7e16.8)`: time, Ek, Ep, TE of the fluid, then of the boundary.
 pub fn energy_record(v: &[f32; 7]) -> String {
     let mut s = String::with_capacity(113);
@@ -214,6 +245,29 @@ mod tests {
             energy_record(&[0.0, 0.0, 0.19237682E+05, 0.0, 0.0, 0.46939346E+04, 0.0]),
             "  0.00000000E+00  0.00000000E+00  0.19237682E+05  0.00000000E+00  0.00000000E+00  0.46939346E+04  0.00000000E+00\n"
         );
+    }
+
+    #[test]
+    fn dt_lines_checked() {
+        let dt = " time dt1 dt2 dt_new\n   2.0E-02   2.0E-02   8.4E-04   1.6E-04\n\n   4.0E-02   NaN   NaN   NaN\n";
+        let r = dt_rows_checked("DT", dt).unwrap();
+        assert_eq!(r.len(), 2);
+        assert_eq!(r[0], (2, [2.0E-02, 2.0E-02, 8.4E-04, 1.6E-04]));
+        assert_eq!(r[1].0, 4);
+        assert!(r[1].1[1].is_nan());
+        // a line of garbage in the middle, and a last line cut in a number, were left out
+        let bad = " time dt1 dt2 dt_new\n   2.0E-02   2.0E-02   8.4E-04   1.6E-04\ngarbage\n";
+        assert_eq!(
+            dt_rows_checked("run/DT", bad).unwrap_err().to_string(),
+            "run/DT:3: a DT line `time dt_1 dt_2 dt_new` (4 reals), found \"garbage\""
+        );
+        let cut = " time dt1 dt2 dt_new\n   2.0E-02   2.0E-02   8.4E-04   1.6E-04\n   4.0E-02   2.0E-02   8.4E-0";
+        assert_eq!(
+            dt_rows_checked("DT", cut).unwrap_err().to_string(),
+            "DT:3: a DT line `time dt_1 dt_2 dt_new` (4 reals), found \"4.0E-02   2.0E-02   8.4E-0\""
+        );
+        let five = " 1 2 3 4 5\n";
+        assert!(dt_rows_checked("DT", five).is_err());
     }
 
     #[test]

@@ -11,7 +11,7 @@
 //! name, then renamed into place.
 
 use super::run_folder::{
-    dt_rows, warn_non_finite, warn_non_finite_values, Frame, RunFolder, KIND_FIXED, KIND_FLOATING,
+    warn_non_finite, warn_non_finite_values, Frame, RunFolder, KIND_FIXED, KIND_FLOATING,
     KIND_FLUID, KIND_MOVING,
 };
 use crate::analysis::run::WallBox;
@@ -766,7 +766,23 @@ pub fn dt_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
     let p = dir.join("DT");
     let text =
         legacy_format::read_text(&p).with_context(|| format!("{}: cannot read", p.display()))?;
-    let rows = dt_rows(&text);
+    let rows = legacy_format::runfiles::dt_rows_checked(&p.display().to_string(), &text)?;
+    // a run that went unstable writes NaN: those lines are left out, with a word
+    if let Some((n, _)) = rows.iter().find(|(_, r)| !r.iter().all(|v| v.is_finite())) {
+        let bad = rows
+            .iter()
+            .filter(|(_, r)| !r.iter().all(|v| v.is_finite()));
+        eprintln!(
+            "sphysics: warning: {}:{n}: {} line(s) with a non-finite value (the first here): left out of the picture",
+            p.display(),
+            bad.count()
+        );
+    }
+    let rows: Vec<[f32; 4]> = rows
+        .into_iter()
+        .map(|(_, r)| r)
+        .filter(|r| r.iter().all(|v| v.is_finite()))
+        .collect();
     if rows.is_empty() {
         bail!(
             "{}: no line `time dt_1 dt_2 dt_new` (the run writes one per output)",

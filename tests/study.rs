@@ -694,3 +694,58 @@ fn a_varied_engine_is_one_column_of_results() {
         assert!(rows.iter().all(|r| r.len() == head.len()), "{plan}");
     }
 }
+
+/// `--collect` with a plan none of whose runs has a result in the folder (a folder of another
+/// plan, or a cluster study before any run finished) is refused on one line and leaves the
+/// folder's results.csv and summary as they were (it wrote an empty table over them); runs of
+/// other values among results of the plan's are a warning that says so.
+#[test]
+fn collect_with_another_plan_keeps_the_folder_results() {
+    let d = setup("collect-other");
+    std::fs::write(
+        d.join("a.toml"),
+        "deck = \"dambreak_tiny.txt\"\n[vary]\nalpha = [0.1, 0.2]\n",
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("b.toml"),
+        "deck = \"dambreak_tiny.txt\"\n[vary]\nalpha = [0.3, 0.4]\n",
+    )
+    .unwrap();
+    sphysics(&d, &["study", "a.toml", "--out", "out"]);
+    let results = std::fs::read(d.join("out/results.csv")).unwrap();
+    let summary = std::fs::read(d.join("out/summary.txt")).unwrap();
+    let o = common::sphysics(&d, ["study", "b.toml", "--out", "out", "--collect"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert_eq!(
+        err.trim_end(),
+        "sphysics: out: a result of a run of b.toml to collect, found none (run(s) 1, 2 hold results of other values than the plan's: a folder of another plan?); nothing written"
+    );
+    assert_eq!(std::fs::read(d.join("out/results.csv")).unwrap(), results);
+    assert_eq!(std::fs::read(d.join("out/summary.txt")).unwrap(), summary);
+    // a plan with one run in common: collected, with a warning on the other
+    std::fs::write(
+        d.join("c.toml"),
+        "deck = \"dambreak_tiny.txt\"\n[vary]\nalpha = [0.1, 0.3]\n",
+    )
+    .unwrap();
+    let o = common::sphysics(&d, ["study", "c.toml", "--out", "out", "--collect"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(
+        common::warnings(&o),
+        ["sphysics: warning: out: run(s) 2 hold results of other values than the plan's (the plan changed since they ran?): left out"]
+    );
+    let (_, rows) = read_csv(&d.join("out/results.csv"));
+    assert_eq!(rows.len(), 1, "{rows:?}");
+    // a fresh folder of a cluster study before any run finished
+    std::fs::create_dir_all(d.join("empty")).unwrap();
+    let o = common::sphysics(&d, ["study", "a.toml", "--out", "empty", "--collect"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("found none (no run has finished yet)"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_dir(d.join("empty")).unwrap().count(), 0);
+}

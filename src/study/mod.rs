@@ -99,7 +99,7 @@ pub fn study(plan_path: &Path, opts: &StudyOptions) -> anyhow::Result<()> {
 
 /// The CSV, charts and summary from the run folders.
 fn collect(plan: &plan::Plan, out: &Path, target: Option<f64>) -> anyhow::Result<()> {
-    let mut rows = results::gather(plan, out);
+    let mut rows = results::gather(plan, out)?;
     score::score_all(plan, out, &mut rows)?;
     results::write_csv(plan, &rows, &out.join("results.csv"))?;
     let label = score::error_label(plan);

@@ -4,7 +4,7 @@
 use super::plan::{Plan, Target};
 use super::runner::{self, Record};
 use super::score::Scores;
-use anyhow::Context;
+use anyhow::{bail, Context};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -32,10 +32,13 @@ impl Row {
     }
 }
 
-/// Reads every run's record (warning about the runs that have none yet) and sets the flags.
-pub fn gather(plan: &Plan, out: &Path) -> Vec<Row> {
+/// Reads every run's record (warning about the runs that have none yet, and those whose record
+/// is of other values or another engine) and sets the flags. When no run of the plan has a
+/// record, nothing is gathered: an error (the files of an earlier collect stay as they were).
+pub fn gather(plan: &Plan, out: &Path) -> anyhow::Result<Vec<Row>> {
     let mut rows = Vec::new();
     let mut missing = Vec::new();
+    let mut other = Vec::new();
     for spec in &plan.runs {
         match runner::finished(out, spec) {
             Some(rec) => rows.push(Row {
@@ -43,8 +46,27 @@ pub fn gather(plan: &Plan, out: &Path) -> Vec<Row> {
                 flag: String::new(),
                 scores: Scores::default(),
             }),
+            None if runner::recorded(out, spec.index).is_some() => {
+                other.push(spec.index.to_string())
+            }
             None => missing.push(spec.index.to_string()),
         }
+    }
+    let other_text = format!(
+        "run(s) {} hold results of other values than the plan's",
+        other.join(", ")
+    );
+    if rows.is_empty() {
+        let why = if other.is_empty() {
+            "no run has finished yet".to_string()
+        } else {
+            format!("{other_text}: a folder of another plan?")
+        };
+        bail!(
+            "{}: a result of a run of {} to collect, found none ({why}); nothing written",
+            out.display(),
+            plan.path.display()
+        );
     }
     if !missing.is_empty() {
         eprintln!(
@@ -53,8 +75,14 @@ pub fn gather(plan: &Plan, out: &Path) -> Vec<Row> {
             missing.join(", ")
         );
     }
+    if !other.is_empty() {
+        eprintln!(
+            "sphysics: warning: {}: {other_text} (the plan changed since they ran?): left out",
+            out.display()
+        );
+    }
     flag_crawlers(plan, &mut rows);
-    rows
+    Ok(rows)
 }
 
 /// Steps per simulated second.

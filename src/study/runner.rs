@@ -69,9 +69,13 @@ pub fn run_dir(out: &Path, k: usize) -> PathBuf {
 /// Reads run `k`'s record if it has finished and is the same run as the plan's (same values
 /// and engine).
 pub fn finished(out: &Path, spec: &RunSpec) -> Option<Record> {
-    let text = std::fs::read_to_string(run_dir(out, spec.index).join(RECORD)).ok()?;
-    let r: Record = toml::from_str(&text).ok()?;
-    (r.values == spec.values && r.engine == spec.engine).then_some(r)
+    recorded(out, spec.index).filter(|r| r.values == spec.values && r.engine == spec.engine)
+}
+
+/// Run `k`'s record, whatever values it was run with.
+pub fn recorded(out: &Path, k: usize) -> Option<Record> {
+    let text = std::fs::read_to_string(run_dir(out, k).join(RECORD)).ok()?;
+    toml::from_str(&text).ok()
 }
 
 /// Options of a local run of the plan.

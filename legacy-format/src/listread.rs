@@ -321,6 +321,13 @@ pub fn split_repeat(tok: &str) -> Option<(usize, &str)> {
     (r > 0).then_some((r, c))
 }
 
+/// How many values the value tokens `toks` of a record give: a repeat `r*c` counts `r`.
+pub fn count_values(toks: &[&str]) -> usize {
+    toks.iter()
+        .map(|t| split_repeat(t).map_or(1, |(r, _)| r))
+        .fold(0, usize::saturating_add)
+}
+
 /// A Fortran integer literal (optional sign, digits).
 pub fn parse_int(s: &str) -> Option<i32> {
     let d = s.strip_prefix(['+', '-']).unwrap_or(s);
@@ -419,6 +426,12 @@ mod tests {
         assert_eq!(split_repeat("0*1"), None);
         assert_eq!(split_repeat("a*1"), None);
         assert_eq!(split_repeat("'2*x'"), None);
+        assert_eq!(count_values(&["2*0.01", "x"]), 3);
+        assert_eq!(count_values(&["99999999999999999999*1"]), 1);
+        assert_eq!(
+            count_values(&[&format!("{}*1", usize::MAX), "2*0"]),
+            usize::MAX
+        );
     }
 
     #[test]

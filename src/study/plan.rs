@@ -6,7 +6,7 @@
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{parse_deck_answers, parse_deck_lines, Answer, Case};
-use legacy_format::listread::split_values;
+use legacy_format::listread::{count_values, split_values};
 use legacy_format::FormatError;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -479,7 +479,13 @@ pub fn replace_answer(text: &str, a: &Answer, value: &str) -> String {
         }
         let body = line.trim_end_matches(['\n', '\r']);
         let (toks, _) = split_values(body);
-        let rest = match toks.get(a.values.saturating_sub(1)) {
+        // the token that completes the answer's values (a repeat `2*0.01` gives two)
+        let mut given = 0usize;
+        let last = toks.iter().find(|t| {
+            given = given.saturating_add(count_values(&[**t]));
+            given >= a.values
+        });
+        let rest = match last {
             Some(t) => {
                 let end = t.as_ptr() as usize - body.as_ptr() as usize + t.len();
                 &body[end..]
@@ -502,7 +508,7 @@ pub fn replace_answer(text: &str, a: &Answer, value: &str) -> String {
 
 /// A value `s` of `[vary]` key `key` gives answer `a` at least the values its deck line takes.
 fn check_count(loc: &str, key: &str, a: &Answer, s: &str) -> anyhow::Result<()> {
-    if split_values(s).0.len() < a.values {
+    if count_values(&split_values(s).0) < a.values {
         bail!(
             "{loc}: [vary] {key:?} answers {:?} (deck line {}), which takes {} value(s), found {s:?}",
             a.label,
@@ -969,6 +975,21 @@ mod tests {
             replace_answer("0.2\n", &Answer { values: 1, ..sp }, "2.5"),
             "2.5\n"
         );
+        // a repeat on the base deck's line gives both values: the comment stays whole (its
+        // first word was taken for dz)
+        assert_eq!(
+            replace_answer("2*0.01  particle spacing\n", &sp, "0.005,0.005"),
+            "0.005,0.005  particle spacing\n"
+        );
+    }
+
+    #[test]
+    fn a_repeat_in_a_varied_value_counts_its_values() {
+        let a = answers();
+        let sp = resolve("dx, dz", &a).unwrap();
+        // the deck reads 2*0.01 as dx = dz = 0.01; the plan refused it as one value
+        check_count("plan.toml:3", "dx, dz", &sp, "2*0.01").unwrap();
+        assert!(check_count("plan.toml:3", "dx, dz", &sp, "0.01").is_err());
     }
 
     #[test]

@@ -408,3 +408,32 @@ fn series_refuses_a_dt_line_that_is_not_four_reals() {
     );
     assert_eq!(png_size(&out.join("DT.png")), (1280, 720));
 }
+
+/// An ENERGY record holding gfortran's `NaN` (a run that went unstable) is left out of the
+/// picture with a warning naming its line, as DT's and the PART files' are (it refused the
+/// whole file).
+#[test]
+fn series_leaves_out_an_energy_record_of_nan_with_a_warning() {
+    let root = run_dir().parent().unwrap().join("nan-energy");
+    let _ = std::fs::remove_dir_all(&root);
+    std::fs::create_dir_all(&root).unwrap();
+    for f in ["INDAT", "DT"] {
+        std::fs::copy(run_dir().join(f), root.join(f)).unwrap();
+    }
+    let energy = std::fs::read_to_string(run_dir().join("ENERGY")).unwrap();
+    let mut lines: Vec<String> = energy.lines().map(String::from).collect();
+    assert!(lines.len() >= 3, "{energy}");
+    lines[2].replace_range(16..32, &format!("{:>16}", "NaN"));
+    let p = root.join("ENERGY");
+    std::fs::write(&p, lines.join("\n") + "\n").unwrap();
+    let o = sphysics(&["plot", root.to_str().unwrap(), "--series"]);
+    ok(&o, "plot --series");
+    assert_eq!(
+        common::warnings(&o),
+        [format!(
+            "sphysics: warning: {}:3: 1 record(s) with a non-finite value (the first here): left out of the picture",
+            p.display()
+        )]
+    );
+    assert_eq!(png_size(&root.join("plots/ENERGY.png")), (1280, 720));
+}

@@ -17,6 +17,7 @@ use super::run_folder::{
 use crate::analysis::run::WallBox;
 use crate::chart::{self, FONT};
 use anyhow::{anyhow, bail, Context};
+use legacy_format::fortran::FortranReal;
 use legacy_format::part::{NonFinite, PartRecord};
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::Shift;
@@ -662,22 +663,45 @@ fn energy_rows(path: &Path) -> anyhow::Result<Vec<[f64; 7]>> {
         let mut r = [0.0f64; 7];
         for (k, v) in r.iter_mut().enumerate() {
             let f = l.get(16 * k..(16 * k + 16).min(l.len())).unwrap_or("");
-            *v = legacy_format::listread::parse_real_f64_text(f.trim())
-                .and_then(|t| t.parse::<f64>().ok())
-                .ok_or_else(|| {
-                    anyhow!(
-                        "{}:{}: 7 reals (7E16.8), field {} is {:?}",
-                        path.display(),
-                        n + 1,
-                        k + 1,
-                        f
-                    )
-                })?;
+            // gfortran's NaN and Infinity (a run that went unstable) are read as such
+            *v = f64::parse_field_or_non_finite(f.trim()).ok_or_else(|| {
+                anyhow!(
+                    "{}:{}: 7 reals (7E16.8), field {} is {:?}",
+                    path.display(),
+                    n + 1,
+                    k + 1,
+                    f
+                )
+            })?;
         }
-        rows.push(r);
+        rows.push((n + 1, r));
     }
     if rows.is_empty() {
         bail!("{}: no ENERGY record", path.display());
+    }
+    // the records with a non-finite value are left out, with a word (as DT's lines are)
+    let bad: Vec<usize> = rows
+        .iter()
+        .filter(|(_, r)| !r.iter().all(|v| v.is_finite()))
+        .map(|(n, _)| *n)
+        .collect();
+    if let Some(n) = bad.first() {
+        eprintln!(
+            "sphysics: warning: {}:{n}: {} record(s) with a non-finite value (the first here): left out of the picture",
+            path.display(),
+            bad.len()
+        );
+    }
+    let rows: Vec<[f64; 7]> = rows
+        .into_iter()
+        .map(|(_, r)| r)
+        .filter(|r| r.iter().all(|v| v.is_finite()))
+        .collect();
+    if rows.is_empty() {
+        bail!(
+            "{}: a record without NaN or Infinity, found none",
+            path.display()
+        );
     }
     Ok(rows)
 }

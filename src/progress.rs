@@ -79,9 +79,19 @@ impl Progress {
 
     fn line(&self, itime: u64, time: f64, now: Instant) -> String {
         let el = now.duration_since(self.start).as_secs_f64().max(1e-9);
-        let sps = (itime.saturating_sub(self.steps0)) as f64 / el;
-        let span = (self.tmax - self.t0).max(1e-30);
-        let frac = ((time - self.t0) / span).clamp(0.0, 1.0);
+        // no step run yet (a resume or restart at or past tmax runs none): no rate, and the
+        // run is as far as it goes
+        let steps = if self.last.is_some() {
+            itime.saturating_sub(self.steps0)
+        } else {
+            0
+        };
+        let sps = steps as f64 / el;
+        let frac = if self.tmax > self.t0 {
+            ((time - self.t0) / (self.tmax - self.t0)).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
         let eta = if frac > 0.0 {
             el * (1.0 - frac) / frac
         } else {
@@ -155,5 +165,16 @@ mod tests {
         assert!(l.contains("50.0%"), "{l}");
         assert!(l.contains("t = 1.0000 / 2.0000 s"), "{l}");
         assert!(l.contains("ETA 10s"), "{l}");
+    }
+
+    #[test]
+    fn a_run_that_starts_past_tmax_is_done_at_no_rate() {
+        // --resume from a checkpoint at step 473, t = 0.0803, with tmax lowered to 0.05: it said
+        // 0.0% and 1351428571 steps/s
+        let mut p = Progress::new(0.0803, 0.05);
+        p.tty = false;
+        let l = p.line(473, 0.0803, p.start + Duration::from_nanos(350));
+        assert!(l.starts_with("sphysics: 100.0%"), "{l}");
+        assert!(l.contains("step 473  0 steps/s"), "{l}");
     }
 }

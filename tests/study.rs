@@ -749,3 +749,16 @@ fn collect_with_another_plan_keeps_the_folder_results() {
     );
     assert_eq!(std::fs::read_dir(d.join("empty")).unwrap().count(), 0);
 }
+
+/// A [score] time given twice (`[0.01, 1e-2]`) made two columns of one name in results.csv and
+/// counted twice in the mean error: refused at the plan's [score] line.
+#[test]
+fn a_scored_time_given_twice_is_refused() {
+    let d = setup("twice");
+    plan_refused(
+        &d,
+        "deck = \"dambreak_tiny.txt\"\n[vary]\nkernel = [5]\n[score]\nsurface = \"finest\"\ntimes = [0.01, 0.02, 1e-2]\n",
+        "sphysics: plan.toml:4: [score] expects distinct times",
+        "found 0.01 twice",
+    );
+}

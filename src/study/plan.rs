@@ -60,6 +60,13 @@ impl ScoreFile {
         if let Some(t) = self.times.iter().find(|t| !t.is_finite() || **t < 0.0) {
             bail!("{loc}: [score] expects times >= 0 (s), found {t}");
         }
+        // a time given twice would be two columns of one name in results.csv, counted twice
+        // in the mean error
+        for (k, t) in self.times.iter().enumerate() {
+            if self.times[..k].contains(t) {
+                bail!("{loc}: [score] expects distinct times, found {t} twice");
+            }
+        }
         match (self.scale, &reference) {
             (Some(a), _) if !(a.is_finite() && a > 0.0) => {
                 bail!("{loc}: [score] expects scale = a > 0 (the column width, m), found {a}")

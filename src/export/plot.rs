@@ -11,12 +11,13 @@
 //! name, then renamed into place.
 
 use super::run_folder::{
-    dt_rows, warn_non_finite, warn_non_finite_values, Frame, RunFolder, KIND_FIXED, KIND_FLOATING,
+    warn_non_finite, warn_non_finite_values, Frame, RunFolder, KIND_FIXED, KIND_FLOATING,
     KIND_FLUID, KIND_MOVING,
 };
 use crate::analysis::run::WallBox;
 use crate::chart::{self, FONT};
 use anyhow::{anyhow, bail, Context};
+use legacy_format::fortran::FortranReal;
 use legacy_format::part::{NonFinite, PartRecord};
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::Shift;
@@ -662,22 +663,45 @@ fn energy_rows(path: &Path) -> anyhow::Result<Vec<[f64; 7]>> {
         let mut r = [0.0f64; 7];
         for (k, v) in r.iter_mut().enumerate() {
             let f = l.get(16 * k..(16 * k + 16).min(l.len())).unwrap_or("");
-            *v = legacy_format::listread::parse_real_f64_text(f.trim())
-                .and_then(|t| t.parse::<f64>().ok())
-                .ok_or_else(|| {
-                    anyhow!(
-                        "{}:{}: 7 reals (7E16.8), field {} is {:?}",
-                        path.display(),
-                        n + 1,
-                        k + 1,
-                        f
-                    )
-                })?;
+            // gfortran's NaN and Infinity (a run that went unstable) are read as such
+            *v = f64::parse_field_or_non_finite(f.trim()).ok_or_else(|| {
+                anyhow!(
+                    "{}:{}: 7 reals (7E16.8), field {} is {:?}",
+                    path.display(),
+                    n + 1,
+                    k + 1,
+                    f
+                )
+            })?;
         }
-        rows.push(r);
+        rows.push((n + 1, r));
     }
     if rows.is_empty() {
         bail!("{}: no ENERGY record", path.display());
+    }
+    // the records with a non-finite value are left out, with a word (as DT's lines are)
+    let bad: Vec<usize> = rows
+        .iter()
+        .filter(|(_, r)| !r.iter().all(|v| v.is_finite()))
+        .map(|(n, _)| *n)
+        .collect();
+    if let Some(n) = bad.first() {
+        eprintln!(
+            "sphysics: warning: {}:{n}: {} record(s) with a non-finite value (the first here): left out of the picture",
+            path.display(),
+            bad.len()
+        );
+    }
+    let rows: Vec<[f64; 7]> = rows
+        .into_iter()
+        .map(|(_, r)| r)
+        .filter(|r| r.iter().all(|v| v.is_finite()))
+        .collect();
+    if rows.is_empty() {
+        bail!(
+            "{}: a record without NaN or Infinity, found none",
+            path.display()
+        );
     }
     Ok(rows)
 }
@@ -766,7 +790,23 @@ pub fn dt_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
     let p = dir.join("DT");
     let text =
         legacy_format::read_text(&p).with_context(|| format!("{}: cannot read", p.display()))?;
-    let rows = dt_rows(&text);
+    let rows = legacy_format::runfiles::dt_rows_checked(&p.display().to_string(), &text)?;
+    // a run that went unstable writes NaN: those lines are left out, with a word
+    if let Some((n, _)) = rows.iter().find(|(_, r)| !r.iter().all(|v| v.is_finite())) {
+        let bad = rows
+            .iter()
+            .filter(|(_, r)| !r.iter().all(|v| v.is_finite()));
+        eprintln!(
+            "sphysics: warning: {}:{n}: {} line(s) with a non-finite value (the first here): left out of the picture",
+            p.display(),
+            bad.count()
+        );
+    }
+    let rows: Vec<[f32; 4]> = rows
+        .into_iter()
+        .map(|(_, r)| r)
+        .filter(|r| r.iter().all(|v| v.is_finite()))
+        .collect();
     if rows.is_empty() {
         bail!(
             "{}: no line `time dt_1 dt_2 dt_new` (the run writes one per output)",

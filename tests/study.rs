@@ -423,6 +423,12 @@ fn a_sub_table_a_wrong_type_and_a_bad_reference_name_the_plan_line() {
         "sphysics: plan.toml:3: front: invalid type: map",
         "expected a string",
     );
+    plan_refused(
+        &d,
+        &format!("{deck}[vary]\n\"engine + kernel\" = [[\"fast\", 5]]\n"),
+        "sphysics: plan.toml:3: [vary] \"engine + kernel\" joins deck answers, and engine is not one",
+        "vary it by a key of its own",
+    );
     std::fs::write(d.join("r.csv"), "a,b\n1,2\n").unwrap();
     plan_refused(
         &d,

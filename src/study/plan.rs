@@ -643,6 +643,12 @@ impl Plan {
                     ),
                 }
             }
+            // the engine is no deck answer: it is varied by a key of its own
+            if names.len() > 1 && names.contains(&"engine") {
+                bail!(
+                    "{loc}: [vary] {key:?} joins deck answers, and engine is not one: vary it by a key of its own (engine = [\"parity\", \"fast\"])"
+                );
+            }
             let target = if names.len() > 1 {
                 let mut all = Vec::new();
                 for (k, name) in names.iter().enumerate() {

@@ -193,6 +193,13 @@ fn bad_requests_are_one_line() {
         (vec!["plot", d, "--frame", "99"], 1, "PART_0099: not found"),
         (vec!["plot", d], 2, "--frame"),
         (vec!["plot", d, "--series", "--size", "10x10"], 2, "pixels"),
+        // a leading minus reaches the value's own check (clap took it for an option)
+        (
+            vec!["plot", d, "--series", "--size", "-5x10"],
+            2,
+            "expected WIDTHxHEIGHT in pixels",
+        ),
+        (vec!["plot", d, "--frame", "-1"], 2, "-1 is not in 0..="),
         (
             vec!["plot", d, "--frame", "1", "--field", "colour"],
             2,

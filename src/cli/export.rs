@@ -42,7 +42,12 @@ pub struct PlotArgs {
     /// The run's folder [default: the current folder]
     pub dir: Option<PathBuf>,
     /// Picture of output N: PART_N (0 is IPART)
-    #[arg(long, value_name = "N", conflicts_with = "all")]
+    #[arg(
+        long,
+        value_name = "N",
+        conflicts_with = "all",
+        allow_hyphen_values = true
+    )]
     pub frame: Option<u32>,
     /// Pictures of every particle file (IPART, each PART_nnnn, EPART)
     #[arg(long)]
@@ -54,7 +59,7 @@ pub struct PlotArgs {
     #[arg(long)]
     pub series: bool,
     /// Picture size in pixels, WIDTHxHEIGHT
-    #[arg(long, value_name = "WxH", default_value = "1280x720", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1280x720", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: (u32, u32),
     /// Folder for the pictures [default: DIR/plots]
     #[arg(long, value_name = "FOLDER")]

@@ -680,23 +680,7 @@ fn energy_rows(path: &Path) -> anyhow::Result<Vec<[f64; 7]>> {
         bail!("{}: no ENERGY record", path.display());
     }
     // the records with a non-finite value are left out, with a word (as DT's lines are)
-    let bad: Vec<usize> = rows
-        .iter()
-        .filter(|(_, r)| !r.iter().all(|v| v.is_finite()))
-        .map(|(n, _)| *n)
-        .collect();
-    if let Some(n) = bad.first() {
-        eprintln!(
-            "sphysics: warning: {}:{n}: {} record(s) with a non-finite value (the first here): left out of the picture",
-            path.display(),
-            bad.len()
-        );
-    }
-    let rows: Vec<[f64; 7]> = rows
-        .into_iter()
-        .map(|(_, r)| r)
-        .filter(|r| r.iter().all(|v| v.is_finite()))
-        .collect();
+    let rows = finite_rows(path, rows, "record");
     if rows.is_empty() {
         bail!(
             "{}: a record without NaN or Infinity, found none",
@@ -704,6 +688,33 @@ fn energy_rows(path: &Path) -> anyhow::Result<Vec<[f64; 7]>> {
         );
     }
     Ok(rows)
+}
+
+/// The rows (line number, values) of a series file without those holding NaN or Infinity (a
+/// run that went unstable writes them), with one warning naming the first such line and how
+/// many `what`s were left out.
+fn finite_rows<T: Copy + Into<f64>, const N: usize>(
+    file: &Path,
+    rows: Vec<(usize, [T; N])>,
+    what: &str,
+) -> Vec<[T; N]> {
+    let finite = |r: &[T; N]| r.iter().all(|&v| v.into().is_finite());
+    let bad: Vec<usize> = rows
+        .iter()
+        .filter(|(_, r)| !finite(r))
+        .map(|(n, _)| *n)
+        .collect();
+    if let Some(n) = bad.first() {
+        eprintln!(
+            "sphysics: warning: {}:{n}: {} {what}(s) with a non-finite value (the first here): left out of the picture",
+            file.display(),
+            bad.len()
+        );
+    }
+    rows.into_iter()
+        .map(|(_, r)| r)
+        .filter(|r| finite(r))
+        .collect()
 }
 
 /// ENERGY as a PNG: above, the kinetic, potential and total energy of the fluid; below, their
@@ -792,21 +803,7 @@ pub fn dt_png(dir: &Path, size: Size, out: &Path) -> anyhow::Result<()> {
         legacy_format::read_text(&p).with_context(|| format!("{}: cannot read", p.display()))?;
     let rows = legacy_format::runfiles::dt_rows_checked(&p.display().to_string(), &text)?;
     // a run that went unstable writes NaN: those lines are left out, with a word
-    if let Some((n, _)) = rows.iter().find(|(_, r)| !r.iter().all(|v| v.is_finite())) {
-        let bad = rows
-            .iter()
-            .filter(|(_, r)| !r.iter().all(|v| v.is_finite()));
-        eprintln!(
-            "sphysics: warning: {}:{n}: {} line(s) with a non-finite value (the first here): left out of the picture",
-            p.display(),
-            bad.count()
-        );
-    }
-    let rows: Vec<[f32; 4]> = rows
-        .into_iter()
-        .map(|(_, r)| r)
-        .filter(|r| r.iter().all(|v| v.is_finite()))
-        .collect();
+    let rows = finite_rows(&p, rows, "line");
     if rows.is_empty() {
         bail!(
             "{}: no line `time dt_1 dt_2 dt_new` (the run writes one per output)",

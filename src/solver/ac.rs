@@ -7,7 +7,7 @@
 use super::boundary::{BoundaryTreatment, FbBodies, FbSweep, FrictionTerm, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
-use super::par::PAR_MIN;
+use super::par::{on_threads, thread_block_len, PAR_MIN};
 use super::particles::{pair_mut, Acc, Cons, Corr, Particle, Rates};
 use super::real::Real;
 use super::riemann::RiemannConsts;
@@ -925,12 +925,11 @@ pub fn ac_begin<K: Real>(
     nstart: usize,
     vort: bool,
 ) {
-    // one pass on all threads: element-wise, the same bytes as the Fortran's two loops
-    p.par_iter_mut()
-        .zip(acc.par_iter_mut())
-        .enumerate()
-        .with_min_len(PAR_MIN)
-        .for_each(|(i, (q, a))| {
+    // one pass on all threads, each on its own block (`on_threads`): element-wise, the same
+    // bytes as the Fortran's two loops
+    let len = thread_block_len(p.len());
+    on_threads(p.chunks_mut(len).zip(acc.chunks_mut(len)), |k, (p, acc)| {
+        for (i, (q, a)) in (k * len..).zip(p.iter_mut().zip(acc)) {
             let fluid = i >= nstart;
             if fluid || (nbfm..nb).contains(&i) {
                 q.pr = q.p / (q.rho * q.rho);
@@ -941,7 +940,8 @@ pub fn ac_begin<K: Real>(
                 a.curl_a = 0.0;
                 a.curl_b = 0.0;
             }
-        });
+        }
+    });
     // empty in the fast engine
     for k in corr.iter_mut().skip(nstart) {
         k.begin_sweep();

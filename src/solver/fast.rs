@@ -38,7 +38,7 @@ use super::ac::{
 use super::boundary::{pair_sums, prelude_of, FluidPair};
 use super::config::line;
 use super::kernels::{Kernel, KernelConsts};
-use super::par::PAR_MIN;
+use super::par::{on_threads, thread_block_len, PAR_MIN};
 use super::particles::{Acc, Particle, Rates};
 use super::real::Real;
 use super::viscosity::Viscosity;
@@ -614,14 +614,15 @@ impl FastEngine {
         let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
         debug_assert!(acc.len() == p.len() && rates.len() == p.len());
         // back into the run's order, and `ac_end`'s rates from them, in one pass on all
-        // threads (`cell` now holds the sorted positions; an inactive particle keeps the
-        // sums `ac_begin` cleared)
-        acc.par_iter_mut()
-            .zip(rates.par_iter_mut())
-            .zip(&self.cell)
-            .enumerate()
-            .with_min_len(PAR_MIN)
-            .for_each(|(i, ((a, r), &s))| {
+        // threads, each on its own block (`on_threads`; `cell` now holds the sorted
+        // positions; an inactive particle keeps the sums `ac_begin` cleared)
+        let len = thread_block_len(acc.len());
+        let blocks = acc
+            .chunks_mut(len)
+            .zip(rates.chunks_mut(len))
+            .zip(self.cell.chunks(len));
+        on_threads(blocks, |k, ((acc, rates), cell)| {
+            for (i, ((a, r), &s)) in (k * len..).zip(acc.iter_mut().zip(rates).zip(cell)) {
                 if s != u32::MAX {
                     let o = &out[s as usize];
                     a.ax = o[0];
@@ -638,7 +639,8 @@ impl FastEngine {
                 if i >= nstart {
                     rates_of_sums(r, a, eps);
                 }
-            });
+            }
+        });
         self.out = out;
         ac_end_correction(p, acc, &mut [], rates, c, eps);
         (if vd > visc_dt { vd } else { visc_dt }, evals)

@@ -18,19 +18,79 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// thread costs more than the block.
 pub const PAR_MIN: usize = 1024;
 
-/// `f(i, particle, its saved state, its rates)` for every particle, on all threads.
+/// The length of the blocks [`on_threads`] cuts a loop over `n` elements into: one block per
+/// thread of the pool, as even as can be, but no block under [`PAR_MIN`] (one block for a
+/// short loop).
+pub fn thread_block_len(n: usize) -> usize {
+    let blocks = (n / PAR_MIN).clamp(1, rayon::current_num_threads().max(1));
+    n.div_ceil(blocks).max(1)
+}
+
+/// `f(k, block)` for every block, block `k` on the pool's thread `k`, on all threads at once
+/// (more blocks than threads: the rest on the calling thread, after its own).
+///
+/// The element-wise loops over the run's arrays in particle order (the steppers' updates,
+/// `ac`'s start, the fast engine's sums put back) are cut into the same blocks of
+/// [`thread_block_len`] every time, so each block's particles stay in the cache of the core
+/// that last touched them. A rayon iterator hands its halves to whichever thread steals them
+/// first, a different one from loop to loop, and the arrays' cache lines then move between
+/// the cores. On the 2-core machine of the fast bench (the fast engine on Case1 to 0.5 s,
+/// two threads, three rounds alternated with the rayon iterators): 3.60, 4.67 and 4.79 s
+/// against 3.90, 5.19 and 4.82 s; `ac`'s start 0.069–0.117 s against 0.106–0.150 s, the
+/// predictor's update 0.103–0.160 s against 0.195–0.219 s. Which thread runs a block never
+/// changes a value: the files are the same bytes.
+pub fn on_threads<T: Send>(blocks: impl IntoIterator<Item = T>, f: impl Fn(usize, T) + Sync) {
+    let mut blocks: Vec<Option<T>> = blocks.into_iter().map(Some).collect();
+    let threads = rayon::current_num_threads();
+    if threads < 2 || blocks.len() < 2 {
+        for (k, b) in blocks.into_iter().enumerate() {
+            if let Some(b) = b {
+                f(k, b);
+            }
+        }
+        return;
+    }
+    let rest: Vec<(usize, Option<T>)> = blocks
+        .drain(threads.min(blocks.len())..)
+        .enumerate()
+        .map(|(k, b)| (k + threads, b))
+        .collect();
+    let mine: Vec<std::sync::Mutex<Option<T>>> =
+        blocks.into_iter().map(std::sync::Mutex::new).collect();
+    rayon::broadcast(|ctx| {
+        let k = ctx.index();
+        if let Some(b) = mine
+            .get(k)
+            .and_then(|m| m.lock().ok().and_then(|mut b| b.take()))
+        {
+            f(k, b);
+        }
+    });
+    for (k, b) in rest {
+        if let Some(b) = b {
+            f(k, b);
+        }
+    }
+}
+
+/// `f(i, particle, its saved state, its rates)` for every particle, on all threads, each
+/// thread on its own block of particles ([`on_threads`]).
 #[inline]
 pub fn each_particle<K, F>(p: &mut [Particle<K>], old: &mut [Old<K>], rates: &[Rates], f: F)
 where
     K: Real,
     F: Fn(usize, &mut Particle<K>, &mut Old<K>, &Rates) + Sync + Send,
 {
-    p.par_iter_mut()
-        .zip(old.par_iter_mut())
-        .zip(rates.par_iter())
-        .enumerate()
-        .with_min_len(PAR_MIN)
-        .for_each(|(i, ((q, o), r))| f(i, q, o, r));
+    let len = thread_block_len(p.len());
+    let blocks = p
+        .chunks_mut(len)
+        .zip(old.chunks_mut(len))
+        .zip(rates.chunks(len));
+    on_threads(blocks, |k, ((p, old), rates)| {
+        for (i, ((q, o), r)) in (k * len..).zip(p.iter_mut().zip(old).zip(rates)) {
+            f(i, q, o, r);
+        }
+    });
 }
 
 /// The index of the first element for which `bad` holds, on all threads. Each block of
@@ -125,6 +185,46 @@ mod tests {
             assert_eq!(got, Some(first), "first hit at {first}");
         }
         assert_eq!(position_first(&Vec::<f32>::new(), |_| true), None);
+    }
+
+    #[test]
+    fn on_threads_runs_every_block_once_on_any_pool() {
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            for n in [0, 1, PAR_MIN - 1, 2 * PAR_MIN + 1, 5123, 7 * PAR_MIN] {
+                let len = thread_block_len(n);
+                let blocks = n.div_ceil(len);
+                assert!(
+                    blocks <= threads.max(1),
+                    "{n} on {threads}: {blocks} blocks"
+                );
+                assert!(
+                    blocks < 2 || len >= PAR_MIN,
+                    "{n} on {threads}: blocks of {len}"
+                );
+                let mut v = vec![0u32; n];
+                pool.install(|| {
+                    awake(|| {
+                        on_threads(v.chunks_mut(len), |k, b| {
+                            for (i, x) in (k * len..).zip(b) {
+                                *x += i as u32 + 1;
+                            }
+                        })
+                    })
+                });
+                assert!(
+                    v.iter().enumerate().all(|(i, &x)| x == i as u32 + 1),
+                    "{n} on {threads}"
+                );
+            }
+            // more blocks than threads: the rest on the calling thread
+            let mut v = vec![0u32; 10];
+            pool.install(|| on_threads(v.chunks_mut(1), |k, b| b[0] = k as u32));
+            assert_eq!(v, (0..10).collect::<Vec<u32>>(), "{threads} threads");
+        }
     }
 
     #[test]

@@ -462,11 +462,9 @@ impl FastEngine {
     /// inactive one).
     pub(crate) fn sort<K: Real>(&mut self, p: &[Particle<K>], nb: usize, cell_w: f32) {
         let np = p.len();
-        let len = np
-            .div_ceil((np / PAR_MIN).clamp(1, rayon::current_num_threads()))
-            .max(1);
-        // the chunks of `len` particles, each with its own block of counts (none without
-        // particles)
+        let len = thread_block_len(np);
+        // the blocks of `len` particles, each on its own thread (`on_threads`) with its own
+        // block of counts (none without particles)
         let blocks = np.div_ceil(len);
         // every entry of `cell`, `slots`, `start` and `idx` is written below, and each block
         // zeroes its own counts: resized only, none filled serially
@@ -534,25 +532,27 @@ impl FastEngine {
     ) -> Bounds {
         let ncell = grid.ncx * grid.ncz;
         self.counts.resize(blocks * ncell, 0);
-        self.cell
-            .par_chunks_mut(len)
-            .zip(p.par_chunks(len))
-            .zip(self.counts.par_chunks_mut(ncell))
-            .map(|((cells, ps), c)| {
-                c.fill(0);
-                let mut b = NO_BOUNDS;
-                for (k, q) in cells.iter_mut().zip(ps) {
-                    if bounds {
-                        b = b.with(q);
-                    }
-                    *k = grid.cell_of(q);
-                    if *k != u32::MAX {
-                        c[*k as usize] += 1;
-                    }
+        let parts = self
+            .cell
+            .chunks_mut(len)
+            .zip(p.chunks(len))
+            .zip(self.counts.chunks_mut(ncell));
+        on_threads(parts, |_, ((cells, ps), c)| {
+            c.fill(0);
+            let mut b = NO_BOUNDS;
+            for (k, q) in cells.iter_mut().zip(ps) {
+                if bounds {
+                    b = b.with(q);
                 }
-                b
-            })
-            .reduce(|| NO_BOUNDS, Bounds::join)
+                *k = grid.cell_of(q);
+                if *k != u32::MAX {
+                    c[*k as usize] += 1;
+                }
+            }
+            b
+        })
+        .into_iter()
+        .fold(NO_BOUNDS, Bounds::join)
     }
 
     /// The placement of the stable counting sort: each block takes, for every particle in
@@ -573,22 +573,19 @@ impl FastEngine {
             out: self.out.as_mut_ptr(),
             n,
         };
-        self.cell
-            .par_chunks_mut(len)
-            .zip(self.slots.par_chunks_mut(ncell))
-            .enumerate()
-            .for_each(|(b, (cells, next))| {
-                let first = b * len;
-                for (i, k) in (first..).zip(cells.iter_mut()) {
-                    if *k == u32::MAX {
-                        continue;
-                    }
-                    let s = next[*k as usize];
-                    next[*k as usize] += 1;
-                    *k = s;
-                    dst.put(s as usize, i, &p[i], nb);
+        let parts = self.cell.chunks_mut(len).zip(self.slots.chunks_mut(ncell));
+        on_threads(parts, |b, (cells, next)| {
+            let first = b * len;
+            for (i, k) in (first..).zip(cells.iter_mut()) {
+                if *k == u32::MAX {
+                    continue;
                 }
-            });
+                let s = next[*k as usize];
+                next[*k as usize] += 1;
+                *k = s;
+                dst.put(s as usize, i, &p[i], nb);
+            }
+        });
     }
 
     /// `ac_main` in the fast layout: the same start and end, the pair sums of the two-phase sweep. Returns

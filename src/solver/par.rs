@@ -27,10 +27,11 @@ pub fn thread_block_len(n: usize) -> usize {
 }
 
 /// `f(k, block)` for every block, block `k` on the pool's thread `k`, on all threads at once
-/// (more blocks than threads: the rest on the calling thread, after its own).
+/// (more blocks than threads: the rest on the calling thread, after its own); the results in
+/// the blocks' order.
 ///
 /// The element-wise loops over the run's arrays in particle order (the steppers' updates,
-/// `ac`'s start, the fast engine's sums put back) are cut into the same blocks of
+/// `ac`'s start, the fast engine's sort and its sums put back) are cut into the same blocks of
 /// [`thread_block_len`] every time, so each block's particles stay in the cache of the core
 /// that last touched them. A rayon iterator hands its halves to whichever thread steals them
 /// first, a different one from loop to loop, and the arrays' cache lines then move between
@@ -39,38 +40,36 @@ pub fn thread_block_len(n: usize) -> usize {
 /// against 3.90, 5.19 and 4.82 s; `ac`'s start 0.069–0.117 s against 0.106–0.150 s, the
 /// predictor's update 0.103–0.160 s against 0.195–0.219 s. Which thread runs a block never
 /// changes a value: the files are the same bytes.
-pub fn on_threads<T: Send>(blocks: impl IntoIterator<Item = T>, f: impl Fn(usize, T) + Sync) {
-    let mut blocks: Vec<Option<T>> = blocks.into_iter().map(Some).collect();
+pub fn on_threads<T: Send, R: Send>(
+    blocks: impl IntoIterator<Item = T>,
+    f: impl Fn(usize, T) -> R + Sync,
+) -> Vec<R> {
+    let mut blocks: Vec<T> = blocks.into_iter().collect();
     let threads = rayon::current_num_threads();
     if threads < 2 || blocks.len() < 2 {
-        for (k, b) in blocks.into_iter().enumerate() {
-            if let Some(b) = b {
-                f(k, b);
-            }
-        }
-        return;
+        return blocks
+            .into_iter()
+            .enumerate()
+            .map(|(k, b)| f(k, b))
+            .collect();
     }
-    let rest: Vec<(usize, Option<T>)> = blocks
-        .drain(threads.min(blocks.len())..)
-        .enumerate()
-        .map(|(k, b)| (k + threads, b))
+    let rest: Vec<T> = blocks.drain(threads.min(blocks.len())..).collect();
+    let mine: Vec<std::sync::Mutex<Option<T>>> = blocks
+        .into_iter()
+        .map(|b| std::sync::Mutex::new(Some(b)))
         .collect();
-    let mine: Vec<std::sync::Mutex<Option<T>>> =
-        blocks.into_iter().map(std::sync::Mutex::new).collect();
-    rayon::broadcast(|ctx| {
+    let mut out: Vec<R> = rayon::broadcast(|ctx| {
         let k = ctx.index();
-        if let Some(b) = mine
-            .get(k)
+        mine.get(k)
             .and_then(|m| m.lock().ok().and_then(|mut b| b.take()))
-        {
-            f(k, b);
-        }
-    });
-    for (k, b) in rest {
-        if let Some(b) = b {
-            f(k, b);
-        }
-    }
+            .map(|b| f(k, b))
+    })
+    .into_iter()
+    .flatten()
+    .collect();
+    let first = out.len();
+    out.extend(rest.into_iter().enumerate().map(|(k, b)| f(first + k, b)));
+    out
 }
 
 /// `f(i, particle, its saved state, its rates)` for every particle, on all threads, each
@@ -195,12 +194,9 @@ mod tests {
                 .build()
                 .expect("a pool");
             for n in [0, 1, PAR_MIN - 1, 2 * PAR_MIN + 1, 5123, 7 * PAR_MIN] {
-                let len = thread_block_len(n);
+                let len = pool.install(|| thread_block_len(n));
                 let blocks = n.div_ceil(len);
-                assert!(
-                    blocks <= threads.max(1),
-                    "{n} on {threads}: {blocks} blocks"
-                );
+                assert!(blocks <= threads, "{n} on {threads}: {blocks} blocks");
                 assert!(
                     blocks < 2 || len >= PAR_MIN,
                     "{n} on {threads}: blocks of {len}"

@@ -16,7 +16,10 @@
 //!    the sizes (start-up and file writing left out),
 //!    and the bytes per particle of the run's per-particle arrays.
 //!
-//! The machine may be shared: only ratios measured in the same run mean anything.
+//! The machine may be shared: only ratios measured in the same run mean anything. On Linux
+//! every run line also gives the share of the machine's CPU time the host took from it during
+//! the run (steal, from /proc/stat), and the summary lists the fast engine's 1 -> all-thread
+//! ratio of the rounds in which both of its runs lost under `CALM_STEAL` per cent.
 //!
 //! Environment: `SPHYSICS_GOLDEN` (default `../shared/golden`), `SPHYSICS_FORTRAN_BIN` (a
 //! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_TMAX` (the Case1 runs' end time, s),
@@ -74,6 +77,29 @@ fn generated(deck: &str, tag: &str) -> PathBuf {
     d
 }
 
+/// The CPU seconds the host has taken from this virtual machine since it booted ("steal",
+/// the eighth number of /proc/stat's `cpu` line, summed over the machine's CPUs, in the
+/// kernel's USER_HZ ticks: 100 per second, fixed by the Linux ABI); `None` where there is no
+/// such file (not Linux) or it cannot be read.
+fn steal_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/stat").ok()?;
+    let cpu = stat.lines().find(|l| l.starts_with("cpu "))?;
+    let ticks: f64 = cpu.split_whitespace().nth(8)?.parse().ok()?;
+    Some(ticks / 100.0)
+}
+
+/// The share of the machine's CPU time the host took during a run of `secs` seconds that
+/// began when steal was `before`, in per cent (`None` without /proc/stat).
+fn steal_share(before: Option<f64>, secs: f64) -> Option<f64> {
+    let cpus = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
+    Some(100.0 * (steal_seconds()? - before?) / (secs * cpus))
+}
+
+/// ", steal x.x %" for a run line (nothing without /proc/stat).
+fn steal_text(share: Option<f64>) -> String {
+    share.map_or(String::new(), |s| format!(", steal {s:.1} %"))
+}
+
 fn timed(dir: &Path, threads: usize, opts: &RunOptions) -> (f64, RunStats) {
     let t = Instant::now();
     let st = if threads == rayon::current_num_threads() {
@@ -91,6 +117,10 @@ fn timed(dir: &Path, threads: usize, opts: &RunOptions) -> (f64, RunStats) {
     )
 }
 
+/// The steal share (per cent of the machine's CPU time) under which a round counts as calm in
+/// the summary: a few tenths of a second of a two-thread Case1 run of some 5 s, on 2 CPUs.
+const CALM_STEAL: f64 = 2.0;
+
 fn name(e: Engine, simd: Simd) -> &'static str {
     match (e, simd) {
         (Engine::Parity, _) => "parity",
@@ -100,17 +130,28 @@ fn name(e: Engine, simd: Simd) -> &'static str {
     }
 }
 
+/// Seconds (or a share) by (engine, threads).
+type ByRun = std::collections::BTreeMap<(&'static str, usize), f64>;
+
 /// One round of the Case1 runs: both engines on 1 thread and on all threads, then the
 /// Fortran (when given) right after the fast engine's all-thread run. Seconds by (engine,
-/// threads); the Fortran's under ("Fortran", 1).
+/// threads), the Fortran's under ("Fortran", 1); and the share of the machine's CPU time the
+/// host took during each run ([`steal_share`]; none without /proc/stat).
+///
+/// On a virtual machine whose host is busy, the host takes CPU time from the machine at
+/// random moments ("steal"). A one-thread run loses just that time; a run on all threads
+/// loses more, since every thread waits at the next barrier for the one that was stopped.
+/// Such a round's ratios between thread counts say more of the host than of the code: the
+/// steal printed beside every run tells them apart.
 fn case1_round(
     src: &Path,
     all: usize,
     steps: Option<u64>,
     fortran: Option<&std::ffi::OsStr>,
     cut: &str,
-) -> std::collections::BTreeMap<(&'static str, usize), f64> {
+) -> (ByRun, ByRun) {
     let mut t = std::collections::BTreeMap::new();
+    let mut steal = std::collections::BTreeMap::new();
     let engines = [
         (Engine::Parity, Simd::Best),
         (Engine::Fast, Simd::Avx2),
@@ -138,9 +179,11 @@ fn case1_round(
                 fast_simd: simd,
                 ..Default::default()
             };
+            let before = steal_seconds();
             let (secs, st) = timed(&dir, threads, &opts);
+            let share = steal_share(before, secs);
             println!(
-                "  {:9} {threads} thread(s): {:.3} s, {} steps of {} particles, {:.3e} particle-steps/s, {:.1} ns per interaction ({} interactions), {} bytes/particle",
+                "  {:9} {threads} thread(s): {:.3} s, {} steps of {} particles, {:.3e} particle-steps/s, {:.1} ns per interaction ({} interactions), {} bytes/particle{}",
                 name,
                 secs,
                 st.steps,
@@ -148,14 +191,19 @@ fn case1_round(
                 st.steps as f64 * st.np as f64 / secs,
                 secs * 1e9 / st.pairs as f64,
                 st.pairs,
-                st.bytes / st.np.max(1)
+                st.bytes / st.np.max(1),
+                steal_text(share)
             );
             t.insert((name, threads), secs);
+            if let Some(sh) = share {
+                steal.insert((name, threads), sh);
+            }
             let _ = std::fs::remove_dir_all(&dir);
         }
     }
     if let Some(bin) = fortran {
         let dir = prepare(src, "fortran");
+        let before = steal_seconds();
         let t0 = Instant::now();
         let out = std::process::Command::new(bin)
             .current_dir(&dir)
@@ -163,11 +211,15 @@ fn case1_round(
             .status()
             .expect("cannot start SPHYSICS_FORTRAN_BIN");
         let f = t0.elapsed().as_secs_f64();
-        println!("  Fortran: {f:.3} s ({out}){cut}");
+        let share = steal_share(before, f);
+        println!("  Fortran: {f:.3} s ({out}){}{cut}", steal_text(share));
         t.insert(("Fortran", 1), f);
+        if let Some(sh) = share {
+            steal.insert(("Fortran", 1), sh);
+        }
         let _ = std::fs::remove_dir_all(&dir);
     }
-    t
+    (t, steal)
 }
 
 fn main() {
@@ -222,9 +274,10 @@ fn main() {
     };
     // every ratio of a round is taken between runs of that round, minutes apart at most
     let mut ratios: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
+    let mut calm_scaling = Vec::new();
     for round in 1..=reps {
         println!("round {round} of {reps}:");
-        let t = case1_round(&src, all, steps, fortran.as_deref(), cut);
+        let (t, steal) = case1_round(&src, all, steps, fortran.as_deref(), cut);
         let r = |a: &str, ta: usize, b: &str, tb: usize| Some(t.get(&(a, ta))? / t.get(&(b, tb))?);
         let all_t = format!("{all} threads");
         let named = [
@@ -267,6 +320,16 @@ fn main() {
             .filter_map(|(k, v)| Some(format!("{k} {:.2}", (*v)?)))
             .collect();
         println!("  ratios: {}{cut}", line.join("; "));
+        // the fast engine's 1 -> all-thread ratio of a round in which the host took under
+        // CALM_STEAL per cent of the machine during both runs
+        let calm = [("fast", 1), ("fast", all)]
+            .iter()
+            .all(|k| steal.get(k).is_some_and(|&s| s < CALM_STEAL));
+        if calm {
+            if let Some(v) = r("fast", 1, "fast", all) {
+                calm_scaling.push(v);
+            }
+        }
         for (k, v) in named {
             if let Some(v) = v {
                 ratios.entry(k).or_default().push(v);
@@ -284,6 +347,15 @@ fn main() {
             };
             println!("  {k}: {m:.2} ({:.2}-{:.2})", v[0], v[v.len() - 1]);
         }
+    }
+    if steal_seconds().is_some() {
+        let v: Vec<String> = calm_scaling.iter().map(|v| format!("{v:.2}")).collect();
+        println!(
+            "fast 1 -> {all} threads in the rounds whose two fast runs lost under {CALM_STEAL} % of the machine to the host (steal): {} of {reps}{}{}",
+            v.len(),
+            if v.is_empty() { "" } else { ", " },
+            v.join(", ")
+        );
     }
     let _ = std::fs::remove_dir_all(&src);
     let sizes: Vec<f64> = std::env::var("SPHYSICS_BENCH_TANK")

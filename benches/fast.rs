@@ -7,9 +7,8 @@
 //!    AVX2 at most, [`Simd::Avx2`]: what a CPU without AVX-512 runs; the same code as `fast`
 //!    where the CPU has no AVX-512). Seconds, ratios, particle-steps/s, nanoseconds per interaction
 //!    (each pair counted once, as the parity engine counts it). The runs are repeated in
-//!    rounds (`SPHYSICS_BENCH_REPEAT`, default 3), each round every engine on one thread and
-//!    on all, back to back (one thread first in odd rounds, all first in even ones), the
-//!    Fortran right after the fast engine's two runs; every ratio is taken within a round, and
+//!    rounds (`SPHYSICS_BENCH_REPEAT`, default 3), each round every engine once, the Fortran
+//!    right after the fast engine's all-thread run; every ratio is taken within a round, and
 //!    the rounds' median and range are printed at the end (the machine's speed drifts by tens
 //!    of per cent within minutes, which one round alone cannot tell from a change);
 //! 2. a generated tank (Case1's deck at finer spacings: about 10⁴, 10⁵ and 10⁶ particles, a few
@@ -134,15 +133,10 @@ fn name(e: Engine, simd: Simd) -> &'static str {
 /// Seconds (or a share) by (engine, threads).
 type ByRun = std::collections::BTreeMap<(&'static str, usize), f64>;
 
-/// One round of the Case1 runs (`round`, from 1): every engine on 1 thread and on all
-/// threads, its two runs back to back (one thread first in odd rounds, all threads first in
-/// even ones), then the Fortran (when given) right after the fast engine's two runs. Seconds
-/// by (engine, threads), the Fortran's under ("Fortran", 1); and the share of the machine's
-/// CPU time the host took during each run ([`steal_share`]; none without /proc/stat).
-///
-/// Back to back, the two runs of an engine's 1 -> all-thread ratio are seconds apart, not the
-/// minute the other engines' runs took between them, and alternating the order keeps either
-/// side from always coming after a two-thread load.
+/// One round of the Case1 runs: both engines on 1 thread and on all threads, then the
+/// Fortran (when given) right after the fast engine's all-thread run. Seconds by (engine,
+/// threads), the Fortran's under ("Fortran", 1); and the share of the machine's CPU time the
+/// host took during each run ([`steal_share`]; none without /proc/stat).
 ///
 /// On a virtual machine whose host is busy, the host takes CPU time from the machine at
 /// random moments ("steal"). A one-thread run loses just that time; a run on all threads
@@ -151,7 +145,6 @@ type ByRun = std::collections::BTreeMap<(&'static str, usize), f64>;
 /// steal printed beside every run tells them apart.
 fn case1_round(
     src: &Path,
-    round: usize,
     all: usize,
     steps: Option<u64>,
     fortran: Option<&std::ffi::OsStr>,
@@ -165,9 +158,8 @@ fn case1_round(
         (Engine::Fast, Simd::Best),
     ];
     let only = std::env::var("SPHYSICS_BENCH_ENGINES").ok();
-    let order = if round % 2 == 1 { [1, all] } else { [all, 1] };
-    for (e, simd) in engines {
-        for threads in order {
+    for threads in [1, all] {
+        for (e, simd) in engines {
             let name = name(e, simd);
             if only
                 .as_ref()
@@ -285,7 +277,7 @@ fn main() {
     let mut calm_scaling = Vec::new();
     for round in 1..=reps {
         println!("round {round} of {reps}:");
-        let (t, steal) = case1_round(&src, round, all, steps, fortran.as_deref(), cut);
+        let (t, steal) = case1_round(&src, all, steps, fortran.as_deref(), cut);
         let r = |a: &str, ta: usize, b: &str, tb: usize| Some(t.get(&(a, ta))? / t.get(&(b, tb))?);
         let all_t = format!("{all} threads");
         let named = [

@@ -253,7 +253,6 @@ struct SortedSlots {
     z: *mut f32,
     rec: *mut Rec,
     bnd: *mut u32,
-    out: *mut [f32; 8],
     /// the sorted particles (each array holds at least this many)
     n: usize,
 }
@@ -274,7 +273,6 @@ impl SortedSlots {
             *self.z.add(s) = q.z.to_f32();
             *self.rec.add(s) = Rec([q.u, q.w, q.rho, q.p, q.pm, q.cs, q.pr, q.pvol]);
             *self.bnd.add(s) = (i < nb) as u32;
-            *self.out.add(s) = [0.0; 8];
         }
     }
 }
@@ -506,7 +504,7 @@ impl FastEngine {
         self.z.resize(m, 0.0);
         self.rec.resize(m, Rec::default());
         self.bnd.resize(m, 0);
-        // the sweep's sums, set to zero by the placement
+        // the sweep's sums, set to zero by the sweep itself (`View::sweep`)
         self.out.resize(n, [0.0; 8]);
         // far away from everything, so that padding lanes never pass the distance test
         self.x[n..].fill(f32::MAX);
@@ -560,8 +558,7 @@ impl FastEngine {
     /// gave every block its first position in every cell, after the cell's earlier blocks),
     /// so a particle's position is the one a single pass in particle order gives it, whatever
     /// the number of blocks. The position goes into `cell`; the particle's run index, f32
-    /// values and boundary flag go to that position of the sorted arrays, its sums there are
-    /// zeroed.
+    /// values and boundary flag go to that position of the sorted arrays.
     fn place<K: Real>(&mut self, p: &[Particle<K>], nb: usize, len: usize, ncell: usize) {
         let n = self.idx.len();
         let dst = SortedSlots {
@@ -570,7 +567,6 @@ impl FastEngine {
             z: self.z.as_mut_ptr(),
             rec: self.rec.as_mut_ptr(),
             bnd: self.bnd.as_mut_ptr(),
-            out: self.out.as_mut_ptr(),
             n,
         };
         let parts = self.cell.chunks_mut(len).zip(self.slots.chunks_mut(ncell));
@@ -605,7 +601,7 @@ impl FastEngine {
         // no corrections' sums: `check` refuses every option that reads them
         ac_begin(p, acc, &mut [], c.nb, 0, nstart, vort);
         self.sort(p, c.nb, c.kc.reach2.sqrt());
-        // zeroed by the sort, one entry per sorted particle
+        // one entry per sorted particle, zeroed by the sweep
         let mut out = std::mem::take(&mut self.out);
         let view = View { e: self, c, vort };
         let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
@@ -696,22 +692,47 @@ impl View<'_> {
     /// Every pair once, scattered into both particles, the rows in the two phases of
     /// [`FastEngine::by_rows`] (the same bytes on any number of threads). Returns the largest
     /// `visc_dt` candidate and the number of interacting pairs.
+    ///
+    /// `out` may hold anything on entry: each row of the first phase (the even rows) first
+    /// zeroes the entries it may write, its own row's and the row above's. Those slices of
+    /// the even rows cover every sorted particle once, and the first phase ends before the
+    /// second begins, so every entry is zeroed once, before any sum reaches it, by the thread
+    /// that goes on to add to it. (The placement zeroed them before, from the thread of the
+    /// particle's block in the run's order: on two threads, that wrote half the entries from
+    /// the other core, the one the sweep would not run them on.)
     fn sweep<Kern: Kernel, Visc: Viscosity>(&self, out: &mut [[f32; 8]]) -> (f32, u64) {
         let code = self.e.code;
         self.e.by_rows(
             out,
             (f32::MIN, 0),
-            |r, off, slice| match code {
-                #[cfg(target_arch = "x86_64")]
-                // SAFETY: the CPU has AVX-512F, AVX2 and POPCNT (`Code::of`)
-                Code::Avx512 => unsafe { self.row_avx512::<Kern, Visc>(r, off, slice) },
-                #[cfg(target_arch = "x86_64")]
-                // SAFETY: the CPU has AVX2 and POPCNT (`Code::of`)
-                Code::Avx2 => unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) },
-                _ => self.row::<Kern, Visc>(r, off, slice, false, false),
+            |r, off, slice| {
+                if r % 2 == 0 {
+                    slice.fill([0.0; 8]);
+                }
+                self.row_in::<Kern, Visc>(code, r, off, slice)
             },
             |a, b| (a.0.max(b.0), a.1 + b.1),
         )
+    }
+
+    /// The row sweep of `code` on home row `r` (see [`View::sweep`]).
+    #[inline(always)]
+    fn row_in<Kern: Kernel, Visc: Viscosity>(
+        &self,
+        code: Code,
+        r: usize,
+        off: usize,
+        slice: &mut [[f32; 8]],
+    ) -> (f32, u64) {
+        match code {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the CPU has AVX-512F, AVX2 and POPCNT (`Code::of`)
+            Code::Avx512 => unsafe { self.row_avx512::<Kern, Visc>(r, off, slice) },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the CPU has AVX2 and POPCNT (`Code::of`)
+            Code::Avx2 => unsafe { self.row_avx2::<Kern, Visc>(r, off, slice) },
+            _ => self.row::<Kern, Visc>(r, off, slice, false, false),
+        }
     }
 
     #[cfg(target_arch = "x86_64")]

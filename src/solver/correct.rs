@@ -8,12 +8,18 @@ use rayon::prelude::*;
 /// Gravity on every fluid particle still inside (`grz*iflag`), then `xdot = up + xcor`.
 pub fn correct<K: Real>(p: &[Particle<K>], rates: &mut [Rates], nb: usize, grx: f32, grz: f32) {
     let fluid = p[nb..].par_iter().zip(&mut rates[nb..]);
-    fluid.with_min_len(PAR_MIN).for_each(|(q, r)| {
-        r.udot += grx * q.iflag as f32;
-        r.wdot += grz * q.iflag as f32;
-        r.xdot = q.u + r.xcor;
-        r.zdot = q.w + r.zcor;
-    });
+    fluid
+        .with_min_len(PAR_MIN)
+        .for_each(|(q, r)| correct_particle(q, r, grx, grz));
+}
+
+/// `correct` of one fluid particle: gravity if it is still inside, then its XSPH velocity.
+#[inline(always)]
+pub fn correct_particle<K: Real>(q: &Particle<K>, r: &mut Rates, grx: f32, grz: f32) {
+    r.udot += grx * q.iflag as f32;
+    r.wdot += grz * q.iflag as f32;
+    r.xdot = q.u + r.xcor;
+    r.zdot = q.w + r.zcor;
 }
 
 /// The SPS constants of getdata.

@@ -164,16 +164,24 @@ impl<K: Real> Sim<K> {
             self.cfg.ind.eps,
             self.visc_dt,
             vort,
+            (self.grx, self.grz),
         );
-        self.after_ac::<Visc>(visc_dt, pairs);
+        // `correct` ran in the fast engine's pass that put the sums back
+        self.ac_counted(visc_dt, pairs);
         Ok(())
+    }
+
+    /// The new `visc_dt` and the statistics of an `ac`.
+    fn ac_counted(&mut self, visc_dt: f32, pairs: u64) {
+        self.visc_dt = visc_dt;
+        self.pairs += pairs;
+        self.kernel_calls += 1;
     }
 
     /// What follows every `ac` of the plain formulations: the new `visc_dt`, the statistics
     /// and `correct` (or `correct_SPS`): gravity, and the XSPH velocities.
     fn after_ac<Visc: Viscosity>(&mut self, visc_dt: f32, pairs: u64) {
-        self.visc_dt = visc_dt;
-        self.pairs += pairs;
+        self.ac_counted(visc_dt, pairs);
         let nb = self.cfg.nb;
         if Visc::SPS {
             correct_sps(
@@ -189,7 +197,6 @@ impl<K: Real> Sim<K> {
         } else {
             correct(&self.st.p, &mut self.st.rates, nb, self.grx, self.grz);
         }
-        self.kernel_calls += 1;
     }
 
     /// `ac` (conservative) and `correct` (conservative). With a kernel correction, `ac_KGC_2D`

@@ -32,11 +32,11 @@
 //! Shepard and MLS filters, the gate, paddles and wedge. Anything else is refused by
 //! [`check`] before a file is written.
 
-use super::ac::{
-    ac_begin, ac_end_correction, rates_of_sums, ArrayOp, FluidPairs, Pair, PairConsts,
-};
+use super::ac::{ac_begin, rates_of_sums, ArrayOp, FluidPairs, Pair, PairConsts};
 use super::boundary::{pair_sums, prelude_of, FluidPair};
 use super::config::line;
+use super::correct::correct_particle;
+use super::kernel_correction::KernelCorrection;
 use super::kernels::{Kernel, KernelConsts};
 use super::par::{on_threads, thread_block_len, PAR_MIN};
 use super::particles::{Acc, Particle, Rates};
@@ -584,8 +584,10 @@ impl FastEngine {
         });
     }
 
-    /// `ac_main` in the fast layout: the same start and end, the pair sums of the two-phase sweep. Returns
-    /// the new `visc_dt` and the number of interacting pairs (each counted once).
+    /// `ac_main` in the fast layout: the same start and end, the pair sums of the two-phase
+    /// sweep, then `correct` (gravity `grav`, the XSPH velocities) in the same pass as the
+    /// sums put back. Returns the new `visc_dt` and the number of interacting pairs (each
+    /// counted once).
     #[allow(clippy::too_many_arguments)]
     pub fn ac<K: Real, Kern: Kernel, Visc: Viscosity>(
         &mut self,
@@ -597,6 +599,7 @@ impl FastEngine {
         eps: f32,
         visc_dt: f32,
         vort: bool,
+        grav: (f32, f32),
     ) -> (f32, u64) {
         // no corrections' sums: `check` refuses every option that reads them
         ac_begin(p, acc, &mut [], c.nb, 0, nstart, vort);
@@ -606,16 +609,22 @@ impl FastEngine {
         let view = View { e: self, c, vort };
         let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
         debug_assert!(acc.len() == p.len() && rates.len() == p.len());
-        // back into the run's order, and `ac_end`'s rates from them, in one pass on all
-        // threads, each on its own block (`on_threads`; `cell` now holds the sorted
-        // positions; an inactive particle keeps the sums `ac_begin` cleared)
+        // back into the run's order, `ac_end`'s rates from them and `correct`, in one pass on
+        // all threads, each on its own block (`on_threads`; `cell` now holds the sorted
+        // positions; an inactive particle keeps the sums `ac_begin` cleared). Per particle,
+        // the order of `ac_end` then `correct`: the end of `ac_end` (`ac_end_correction`)
+        // does nothing here, since `check` refuses the kernel correction.
+        debug_assert!(c.kcorr != KernelCorrection::Kc);
+        let (nb, (grx, grz)) = (c.nb, grav);
+        let p: &[Particle<K>] = p;
         let len = thread_block_len(acc.len());
         let blocks = acc
             .chunks_mut(len)
             .zip(rates.chunks_mut(len))
-            .zip(self.cell.chunks(len));
-        on_threads(blocks, |k, ((acc, rates), cell)| {
-            for (i, ((a, r), &s)) in (k * len..).zip(acc.iter_mut().zip(rates).zip(cell)) {
+            .zip(self.cell.chunks(len).zip(p.chunks(len)));
+        on_threads(blocks, |k, ((acc, rates), (cell, p))| {
+            let each = acc.iter_mut().zip(rates).zip(cell.iter().zip(p));
+            for (i, ((a, r), (&s, q))) in (k * len..).zip(each) {
                 if s != u32::MAX {
                     let o = &out[s as usize];
                     a.ax = o[0];
@@ -632,10 +641,12 @@ impl FastEngine {
                 if i >= nstart {
                     rates_of_sums(r, a, eps);
                 }
+                if i >= nb {
+                    correct_particle(q, r, grx, grz);
+                }
             }
         });
         self.out = out;
-        ac_end_correction(p, acc, &mut [], rates, c, eps);
         (if vd > visc_dt { vd } else { visc_dt }, evals)
     }
 }

@@ -7,7 +7,7 @@
 use super::boundary::{BoundaryTreatment, FbBodies, FbSweep, FrictionTerm, Normals};
 use super::cells::Grid;
 use super::kernels::{Kernel, KernelConsts};
-use super::par::{on_threads, thread_block_len, PAR_MIN};
+use super::par::{cut_mut, on_threads, shares, PAR_MIN};
 use super::particles::{pair_mut, Acc, Cons, Corr, Particle, Rates};
 use super::real::Real;
 use super::riemann::RiemannConsts;
@@ -925,20 +925,23 @@ pub fn ac_begin<K: Real>(
     nstart: usize,
     vort: bool,
 ) {
-    // one pass on all threads, each on its own block (`on_threads`): element-wise, the same
-    // bytes as the Fortran's two loops
-    let len = thread_block_len(p.len());
-    on_threads(p.chunks_mut(len).zip(acc.chunks_mut(len)), |k, (p, acc)| {
-        for (i, (q, a)) in (k * len..).zip(p.iter_mut().zip(acc)) {
-            let fluid = i >= nstart;
-            if fluid || (nbfm..nb).contains(&i) {
-                q.pr = q.p / (q.rho * q.rho);
-                q.one_over_rho = 1.0 / q.rho;
-                a.clear_sums();
-            }
-            if fluid && vort {
-                a.curl_a = 0.0;
-                a.curl_b = 0.0;
+    // one pass on all threads, each on its own share of the walls and of the fluid
+    // (`shares`, `on_threads`): element-wise, the same bytes as the Fortran's two loops
+    let sh = shares(p.len(), nb);
+    let blocks = cut_mut(p, &sh).into_iter().zip(cut_mut(acc, &sh)).zip(&sh);
+    on_threads(blocks, |_, ((p, acc), sh)| {
+        for ((p, acc), range) in p.into_iter().zip(acc).zip(sh) {
+            for (i, (q, a)) in range.clone().zip(p.iter_mut().zip(acc)) {
+                let fluid = i >= nstart;
+                if fluid || (nbfm..nb).contains(&i) {
+                    q.pr = q.p / (q.rho * q.rho);
+                    q.one_over_rho = 1.0 / q.rho;
+                    a.clear_sums();
+                }
+                if fluid && vort {
+                    a.curl_a = 0.0;
+                    a.curl_b = 0.0;
+                }
             }
         }
     });

@@ -38,7 +38,7 @@ use super::config::line;
 use super::correct::correct_particle;
 use super::kernel_correction::KernelCorrection;
 use super::kernels::{Kernel, KernelConsts};
-use super::par::{on_threads, thread_block_len, PAR_MIN};
+use super::par::{cut, cut_mut, on_threads, shares, thread_block_len, PAR_MIN};
 use super::particles::{Acc, Particle, Rates};
 use super::real::Real;
 use super::viscosity::Viscosity;
@@ -617,14 +617,19 @@ impl FastEngine {
         debug_assert!(c.kcorr != KernelCorrection::Kc);
         let (nb, (grx, grz)) = (c.nb, grav);
         let p: &[Particle<K>] = p;
-        let len = thread_block_len(acc.len());
-        let blocks = acc
-            .chunks_mut(len)
-            .zip(rates.chunks_mut(len))
-            .zip(self.cell.chunks(len).zip(p.chunks(len)));
-        on_threads(blocks, |k, ((acc, rates), (cell, p))| {
-            let each = acc.iter_mut().zip(rates).zip(cell.iter().zip(p));
-            for (i, ((a, r), (&s, q))) in (k * len..).zip(each) {
+        let sh = shares(acc.len(), nb);
+        let blocks = (cut_mut(acc, &sh).into_iter().zip(cut_mut(rates, &sh)))
+            .zip(cut(&self.cell, &sh).into_iter().zip(cut(p, &sh)))
+            .zip(&sh);
+        on_threads(blocks, |_, (((acc, rates), (cell, p)), sh)| {
+            let pieces = (acc.into_iter().zip(rates)).zip(cell.into_iter().zip(p));
+            let each = pieces
+                .zip(sh)
+                .flat_map(|(((acc, rates), (cell, p)), range)| {
+                    let each = acc.iter_mut().zip(rates.iter_mut()).zip(cell.iter().zip(p));
+                    range.clone().zip(each)
+                });
+            for (i, ((a, r), (&s, q))) in each {
                 if s != u32::MAX {
                     let o = &out[s as usize];
                     a.ax = o[0];

@@ -26,6 +26,50 @@ pub fn thread_block_len(n: usize) -> usize {
     n.div_ceil(blocks).max(1)
 }
 
+/// Each thread's share of the particles in the element-wise loops over the run's arrays in
+/// particle order (the steppers' updates, `ac`'s start, the fast engine's sums put back): for
+/// thread `k`, its part of the walls `0..nb` and its part of the fluid `nb..n`, each cut as
+/// evenly as can be, as many threads as [`thread_block_len`] cuts the `n` particles for.
+///
+/// Those loops do little for a wall particle (its density every `ndt_DBCPerform` steps, no
+/// position or velocity) and most of their work for a fluid one, and the walls come first:
+/// one block of `n / 2` particles per thread gave the first thread all the walls and the
+/// second 59 % of the fluid (Case1: 801 walls, 4322 fluid). With a part of each, every
+/// thread gets the same work in every such loop, whatever the walls' share. All these loops
+/// use the same shares, so a particle's values stay with one core from loop to loop.
+pub fn shares(n: usize, nb: usize) -> Vec<[std::ops::Range<usize>; 2]> {
+    let nb = nb.min(n);
+    let t = n.div_ceil(thread_block_len(n).max(1)).max(1);
+    let part = |lo: usize, hi: usize, k: usize| {
+        let len = (hi - lo).div_ceil(t);
+        (lo + k * len).min(hi)..(lo + (k + 1) * len).min(hi)
+    };
+    (0..t).map(|k| [part(0, nb, k), part(nb, n, k)]).collect()
+}
+
+/// `v` cut into the pieces of [`shares`] `sh` (the walls' pieces, then the fluid's, in
+/// particle order), grouped by thread: `[its walls, its fluid]`.
+pub fn cut_mut<'a, T>(v: &'a mut [T], sh: &[[std::ops::Range<usize>; 2]]) -> Vec<[&'a mut [T]; 2]> {
+    let mut rest = v;
+    let mut pieces = Vec::with_capacity(2 * sh.len());
+    for side in 0..2 {
+        for s in sh {
+            let (piece, tail) = std::mem::take(&mut rest).split_at_mut(s[side].len());
+            pieces.push(piece);
+            rest = tail;
+        }
+    }
+    let fluid = pieces.split_off(sh.len());
+    pieces.into_iter().zip(fluid).map(|(w, f)| [w, f]).collect()
+}
+
+/// [`cut_mut`] of a shared slice.
+pub fn cut<'a, T>(v: &'a [T], sh: &[[std::ops::Range<usize>; 2]]) -> Vec<[&'a [T]; 2]> {
+    sh.iter()
+        .map(|[w, f]| [&v[w.clone()], &v[f.clone()]])
+        .collect()
+}
+
 /// `f(k, block)` for every block, block `k` on the pool's thread `k`, on all threads at once
 /// (more blocks than threads: the rest on the calling thread, after its own); the results in
 /// the blocks' order.
@@ -73,21 +117,29 @@ pub fn on_threads<T: Send, R: Send>(
 }
 
 /// `f(i, particle, its saved state, its rates)` for every particle, on all threads, each
-/// thread on its own block of particles ([`on_threads`]).
+/// thread on its own share of the walls `0..nb` and of the fluid ([`shares`], [`on_threads`]).
 #[inline]
-pub fn each_particle<K, F>(p: &mut [Particle<K>], old: &mut [Old<K>], rates: &[Rates], f: F)
-where
+pub fn each_particle<K, F>(
+    p: &mut [Particle<K>],
+    old: &mut [Old<K>],
+    rates: &[Rates],
+    nb: usize,
+    f: F,
+) where
     K: Real,
     F: Fn(usize, &mut Particle<K>, &mut Old<K>, &Rates) + Sync + Send,
 {
-    let len = thread_block_len(p.len());
-    let blocks = p
-        .chunks_mut(len)
-        .zip(old.chunks_mut(len))
-        .zip(rates.chunks(len));
-    on_threads(blocks, |k, ((p, old), rates)| {
-        for (i, ((q, o), r)) in (k * len..).zip(p.iter_mut().zip(old).zip(rates)) {
-            f(i, q, o, r);
+    let sh = shares(p.len(), nb);
+    let blocks = cut_mut(p, &sh)
+        .into_iter()
+        .zip(cut_mut(old, &sh))
+        .zip(cut(rates, &sh))
+        .zip(&sh);
+    on_threads(blocks, |_, (((p, old), rates), sh)| {
+        for (((p, old), rates), range) in p.into_iter().zip(old).zip(rates).zip(sh) {
+            for (i, ((q, o), r)) in range.clone().zip(p.iter_mut().zip(old).zip(rates)) {
+                f(i, q, o, r);
+            }
         }
     });
 }
@@ -184,6 +236,58 @@ mod tests {
             assert_eq!(got, Some(first), "first hit at {first}");
         }
         assert_eq!(position_first(&Vec::<f32>::new(), |_| true), None);
+    }
+
+    #[test]
+    fn shares_split_the_walls_and_the_fluid_evenly() {
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            for (n, nb) in [
+                (0, 0),
+                (10, 3),
+                (5123, 801),
+                (5123, 0),
+                (5123, 5123),
+                (9000, 7),
+            ] {
+                let sh = pool.install(|| shares(n, nb));
+                assert!(!sh.is_empty() && sh.len() <= threads, "{n}, {nb}: {sh:?}");
+                // the walls' parts, then the fluid's, cover 0..n in order
+                let order = (0..2).flat_map(|s| sh.iter().map(move |t| t[s].clone()));
+                let mut at = 0;
+                for r in order {
+                    assert_eq!(r.start, at, "{n}, {nb}: {sh:?}");
+                    at = r.end;
+                }
+                assert_eq!(at, n, "{n}, {nb}: {sh:?}");
+                assert!(sh.iter().all(|t| t[0].end <= nb && t[1].start >= nb.min(n)));
+                for side in 0..2 {
+                    let lens: Vec<usize> = sh.iter().map(|t| t[side].len()).collect();
+                    let (lo, hi) = (lens.iter().min(), lens.iter().max());
+                    // `div_ceil` parts: the last may be short by up to the number of parts
+                    assert!(
+                        hi.zip(lo).is_some_and(|(h, l)| h - l <= sh.len()),
+                        "{lens:?}"
+                    );
+                }
+                let mut v: Vec<usize> = (0..n).collect();
+                let pieces = cut_mut(&mut v, &sh);
+                let shared = cut(&(0..n).collect::<Vec<usize>>(), &sh)
+                    .into_iter()
+                    .map(|[w, f]| [w.to_vec(), f.to_vec()])
+                    .collect::<Vec<_>>();
+                for ((p, t), c) in pieces.iter().zip(&sh).zip(&shared) {
+                    for side in 0..2 {
+                        let want: Vec<usize> = t[side].clone().collect();
+                        assert_eq!(p[side].to_vec(), want);
+                        assert_eq!(c[side], want);
+                    }
+                }
+            }
+        }
     }
 
     #[test]

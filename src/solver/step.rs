@@ -105,7 +105,7 @@ impl<K: Real> Sim<K> {
         // full step (the wall particles' density only every ndt_DBCPerform steps)
         let st = &mut self.st;
         let two = K::from_f32(2.0);
-        each_particle(&mut st.p, &mut st.old, &st.rates, |i, q, o, r| {
+        each_particle(&mut st.p, &mut st.old, &st.rates, nb, |i, q, o, r| {
             if i >= nb {
                 q.rho = o.rho + dt2 * r.rdot;
                 q.te = o.te + dt2 * r.tedot;
@@ -267,7 +267,7 @@ impl<K: Real> Sim<K> {
         // volume, energy and pressure at the half step (the wall particles' only every
         // ndt_DBCPerform steps), then the fluid's half-step positions and velocities
         let st = &mut self.st;
-        each_particle(&mut st.p, &mut st.old, &st.rates, |i, q, o, r| {
+        each_particle(&mut st.p, &mut st.old, &st.rates, nb, |i, q, o, r| {
             if i >= ns {
                 *o = Old::of(q);
             }
@@ -306,7 +306,7 @@ impl<K: Real> Sim<K> {
         // pressure of the full step (the wall particles' only every ndt_DBCPerform steps),
         // then the fluid's velocities and positions
         let st = &mut self.st;
-        each_particle(&mut st.p, &mut st.old, &st.rates, |i, q, o, r| {
+        each_particle(&mut st.p, &mut st.old, &st.rates, nb, |i, q, o, r| {
             let fluid = i >= nb;
             if fluid || idbc {
                 let e = -(r.rdot / q.rho);

@@ -19,7 +19,11 @@
 //! The machine may be shared: only ratios measured in the same run mean anything. On Linux
 //! every run line also gives the share of the machine's CPU time the host took from it during
 //! the run (steal, from /proc/stat), and the summary lists the fast engine's 1 -> all-thread
-//! ratio of the rounds in which both of its runs lost under `CALM_STEAL` per cent.
+//! ratio of the rounds in which both of its runs lost under `CALM_STEAL` per cent. Each round
+//! also runs as many one-thread fast runs at once as the pool has threads: their gain over one
+//! such run alone is what the machine gives independent work on all its cores that round
+//! ("machine 1 -> all"), the most a run on all threads could gain, and the fast engine's own
+//! 1 -> all ratio is also printed as a share of it.
 //!
 //! Environment: `SPHYSICS_GOLDEN` (default `../shared/golden`), `SPHYSICS_FORTRAN_BIN` (a
 //! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_TMAX` (the Case1 runs' end time, s),
@@ -134,7 +138,8 @@ fn name(e: Engine, simd: Simd) -> &'static str {
 type ByRun = std::collections::BTreeMap<(&'static str, usize), f64>;
 
 /// One round of the Case1 runs: both engines on 1 thread and on all threads, then the
-/// Fortran (when given) right after the fast engine's all-thread run. Seconds by (engine,
+/// Fortran (when given) right after the fast engine's all-thread run, then as many
+/// one-thread fast runs at once as the pool has threads ([`at_once`], under ("at once", all)). Seconds by (engine,
 /// threads), the Fortran's under ("Fortran", 1); and the share of the machine's CPU time the
 /// host took during each run ([`steal_share`]; none without /proc/stat).
 ///
@@ -219,7 +224,58 @@ fn case1_round(
         }
         let _ = std::fs::remove_dir_all(&dir);
     }
+    let fast_on = only
+        .as_ref()
+        .is_none_or(|o| o.split(',').any(|n| n == "fast"));
+    if all > 1 && fast_on {
+        let before = steal_seconds();
+        let (secs, steps_done) = at_once(src, all, steps);
+        let share = steal_share(before, secs);
+        println!(
+            "  fast      {all} one-thread runs at once: {secs:.3} s the slowest, {:.3e} particle-steps/s in all{}",
+            all as f64 * steps_done / secs,
+            steal_text(share)
+        );
+        t.insert(("at once", all), secs);
+        if let Some(sh) = share {
+            steal.insert(("at once", all), sh);
+        }
+    }
     (t, steal)
+}
+
+/// `n` runs of the fast engine at once, each on a pool of one thread in its own folder: the
+/// seconds of the slowest, and the particle-steps of one run. Against one such run alone, the
+/// gain the machine gives independent work on `n` cores in this round: what a run on `n`
+/// threads could gain at most, with no data shared between its threads. (On a virtual
+/// machine the host may place two virtual CPUs on one physical core's two hardware threads,
+/// or share their caches and memory bandwidth with other guests: then this falls below `n`.)
+fn at_once(src: &Path, n: usize, steps: Option<u64>) -> (f64, f64) {
+    let dirs: Vec<PathBuf> = (0..n).map(|k| prepare(src, &format!("once{k}"))).collect();
+    let opts = RunOptions {
+        quiet: true,
+        checkpoint: false,
+        max_steps: steps,
+        engine: Engine::Fast,
+        fast_simd: Simd::Best,
+        ..Default::default()
+    };
+    let runs: Vec<(f64, RunStats)> = std::thread::scope(|sc| {
+        let handles: Vec<_> = dirs
+            .iter()
+            .map(|d| sc.spawn(|| timed(d, 1, &opts)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a run at once panicked"))
+            .collect()
+    });
+    for d in &dirs {
+        let _ = std::fs::remove_dir_all(d);
+    }
+    let slowest = runs.iter().map(|r| r.0).fold(0.0, f64::max);
+    let st = &runs[0].1;
+    (slowest, st.steps as f64 * st.np as f64)
 }
 
 fn main() {
@@ -290,6 +346,16 @@ fn main() {
                 r("parity", all, "fast", all),
             ),
             (format!("fast 1 -> {all_t}"), r("fast", 1, "fast", all)),
+            (
+                format!("machine 1 -> {all_t} (fast one-thread runs at once)"),
+                r("fast", 1, "at once", all).map(|v| v * all as f64),
+            ),
+            (
+                format!("fast 1 -> {all_t} / the machine's"),
+                r("fast", 1, "fast", all)
+                    .zip(r("fast", 1, "at once", all))
+                    .map(|(f, m)| f / (m * all as f64)),
+            ),
             (
                 "fast-avx2/fast, 1 thread".to_string(),
                 r("fast-avx2", 1, "fast", 1),

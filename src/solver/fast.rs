@@ -610,8 +610,9 @@ impl FastEngine {
         let (vd, evals) = view.sweep::<Kern, Visc>(&mut out);
         debug_assert!(acc.len() == p.len() && rates.len() == p.len());
         // back into the run's order, `ac_end`'s rates from them and `correct`, in one pass on
-        // all threads, each on its own block (`on_threads`; `cell` now holds the sorted
-        // positions; an inactive particle keeps the sums `ac_begin` cleared). Per particle,
+        // all threads, each on its own share of the walls and of the fluid (`shares`,
+        // `on_threads`; `cell` now holds the sorted positions; an inactive particle keeps the
+        // sums `ac_begin` cleared). Per particle,
         // the order of `ac_end` then `correct`: the end of `ac_end` (`ac_end_correction`)
         // does nothing here, since `check` refuses the kernel correction.
         debug_assert!(c.kcorr != KernelCorrection::Kc);

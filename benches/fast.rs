@@ -22,8 +22,9 @@
 //! ratio of the rounds in which both of its runs lost under `CALM_STEAL` per cent. Each round
 //! also runs as many one-thread fast runs at once as the pool has threads: their gain over one
 //! such run alone is what the machine gives independent work on all its cores that round
-//! ("machine 1 -> all"), the most a run on all threads could gain, and the fast engine's own
-//! 1 -> all ratio is also printed as a share of it.
+//! ("machine 1 -> all"), about the most a run on all threads could gain, and the fast engine's
+//! own 1 -> all ratio is also printed as a share of it (above 1 where the machine sped up
+//! between the one-thread run and the runs at once: the baseline drifts like the rest).
 //!
 //! Environment: `SPHYSICS_GOLDEN` (default `../shared/golden`), `SPHYSICS_FORTRAN_BIN` (a
 //! Fortran SPHYSICS_2D built for Case1), `SPHYSICS_BENCH_TMAX` (the Case1 runs' end time, s),
@@ -138,10 +139,11 @@ fn name(e: Engine, simd: Simd) -> &'static str {
 type ByRun = std::collections::BTreeMap<(&'static str, usize), f64>;
 
 /// One round of the Case1 runs: both engines on 1 thread and on all threads, then the
-/// Fortran (when given) right after the fast engine's all-thread run, then as many
-/// one-thread fast runs at once as the pool has threads ([`at_once`], under ("at once", all)). Seconds by (engine,
-/// threads), the Fortran's under ("Fortran", 1); and the share of the machine's CPU time the
-/// host took during each run ([`steal_share`]; none without /proc/stat).
+/// Fortran (when given) right after the fast engine's all-thread run, then as many one-thread
+/// fast runs at once as the pool has threads ([`at_once`]). Seconds by (engine, threads), the
+/// Fortran's under ("Fortran", 1), the runs at once under ("at once", all); and the share of
+/// the machine's CPU time the host took during each run ([`steal_share`]; none without
+/// /proc/stat).
 ///
 /// On a virtual machine whose host is busy, the host takes CPU time from the machine at
 /// random moments ("steal"). A one-thread run loses just that time; a run on all threads

@@ -135,6 +135,18 @@ fn name(e: Engine, simd: Simd) -> &'static str {
     }
 }
 
+/// The options of a Case1 run of the bench: quiet, no checkpoint, cut at `steps` if given.
+fn case1_options(engine: Engine, fast_simd: Simd, steps: Option<u64>) -> RunOptions {
+    RunOptions {
+        quiet: true,
+        checkpoint: false,
+        max_steps: steps,
+        engine,
+        fast_simd,
+        ..Default::default()
+    }
+}
+
 /// Seconds (or a share) by (engine, threads).
 type ByRun = std::collections::BTreeMap<(&'static str, usize), f64>;
 
@@ -159,33 +171,32 @@ fn case1_round(
 ) -> (ByRun, ByRun) {
     let mut t = std::collections::BTreeMap::new();
     let mut steal = std::collections::BTreeMap::new();
+    // a run's seconds and the host's share of the machine during it, under `key`
+    let mut record = |key: (&'static str, usize), secs: f64, share: Option<f64>| {
+        t.insert(key, secs);
+        if let Some(sh) = share {
+            steal.insert(key, sh);
+        }
+    };
     let engines = [
         (Engine::Parity, Simd::Best),
         (Engine::Fast, Simd::Avx2),
         (Engine::Fast, Simd::Best),
     ];
     let only = std::env::var("SPHYSICS_BENCH_ENGINES").ok();
+    let chosen = |name: &str| {
+        only.as_ref()
+            .is_none_or(|o| o.split(',').any(|n| n == name))
+    };
+    let mut done = std::collections::BTreeSet::new();
     for threads in [1, all] {
         for (e, simd) in engines {
             let name = name(e, simd);
-            if only
-                .as_ref()
-                .is_some_and(|o| !o.split(',').any(|n| n == name))
-            {
-                continue;
-            }
-            if t.contains_key(&(name, threads)) {
+            if !chosen(name) || !done.insert((name, threads)) {
                 continue;
             }
             let dir = prepare(src, &format!("{name}{threads}"));
-            let opts = RunOptions {
-                quiet: true,
-                checkpoint: false,
-                max_steps: steps,
-                engine: e,
-                fast_simd: simd,
-                ..Default::default()
-            };
+            let opts = case1_options(e, simd, steps);
             let before = steal_seconds();
             let (secs, st) = timed(&dir, threads, &opts);
             let share = steal_share(before, secs);
@@ -201,10 +212,7 @@ fn case1_round(
                 st.bytes / st.np.max(1),
                 steal_text(share)
             );
-            t.insert((name, threads), secs);
-            if let Some(sh) = share {
-                steal.insert((name, threads), sh);
-            }
+            record((name, threads), secs, share);
             let _ = std::fs::remove_dir_all(&dir);
         }
     }
@@ -220,16 +228,10 @@ fn case1_round(
         let f = t0.elapsed().as_secs_f64();
         let share = steal_share(before, f);
         println!("  Fortran: {f:.3} s ({out}){}{cut}", steal_text(share));
-        t.insert(("Fortran", 1), f);
-        if let Some(sh) = share {
-            steal.insert(("Fortran", 1), sh);
-        }
+        record(("Fortran", 1), f, share);
         let _ = std::fs::remove_dir_all(&dir);
     }
-    let fast_on = only
-        .as_ref()
-        .is_none_or(|o| o.split(',').any(|n| n == "fast"));
-    if all > 1 && fast_on {
+    if all > 1 && chosen("fast") {
         let before = steal_seconds();
         let (secs, steps_done) = at_once(src, all, steps);
         let share = steal_share(before, secs);
@@ -238,10 +240,7 @@ fn case1_round(
             all as f64 * steps_done / secs,
             steal_text(share)
         );
-        t.insert(("at once", all), secs);
-        if let Some(sh) = share {
-            steal.insert(("at once", all), sh);
-        }
+        record(("at once", all), secs, share);
     }
     (t, steal)
 }
@@ -254,14 +253,7 @@ fn case1_round(
 /// or share their caches and memory bandwidth with other guests: then this falls below `n`.)
 fn at_once(src: &Path, n: usize, steps: Option<u64>) -> (f64, f64) {
     let dirs: Vec<PathBuf> = (0..n).map(|k| prepare(src, &format!("once{k}"))).collect();
-    let opts = RunOptions {
-        quiet: true,
-        checkpoint: false,
-        max_steps: steps,
-        engine: Engine::Fast,
-        fast_simd: Simd::Best,
-        ..Default::default()
-    };
+    let opts = case1_options(Engine::Fast, Simd::Best, steps);
     let runs: Vec<(f64, RunStats)> = std::thread::scope(|sc| {
         let handles: Vec<_> = dirs
             .iter()

@@ -612,9 +612,9 @@ impl FastEngine {
         // back into the run's order, `ac_end`'s rates from them and `correct`, in one pass on
         // all threads, each on its own share of the walls and of the fluid (`shares`,
         // `on_threads`; `cell` now holds the sorted positions; an inactive particle keeps the
-        // sums `ac_begin` cleared). Per particle,
-        // the order of `ac_end` then `correct`: the end of `ac_end` (`ac_end_correction`)
-        // does nothing here, since `check` refuses the kernel correction.
+        // sums `ac_begin` cleared). Per particle, the order of `ac_end` then `correct`: the
+        // end of `ac_end` (`ac_end_correction`) does nothing here, since `check` refuses the
+        // kernel correction.
         debug_assert!(c.kcorr != KernelCorrection::Kc);
         let (nb, (grx, grz)) = (c.nb, grav);
         let p: &[Particle<K>] = p;
@@ -624,31 +624,28 @@ impl FastEngine {
             .zip(&sh);
         on_threads(blocks, |_, (((acc, rates), (cell, p)), sh)| {
             let pieces = (acc.into_iter().zip(rates)).zip(cell.into_iter().zip(p));
-            let each = pieces
-                .zip(sh)
-                .flat_map(|(((acc, rates), (cell, p)), range)| {
-                    let each = acc.iter_mut().zip(rates.iter_mut()).zip(cell.iter().zip(p));
-                    range.clone().zip(each)
-                });
-            for (i, ((a, r), (&s, q))) in each {
-                if s != u32::MAX {
-                    let o = &out[s as usize];
-                    a.ax = o[0];
-                    a.az = o[1];
-                    a.ar = o[2];
-                    a.ux = o[3];
-                    a.wx = o[4];
-                    a.ate = o[5];
-                    if vort {
-                        a.curl_a = o[6];
-                        a.curl_b = o[7];
+            for (((acc, rates), (cell, p)), range) in pieces.zip(sh) {
+                let each = acc.iter_mut().zip(rates.iter_mut()).zip(cell.iter().zip(p));
+                for (i, ((a, r), (&s, q))) in range.clone().zip(each) {
+                    if s != u32::MAX {
+                        let o = &out[s as usize];
+                        a.ax = o[0];
+                        a.az = o[1];
+                        a.ar = o[2];
+                        a.ux = o[3];
+                        a.wx = o[4];
+                        a.ate = o[5];
+                        if vort {
+                            a.curl_a = o[6];
+                            a.curl_b = o[7];
+                        }
                     }
-                }
-                if i >= nstart {
-                    rates_of_sums(r, a, eps);
-                }
-                if i >= nb {
-                    correct_particle(q, r, grx, grz);
+                    if i >= nstart {
+                        rates_of_sums(r, a, eps);
+                    }
+                    if i >= nb {
+                        correct_particle(q, r, grx, grz);
+                    }
                 }
             }
         });

@@ -22,14 +22,20 @@ pub const PAR_MIN: usize = 1024;
 /// thread of the pool, as even as can be, but no block under [`PAR_MIN`] (one block for a
 /// short loop).
 pub fn thread_block_len(n: usize) -> usize {
-    let blocks = (n / PAR_MIN).clamp(1, rayon::current_num_threads().max(1));
-    n.div_ceil(blocks).max(1)
+    n.div_ceil(thread_blocks(n)).max(1)
+}
+
+/// How many threads a loop over `n` elements is cut for: one per thread of the pool, but
+/// none with fewer than [`PAR_MIN`] elements (one for a short loop).
+fn thread_blocks(n: usize) -> usize {
+    (n / PAR_MIN).clamp(1, rayon::current_num_threads().max(1))
 }
 
 /// Each thread's share of the particles in the element-wise loops over the run's arrays in
 /// particle order (the steppers' updates, `ac`'s start, the fast engine's sums put back): for
 /// thread `k`, its part of the walls `0..nb` and its part of the fluid `nb..n`, each cut as
-/// evenly as can be, as many threads as [`thread_block_len`] cuts the `n` particles for.
+/// evenly as can be, as many threads as [`thread_block_len`] cuts the `n` particles for
+/// ([`thread_blocks`]).
 ///
 /// Those loops do little for a wall particle (its density every `ndt_DBCPerform` steps, no
 /// position or velocity) and most of their work for a fluid one, and the walls come first:
@@ -39,7 +45,7 @@ pub fn thread_block_len(n: usize) -> usize {
 /// use the same shares, so a particle's values stay with one core from loop to loop.
 pub fn shares(n: usize, nb: usize) -> Vec<[std::ops::Range<usize>; 2]> {
     let nb = nb.min(n);
-    let t = n.div_ceil(thread_block_len(n).max(1)).max(1);
+    let t = thread_blocks(n);
     let part = |lo: usize, hi: usize, k: usize| {
         let len = (hi - lo).div_ceil(t);
         (lo + k * len).min(hi)..(lo + (k + 1) * len).min(hi)
@@ -74,10 +80,10 @@ pub fn cut<'a, T>(v: &'a [T], sh: &[[std::ops::Range<usize>; 2]]) -> Vec<[&'a [T
 /// (more blocks than threads: the rest on the calling thread, after its own); the results in
 /// the blocks' order.
 ///
-/// The element-wise loops over the run's arrays in particle order (the steppers' updates,
-/// `ac`'s start, the fast engine's sort and its sums put back) are cut into the same blocks of
-/// [`thread_block_len`] every time, so each block's particles stay in the cache of the core
-/// that last touched them. A rayon iterator hands its halves to whichever thread steals them
+/// The element-wise loops over the run's arrays in particle order are cut into the same
+/// blocks every time (the steppers' updates, `ac`'s start and the fast engine's sums put back
+/// into the [`shares`], its sort into blocks of [`thread_block_len`]), so each block's
+/// particles stay in the cache of the core that last touched them. A rayon iterator hands its halves to whichever thread steals them
 /// first, a different one from loop to loop, and the arrays' cache lines then move between
 /// the cores. On the 2-core machine of the fast bench (the fast engine on Case1 to 0.5 s,
 /// two threads, three rounds alternated with the rayon iterators): 3.60, 4.67 and 4.79 s
@@ -225,6 +231,14 @@ pub fn awake<R: Send>(f: impl FnOnce() -> R + Send) -> R {
 mod tests {
     use super::*;
 
+    /// A pool of `threads` threads.
+    fn pool(threads: usize) -> rayon::ThreadPool {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool")
+    }
+
     #[test]
     fn position_first_finds_the_first_hit_in_any_block() {
         let n = 5 * PAR_MIN + 17;
@@ -241,10 +255,7 @@ mod tests {
     #[test]
     fn shares_split_the_walls_and_the_fluid_evenly() {
         for threads in [1, 2, 3] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .expect("a pool");
+            let pool = pool(threads);
             for (n, nb) in [
                 (0, 0),
                 (10, 3),
@@ -293,10 +304,7 @@ mod tests {
     #[test]
     fn on_threads_runs_every_block_once_on_any_pool() {
         for threads in [1, 2, 3] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .expect("a pool");
+            let pool = pool(threads);
             for n in [0, 1, PAR_MIN - 1, 2 * PAR_MIN + 1, 5123, 7 * PAR_MIN] {
                 let len = pool.install(|| thread_block_len(n));
                 let blocks = n.div_ceil(len);
@@ -330,10 +338,7 @@ mod tests {
     #[test]
     fn awake_runs_f_once_and_returns_its_result() {
         for threads in [1, 2, 3] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .expect("a pool");
+            let pool = pool(threads);
             let calls = std::sync::atomic::AtomicUsize::new(0);
             let sum = pool.install(|| {
                 awake(|| {

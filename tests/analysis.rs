@@ -571,7 +571,8 @@ fn a_gap_in_the_part_files_is_a_warning() {
 }
 
 /// An `--out` naming a file the command reads (the compared CSVs, the run folder's INDAT or a
-/// PART file, or a link to one) is refused before anything is written, and the file is kept.
+/// PART file, or a symbolic or hard link to one) is refused before anything is written, and the
+/// file is kept.
 #[test]
 fn an_out_file_that_is_an_input_is_refused() {
     let dir = case("out_is_input", &tiny_with(&[]));
@@ -589,6 +590,13 @@ fn an_out_file_that_is_an_input_is_refused() {
     refused(
         &["compare", f, f, "--out", link.to_str().unwrap()],
         &["link.csv: --out names", "which this command reads"],
+    );
+    // a hard link has no path of its own that leads back to front.csv
+    let hard = dir.join("hard.csv");
+    std::fs::hard_link(&front, &hard).unwrap();
+    refused(
+        &["compare", f, f, "--out", hard.to_str().unwrap()],
+        &["hard.csv: --out names", "which this command reads"],
     );
     assert_eq!(std::fs::read(&front).unwrap(), kept, "front.csv kept");
     for (tool, name) in [

@@ -8,14 +8,14 @@ use std::io::Write;
 use std::path::Path;
 
 /// Refuses an `--out` file that is one of `inputs`, the files the command reads (or a link to
-/// one): writing the result there would replace what it is computed from. An `out` that does not
-/// exist yet is none of them.
+/// one, symbolic or hard): writing the result there would replace what it is computed from. An
+/// `out` that does not exist yet is none of them.
 pub fn ensure_not_input<'a>(out: &Path, inputs: impl IntoIterator<Item = &'a Path>) -> Result<()> {
-    let Ok(o) = std::fs::canonicalize(out) else {
+    if !out.exists() {
         return Ok(());
-    };
+    }
     for i in inputs {
-        if std::fs::canonicalize(i).is_ok_and(|c| c == o) {
+        if same_file(out, i) {
             bail!(
                 "{}: --out names {}, which this command reads; give another file for the result",
                 out.display(),
@@ -24,6 +24,27 @@ pub fn ensure_not_input<'a>(out: &Path, inputs: impl IntoIterator<Item = &'a Pat
         }
     }
     Ok(())
+}
+
+/// Whether the existing files `a` and `b` are one file, through any links: on Unix the same
+/// device and inode (a hard link has no path of its own to compare), elsewhere the same
+/// canonical path.
+fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        match (std::fs::metadata(a), std::fs::metadata(b)) {
+            (Ok(x), Ok(y)) => x.dev() == y.dev() && x.ino() == y.ino(),
+            _ => false,
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+            (Ok(x), Ok(y)) => x == y,
+            _ => false,
+        }
+    }
 }
 
 /// A numeric table read from a CSV file.

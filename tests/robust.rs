@@ -730,3 +730,36 @@ fn run_refuses_non_finite_numbers_in_indat_and_ipart() {
         assert_eq!(names(&d), before, "run wrote files before refusing");
     }
 }
+
+/// `--resume` continues only the run that wrote the checkpoint: after INDAT changed in anything
+/// but tmax and the output times (here eps, line 15), it is refused on one line naming the line
+/// and both values, and nothing of the run's files changes; with only a later tmax (line 31)
+/// it runs on.
+#[test]
+fn resume_refuses_a_checkpoint_of_another_deck() {
+    let d = generated("ckpt-deck", &tiny());
+    let o = sphysics(&d, ["run", "."]);
+    assert!(o.status.success(), "{}", err(&o));
+    let indat = std::fs::read_to_string(d.join("INDAT")).unwrap();
+    let line = |n: usize| indat.lines().nth(n - 1).unwrap().trim().to_string();
+    let eps: f32 = line(15).parse().unwrap();
+    indat_set(&d, 15, &format!("{}", eps / 2.0));
+    let before = contents(&d);
+    let e = refused(&d, &["run", ".", "--resume"], "INDAT line 15: expected");
+    assert!(
+        e.contains(&format!("expected {}", line(15)))
+            && e.contains("as in the run that wrote sphysics.ckpt, found")
+            && e.lines().count() == 1,
+        "{e}"
+    );
+    assert_eq!(
+        before,
+        contents(&d),
+        "a refused resume changed the run's files"
+    );
+    indat_set(&d, 15, &line(15));
+    let tmax: f32 = line(31).parse().unwrap();
+    indat_set(&d, 31, &format!("{}", 2.0 * tmax));
+    let o = sphysics(&d, ["run", ".", "--resume"]);
+    assert!(o.status.success(), "a later tmax: {}", err(&o));
+}

@@ -8,17 +8,20 @@
 //!
 //! Not stored, because start-up rebuilds them identically: the configuration (INDAT and the
 //! side files are read again), the fixed boundary cell lists, and the grid, which each step's
-//! check_limits recomputes.
+//! check_limits recomputes. INDAT's values are stored too, to tell a checkpoint of another
+//! deck: `--resume` refuses one whose INDAT differs from the run's in anything but tmax and the
+//! output times (which a resumed run may change, to run on or to write more often).
 
 use super::particles::{Acc, Corr, Particle};
 use super::real::Real;
 use super::simulate::Sim;
 use anyhow::{bail, Context};
+use legacy_format::indat::Indat;
 use legacy_format::runfiles::{CkptReader, CkptWriter};
 
 /// The checkpoint's file name.
 pub const CKPT_NAME: &str = "sphysics.ckpt";
-const VERSION: i32 = 3;
+const VERSION: i32 = 4;
 
 fn w_k<K: Real>(w: &mut CkptWriter, x: K) {
     w.u64(x.to_bits64());
@@ -34,6 +37,7 @@ impl<K: Real> Sim<K> {
         w.i32(VERSION);
         w.u8(K::KIND);
         w.u64(self.cfg.np as u64);
+        w.str(&self.cfg.ind.to_text());
         w.f32s(&[
             self.time,
             self.dt,
@@ -202,6 +206,7 @@ impl<K: Real> Sim<K> {
                 self.cfg.np
             );
         }
+        self.check_same_deck(&r.string()?)?;
         r.f32s_into([
             &mut self.time,
             &mut self.dt,
@@ -270,6 +275,31 @@ impl<K: Real> Sim<K> {
             bail!("{CKPT_NAME}: unexpected data after the end of the checkpoint");
         }
         Ok(())
+    }
+
+    /// Refuses a checkpoint whose run read another INDAT than `then`, the text stored in it:
+    /// one that differs in anything but tmax and the output times (`OutputTimes`), which a
+    /// resumed run may change. Names the first line that differs, with both values.
+    fn check_same_deck(&self, then: &str) -> anyhow::Result<()> {
+        let mut was = Indat::parse(CKPT_NAME, then)
+            .with_context(|| format!("{CKPT_NAME}: the INDAT of the run that wrote it"))?;
+        was.times = self.cfg.ind.times;
+        let (was, now) = (was.to_text(), self.cfg.ind.to_text());
+        let differs = was
+            .lines()
+            .zip(now.lines())
+            .enumerate()
+            .find(|(_, (a, b))| a != b);
+        match differs {
+            None if was == now => Ok(()),
+            None => bail!("INDAT: {} lines, the run that wrote {CKPT_NAME} read {}", now.lines().count(), was.lines().count()),
+            Some((k, (a, b))) => bail!(
+                "INDAT line {}: expected {} as in the run that wrote {CKPT_NAME}, found {} (--resume continues that run: only tmax and the output times may change); run again without --resume",
+                k + 1,
+                a.trim(),
+                b.trim()
+            ),
+        }
     }
 
     /// The per-particle arrays of a checkpoint, in the order [`Sim::checkpoint_bytes`] writes

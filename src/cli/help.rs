@@ -152,7 +152,8 @@ The solver's log goes to stdout and the progress line to stderr.";
 pub const RUN_AFTER: &str = "\
 A restart as in the Fortran (restart answer 1 or 3 in the deck, RESTART file present) continues
 from the last 8-digit PART file, so it drifts slightly from an uninterrupted run. --resume instead
-continues from sphysics.ckpt and gives the same files as a run that was never stopped.";
+continues from sphysics.ckpt and gives the same files as a run that was never stopped; it refuses
+a checkpoint whose run read another INDAT (only tmax and the output times may change).";
 
 pub const CASE_ABOUT: &str =
     "Generate and run a deck in the deck's folder (CaseN_unix_gfortran.bat)";

@@ -16,7 +16,7 @@
 use anyhow::{bail, Context};
 use legacy_format::indat::Indat;
 use legacy_format::part::{NonFinite, PartRecord};
-pub use legacy_format::runfiles::dt_rows;
+pub use legacy_format::runfiles::{dt_rows, dt_rows_checked};
 use legacy_format::sidefiles::FloatingBodiesFile;
 use legacy_format::FortranReal;
 use std::collections::HashMap;
@@ -323,18 +323,26 @@ fn body_numbers(dir: &Path, nb: usize) -> anyhow::Result<Vec<i32>> {
 }
 
 /// The time of every PART_nnnn (and EPART) the logs tell: sph.out first, then DT's lines in
-/// order when `dt_in_order` (no DETPART output interleaves them).
+/// order when `dt_in_order` (no DETPART output interleaves them). A DT with a line that is not
+/// four reals (garbage, a last line cut short) is not used, with a warning naming the line:
+/// skipping the line would give every later PART file the time of the next.
 pub fn output_times(dir: &Path, dt_in_order: bool) -> anyhow::Result<HashMap<String, f32>> {
     let mut times = HashMap::new();
     if dt_in_order {
         let p = dir.join("DT");
         if p.is_file() {
-            let rows = dt_rows(&read_text(&p)?);
-            for (k, r) in rows.iter().enumerate() {
-                times.insert(format!("PART_{:04}", k + 1), r[0]);
-            }
-            if let Some(last) = rows.last() {
-                times.insert("EPART".to_string(), last[0]);
+            match dt_rows_checked(&p.display().to_string(), &read_text(&p)?) {
+                Ok(rows) => {
+                    for (k, (_, r)) in rows.iter().enumerate() {
+                        times.insert(format!("PART_{:04}", k + 1), r[0]);
+                    }
+                    if let Some((_, last)) = rows.last() {
+                        times.insert("EPART".to_string(), last[0]);
+                    }
+                }
+                Err(e) => eprintln!(
+                    "sphysics: warning: {e}: DT's lines are not matched to the PART files, whose times come from sph.out alone"
+                ),
             }
         }
     }
@@ -416,5 +424,31 @@ mod tests {
         assert_eq!(r.len(), 1);
         assert_eq!(r[0][0], 2.03292146E-02);
         assert_eq!(r[0][3], 1.69950552E-04);
+    }
+
+    /// DT's n-th data line is PART_n's time, its last EPART's; a DT with a line that is not
+    /// four reals gives no time at all (skipping the line would shift every later one).
+    #[test]
+    fn times_from_dt_and_not_from_a_dt_with_a_bad_line() {
+        let dir = std::env::temp_dir().join(format!("sphysics-dt-times-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let line = |t: &str| format!("   {t}   2.04347335E-02   8.49752745E-04   1.69950552E-04\n");
+        let good = format!(
+            " time dt1 dt2 dt_new\n{}{}",
+            line("1.0E-02"),
+            line("2.0E-02")
+        );
+        std::fs::write(dir.join("DT"), &good).unwrap();
+        let t = output_times(&dir, true).unwrap();
+        assert_eq!((t["PART_0001"], t["PART_0002"]), (1.0E-02, 2.0E-02));
+        assert_eq!(t["EPART"], 2.0E-02);
+        let bad = format!(
+            " time dt1 dt2 dt_new\n{}garbage\n{}",
+            line("1.0E-02"),
+            line("2.0E-02")
+        );
+        std::fs::write(dir.join("DT"), bad).unwrap();
+        assert!(output_times(&dir, true).unwrap().is_empty());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -37,21 +37,37 @@ fn value(i: &str) -> IResult<&str, &str> {
 /// leaves its variable as it was, which no reader here can stand for, so it is refused as a
 /// value (see [`found_value`]).
 pub fn split_values(line: &str) -> (Vec<&str>, bool) {
+    let (vals, slash, _) = split_values_after(line, false);
+    (vals, slash)
+}
+
+/// [`split_values`] of a line a READ continues onto. With `after_value`, the line before ended
+/// right after a value (no comma after it): the end of a record counts as a blank, and blanks
+/// around one comma are one separator, so a comma opening this line is that value's separator,
+/// not a null value (gfortran reads `1.0` then `,2.0,3.0` as 1, 2, 3, and `1.0,` then `,2.0` as
+/// 1, null, 2). Also returns whether this line ends right after a value (a blank line keeps
+/// `after_value`).
+fn split_values_after(line: &str, after_value: bool) -> (Vec<&str>, bool, bool) {
     let mut out = Vec::new();
     let mut rest = line;
+    let mut pending = after_value;
     loop {
         let (r, _) = sep(rest).unwrap_or((rest, ""));
         rest = r;
         if rest.is_empty() {
-            return (out, false);
+            return (out, false, pending);
         }
         if let Some(r) = rest.strip_prefix('/') {
             let _ = r;
-            return (out, true);
+            return (out, true, false);
         }
-        // a value's own comma was taken with it, so a comma here stands for a null value
         if let Some(r) = rest.strip_prefix(',') {
-            out.push(&rest[..0]);
+            // the separator of the value before; otherwise (a value's own comma was taken with
+            // it) a comma here stands for a null value
+            if !pending {
+                out.push(&rest[..0]);
+            }
+            pending = false;
             rest = r;
             continue;
         }
@@ -60,9 +76,10 @@ pub fn split_values(line: &str) -> (Vec<&str>, bool) {
                 out.push(v);
                 let (r2, _) = sep(r).unwrap_or((r, ""));
                 let r3: IResult<&str, Option<char>> = opt(char(','))(r2);
+                pending = matches!(r3, Ok((_, None)));
                 rest = r3.map(|(r, _)| r).unwrap_or(r2);
             }
-            Err(_) => return (out, false),
+            Err(_) => return (out, false, false),
         }
     }
 }
@@ -190,6 +207,8 @@ impl<'a> ListReader<'a> {
     pub fn read(&mut self, n: usize, what: &str) -> Result<Vec<Token<'a>>> {
         let mut out = Vec::with_capacity(n.min(64));
         let start = self.pos + 1;
+        // the last line read ended right after a value (see `split_values_after`)
+        let mut after_value = false;
         while out.len() < n {
             let Some(line) = self.lines.get(self.pos) else {
                 return Err(FormatError::new(
@@ -201,7 +220,8 @@ impl<'a> ListReader<'a> {
             };
             let lineno = self.pos + 1;
             self.pos += 1;
-            let (vals, slash) = split_values(line);
+            let (vals, slash, ends_after_value) = split_values_after(line, after_value);
+            after_value = ends_after_value;
             for v in vals {
                 let (r, text) = split_repeat(v).unwrap_or((1, v));
                 let r = r.min(n - out.len());
@@ -404,6 +424,25 @@ mod tests {
         );
         let mut r = ListReader::new("wavemaker", ",x.dat\n");
         assert!(r.word("a file name").is_err());
+    }
+
+    /// A READ that continues onto the next line: a comma opening it after a value is that
+    /// value's separator; after a value's own comma, a null value (as gfortran reads them).
+    #[test]
+    fn a_comma_opening_a_continued_line_separates_the_value_before() {
+        let mut r = ListReader::new("t", "1.0\n,2.0,3.0\n");
+        assert_eq!(r.reals::<f32>(3, "a, b, c").unwrap(), vec![1.0, 2.0, 3.0]);
+        let mut r = ListReader::new("t", "1.0\n\n  , 2.0\n3.0\n");
+        assert_eq!(r.reals::<f32>(3, "a, b, c").unwrap(), vec![1.0, 2.0, 3.0]);
+        let mut r = ListReader::new("t", "1.0 ,\n,2.0,3.0\n");
+        let e = r.reals::<f32>(3, "a, b, c expects 3 reals").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "t:2: a, b, c expects 3 reals, found a null value (an empty item between commas)"
+        );
+        // the first line of a READ: a comma opening it is a null value
+        let mut r = ListReader::new("t", ",1.0,2.0\n");
+        assert!(r.reals::<f32>(2, "a, b").is_err());
     }
 
     #[test]

@@ -6,7 +6,7 @@
 
 use anyhow::{bail, Context};
 use legacy_format::deck::{parse_deck_answers, parse_deck_lines, Answer, Case};
-use legacy_format::listread::{count_values, split_values};
+use legacy_format::listread::{count_values, parse_real_f64_text, split_repeat, split_values};
 use legacy_format::FormatError;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -435,6 +435,29 @@ fn value_text(v: &toml::Value) -> Option<String> {
     }
 }
 
+/// What a deck line's READ makes of the values `s` (answers joined by [`JOINT`]): its values in
+/// order, each run of equal ones as (how many, the value), a repeat `r*c` as `r` values `c`, a
+/// number as the f64 it reads as, anything else as written: `2*0.01`, `0.01, 0.01` and
+/// `1e-2 1E-2` are one.
+fn read_as(s: &str) -> Vec<Vec<(usize, String)>> {
+    s.split(JOINT)
+        .map(|part| {
+            let mut out: Vec<(usize, String)> = Vec::new();
+            for t in split_values(part).0 {
+                let (r, c) = split_repeat(t).unwrap_or((1, t));
+                let v = parse_real_f64_text(c)
+                    .and_then(|n| n.parse::<f64>().ok())
+                    .map_or_else(|| c.to_string(), |x| format!("{x:?}"));
+                match out.last_mut() {
+                    Some((n, last)) if *last == v => *n = n.saturating_add(r),
+                    _ => out.push((r, v)),
+                }
+            }
+            out
+        })
+        .collect()
+}
+
 /// The key whose value starts at byte `at` of `text`: the name before the last `=` on that
 /// line (after a `{` or `,` of an inline table), unquoted; None when there is none.
 fn key_before(text: &str, at: usize) -> Option<String> {
@@ -608,6 +631,8 @@ impl Plan {
             };
             let names: Vec<&str> = key.split(JOINT.trim()).map(str::trim).collect();
             let mut values = Vec::new();
+            // what the deck's READ makes of each value (`read_as`), to tell two spellings of one
+            let mut meanings = Vec::new();
             for it in items {
                 let text = if names.len() > 1 {
                     // one list per value, an answer per name
@@ -632,7 +657,17 @@ impl Plan {
                     Some(s) if values.contains(&s) => bail!(
                         "{loc}: [vary] {key:?} expects different values, found {s:?} twice"
                     ),
-                    Some(s) => values.push(s),
+                    Some(s) if meanings.contains(&read_as(&s)) => {
+                        let k = meanings.iter().position(|m| *m == read_as(&s)).unwrap_or(0);
+                        bail!(
+                            "{loc}: [vary] {key:?} expects different values, found {s:?}, which the deck reads as {:?}",
+                            values[k]
+                        )
+                    }
+                    Some(s) => {
+                        meanings.push(read_as(&s));
+                        values.push(s)
+                    }
                     None if names.len() > 1 => bail!(
                         "{loc}: [vary] {key:?} varies {} answers together and expects lists of {} numbers or strings, found {it}",
                         names.len(),

@@ -285,21 +285,21 @@ impl<K: Real> Sim<K> {
             .with_context(|| format!("{CKPT_NAME}: the INDAT of the run that wrote it"))?;
         was.times = self.cfg.ind.times;
         let (was, now) = (was.to_text(), self.cfg.ind.to_text());
+        // both texts have INDAT's fixed number of lines
         let differs = was
             .lines()
             .zip(now.lines())
             .enumerate()
             .find(|(_, (a, b))| a != b);
-        match differs {
-            None if was == now => Ok(()),
-            None => bail!("INDAT: {} lines, the run that wrote {CKPT_NAME} read {}", now.lines().count(), was.lines().count()),
-            Some((k, (a, b))) => bail!(
-                "INDAT line {}: expected {} as in the run that wrote {CKPT_NAME}, found {} (--resume continues that run: only tmax and the output times may change); run again without --resume",
-                k + 1,
-                a.trim(),
-                b.trim()
-            ),
-        }
+        let Some((k, (a, b))) = differs else {
+            return Ok(());
+        };
+        bail!(
+            "INDAT line {}: expected {} as in the run that wrote {CKPT_NAME}, found {} (--resume continues that run: only tmax and the output times may change); run again without --resume",
+            k + 1,
+            a.trim(),
+            b.trim()
+        )
     }
 
     /// The per-particle arrays of a checkpoint, in the order [`Sim::checkpoint_bytes`] writes

@@ -657,15 +657,15 @@ impl Plan {
                     Some(s) if values.contains(&s) => bail!(
                         "{loc}: [vary] {key:?} expects different values, found {s:?} twice"
                     ),
-                    Some(s) if meanings.contains(&read_as(&s)) => {
-                        let k = meanings.iter().position(|m| *m == read_as(&s)).unwrap_or(0);
-                        bail!(
-                            "{loc}: [vary] {key:?} expects different values, found {s:?}, which the deck reads as {:?}",
-                            values[k]
-                        )
-                    }
                     Some(s) => {
-                        meanings.push(read_as(&s));
+                        let m = read_as(&s);
+                        if let Some(k) = meanings.iter().position(|x| *x == m) {
+                            bail!(
+                                "{loc}: [vary] {key:?} expects different values, found {s:?}, which the deck reads as {:?}",
+                                values[k]
+                            );
+                        }
+                        meanings.push(m);
                         values.push(s)
                     }
                     None if names.len() > 1 => bail!(

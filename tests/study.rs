@@ -306,6 +306,11 @@ fn a_plan_no_run_could_start_from_is_refused_at_its_line() {
             "\"dx, dz\" = [\"2*0.01\", \"0.01, 1e-2\"]\n".to_string(),
             "plan.toml:3: [vary] \"dx, dz\" expects different values, found \"0.01, 1e-2\", which the deck reads as \"2*0.01\"".to_string(),
         ),
+        // the READ takes the line's two values and leaves the rest unread
+        (
+            "\"dx, dz\" = [\"0.01 0.01\", \"0.01,0.01 (both 1 cm)\"]\n".to_string(),
+            "plan.toml:3: [vary] \"dx, dz\" expects different values, found \"0.01,0.01 (both 1 cm)\", which the deck reads as \"0.01 0.01\"".to_string(),
+        ),
         (
             "kernel = [\"3\\n5\"]\n".to_string(),
             "plan.toml:3: [vary] \"kernel\" expects values of one deck line each, found \"3\\n5\"".to_string(),

@@ -435,16 +435,25 @@ fn value_text(v: &toml::Value) -> Option<String> {
     }
 }
 
-/// What a deck line's READ makes of the values `s` (answers joined by [`JOINT`]): its values in
-/// order, each run of equal ones as (how many, the value), a repeat `r*c` as `r` values `c`, a
-/// number as the f64 it reads as, anything else as written: `2*0.01`, `0.01, 0.01` and
-/// `1e-2 1E-2` are one.
-fn read_as(s: &str) -> Vec<Vec<(usize, String)>> {
+/// What a deck line's READ makes of the values `s` (answers joined by [`JOINT`]), answer `k`
+/// taking the first `takes[k]` values of its part (the READ leaves the rest of the line
+/// unread): its values in order, each run of equal ones as (how many, the value), a repeat
+/// `r*c` as `r` values `c`, a number as the f64 it reads as, anything else as written:
+/// `2*0.01`, `0.01, 0.01`, `1e-2 1E-2` and, for a line of two values, `0.01 0.01 comment`
+/// are one.
+fn read_as(s: &str, takes: &[usize]) -> Vec<Vec<(usize, String)>> {
     s.split(JOINT)
-        .map(|part| {
+        .zip(takes.iter().copied().chain(std::iter::repeat(usize::MAX)))
+        .map(|(part, take)| {
             let mut out: Vec<(usize, String)> = Vec::new();
+            let mut left = take;
             for t in split_values(part).0 {
+                if left == 0 {
+                    break;
+                }
                 let (r, c) = split_repeat(t).unwrap_or((1, t));
+                let r = r.min(left);
+                left -= r;
                 let v = parse_real_f64_text(c)
                     .and_then(|n| n.parse::<f64>().ok())
                     .map_or_else(|| c.to_string(), |x| format!("{x:?}"));
@@ -631,8 +640,6 @@ impl Plan {
             };
             let names: Vec<&str> = key.split(JOINT.trim()).map(str::trim).collect();
             let mut values = Vec::new();
-            // what the deck's READ makes of each value (`read_as`), to tell two spellings of one
-            let mut meanings = Vec::new();
             for it in items {
                 let text = if names.len() > 1 {
                     // one list per value, an answer per name
@@ -657,17 +664,7 @@ impl Plan {
                     Some(s) if values.contains(&s) => bail!(
                         "{loc}: [vary] {key:?} expects different values, found {s:?} twice"
                     ),
-                    Some(s) => {
-                        let m = read_as(&s);
-                        if let Some(k) = meanings.iter().position(|x| *x == m) {
-                            bail!(
-                                "{loc}: [vary] {key:?} expects different values, found {s:?}, which the deck reads as {:?}",
-                                values[k]
-                            );
-                        }
-                        meanings.push(m);
-                        values.push(s)
-                    }
+                    Some(s) => values.push(s),
                     None if names.len() > 1 => bail!(
                         "{loc}: [vary] {key:?} varies {} answers together and expects lists of {} numbers or strings, found {it}",
                         names.len(),
@@ -712,6 +709,23 @@ impl Plan {
                 Target::Answers(all) => all.iter().map(|a| a.line).collect(),
                 Target::Engine => Vec::new(),
             };
+            // what the deck's READ makes of each value (`read_as`, each answer's values only),
+            // to tell two spellings of one
+            let takes: Vec<usize> = match &target {
+                Target::Answer(a) => vec![a.values],
+                Target::Answers(all) => all.iter().map(|a| a.values).collect(),
+                Target::Engine => Vec::new(),
+            };
+            let meanings: Vec<_> = values.iter().map(|s| read_as(s, &takes)).collect();
+            for (k, m) in meanings.iter().enumerate() {
+                if let Some(j) = meanings[..k].iter().position(|x| x == m) {
+                    bail!(
+                        "{loc}: [vary] {key:?} expects different values, found {:?}, which the deck reads as {:?}",
+                        values[k],
+                        values[j]
+                    );
+                }
+            }
             for (k, line) in lines.iter().enumerate() {
                 let earlier = taken.iter().find(|(l, _, _)| l == line);
                 if lines[..k].contains(line) || earlier.is_some() {
@@ -1038,6 +1052,24 @@ mod tests {
         // the deck reads 2*0.01 as dx = dz = 0.01; the plan refused it as one value
         check_count("plan.toml:3", "dx, dz", &sp, "2*0.01").unwrap();
         assert!(check_count("plan.toml:3", "dx, dz", &sp, "0.01").is_err());
+    }
+
+    #[test]
+    fn read_as_takes_the_values_each_answer_reads() {
+        // a line of two values: the READ leaves the rest of the line unread
+        let two = |s: &str| read_as(s, &[2]);
+        assert_eq!(two("0.01 0.01 (1 cm)"), two("2*0.01"));
+        assert_eq!(two("3*0.01"), two("0.01,1e-2"));
+        assert_ne!(two("0.01 0.02"), two("0.01 0.01"));
+        assert_ne!(two("0.01"), two("0.01 0.01"));
+        // answers joined by JOINT, each with its own count
+        assert_eq!(
+            read_as("5 cubic + 0.1 0.2", &[1, 1]),
+            read_as("5 + 0.1", &[1, 1])
+        );
+        assert_ne!(read_as("5 + 0.1 0.2", &[1, 2]), read_as("5 + 0.1", &[1, 2]));
+        // no count (the engine): every value
+        assert_ne!(read_as("fast x", &[]), read_as("fast", &[]));
     }
 
     #[test]

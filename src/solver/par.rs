@@ -87,10 +87,10 @@ pub fn cut<'a, T>(v: &'a [T], sh: &[[std::ops::Range<usize>; 2]]) -> Vec<[&'a [T
 /// its halves to whichever thread steals them first, a different one from loop to loop, and
 /// the arrays' cache lines then move between the cores. On the 2-core machine of the fast
 /// bench (the fast engine on Case1 to 0.5 s, two threads, three rounds alternated with the
-/// rayon iterators): 3.60, 4.67 and 4.79 s
-/// against 3.90, 5.19 and 4.82 s; `ac`'s start 0.069–0.117 s against 0.106–0.150 s, the
-/// predictor's update 0.103–0.160 s against 0.195–0.219 s. Which thread runs a block never
-/// changes a value: the files are the same bytes.
+/// rayon iterators): 3.60, 4.67 and 4.79 s against 3.90, 5.19 and 4.82 s; `ac`'s start
+/// 0.069–0.117 s against 0.106–0.150 s, the predictor's update 0.103–0.160 s against
+/// 0.195–0.219 s. Which thread runs a block never changes a value: the files are the same
+/// bytes.
 pub fn on_threads<T: Send, R: Send>(
     blocks: impl IntoIterator<Item = T>,
     f: impl Fn(usize, T) -> R + Sync,

@@ -704,18 +704,16 @@ impl Plan {
                 }
                 Target::Answer(a)
             };
-            let lines: Vec<usize> = match &target {
-                Target::Answer(a) => vec![a.line],
-                Target::Answers(all) => all.iter().map(|a| a.line).collect(),
-                Target::Engine => Vec::new(),
+            // the deck answers the key varies (none for the engine), their lines and counts
+            let answered: &[Answer] = match &target {
+                Target::Answer(a) => std::slice::from_ref(a),
+                Target::Answers(all) => all,
+                Target::Engine => &[],
             };
+            let lines: Vec<usize> = answered.iter().map(|a| a.line).collect();
             // what the deck's READ makes of each value (`read_as`, each answer's values only),
             // to tell two spellings of one
-            let takes: Vec<usize> = match &target {
-                Target::Answer(a) => vec![a.values],
-                Target::Answers(all) => all.iter().map(|a| a.values).collect(),
-                Target::Engine => Vec::new(),
-            };
+            let takes: Vec<usize> = answered.iter().map(|a| a.values).collect();
             let meanings: Vec<_> = values.iter().map(|s| read_as(s, &takes)).collect();
             for (k, m) in meanings.iter().enumerate() {
                 if let Some(j) = meanings[..k].iter().position(|x| x == m) {
